@@ -1,0 +1,34 @@
+# Compiler options shared by every first-party target. Link `nf::options` to get them; third-party
+# and generated code (Verilator output) does not link it, so its warnings never fail the build.
+add_library(nf_options INTERFACE)
+add_library(nf::options ALIAS nf_options)
+
+target_compile_options(nf_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wimplicit-fallthrough -Wformat=2 -Wmisleading-indentation
+  -Wduplicated-cond -Wlogical-op)
+if(NF_WERROR)
+  target_compile_options(nf_options INTERFACE -Werror)
+endif()
+
+if(NF_SANITIZE)
+  set(_nf_san -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_compile_options(nf_options INTERFACE ${_nf_san})
+  target_link_options(nf_options INTERFACE ${_nf_san})
+endif()
+
+# nf_add_gtest(<name> SOURCES ... LIBS ... [LABELS unit|slow ...])
+# One GoogleTest executable, its cases discovered into CTest with the given labels.
+function(nf_add_gtest name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main nf::options)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()

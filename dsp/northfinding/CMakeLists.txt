@@ -1,0 +1,1 @@
+# North-finding solvers, dwell preprocessing, Allan variance (no I/O).

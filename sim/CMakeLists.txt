@@ -1,0 +1,1 @@
+# Plant and sensor models (nf::sim).

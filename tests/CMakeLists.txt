@@ -1,0 +1,4 @@
+# GoogleTest suites, mirrored on the source tree. Labels: unit (fast, deterministic), slow.
+add_subdirectory(dsp)
+add_subdirectory(sim)
+add_subdirectory(apps)
