@@ -1,0 +1,37 @@
+#pragma once
+// The paper's closed-form solutions, as written, for reference and regression. They assume what
+// the paper assumes (exact 180 or 90 deg steps, a level base or pitch along the axis only) and are
+// the baseline the general solver is compared against.
+//
+// Mapping to DESIGN.md conventions: at dial eta on a level base, g_y reads wN*cos(K - eta) + bias.
+// The paper's eq. (1) reads wN*cos(k) with k the azimuth of the sensitive axis, so k = K - eta_1.
+// Each function documents its own mapping; all return the body heading K in [0, 2*pi).
+
+#include <optional>
+#include <vector>
+
+#include "dsp/common/expected.hpp"
+#include "dsp/northfinding/measurement.hpp"
+
+namespace nf::dsp::paper {
+
+// Eq. (2): two positions eta_1 and eta_1 + 180 deg, level. arccos gives |K - eta_1|; the sign comes
+// from the coarse heading (the paper's coarse step). w1, w2 in rad/s.
+double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad,
+                        double coarse_heading_rad);
+
+// Eqs. (13)-(15): as eq. (2) with the base pitched by theta along the sensitive axis at position 1
+// (roll ignored, as in the paper), compensating the Up-rate term 2*wU*sin(theta).
+double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad,
+                                double dial1_rad, double coarse_heading_rad);
+
+// Eq. (8): four positions eta_1 + 0, 90, 180, 270 deg (counter-clockwise), level; no latitude.
+double four_position_eq8(double w1, double w2, double w3, double w4, double dial1_rad);
+
+// The paper's method for a measured set: eq. (2) or (15) for two positions, eq. (8) for four,
+// on the g_y means, taking dial 1 from the first position. Refuses other position counts.
+// `tilt_compensated` selects eq. (15) over eq. (2) and uses the first position's pitch.
+Expected<double> paper_heading(const std::vector<PositionMeasurement>& positions, double latitude_rad,
+                               std::optional<double> coarse_heading_rad, bool tilt_compensated);
+
+}  // namespace nf::dsp::paper

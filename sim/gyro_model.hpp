@@ -1,0 +1,55 @@
+#pragma once
+// FOG error model: what one gyro axis outputs for a true angular rate.
+//   out = (1 + scale_factor) * true_rate + bias + bias_temp(T) + flicker + rate_random_walk + white,
+// averaged over each sample interval (an integrating sensor) and quantized to the output LSB with
+// the remainder carried to the next sample (so no angle is lost to quantization).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace nf::sim {
+
+// Figures in the units of a gyro data sheet.
+struct GyroSpec {
+  std::string name;
+  double arw_dprh = 0.0;                // angle random walk, deg/sqrt(h)
+  double bias_instability_dph = 0.0;    // flicker floor as the data sheet states it (Allan minimum / 0.664)
+  double rrw_dphprh = 0.0;              // rate random walk, deg/h/sqrt(h)
+  double bias_dph = 0.0;                // constant bias
+  double bias_repeatability_dph = 0.0;  // 1-sigma turn-on to turn-on bias, drawn once per seed
+  double scale_factor_ppm = 0.0;        // scale-factor error
+  double quantization_dph = 0.0;        // output LSB (0: none)
+  double temp_coeff_dph_per_c = 0.0;    // bias change per deg C away from the reference temperature
+};
+
+// The presets `f120h-m` and `tactical`; nullopt for any other name.
+std::optional<GyroSpec> gyro_preset(std::string_view name);
+std::vector<std::string> gyro_preset_names();
+
+class GyroModel {
+ public:
+  GyroModel(const GyroSpec& spec, double rate_hz, std::uint64_t seed);
+
+  // One output sample (rad/s) for the mean true rate over the sample interval (rad/s) and the
+  // sensor temperature offset from its reference (deg C).
+  double sample(double true_rate_radps, double temp_offset_c);
+
+  // n samples at a constant temperature offset: out[i] = sample(true_rate[i], temp_offset_c).
+  void generate(const double* true_rate_radps, double temp_offset_c, double* out, std::size_t n);
+
+  const GyroSpec& spec() const { return spec_; }
+  double rate_hz() const { return rate_hz_; }
+
+ private:
+  struct Impl;
+  GyroSpec spec_;
+  double rate_hz_;
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace nf::sim

@@ -1,0 +1,97 @@
+#pragma once
+// The simulated instrument at model fidelity: a base on the Earth with a heading and a tilt, a
+// turntable with the gyro axes on it, an inclinometer and a compass on the base. The workflow
+// drives it step by step (read the compass, turn, dwell) and it appends what the sensors report
+// to a SampleLog, turn samples and dwell samples alike.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "dsp/northfinding/sample_log.hpp"
+#include "sim/gyro_model.hpp"
+
+namespace nf::sim {
+
+struct BaseSpec {
+  double heading_rad = 0.0;
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+  // Small disturbances (wind, footsteps): a sway about each horizontal axis and a random jitter.
+  double sway_amplitude_rad = 0.0;
+  double sway_frequency_hz = 0.0;
+  double jitter_rad = 0.0;  // 1-sigma of a first-order Gauss-Markov attitude jitter
+  double jitter_tau_s = 1.0;
+};
+
+struct InclinometerSpec {
+  double noise_rad = 0.0;          // 1-sigma per reading
+  double bias_pitch_rad = 0.0;
+  double bias_roll_rad = 0.0;
+  double resolution_rad = 1e-5 * 3.14159265358979323846 / 180.0;  // 1e-5 deg (DESIGN.md protocol)
+  double rate_hz = 50.0;
+};
+
+struct CompassSpec {
+  double noise_rad = 0.5 * 3.14159265358979323846 / 180.0;  // 1-sigma per reading
+  double bias_rad = 1.0 * 3.14159265358979323846 / 180.0;   // residual declination and deviation
+};
+
+struct TurntableSpec {
+  double max_rate_radps = 60.0 * 3.14159265358979323846 / 180.0;
+  double accel_radps2 = 120.0 * 3.14159265358979323846 / 180.0;
+  // After a turn the dial rings down: amplitude * exp(-t/tau) * cos(2 pi f t).
+  double settle_amplitude_rad = 0.01 * 3.14159265358979323846 / 180.0;
+  double settle_tau_s = 0.3;
+  double settle_frequency_hz = 5.0;
+  double encoder_resolution_rad = 0.0;  // quantization of the measured dial angle (0: none)
+};
+
+struct ThermalSpec {
+  double initial_offset_c = 0.0;  // sensor temperature minus reference at power-on
+  double final_offset_c = 0.0;    // where it settles
+  double tau_s = 600.0;           // warm-up time constant
+};
+
+struct InstrumentConfig {
+  double latitude_rad = 0.0;
+  BaseSpec base;
+  std::array<std::optional<GyroSpec>, 3> gyro{};  // per axis_index(); the single-FOG design: Y only
+  InclinometerSpec inclinometer;
+  CompassSpec compass;
+  TurntableSpec turntable;
+  ThermalSpec thermal;
+  double rate_hz = 1000.0;  // gyro output rate
+  std::uint64_t seed = 1;
+};
+
+class SimulatedInstrument {
+ public:
+  explicit SimulatedInstrument(const InstrumentConfig& config);
+  ~SimulatedInstrument();
+  SimulatedInstrument(SimulatedInstrument&&) noexcept;
+  SimulatedInstrument& operator=(SimulatedInstrument&&) noexcept;
+
+  // One compass reading of the base heading (the coarse heading), rad in [0, 2*pi).
+  double read_compass_rad();
+
+  // Turns the dial to the absolute angle `target_dial_rad` (the direction is the sign of the
+  // difference: no wrap, as a cabled turntable must), appending the samples of the turn and of
+  // the ring-down to `log`. Time advances.
+  void turn_to(double target_dial_rad, dsp::SampleLog& log);
+
+  // Rests for `dwell_s` seconds, appending the samples to `log`. Time advances.
+  void dwell(double dwell_s, dsp::SampleLog& log);
+
+  double time_s() const;
+  double true_dial_rad() const;
+  double true_heading_rad() const;
+  const InstrumentConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nf::sim
