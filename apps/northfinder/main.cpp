@@ -1,0 +1,37 @@
+// northfinder: simulated north-finding runs, offline solutions of recorded data, Monte Carlo
+// campaigns and Allan deviation (README "Programs").
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/northfinder/commands.hpp"
+#include "apps/northfinder/input_error.hpp"
+#include "apps/northfinder/simulated_run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"northfinder: tilted-base single-axis rotating FOG north seeker (simulation and solver)"};
+  app.require_subcommand(1, 1);
+  nf::app::add_simulate_command(app);
+  nf::app::add_solve_command(app);
+  nf::app::add_montecarlo_command(app);
+  nf::app::add_allan_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help and friends
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "northfinder: " << e.what() << " (see --help)\n";
+    return nf::app::kExitBadInput;
+  } catch (const nf::app::InputError& e) {
+    std::cerr << "northfinder: " << e.one_line() << "\n";
+    return nf::app::kExitBadInput;
+  } catch (const nf::app::RunFailure& e) {
+    std::cerr << "northfinder: no heading: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "northfinder: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,170 @@
+// The northfinder command as a user meets it: results a program can parse, and bad input of any
+// kind answered by one line naming file, line and field, with exit status 2 (DESIGN.md).
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp_path(const std::string& name) {
+  return testing::TempDir() + "northfinder_cli_" + std::to_string(::getpid()) + "_" + name;
+}
+
+Outcome northfinder(const std::string& args) {
+  const std::string out = temp_path("stdout"), err = temp_path("stderr");
+  const std::string cmd = std::string(NF_NORTHFINDER) + " " + args + " >" + out + " 2>" + err;
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  o.out = read_file(out);
+  o.err = read_file(err);
+  return o;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+int lines_in(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// Exit status 2 and exactly one line on stderr that contains `expected`.
+void expect_bad_input(const std::string& args, const std::string& expected) {
+  const Outcome o = northfinder(args);
+  EXPECT_EQ(o.status, 2) << args << "\nstderr: " << o.err;
+  EXPECT_EQ(lines_in(o.err), 1) << o.err;
+  EXPECT_NE(o.err.find(expected), std::string::npos) << "stderr: " << o.err << "\nexpected to contain: " << expected;
+  EXPECT_EQ(o.out.find("heading"), std::string::npos) << "a heading was printed for bad input: " << o.out;
+}
+
+TEST(NorthfinderCli, SimulateJsonHasTheDocumentedFields) {
+  const Outcome o = northfinder("simulate --json --dwell-s 20 --seed 7");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  for (const char* key : {"heading_deg", "sigma_deg", "truth_deg", "error_arcsec", "duration_s", "positions_used"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GE(j["heading_deg"].get<double>(), 0.0);
+  EXPECT_LT(j["heading_deg"].get<double>(), 360.0);
+  const double sigma_arcsec = j["sigma_deg"].get<double>() * 3600.0;
+  EXPECT_GT(sigma_arcsec, 0.0);
+  EXPECT_LT(std::abs(j["error_arcsec"].get<double>()), 5.0 * sigma_arcsec);
+  EXPECT_EQ(j["positions_used"].get<int>(), 2);
+}
+
+TEST(NorthfinderCli, SimulateIsDeterministicForASeed) {
+  const Outcome a = northfinder("simulate --json --mode 4pos --dwell-s 10 --seed 11");
+  const Outcome b = northfinder("simulate --json --mode 4pos --dwell-s 10 --seed 11");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
+  const std::string summary = temp_path("summary.json"), log = temp_path("log.csv");
+  const Outcome sim = northfinder("simulate --json --mode npos --positions 6 --dwell-s 12 --seed 3 --summary " +
+                                  summary + " --log " + log);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const double heading = nlohmann::json::parse(sim.out)["heading_deg"].get<double>();
+
+  const Outcome from_summary = northfinder("solve --json --input " + summary);
+  ASSERT_EQ(from_summary.status, 0) << from_summary.err;
+  EXPECT_NEAR(nlohmann::json::parse(from_summary.out)["heading_deg"].get<double>(), heading, 1e-6);
+  EXPECT_EQ(nlohmann::json::parse(from_summary.out)["positions_used"].get<int>(), 6);
+
+  // The CSV holds the same samples at printed precision: the same heading to well within sigma.
+  const Outcome from_log = northfinder("solve --json --latitude-deg 39.1 --input " + log);
+  ASSERT_EQ(from_log.status, 0) << from_log.err;
+  const nlohmann::json j = nlohmann::json::parse(from_log.out);
+  EXPECT_NEAR(j["heading_deg"].get<double>(), heading, 0.01 * j["sigma_deg"].get<double>() + 1e-6);
+}
+
+TEST(NorthfinderCli, BadCommandLineValues) {
+  expect_bad_input("simulate --latitude-deg 95", "--latitude-deg: 95 deg is not a latitude");
+  expect_bad_input("simulate --pitch-deg 20", "--pitch-deg: 20 deg is beyond the compensable tilt range");
+  expect_bad_input("simulate --roll-deg -16", "--roll-deg");
+  expect_bad_input("simulate --dwell-s abc", "--dwell-s");
+  expect_bad_input("simulate --dwell-s 3", "--dwell-s: 3 s is too short");
+  expect_bad_input("simulate --mode 3pos", "--mode");
+  expect_bad_input("simulate --mode npos --positions 1", "--positions: 1 positions");
+  expect_bad_input("simulate --gyro nosuch", "--gyro: 'nosuch' is neither a preset");
+  expect_bad_input("simulate --axes yq", "--axes");
+  expect_bad_input("frobnicate", "frobnicate");
+}
+
+TEST(NorthfinderCli, BadGyroFile) {
+  const std::string path = write_temp("gyro.json", "{\n  \"base\": \"f120h-m\",\n  \"arw_dprh\": -1\n}\n");
+  expect_bad_input("simulate --gyro " + path, path + ":3: arw_dprh: expected a value >= 0");
+  const std::string typo = write_temp("gyro2.json", "{\"arw\": 0.001}");
+  expect_bad_input("simulate --gyro " + typo, typo + ":1: arw: unknown field");
+}
+
+TEST(NorthfinderCli, BadSummaryFiles) {
+  expect_bad_input("solve --input /nonexistent/x.json", "/nonexistent/x.json: cannot open the file");
+  const std::string syntax = write_temp("syntax.json", "{\n \"positions\": [\n  {\"dial_deg\": 0,}\n ]\n}\n");
+  expect_bad_input("solve --input " + syntax, syntax + ":3: not valid JSON");
+  const std::string nan_field = write_temp("field.json",
+      "{\"latitude_deg\": 39.1, \"positions\": [\n"
+      " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}},\n"
+      " {\"dial_deg\": 180, \"pitch_deg\": \"four\", \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": -12.29}}\n"
+      "]}\n");
+  expect_bad_input("solve --input " + nan_field, nan_field + ":3: positions[1].pitch_deg: expected a number");
+  const std::string one = write_temp("one.json",
+      "{\"latitude_deg\": 39.1, \"coarse_heading_deg\": 1, \"positions\": [\n"
+      " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}}\n"
+      "]}\n");
+  expect_bad_input("solve --input " + one, one);
+  const std::string tilted = write_temp("tilted.json",
+      "{\"latitude_deg\": 39.1, \"coarse_heading_deg\": 1, \"positions\": [\n"
+      " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}},\n"
+      " {\"dial_deg\": 180, \"pitch_deg\": 25, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": -12.29}}\n"
+      "]}\n");
+  expect_bad_input("solve --input " + tilted, tilted + ":3: positions[1].pitch_deg");
+  const std::string pole = write_temp("pole.json",
+      "{\"latitude_deg\": 91, \"positions\": [\n"
+      " {\"dial_deg\": 0, \"pitch_deg\": 0, \"roll_deg\": 0, \"duration_s\": 60, \"rate_dph\": {\"y\": 1}}\n"
+      "]}\n");
+  expect_bad_input("solve --input " + pole, pole + ":1: latitude_deg");
+  expect_bad_input("solve --latitude-deg -91 --input " + nan_field, "--latitude-deg");
+}
+
+TEST(NorthfinderCli, BadCsvLogs) {
+  const std::string bad = write_temp("bad.csv", "t_s,dial_deg,pitch_deg,roll_deg,gy_dph\n0,0,4,-3,12.3\n0.001,0,4,x,12.3\n");
+  expect_bad_input("solve --input " + bad, bad + ":3: roll_deg: expected a finite number, got 'x'");
+  const std::string short_log = write_temp("short.csv", "t_s,dial_deg,pitch_deg,roll_deg,gy_dph\n0,0,4,-3,12.3\n");
+  expect_bad_input("solve --latitude-deg 39 --input " + short_log, short_log);
+  const std::string bad_rate = write_temp("bad_rate.csv", "t_s,gy_dph\n0,12.3\n0.001,1e999\n");
+  expect_bad_input("allan --input " + bad_rate, bad_rate + ":3: gy_dph: expected a finite number");
+  expect_bad_input("allan --column gz_dph --input " + bad_rate, bad_rate + ":1: gz_dph: missing column");
+}
+
+TEST(NorthfinderCli, HelpIsNotAnError) {
+  const Outcome o = northfinder("simulate --help");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_NE(o.out.find("--heading-deg"), std::string::npos);
+}
+
+}  // namespace
