@@ -1,1 +1,2 @@
 # Google Benchmark programs and accuracy/performance campaigns.
+add_subdirectory(accuracy)
