@@ -87,15 +87,20 @@ void run(const SolveFlags& f) {
     auto reduced = dsp::reduce_log(csv.log, dwell);
     if (!reduced) {
       // The preprocessing names a sample as "column[index]": give the file line of that sample.
-      static const std::regex sample_field(R"((\w+)\[(\d+)\])");
+      // ("t_s[12]", "pitch_rad[12]", "rate_radps.y[12]"): give the file line and the CSV column.
+      static const std::regex sample_field(R"(([\w.]+)\[(\d+)\])");
       std::smatch m;
       const dsp::Error& e = reduced.error();
-      int line = 0;
       if (std::regex_match(e.field, m, sample_field)) {
         const std::size_t index = std::stoul(m[2].str());
-        if (index < csv.lines.size()) line = csv.lines[index];
+        const int line = index < csv.lines.size() ? csv.lines[index] : 0;
+        std::string column = m[1].str();
+        if (column.rfind("rate_radps.", 0) == 0) column = "g" + column.substr(11) + "_dph";
+        else if (column.size() > 4 && column.compare(column.size() - 4, 4, "_rad") == 0)
+          column = column.substr(0, column.size() - 4) + "_deg";
+        throw InputError(f.input, line, column, e.message);
       }
-      throw InputError(f.input, line, e.field, e.message);
+      throw InputError(f.input, 0, e.field, e.message);
     }
     positions = std::move(*reduced);
     assumption = "means weighted by their own sample scatter";
