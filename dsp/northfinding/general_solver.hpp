@@ -57,6 +57,10 @@ struct Solution {
   // True when two headings fit equally well and the coarse heading chose between them.
   bool ambiguity_resolved = false;
   std::optional<double> alternative_heading_rad;
+  // Set when the latitude was estimated without a given one and the other hemisphere fits equally
+  // well with the same heading (a level base observes only |latitude|); latitude_rad is then the
+  // northern one.
+  std::optional<double> alternative_latitude_rad;
   std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x", "bias_y", "bias_z"
   Eigen::MatrixXd covariance;                 // in the order of parameter_names, SI units
 };

@@ -20,17 +20,26 @@ namespace nf::dsp::paper {
 double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad,
                         double coarse_heading_rad);
 
-// Eqs. (13)-(15): as eq. (2) with the base pitched by theta along the sensitive axis at position 1
-// (roll ignored, as in the paper), compensating the Up-rate term 2*wU*sin(theta).
+// Eqs. (13)-(15): as eq. (2) with the sensitive axis at position 1 raised by `pitch_rad` above the
+// horizontal (the "pitch along the sensitive axis"; for dial 0 it is the base pitch, in general
+// sensitive_axis_elevation()), cross tilt ignored as in the paper, compensating the Up-rate term
+// 2*wU*sin(pitch).
 double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad,
                                 double dial1_rad, double coarse_heading_rad);
+
+// Elevation of the sensitive axis g_y above the horizontal at dial `dial_rad` on a base with this
+// pitch and roll: asin(cos(eta) sin(theta) + sin(eta) sin(psi) cos(theta)); the pitch at dial 0.
+double sensitive_axis_elevation(double dial_rad, double pitch_rad, double roll_rad);
 
 // Eq. (8): four positions eta_1 + 0, 90, 180, 270 deg (counter-clockwise), level; no latitude.
 double four_position_eq8(double w1, double w2, double w3, double w4, double dial1_rad);
 
 // The paper's method for a measured set: eq. (2) or (15) for two positions, eq. (8) for four,
-// on the g_y means, taking dial 1 from the first position. Refuses other position counts.
-// `tilt_compensated` selects eq. (15) over eq. (2) and uses the first position's pitch.
+// on the g_y means, taking dial 1 from the first position. Refuses other position counts, a
+// missing g_y mean, non-finite numbers, an unusable latitude (two positions) and a missing coarse
+// heading (two positions). `tilt_compensated` selects eq. (15) over eq. (2), with the elevation
+// of g_y computed from the first position's dial, pitch and roll; the paper gives no tilted form
+// of eq. (8), so four positions ignore it.
 Expected<double> paper_heading(const std::vector<PositionMeasurement>& positions, double latitude_rad,
                                std::optional<double> coarse_heading_rad, bool tilt_compensated);
 
