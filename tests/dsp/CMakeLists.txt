@@ -1,1 +1,12 @@
 nf_add_gtest(test_dsp_math SOURCES math/frames_test.cpp math/units_test.cpp LIBS nf::dsp_math)
+
+# North-finding library: formulas, solver, plan, preprocessing, Allan deviation.
+find_package(rapidcheck REQUIRED)
+nf_add_gtest(test_dsp_northfinding
+  SOURCES
+    northfinding/paper_formulas_test.cpp
+    northfinding/general_solver_known_answer_test.cpp
+  LIBS nf::dsp_northfinding rapidcheck rapidcheck_gtest)
+target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_dsp_northfinding PRIVATE
+  NF_SOLVER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/northfinding/data")
