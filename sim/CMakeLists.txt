@@ -1,1 +1,16 @@
-# Plant and sensor models (nf::sim).
+# Plant and sensor models (nf::sim): Earth rate, FOG error model, base, turntable, inclinometer,
+# compass, and the simulated instrument at model fidelity. No file I/O.
+
+# Boost.Random (header-only): the engine and the ziggurat normal generator of sim/random.hpp.
+find_package(Boost 1.74 REQUIRED)
+
+add_library(nf_sim STATIC
+  flicker.cpp
+  gyro_model.cpp
+  gyro_presets.cpp
+  noise_theory.cpp
+  slow_drift.cpp
+)
+add_library(nf::sim ALIAS nf_sim)
+target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_sim PUBLIC nf::dsp_math Boost::headers PRIVATE nf::options)

@@ -1,8 +1,9 @@
 #pragma once
 // FOG error model: what one gyro axis outputs for a true angular rate.
-//   out = (1 + scale_factor) * true_rate + bias + bias_temp(T) + flicker + rate_random_walk + white,
+//   out = (1 + scale_factor) * true_rate + bias + temp_coeff * dT + flicker + rate_random_walk + white,
 // averaged over each sample interval (an integrating sensor) and quantized to the output LSB with
 // the remainder carried to the next sample (so no angle is lost to quantization).
+// bias = bias_dph + bias_repeatability_dph * N(0,1), drawn once per seed (the turn-on bias).
 
 #include <cstddef>
 #include <cstdint>
@@ -31,9 +32,20 @@ struct GyroSpec {
 std::optional<GyroSpec> gyro_preset(std::string_view name);
 std::vector<std::string> gyro_preset_names();
 
+// One gyro axis with its own random streams, all derived from `seed` (the white noise, the slow
+// drift and the turn-on bias each have their own, so that e.g. a white-only and a full model of the
+// same seed share their white noise). Preconditions (asserted in debug builds): rate_hz > 0, the
+// noise figures, repeatability and quantization >= 0. Models are details in docs/simulation.md.
 class GyroModel {
  public:
   GyroModel(const GyroSpec& spec, double rate_hz, std::uint64_t seed);
+  // A copy is an independent model in the same state: it continues with the same outputs as the
+  // original would, and drawing from one does not advance the other.
+  GyroModel(const GyroModel& other);
+  GyroModel& operator=(const GyroModel& other);
+  GyroModel(GyroModel&&) noexcept = default;
+  GyroModel& operator=(GyroModel&&) noexcept = default;
+  ~GyroModel() = default;
 
   // One output sample (rad/s) for the mean true rate over the sample interval (rad/s) and the
   // sensor temperature offset from its reference (deg C).
@@ -43,6 +55,8 @@ class GyroModel {
   void generate(const double* true_rate_radps, double temp_offset_c, double* out, std::size_t n);
 
   const GyroSpec& spec() const { return spec_; }
+  // The constant bias of this turn-on (bias_dph + bias_repeatability_dph * N(0,1)), rad/s.
+  double turn_on_bias_radps() const;
   double rate_hz() const { return rate_hz_; }
 
  private:

@@ -1,0 +1,54 @@
+#pragma once
+// Test-side statistics of a rate series, computed here so that the simulation's tests depend on
+// nothing else being written in parallel (dsp/northfinding/allan is the firmware's own).
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace nf::sim::test {
+
+// Overlapping Allan variance of the samples `y` (any rate unit) at averaging time m samples:
+// sigma^2(m) = sum_k (S[k+2m] - 2 S[k+m] + S[k])^2 / (2 m^2 (N - 2m + 1)), S the running sum.
+inline double overlapping_allan_variance(const std::vector<double>& y, std::size_t m) {
+  const std::size_t n = y.size();
+  if (m == 0 || 2 * m > n) return NAN;
+  double mean = 0.0;
+  for (double v : y) mean += v;
+  mean /= static_cast<double>(n);
+  std::vector<long double> s(n + 1, 0.0L);
+  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + static_cast<long double>(y[i] - mean);
+  long double acc = 0.0L;
+  for (std::size_t k = 0; k + 2 * m <= n; ++k) {
+    const long double d = s[k + 2 * m] - 2.0L * s[k + m] + s[k];
+    acc += d * d;
+  }
+  const long double md = static_cast<long double>(m);
+  return static_cast<double>(acc / (2.0L * md * md * static_cast<long double>(n - 2 * m + 1)));
+}
+
+// Means of consecutive, non-overlapping blocks of m samples.
+inline std::vector<double> block_means(const std::vector<double>& y, std::size_t m) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i + m <= y.size(); i += m) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < m; ++j) s += y[i + j];
+    out.push_back(s / static_cast<double>(m));
+  }
+  return out;
+}
+
+inline double mean_of(const std::vector<double>& y) {
+  double s = 0.0;
+  for (double v : y) s += v;
+  return s / static_cast<double>(y.size());
+}
+
+inline double variance_of(const std::vector<double>& y) {
+  const double m = mean_of(y);
+  double s = 0.0;
+  for (double v : y) s += (v - m) * (v - m);
+  return s / static_cast<double>(y.size() - 1);
+}
+
+}  // namespace nf::sim::test
