@@ -9,7 +9,7 @@
 // a 1/f PSD. The IEEE flicker rate noise with bias instability B has the PSD B^2 / (2 pi f) and
 // the flat Allan deviation sqrt(2 ln 2 / pi) B = 0.664 B. Equating gives s^2 = B^2 ln r / pi.
 // With one term a decade (r = 10) from T = 0.3 s to 3e4 s the Allan deviation of the sum stays
-// within about -5 %..+1.3 % of 0.664 B from tau = 1 s to 1.6e4 s and within +-2 % from 3 s to
+// within -5.5 %..+1.2 % of 0.664 B from tau = 1 s to 1.6e4 s and within +-2.5 % from 3 s to
 // 3000 s (tests/sim/flicker_test.cpp; the table is in docs/simulation.md). No weight is fitted.
 
 #include <array>

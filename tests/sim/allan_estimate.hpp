@@ -8,24 +8,33 @@
 
 namespace nf::sim::test {
 
-// Overlapping Allan variance of the samples `y` (any rate unit) at averaging time m samples:
-// sigma^2(m) = sum_k (S[k+2m] - 2 S[k+m] + S[k])^2 / (2 m^2 (N - 2m + 1)), S the running sum.
-inline double overlapping_allan_variance(const std::vector<double>& y, std::size_t m) {
-  const std::size_t n = y.size();
-  if (m == 0 || 2 * m > n) return NAN;
-  double mean = 0.0;
-  for (double v : y) mean += v;
-  mean /= static_cast<double>(n);
-  std::vector<long double> s(n + 1, 0.0L);
-  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + static_cast<long double>(y[i] - mean);
-  long double acc = 0.0L;
-  for (std::size_t k = 0; k + 2 * m <= n; ++k) {
-    const long double d = s[k + 2 * m] - 2.0L * s[k + m] + s[k];
-    acc += d * d;
+// Overlapping Allan variance of a series `y` (any rate unit) at averaging times of m samples:
+// sigma^2(m) = sum_k (S[k+2m] - 2 S[k+m] + S[k])^2 / (2 m^2 (N - 2m + 1)), S the running sum of
+// y minus its mean (so that S stays small and double precision is ample).
+class OverlappingAllan {
+ public:
+  explicit OverlappingAllan(const std::vector<double>& y) : s_(y.size() + 1, 0.0) {
+    double mean = 0.0;
+    for (double v : y) mean += v;
+    mean /= static_cast<double>(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) s_[i + 1] = s_[i] + (y[i] - mean);
   }
-  const long double md = static_cast<long double>(m);
-  return static_cast<double>(acc / (2.0L * md * md * static_cast<long double>(n - 2 * m + 1)));
-}
+  double variance(std::size_t m) const {
+    const std::size_t n = s_.size() - 1;
+    if (m == 0 || 2 * m > n) return NAN;
+    double acc = 0.0;
+    for (std::size_t k = 0; k + 2 * m <= n; ++k) {
+      const double d = s_[k + 2 * m] - 2.0 * s_[k + m] + s_[k];
+      acc += d * d;
+    }
+    const double md = static_cast<double>(m);
+    return acc / (2.0 * md * md * static_cast<double>(n - 2 * m + 1));
+  }
+  double deviation(std::size_t m) const { return std::sqrt(variance(m)); }
+
+ private:
+  std::vector<double> s_;
+};
 
 // Means of consecutive, non-overlapping blocks of m samples.
 inline std::vector<double> block_means(const std::vector<double>& y, std::size_t m) {
