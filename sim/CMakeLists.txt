@@ -5,11 +5,15 @@
 find_package(Boost 1.74 REQUIRED)
 
 add_library(nf_sim STATIC
+  base_motion.cpp
   flicker.cpp
   gyro_model.cpp
   gyro_presets.cpp
+  inclinometer.cpp
+  instrument.cpp
   noise_theory.cpp
   slow_drift.cpp
+  turntable.cpp
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -41,7 +41,9 @@ struct CompassSpec {
 struct TurntableSpec {
   double max_rate_radps = 60.0 * 3.14159265358979323846 / 180.0;
   double accel_radps2 = 120.0 * 3.14159265358979323846 / 180.0;
-  // After a turn the dial rings down: amplitude * exp(-t/tau) * cos(2 pi f t).
+  // A turn stops `settle_amplitude_rad` past the target, then the dial rings down to it as a damped
+  // oscillator released from rest: amplitude * exp(-t/tau) * (cos(2 pi f t) + sin(2 pi f t) / (2 pi f tau))
+  // (sim/turntable.hpp).
   double settle_amplitude_rad = 0.01 * 3.14159265358979323846 / 180.0;
   double settle_tau_s = 0.3;
   double settle_frequency_hz = 5.0;
@@ -66,6 +68,12 @@ struct InstrumentConfig {
   std::uint64_t seed = 1;
 };
 
+// Preconditions (the app validates its input; debug builds assert them): rate_hz > 0, |latitude|
+// <= 90 deg, |pitch|, |roll| < 90 deg, turntable rate and acceleration > 0, settle_tau_s > 0 when
+// settle_amplitude_rad > 0, jitter_tau_s > 0 when jitter_rad > 0, thermal tau_s > 0, inclinometer
+// rate_hz > 0, noise figures >= 0; a log passed in has columns of one length (absent axes empty).
+// Deterministic: the same config (seed included) and the same calls give a bit-identical log.
+// Models, sample timing and the truth of each column: docs/simulation.md and instrument.cpp.
 class SimulatedInstrument {
  public:
   explicit SimulatedInstrument(const InstrumentConfig& config);
@@ -87,6 +95,9 @@ class SimulatedInstrument {
   double time_s() const;
   double true_dial_rad() const;
   double true_heading_rad() const;
+  // The base's actual tilt now (nominal plus disturbances), what a perfect inclinometer would read.
+  double true_pitch_rad() const;
+  double true_roll_rad() const;
   const InstrumentConfig& config() const;
 
  private:

@@ -1,0 +1,180 @@
+// The simulated instrument: time in samples, the truth of each gyro axis per sample interval, the
+// sensors' outputs appended to the log. Sample n covers [n dt, (n+1) dt) and is logged at
+// t_s = n dt. Its gyro truth is the mean over the interval: the dial rate on g_z exactly (the
+// dial's change over the interval / dt), the Earth-rate and base-rate projections at the
+// interval's middle (the error of that midpoint rule during a turn is below 1e-6 deg/h:
+// tests/sim/instrument_test.cpp). The dial column is the encoder's reading at the middle of the
+// interval; the pitch and roll columns hold the inclinometer's latest reading at or before t_s.
+#include "sim/instrument.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "dsp/math/earth.hpp"
+#include "dsp/math/units.hpp"
+#include "sim/attitude.hpp"
+#include "sim/base_motion.hpp"
+#include "sim/inclinometer.hpp"
+#include "sim/random.hpp"
+#include "sim/turntable.hpp"
+
+namespace nf::sim {
+namespace {
+
+// The gyro temperature is held over blocks of this many samples on a grid fixed to the start of
+// the run (so splitting a dwell into two calls changes nothing), taken at the block's middle.
+constexpr std::uint64_t kThermalBlock = 256;
+
+double thermal_offset_c(const ThermalSpec& s, double t) {
+  return s.final_offset_c + (s.initial_offset_c - s.final_offset_c) * std::exp(-t / s.tau_s);
+}
+
+double quantize(double v, double step) { return step > 0.0 ? step * std::round(v / step) : v; }
+
+}  // namespace
+
+struct SimulatedInstrument::Impl {
+  explicit Impl(const InstrumentConfig& c)
+      : cfg(c),
+        w_nav(dsp::earth_rate_nav(c.latitude_rad)),
+        base(c.base, c.rate_hz, stream_seed(c.seed, stream::kBaseDisturbance)),
+        inclinometer(c.inclinometer, stream_seed(c.seed, stream::kInclinometer)),
+        compass(stream_seed(c.seed, stream::kCompass)) {
+    assert(c.rate_hz > 0.0);
+    assert(std::abs(c.latitude_rad) <= 0.5 * dsp::kPi);
+    assert(std::abs(c.base.pitch_rad) < 0.5 * dsp::kPi && std::abs(c.base.roll_rad) < 0.5 * dsp::kPi);
+    assert(c.thermal.tau_s > 0.0 && c.inclinometer.rate_hz > 0.0 && c.compass.noise_rad >= 0.0);
+    for (dsp::GyroAxis a : dsp::kAllGyroAxes) {
+      const int i = dsp::axis_index(a);
+      if (!c.gyro[i]) continue;
+      gyro[i].emplace(*c.gyro[i], c.rate_hz, stream_seed(c.seed, stream::kGyroAxisBase + i));
+      truth_buffer[i].resize(kThermalBlock);
+    }
+    static_earth_body = earth_in_body(c.base.pitch_rad, c.base.roll_rad);
+    take_reading_if_due();  // the reading at t = 0
+  }
+
+  Eigen::Vector3d earth_in_body(double pitch, double roll) const {
+    return body_to_nav(cfg.base.heading_rad, pitch, roll).conjugate() * w_nav;
+  }
+
+  double time_of(std::uint64_t sample) const { return static_cast<double>(sample) / cfg.rate_hz; }
+
+  // The inclinometer's latest reading at or before t_n (readings at j / rate_incl).
+  void take_reading_if_due() {
+    const double due = std::floor(static_cast<double>(n) * cfg.inclinometer.rate_hz / cfg.rate_hz + 1e-9);
+    if (due < next_reading) return;
+    const double t = due / cfg.inclinometer.rate_hz;
+    held = inclinometer.read(base.pitch_at(t), base.roll_at(t));
+    next_reading = due + 1.0;
+  }
+
+  // Truth of every present axis for the interval [t_n, t_n+1), the dial moving as `turn` from
+  // `turn_start` (its sample index) on.
+  void truth(const TurnProfile& turn, std::uint64_t turn_start, std::size_t k, double& dial_mid) {
+    const double u0 = static_cast<double>(n - turn_start) / cfg.rate_hz;
+    const double u1 = static_cast<double>(n + 1 - turn_start) / cfg.rate_hz;
+    const double e0 = turn.angle(u0), e1 = turn.angle(u1);
+    dial_mid = turn.angle(0.5 * (u0 + u1));
+    const double dial_rate = (e1 - e0) * cfg.rate_hz;
+    Eigen::Vector3d w_body = static_earth_body;
+    if (!base.is_static()) {
+      const BaseMotion::Interval iv = base.interval();
+      w_body = earth_in_body(iv.pitch_mid, iv.roll_mid) + tilt_rate_body(iv.pitch_rate, iv.roll_rate, iv.roll_mid);
+    }
+    const Eigen::Vector3d w_gyro = body_to_gyro(dial_mid, w_body);
+    for (int a = 0; a < 3; ++a)
+      if (gyro[a]) truth_buffer[a][k] = w_gyro[a] + (a == dsp::axis_index(dsp::GyroAxis::Z) ? dial_rate : 0.0);
+  }
+
+  // Appends `count` samples with the dial following `turn` (which starts now).
+  void advance(const TurnProfile& turn, std::size_t count, dsp::SampleLog& log) {
+    const std::size_t first = log.size();
+    assert(log.dial_rad.size() == first && log.pitch_rad.size() == first && log.roll_rad.size() == first);
+    log.t_s.resize(first + count);
+    log.dial_rad.resize(first + count);
+    log.pitch_rad.resize(first + count);
+    log.roll_rad.resize(first + count);
+    for (int a = 0; a < 3; ++a)
+      if (gyro[a]) {
+        assert(log.rate_radps[a].size() == first);
+        log.rate_radps[a].resize(first + count);
+      }
+    const std::uint64_t turn_start = n;
+    const bool still = !turn.moves() && base.is_static();
+    std::size_t i = 0;
+    while (i < count) {
+      // One thermal block (or the part of it inside this call).
+      const std::uint64_t block = n / kThermalBlock;
+      const std::size_t len = static_cast<std::size_t>(
+          std::min<std::uint64_t>(count - i, (block + 1) * kThermalBlock - n));
+      const double temp = thermal_offset_c(cfg.thermal, time_of(block * kThermalBlock + kThermalBlock / 2));
+      for (std::size_t k = 0; k < len; ++k) {
+        take_reading_if_due();
+        double dial_mid = turn.start_rad();
+        if (!still || k == 0) truth(turn, turn_start, k, dial_mid);
+        else
+          for (int a = 0; a < 3; ++a)
+            if (gyro[a]) truth_buffer[a][k] = truth_buffer[a][0];
+        const std::size_t j = first + i + k;
+        log.t_s[j] = time_of(n);
+        log.dial_rad[j] = quantize(dial_mid, cfg.turntable.encoder_resolution_rad);
+        log.pitch_rad[j] = held[0];
+        log.roll_rad[j] = held[1];
+        base.advance();
+        ++n;
+      }
+      for (int a = 0; a < 3; ++a)
+        if (gyro[a]) gyro[a]->generate(truth_buffer[a].data(), temp, log.rate_radps[a].data() + first + i, len);
+      i += len;
+    }
+    dial = turn.angle(time_of(n - turn_start));
+  }
+
+  InstrumentConfig cfg;
+  Eigen::Vector3d w_nav;
+  Eigen::Vector3d static_earth_body;
+  std::array<std::optional<GyroModel>, 3> gyro;
+  BaseMotion base;
+  Inclinometer inclinometer;
+  NormalStream compass;
+  std::uint64_t n = 0;  // samples so far: the next sample covers [t_n, t_n+1)
+  double dial = 0.0;    // true dial angle at t_n
+  double next_reading = 0.0;
+  std::array<double, 2> held{0.0, 0.0};
+  std::array<std::vector<double>, 3> truth_buffer;
+};
+
+SimulatedInstrument::SimulatedInstrument(const InstrumentConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+SimulatedInstrument::~SimulatedInstrument() = default;
+SimulatedInstrument::SimulatedInstrument(SimulatedInstrument&&) noexcept = default;
+SimulatedInstrument& SimulatedInstrument::operator=(SimulatedInstrument&&) noexcept = default;
+
+double SimulatedInstrument::read_compass_rad() {
+  const CompassSpec& c = impl_->cfg.compass;
+  return dsp::wrap_two_pi(impl_->cfg.base.heading_rad + c.bias_rad + c.noise_rad * impl_->compass());
+}
+
+void SimulatedInstrument::turn_to(double target_dial_rad, dsp::SampleLog& log) {
+  const TurnProfile turn(impl_->dial, target_dial_rad, impl_->cfg.turntable);
+  if (!turn.moves()) return;
+  const auto count = static_cast<std::size_t>(std::ceil(turn.total_s() * impl_->cfg.rate_hz - 1e-9));
+  impl_->advance(turn, count, log);
+}
+
+void SimulatedInstrument::dwell(double dwell_s, dsp::SampleLog& log) {
+  assert(dwell_s >= 0.0);
+  const TurnProfile rest(impl_->dial, impl_->dial, impl_->cfg.turntable);
+  impl_->advance(rest, static_cast<std::size_t>(std::llround(dwell_s * impl_->cfg.rate_hz)), log);
+}
+
+double SimulatedInstrument::time_s() const { return impl_->time_of(impl_->n); }
+double SimulatedInstrument::true_dial_rad() const { return impl_->dial; }
+double SimulatedInstrument::true_heading_rad() const { return dsp::wrap_two_pi(impl_->cfg.base.heading_rad); }
+const InstrumentConfig& SimulatedInstrument::config() const { return impl_->cfg; }
+
+double SimulatedInstrument::true_pitch_rad() const { return impl_->base.pitch_at(time_s()); }
+double SimulatedInstrument::true_roll_rad() const { return impl_->base.roll_at(time_s()); }
+
+}  // namespace nf::sim
