@@ -136,7 +136,8 @@ void add_solve_command(CLI::App& app) {
   auto flags = std::make_shared<SolveFlags>();
   CLI::App* cmd = app.add_subcommand("solve", "solve recorded data: position-summary JSON or sample-level CSV");
   cmd->add_option("--input", flags->input, "FILE.json (position summaries) or FILE.csv (sample log)")->required();
-  cmd->add_option("--latitude-deg", flags->latitude_deg, "site latitude (overrides the file's)");
+  cmd->add_option("--latitude-deg", flags->latitude_deg, "site latitude (overrides the file's)")
+      ->check(CLI::Range(-90.0, 90.0));  // checked before the file is read
   cmd->add_flag("--estimate-latitude", flags->estimate_latitude, "solve for the latitude too");
   cmd->add_option("--coarse-heading-deg", flags->coarse_heading_deg,
                   "coarse heading, resolves the two-position ambiguity (overrides the file's)");

@@ -1,5 +1,7 @@
 #include "apps/northfinder/statistics.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace nf::app {

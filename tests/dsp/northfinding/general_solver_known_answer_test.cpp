@@ -2,6 +2,8 @@
 // covariance checked against an independent (finite-difference) Fisher information.
 #include "dsp/northfinding/general_solver.hpp"
 
+#include <Eigen/LU>
+
 #include <gtest/gtest.h>
 
 #include "dsp/math/earth.hpp"
@@ -50,7 +52,7 @@ TEST(GeneralSolver, HandComputedFourPositionsLevel) {
   const double b = 1e-6;
   const double c30 = kWN60 * std::sqrt(3.0) / 2, s30 = kWN60 / 2;
   std::vector<PositionMeasurement> pos(4);
-  const std::array<double, 4> rates{c30 + b, -s30 + b, -c30 + b, s30 + b};  // cos30, cos(-60), cos(-150), cos(-240)
+  const std::array<double, 4> rates{c30 + b, s30 + b, -c30 + b, -s30 + b};  // cos30, cos(-60), cos(-150), cos(-240)
   for (int i = 0; i < 4; ++i) {
     pos[static_cast<std::size_t>(i)].dial_rad = i * kPi / 2;
     pos[static_cast<std::size_t>(i)].rate_radps[1] = rates[static_cast<std::size_t>(i)];
