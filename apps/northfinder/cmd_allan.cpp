@@ -1,6 +1,8 @@
 // northfinder allan: overlapping Allan deviation of a rate log, ARW and bias instability.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +14,7 @@
 #include "apps/northfinder/plot.hpp"
 #include "apps/northfinder/report.hpp"
 #include "dsp/northfinding/allan.hpp"
+#include "dsp/northfinding/dwell.hpp"
 
 namespace nf::app {
 namespace {
@@ -44,8 +47,40 @@ double sample_interval(const AllanFlags& f, const RateColumn& data) {
   return tau0;
 }
 
+// A log that turns (a north-finding run's --log) is not a static record: when its dial_deg moves,
+// analyse the longest dwell (settling excluded) and say so, rather than mix turn rates into the curve.
+RateColumn static_part(const AllanFlags& f, RateColumn data) {
+  if (data.dial_rad.empty() || data.t_s.empty()) return data;
+  const auto [lo, hi] = std::minmax_element(data.dial_rad.begin(), data.dial_rad.end());
+  const dsp::DwellOptions options;
+  if (*hi - *lo <= options.dial_tolerance_rad) return data;
+  dsp::SampleLog log;
+  log.t_s = data.t_s;
+  log.dial_rad = data.dial_rad;
+  log.pitch_rad.assign(data.t_s.size(), 0.0);  // segmentation looks at the dial only
+  log.roll_rad.assign(data.t_s.size(), 0.0);
+  log.rate_radps[dsp::axis_index(dsp::GyroAxis::Y)] = data.value;
+  const std::vector<dsp::DwellSpan> dwells = dsp::segment_dwells(log, options);
+  if (dwells.empty())
+    throw InputError(f.input, 0, "dial_deg", "the dial never rests long enough for an Allan deviation "
+                                             "(expected a static record or a run with dwells)");
+  const dsp::DwellSpan longest = *std::max_element(dwells.begin(), dwells.end(), [](const auto& a, const auto& b) {
+    return a.end - a.begin < b.end - b.begin;
+  });
+  std::cerr << fmt::format("northfinder: {} turns (dial_deg moves); using its longest dwell, t_s {:.3f}..{:.3f} s "
+                           "({} samples at dial {:.4f} deg, settling excluded)\n",
+                           f.input, data.t_s[longest.begin], data.t_s[longest.end - 1], longest.end - longest.begin,
+                           dsp::rad_to_deg(longest.dial_rad));
+  const auto b = static_cast<std::ptrdiff_t>(longest.begin), e = static_cast<std::ptrdiff_t>(longest.end);
+  RateColumn out;
+  out.t_s.assign(data.t_s.begin() + b, data.t_s.begin() + e);
+  out.value.assign(data.value.begin() + b, data.value.begin() + e);
+  out.dial_rad.assign(data.dial_rad.begin() + b, data.dial_rad.begin() + e);
+  return out;
+}
+
 void run(const AllanFlags& f) {
-  const RateColumn data = read_rate_column(f.input, f.column);
+  const RateColumn data = static_part(f, read_rate_column(f.input, f.column));
   const double tau0 = sample_interval(f, data);
   auto curve = dsp::overlapping_allan_deviation(data.value, tau0, f.points_per_decade);
   if (!curve) throw InputError(f.input, 0, f.column, curve.error().message);

@@ -170,6 +170,7 @@ RateColumn read_rate_column(const std::string& path, const std::string& column) 
   const std::optional<std::size_t> c_value = h.find(column);
   if (!c_value) throw InputError(path, h.line, column, "missing column (choose one with --column)");
   const std::optional<std::size_t> c_t = h.find("t_s");
+  const std::optional<std::size_t> c_dial = h.find("dial_deg");
   RateColumn out;
   std::string_view line;
   int number = 0;
@@ -184,6 +185,7 @@ RateColumn read_rate_column(const std::string& path, const std::string& column) 
       out.t_s.push_back(t);
     }
     out.value.push_back(parse_number(cells[*c_value], path, number, column));
+    if (c_dial) out.dial_rad.push_back(dsp::deg_to_rad(parse_number(cells[*c_dial], path, number, "dial_deg")));
   }
   if (out.value.empty()) throw InputError(path, h.line, "", "no data rows after the header");
   return out;

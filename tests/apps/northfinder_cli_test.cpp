@@ -102,6 +102,20 @@ TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
   EXPECT_NEAR(j["heading_deg"].get<double>(), heading, 0.01 * j["sigma_deg"].get<double>() + 1e-6);
 }
 
+TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
+  // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
+  const std::string gyro = write_temp("white.json", "{\"base\": \"f120h-m\", \"bias_instability_dph\": 0, "
+                                                   "\"rrw_dphprh\": 0, \"quantization_dph\": 0, \"temp_coeff_dph_per_c\": 0}\n");
+  const std::string log = temp_path("allan_run.csv");
+  ASSERT_EQ(northfinder("simulate --seed 11 --dwell-s 120 --rate-hz 200 --gyro " + gyro + " --log " + log).status, 0);
+  const Outcome o = northfinder("allan --json --input " + log);
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.err.find("using its longest dwell"), std::string::npos) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  // f120h-m ARW is 0.00035 deg/sqrt(h); read off a 2-minute record it is good to a few per cent.
+  EXPECT_NEAR(j["arw_dprh"].get<double>(), 0.00035, 0.00035 * 0.15);
+}
+
 TEST(NorthfinderCli, BadCommandLineValues) {
   expect_bad_input("simulate --latitude-deg 95", "--latitude-deg: 95 deg is not a latitude");
   expect_bad_input("simulate --pitch-deg 20", "--pitch-deg: 20 deg is beyond the compensable tilt range");
