@@ -17,10 +17,11 @@ if(NF_SANITIZE)
   target_link_options(nf_options INTERFACE ${_nf_san})
 endif()
 
-# nf_add_gtest(<name> SOURCES ... LIBS ... [LABELS unit|slow ...])
-# One GoogleTest executable, its cases discovered into CTest with the given labels.
+# nf_add_gtest(<name> SOURCES ... LIBS ... [LABELS unit|slow ...] [TEST_PREFIX <prefix>])
+# One GoogleTest executable, its cases discovered into CTest with the given labels; TEST_PREFIX is
+# put before every discovered test name (e.g. `sim.` so that `ctest -R sim` selects a folder).
 function(nf_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -29,6 +30,6 @@ function(nf_add_gtest name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main nf::options)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_TEST_PREFIX}" PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,3 +1,4 @@
-# Tests of sim/.
-nf_add_gtest(test_sim_random SOURCES random_test.cpp LIBS nf::sim)
-nf_add_gtest(test_sim_gyro SOURCES flicker_test.cpp gyro_model_test.cpp noise_theory_test.cpp LIBS nf::sim)
+# Tests of sim/. Test names start with `sim.` (ctest -R sim).
+nf_add_gtest(test_sim_random SOURCES random_test.cpp LIBS nf::sim TEST_PREFIX sim.)
+nf_add_gtest(test_sim_gyro SOURCES flicker_test.cpp gyro_model_test.cpp noise_theory_test.cpp LIBS nf::sim
+             TEST_PREFIX sim.)
