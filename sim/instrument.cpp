@@ -2,8 +2,10 @@
 // sensors' outputs appended to the log. Sample n covers [n dt, (n+1) dt) and is logged at
 // t_s = n dt. Its gyro truth is the mean over the interval: the dial rate on g_z exactly (the
 // dial's change over the interval / dt), the Earth-rate and base-rate projections at the
-// interval's middle (the error of that midpoint rule during a turn is below 1e-6 deg/h:
-// tests/sim/instrument_test.cpp). The dial column is the encoder's reading at the middle of the
+// interval's middle. During a turn that midpoint rule errs by at most about
+// A sqrt(rate^4 + accel^2) dt^2 / 24 (A the horizontal Earth rate): 1.2e-6 deg/h at 1 kHz with
+// the default turntable (60 deg/s, 120 deg/s^2), 100 times that at 100 Hz, far below any gyro's
+// noise (tests/sim/instrument_test.cpp measures it). The dial column is the encoder's reading at the middle of the
 // interval; the pitch and roll columns hold the inclinometer's latest reading at or before t_s.
 #include "sim/instrument.hpp"
 
@@ -159,7 +161,11 @@ double SimulatedInstrument::read_compass_rad() {
 void SimulatedInstrument::turn_to(double target_dial_rad, dsp::SampleLog& log) {
   const TurnProfile turn(impl_->dial, target_dial_rad, impl_->cfg.turntable);
   if (!turn.moves()) return;
-  const auto count = static_cast<std::size_t>(std::ceil(turn.total_s() * impl_->cfg.rate_hz - 1e-9));
+  // Enough samples to cover the whole turn, so that the dial ends exactly on the target (the
+  // profile is the target from total_s() on); the epsilon only avoids an extra sample when
+  // total_s() * rate_hz is an integer up to rounding, and the check restores it if it was not.
+  auto count = static_cast<std::size_t>(std::ceil(turn.total_s() * impl_->cfg.rate_hz - 1e-9));
+  if (static_cast<double>(count) / impl_->cfg.rate_hz < turn.total_s()) ++count;
   impl_->advance(turn, count, log);
 }
 
