@@ -5,8 +5,9 @@
 // interval's middle. During a turn that midpoint rule errs by at most about
 // A sqrt(rate^4 + accel^2) dt^2 / 24 (A the horizontal Earth rate): 1.2e-6 deg/h at 1 kHz with
 // the default turntable (60 deg/s, 120 deg/s^2), 100 times that at 100 Hz, far below any gyro's
-// noise (tests/sim/instrument_test.cpp measures it). The dial column is the encoder's reading at the middle of the
-// interval; the pitch and roll columns hold the inclinometer's latest reading at or before t_s.
+// noise (tests/sim/instrument_test.cpp measures it). The dial column is the encoder's reading at
+// the middle of the interval; the pitch and roll columns hold the inclinometer's latest reading
+// at or before t_s.
 #include "sim/instrument.hpp"
 
 #include <algorithm>
