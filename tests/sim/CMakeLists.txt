@@ -5,3 +5,4 @@ nf_add_gtest(test_sim_gyro SOURCES flicker_test.cpp gyro_model_test.cpp noise_th
 nf_add_gtest(test_sim_instrument
   SOURCES attitude_test.cpp turntable_test.cpp inclinometer_test.cpp instrument_test.cpp
   LIBS nf::sim nf::dsp_northfinding TEST_PREFIX sim.)
+nf_add_gtest(test_sim_presets SOURCES preset_test.cpp LIBS nf::sim TEST_PREFIX sim.)
