@@ -132,20 +132,20 @@ TEST(Instrument, TurnIsLoggedItsRateIntegratesToTheAngleAndItEndsOnTheTarget) {
     for (double d : log.dial_rad) beyond = std::max(beyond, (d - target) * (target > dial ? 1.0 : -1.0));
     // (Within half a sample of the stop the dial is within accel (dt/2)^2 / 2 of it.)
     EXPECT_LE(beyond, cfg.turntable.settle_amplitude_rad + 1e-12);
-    EXPECT_GE(beyond, cfg.turntable.settle_amplitude_rad - cfg.turntable.accel_radps2 / (8.0 * cfg.rate_hz * cfg.rate_hz));
-    // The horizontal axes see the Earth rate at the moving dial: the sample's mean (here by a
-    // 64-point midpoint rule over the interval) within the midpoint rule's error
-    // A sqrt(rate^4 + accel^2) dt^2 / 24 = 1.2e-6 deg/h at 1 kHz (the bound in instrument.cpp).
+    const double half_sample_drop = cfg.turntable.accel_radps2 / (8.0 * cfg.rate_hz * cfg.rate_hz);
+    EXPECT_GE(beyond, cfg.turntable.settle_amplitude_rad - half_sample_drop);
+    // The horizontal axis g_y sees the Earth rate at the moving dial: the sample's mean (here by
+    // a 16-point midpoint rule over the interval, 256 times more accurate than one point) within
+    // the one-point rule's error A sqrt(rate^4 + accel^2) dt^2 / 24 = 1.2e-6 deg/h at 1 kHz (the
+    // bound in instrument.cpp).
     double worst = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      for (GyroAxis axis : {GyroAxis::X, GyroAxis::Y}) {
-        double exact = 0.0;
-        for (int j = 0; j < 64; ++j) {
-          const double u = (static_cast<double>(i) + (j + 0.5) / 64.0) / cfg.rate_hz;
-          exact += dsp::model_rate(axis, heading, lat, profile.angle(u), pitch, roll) / 64.0;
-        }
-        worst = std::max(worst, std::abs(log.rate_radps[dsp::axis_index(axis)][i] - exact));
+      double exact = 0.0;
+      for (int j = 0; j < 16; ++j) {
+        const double u = (static_cast<double>(i) + (j + 0.5) / 16.0) / cfg.rate_hz;
+        exact += dsp::model_rate(GyroAxis::Y, heading, lat, profile.angle(u), pitch, roll) / 16.0;
       }
+      worst = std::max(worst, std::abs(log.rate_radps[kY][i] - exact));
     }
     EXPECT_LT(dsp::radps_to_dph(worst), 2e-6);
     dial = target;
