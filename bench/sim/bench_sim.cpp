@@ -7,11 +7,13 @@
 // items_per_second is gyro samples per second (one core; the benchmark is single-threaded).
 #include <benchmark/benchmark.h>
 
+#include <random>
 #include <vector>
 
 #include "dsp/math/units.hpp"
 #include "sim/gyro_model.hpp"
 #include "sim/instrument.hpp"
+#include "sim/random.hpp"
 
 namespace {
 
@@ -28,6 +30,31 @@ GyroSpec spec_of(int which) {
   s.arw_dprh = 0.00035;
   return s;
 }
+
+// Normal deviates: sim/random.hpp's stream (Boost mt19937_64 + ziggurat) against libstdc++'s
+// std::normal_distribution on the same engine.
+void BM_NormalStream(benchmark::State& state) {
+  nf::sim::NormalStream normal(7);
+  for (auto _ : state) {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < kBlock; ++i) acc += normal();
+    benchmark::DoNotOptimize(acc);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kBlock));
+}
+BENCHMARK(BM_NormalStream);
+
+void BM_StdNormalDistribution(benchmark::State& state) {
+  boost::random::mt19937_64 engine(7);
+  std::normal_distribution<double> normal;
+  for (auto _ : state) {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < kBlock; ++i) acc += normal(engine);
+    benchmark::DoNotOptimize(acc);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kBlock));
+}
+BENCHMARK(BM_StdNormalDistribution);
 
 // GyroModel::generate in blocks of kBlock samples at 1 kHz, Earth rate in, 1.5 deg C offset.
 void BM_GyroGenerate(benchmark::State& state) {
