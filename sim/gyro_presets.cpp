@@ -11,8 +11,8 @@ namespace {
 GyroSpec f120h_m() {
   GyroSpec s;
   s.name = "f120h-m";
-  s.arw_dprh = 0.00035;               // white noise: 25"-36" after 2 x 2 min (geometry factor 1-1.41)
-  s.bias_instability_dph = 0.001;     // flicker floor 0.00066 deg/h, reached near 15 min
+  s.arw_dprh = 0.00035;               // white: 24"-34" after 2 x 2 min (geometry factor 1-1.41), 25"-36" with flicker
+  s.bias_instability_dph = 0.001;     // flicker floor 0.00066 deg/h; the white noise falls to it near 17 min
   s.rrw_dphprh = 0.0005;              // crosses the flicker floor after about 5 h
   s.bias_dph = 0.05;                  // constant bias (cancels in the differences)
   s.bias_repeatability_dph = 0.01;    // turn-on to turn-on

@@ -4,8 +4,9 @@
 //
 // Engine: Boost.Random's 64-bit Mersenne Twister (mt19937_64); normal deviates: Boost.Random's
 // normal_distribution, a 128-layer ziggurat (Marsaglia and Tsang, with Boost's exact tail). It
-// gives about 200 M deviates/s on one core here, against 47 M/s for libstdc++'s
-// std::normal_distribution (polar method) on the same engine; docs/simulation.md has the figures.
+// gives about 213 M deviates/s on one core here, against 68 M/s for libstdc++'s
+// std::normal_distribution (polar method) on the same engine (bench/sim/bench_sim.cpp;
+// docs/simulation.md has the figures).
 // Boost's algorithm is fixed code, so a seed gives the same stream with every standard library.
 //
 // Streams: stream_seed(run_seed, id) mixes the run seed and a stream id through splitmix64, so
