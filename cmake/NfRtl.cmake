@@ -1,0 +1,150 @@
+# The FPGA flow: one registration per RTL block gives it everything CI and the FPGA team need.
+# See docs/fpga-flow.md for the whole recipe (refmodel, hls, rtl, testbench).
+#
+#   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [VERILATOR_ARGS <arg>...] [NO_RESOURCES])
+#     SOURCES are every file of the block, shared submodules (rtl/common/...) included; one module
+#     per file, the file named after the module. It creates:
+#       - nf_rtl_<name> (alias nf::rtl_<name>): static library with the Verilated model V<TOP>
+#         (FST tracing compiled in, switched on at run time by the testbench). The Verilated C++ does
+#         not get nf::options, and its headers reach consumers as system headers, so the project's
+#         warnings-as-errors never apply to generated code;
+#       - CTest `rtl.lint.<module>` per file: verilator --lint-only -Wall (labels rtl, lint);
+#       - CTest `rtl.icarus.<module>` per file: iverilog -g2012, any warning fails (labels rtl, lint);
+#       - CTest `rtl.yosys.<name>`: Yosys read_verilog -sv + synth_xilinx -family xc7 + check -assert,
+#         any warning fails (labels rtl, lint);
+#       - an entry in the `resources` target (xc7 cell counts, iCE40 Fmax -> docs/resources.md),
+#         unless NO_RESOURCES.
+#     A file shared by several blocks is linted and compiled once.
+#
+#   nf_rtl_testbench(<name> BLOCK <block> SOURCES <file.cpp>... [LIBS <lib>...] [ARGS <arg>...]
+#                    [LABELS <label>...] [TIMEOUT <s>])
+#     A Verilator testbench executable on testbench/common (nf::tb) and the block's model, and a CTest
+#     test `rtl.tb.<name>` running it (labels rtl + LABELS). The seed comes from NF_SEED in the
+#     environment (scripts/test exports a new one per run) or from --seed in ARGS.
+#
+#   nf_hls_csim(<kernel> SOURCES <k.cpp> <test.cpp>... [LIBS <lib>...] [LABELS <label>...])
+#     The HLS kernel's C-simulation test built on the host with hls/include types, and a CTest test
+#     `hls.csim.<kernel>` (labels hls + LABELS). Exit code 0 means the kernel matched its refmodel.
+#
+# The `resources` target (not part of `all`: it runs Yosys and nextpnr for a minute or more per block)
+# regenerates docs/resources.md as a whole from every registered block:
+#     cmake --build --preset ci --target resources
+
+include_guard(GLOBAL)
+
+find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(NF_IVERILOG iverilog REQUIRED)
+find_program(NF_YOSYS yosys REQUIRED)
+find_program(NF_NEXTPNR_ICE40 nextpnr-ice40)
+
+set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
+
+function(nf_rtl_block name)
+  cmake_parse_arguments(ARG "NO_RESOURCES" "TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  if(NOT ARG_TOP OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "nf_rtl_block(${name}): TOP and SOURCES are required")
+  endif()
+  set(sources "")
+  set(dirs "")
+  foreach(src IN LISTS ARG_SOURCES)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND sources "${abs}")
+    get_filename_component(dir "${abs}" DIRECTORY)
+    list(APPEND dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES dirs)
+  set(ydirs "")
+  foreach(dir IN LISTS dirs)
+    list(APPEND ydirs -y "${dir}")
+  endforeach()
+
+  # The Verilated model, as its own library so the testbench (which gets nf::options) links it.
+  set(lib nf_rtl_${name})
+  add_library(${lib} STATIC)
+  add_library(nf::rtl_${name} ALIAS ${lib})
+  verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${sources}
+           VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+  target_link_libraries(${lib} PUBLIC Threads::Threads)
+  get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
+  target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
+
+  # Lint and Icarus, once per file.
+  get_property(done GLOBAL PROPERTY NF_RTL_CHECKED_FILES)
+  foreach(abs IN LISTS sources)
+    if(abs IN_LIST done)
+      continue()
+    endif()
+    set_property(GLOBAL APPEND PROPERTY NF_RTL_CHECKED_FILES "${abs}")
+    get_filename_component(module "${abs}" NAME_WE)
+    add_test(NAME rtl.lint.${module}
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${module} ${ydirs} "${abs}")
+    add_test(NAME rtl.icarus.${module}
+             COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${ydirs} -s ${module}
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/${module}.vvp "${abs}")
+    set_tests_properties(rtl.lint.${module} rtl.icarus.${module} PROPERTIES
+                         LABELS "rtl;lint" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "[Ww]arning")
+  endforeach()
+
+  # Yosys: the subset it reads, and a clean synth_xilinx (no multiple drivers, no loops, no warnings).
+  list(JOIN sources " " files)
+  add_test(NAME rtl.yosys.${name}
+           COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${files}; synth_xilinx -family xc7 -flatten -noiopad -top ${ARG_TOP}; check -assert")
+  set_tests_properties(rtl.yosys.${name} PROPERTIES LABELS "rtl;lint" TIMEOUT 300
+                       FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
+
+  if(NOT ARG_NO_RESOURCES)
+    set_property(GLOBAL APPEND PROPERTY NF_RTL_BLOCKS ${name})
+    set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP ${ARG_TOP})
+    set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES ${sources})
+  endif()
+endfunction()
+
+function(nf_rtl_testbench name)
+  cmake_parse_arguments(ARG "" "BLOCK;TIMEOUT" "SOURCES;LIBS;ARGS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE nf::rtl_${ARG_BLOCK} nf::tb ${ARG_LIBS} nf::options)
+  add_test(NAME rtl.tb.${name} COMMAND ${name} ${ARG_ARGS})
+  set_tests_properties(rtl.tb.${name} PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+function(nf_hls_csim kernel)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set(exe hls_csim_${kernel})
+  add_executable(${exe} ${ARG_SOURCES})
+  target_link_libraries(${exe} PRIVATE nf::hls_types ${ARG_LIBS} nf::options)
+  add_test(NAME hls.csim.${kernel} COMMAND ${exe})
+  set_tests_properties(hls.csim.${kernel} PROPERTIES LABELS "hls;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+# Called once at the end of the top-level CMakeLists.txt (deferred), when every block is registered.
+function(_nf_rtl_resources_target)
+  get_property(blocks GLOBAL PROPERTY NF_RTL_BLOCKS)
+  set(jsons "")
+  foreach(name IN LISTS blocks)
+    get_property(top GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP)
+    get_property(sources GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES)
+    set(json ${PROJECT_BINARY_DIR}/resources/${name}.json)
+    add_custom_command(OUTPUT ${json}
+      COMMAND ${Python3_EXECUTABLE} ${NF_SYNTH_REPORT} block --name ${name} --top ${top}
+              --workdir ${PROJECT_BINARY_DIR}/resources/${name} --out ${json}
+              --root ${PROJECT_SOURCE_DIR} ${sources}
+      DEPENDS ${sources} ${NF_SYNTH_REPORT}
+      COMMENT "Synthesizing ${name} (Yosys xc7 + iCE40, nextpnr-ice40 HX8K)" VERBATIM)
+    list(APPEND jsons ${json})
+  endforeach()
+  if(NOT jsons)
+    return()
+  endif()
+  add_custom_target(resources
+    COMMAND ${Python3_EXECUTABLE} ${NF_SYNTH_REPORT} doc --out ${PROJECT_SOURCE_DIR}/docs/resources.md ${jsons}
+    DEPENDS ${jsons} ${NF_SYNTH_REPORT}
+    COMMENT "Writing docs/resources.md" VERBATIM)
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _nf_rtl_resources_target)
