@@ -1,7 +1,8 @@
 # The FPGA flow: one registration per RTL block gives it everything CI and the FPGA team need.
 # See docs/fpga-flow.md for the whole recipe (refmodel, hls, rtl, testbench).
 #
-#   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [VERILATOR_ARGS <arg>...] [NO_RESOURCES])
+#   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [VERILATOR_ARGS <arg>...] [NO_RESOURCES]
+#                [CHECKS_ONLY])
 #     SOURCES are every file of the block, shared submodules (rtl/common/...) included; one module
 #     per file, the file named after the module. It creates:
 #       - nf_rtl_<name> (alias nf::rtl_<name>): static library with the Verilated model V<TOP>
@@ -14,13 +15,20 @@
 #         any warning fails (labels rtl, lint);
 #       - an entry in the `resources` target (xc7 cell counts, iCE40 Fmax -> docs/resources.md),
 #         unless NO_RESOURCES.
-#     A file shared by several blocks is linted and compiled once.
+#     A file shared by several blocks is linted and compiled once. CHECKS_ONLY: only the lint, Icarus
+#     and Yosys tests (a shared module with no testbench of its own yet), no Verilated library.
+#
+#   nf_rtl_resources(<name> TOP <module> SOURCES <file.sv>...)
+#     Only an entry in the `resources` report (e.g. a block's core on its own, for comparison);
+#     nf_rtl_block calls it for the block itself.
 #
 #   nf_rtl_testbench(<name> BLOCK <block> SOURCES <file.cpp>... [LIBS <lib>...] [ARGS <arg>...]
 #                    [LABELS <label>...] [TIMEOUT <s>])
 #     A Verilator testbench executable on testbench/common (nf::tb) and the block's model, and a CTest
 #     test `rtl.tb.<name>` running it (labels rtl + LABELS). The seed comes from NF_SEED in the
 #     environment (scripts/test exports a new one per run) or from --seed in ARGS.
+#     It also registers `rtl.tb.<name>.selfcheck`: the same program with --inject-mismatch, which
+#     must report a mismatch (proof that the scoreboard can fail).
 #
 #   nf_hls_csim(<kernel> SOURCES <k.cpp> <test.cpp>... [LIBS <lib>...] [LABELS <label>...])
 #     The HLS kernel's C-simulation test built on the host with hls/include types, and a CTest test
@@ -32,18 +40,23 @@
 
 include_guard(GLOBAL)
 
-find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-find_program(NF_IVERILOG iverilog REQUIRED)
-find_program(NF_YOSYS yosys REQUIRED)
-find_program(NF_NEXTPNR_ICE40 nextpnr-ice40)
+if(NF_BUILD_RTL)
+  find_package(verilator 5.006 REQUIRED HINTS $ENV{VERILATOR_ROOT})
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  find_program(NF_IVERILOG iverilog REQUIRED)
+  find_program(NF_YOSYS yosys REQUIRED)
+  find_program(NF_NEXTPNR_ICE40 nextpnr-ice40 REQUIRED)
+endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
 
 function(nf_rtl_block name)
-  cmake_parse_arguments(ARG "NO_RESOURCES" "TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY" "TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
   if(NOT ARG_TOP OR NOT ARG_SOURCES)
     message(FATAL_ERROR "nf_rtl_block(${name}): TOP and SOURCES are required")
+  endif()
+  if(NOT NF_BUILD_RTL)
+    message(FATAL_ERROR "nf_rtl_block(${name}) needs NF_BUILD_RTL=ON")
   endif()
   set(sources "")
   set(dirs "")
@@ -60,14 +73,16 @@ function(nf_rtl_block name)
   endforeach()
 
   # The Verilated model, as its own library so the testbench (which gets nf::options) links it.
-  set(lib nf_rtl_${name})
-  add_library(${lib} STATIC)
-  add_library(nf::rtl_${name} ALIAS ${lib})
-  verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${sources}
-           VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
-  target_link_libraries(${lib} PUBLIC Threads::Threads)
-  get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
-  target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
+  if(NOT ARG_CHECKS_ONLY)
+    set(lib nf_rtl_${name})
+    add_library(${lib} STATIC)
+    add_library(nf::rtl_${name} ALIAS ${lib})
+    verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${sources}
+             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+    target_link_libraries(${lib} PUBLIC Threads::Threads)
+    get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
+    target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
+  endif()
 
   # Lint and Icarus, once per file.
   get_property(done GLOBAL PROPERTY NF_RTL_CHECKED_FILES)
@@ -82,8 +97,9 @@ function(nf_rtl_block name)
     add_test(NAME rtl.icarus.${module}
              COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${ydirs} -s ${module}
                      -o ${CMAKE_CURRENT_BINARY_DIR}/${module}.vvp "${abs}")
+    # Icarus prints what it does not support as "sorry: ..." and carries on: that fails too.
     set_tests_properties(rtl.lint.${module} rtl.icarus.${module} PROPERTIES
-                         LABELS "rtl;lint" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "[Ww]arning")
+                         LABELS "rtl;lint" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
   endforeach()
 
   # Yosys: the subset it reads, and a clean synth_xilinx (no multiple drivers, no loops, no warnings).
@@ -94,10 +110,20 @@ function(nf_rtl_block name)
                        FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 
   if(NOT ARG_NO_RESOURCES)
-    set_property(GLOBAL APPEND PROPERTY NF_RTL_BLOCKS ${name})
-    set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP ${ARG_TOP})
-    set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES ${sources})
+    nf_rtl_resources(${name} TOP ${ARG_TOP} SOURCES ${sources})
   endif()
+endfunction()
+
+function(nf_rtl_resources name)
+  cmake_parse_arguments(ARG "" "TOP" "SOURCES" ${ARGN})
+  set(sources "")
+  foreach(src IN LISTS ARG_SOURCES)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND sources "${abs}")
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY NF_RTL_BLOCKS ${name})
+  set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP ${ARG_TOP})
+  set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES ${sources})
 endfunction()
 
 function(nf_rtl_testbench name)
@@ -109,6 +135,11 @@ function(nf_rtl_testbench name)
   target_link_libraries(${name} PRIVATE nf::rtl_${ARG_BLOCK} nf::tb ${ARG_LIBS} nf::options)
   add_test(NAME rtl.tb.${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(rtl.tb.${name} PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  # The scoreboard must be able to fail: with one prediction corrupted on purpose (check 1000), the
+  # testbench has to report exactly that mismatch in its verdict line.
+  add_test(NAME rtl.tb.${name}.selfcheck COMMAND ${name} ${ARG_ARGS} --inject-mismatch 1000 --samples 2000)
+  set_tests_properties(rtl.tb.${name}.selfcheck PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "FAIL: 1 mismatch in [0-9]+ checks, first at check 1000 ")
 endfunction()
 
 function(nf_hls_csim kernel)

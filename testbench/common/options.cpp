@@ -10,7 +10,8 @@ namespace {
 [[noreturn]] void usage(const char* argv0, const std::string& why) {
   std::cerr << argv0 << ": " << why << "\n"
             << "usage: " << argv0
-            << " [--seed N] [--trace FILE.fst] [--trace-from CYCLE] [--samples N] [--quiet]\n"
+            << " [--seed N] [--trace FILE.fst] [--trace-from CYCLE] [--samples N] [--quiet]"
+               " [--inject-mismatch K]\n"
             << "environment: NF_SEED, NF_TRACE, NF_TRACE_FROM\n";
   std::exit(2);
 }
@@ -50,6 +51,8 @@ Options parse_options(int argc, char** argv, const char* name) {
       opt.trace_from = parse_u64(argv0, "--trace-from", value("--trace-from"));
     } else if (std::strcmp(a, "--samples") == 0) {
       opt.samples = parse_u64(argv0, "--samples", value("--samples"));
+    } else if (std::strcmp(a, "--inject-mismatch") == 0) {
+      opt.inject_mismatch = parse_u64(argv0, "--inject-mismatch", value("--inject-mismatch"));
     } else if (std::strcmp(a, "--quiet") == 0) {
       opt.quiet = true;
     } else if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {

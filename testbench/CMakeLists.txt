@@ -1,0 +1,4 @@
+# Verilator testbenches, one per RTL block (each against its refmodel, bit for bit), on the shared
+# base in common/.
+add_subdirectory(common)
+add_subdirectory(encoder)
