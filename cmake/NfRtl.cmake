@@ -150,6 +150,8 @@ function(nf_hls_csim kernel)
   set(exe hls_csim_${kernel})
   add_executable(${exe} ${ARG_SOURCES})
   target_link_libraries(${exe} PRIVATE nf::hls_types ${ARG_LIBS} nf::options)
+  # The kernel's #pragma HLS lines and loop labels are for the vendor tool; the host compiler ignores them.
+  target_compile_options(${exe} PRIVATE -Wno-unknown-pragmas -Wno-unused-label)
   add_test(NAME hls.csim.${kernel} COMMAND ${exe})
   set_tests_properties(hls.csim.${kernel} PROPERTIES LABELS "hls;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()

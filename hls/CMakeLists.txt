@@ -5,3 +5,6 @@
 add_library(nf_hls_types INTERFACE)
 add_library(nf::hls_types ALIAS nf_hls_types)
 target_include_directories(nf_hls_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# One folder per kernel.
+add_subdirectory(encoder_interp)

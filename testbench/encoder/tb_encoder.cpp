@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -63,7 +64,7 @@ class EncoderBench {
     for (const char* p : {"octant_boundary", "fold_left_half_plane", "wrap_phase", "position_wrap_32bit",
                           "reverse_direction", "index_latched", "index_seen_cleared", "fault_amplitude_low",
                           "fault_amplitude_high", "fault_amplitude_cleared", "fault_overspeed",
-                          "fault_overspeed_cleared", "event_wins_over_clear", "saturated_correction",
+                          "fault_overspeed_cleared", "step_exactly_quarter_period", "event_wins_over_clear", "saturated_correction",
                           "quad_correction", "config_change_in_flight", "valid_gap", "stat_clear",
                           "back_to_back_samples"}) {
       sb_.declare(p);
@@ -188,6 +189,7 @@ class EncoderBench {
     if (in.valid && in.cfg.sin_gain != prev_in_.cfg.sin_gain && prev_in_.valid) sb_.cover("config_change_in_flight");
     if (o.valid && prev_.out.valid) {
       const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(o.phase - prev_.out.phase));
+      sb_.cover("step_exactly_quarter_period", step == 16384 || step == -16384);
       sb_.cover("wrap_phase", (o.phase < 0x4000 && prev_.out.phase >= 0xC000) || (prev_.out.phase < 0x4000 && o.phase >= 0xC000));
       if (step != 0) {
         const int dir = step > 0 ? 1 : -1;
@@ -232,6 +234,17 @@ Config neutral() {
 }
 
 // ---- Directed cases ------------------------------------------------------------------------
+
+// An integer input of magnitude ~r whose phase (neutral configuration) is exactly `phase`.
+std::array<std::int16_t, 2> with_phase(std::uint16_t phase, double r) {
+  for (int k = 0; k < 4000; ++k) {
+    const double a = 2 * kPi * (phase + (k % 2 == 0 ? 1 : -1) * (k / 2) * 0.05) / 65536.0;
+    const std::int16_t s = clip16(r * std::sin(a)), c = clip16(r * std::cos(a));
+    if (nf::ref::encoder::cordic_vector(s, c).phase == phase) return {s, c};
+  }
+  std::cerr << "tb_encoder: no input with phase " << phase << "\n";
+  std::exit(2);
+}
 
 void octant_boundaries(EncoderBench& b) {
   b.cfg() = neutral();
@@ -375,13 +388,16 @@ void overspeed(EncoderBench& b) {
   b.idle(Traits::kLatency - 1);
   b.idle(1, true);
   b.idle(3, true);
-  // Exactly a quarter period (16384) is legal, 16385 is not (the phase of integer inputs).
-  b.sample(0, 25000);
-  b.sample(25000, 0);
-  b.sample(0, -25000);
-  b.sample(-25000, 1);
-  b.drain();
-  b.idle(1, true);
+  // Exactly a quarter period (16384) either way is legal, 16385 is not.
+  for (const int step : {16384, -16384, 16385, -16385}) {
+    std::uint16_t p = 1000;
+    for (int i = 0; i < 6; ++i, p = static_cast<std::uint16_t>(p + step)) {
+      const auto s = with_phase(p, 25000);
+      b.sample(s[0], s[1]);
+    }
+    b.drain();
+    b.idle(1, true);
+  }
 }
 
 void clears_and_gaps(EncoderBench& b) {
