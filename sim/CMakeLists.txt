@@ -6,6 +6,7 @@ find_package(Boost 1.74 REQUIRED)
 
 add_library(nf_sim STATIC
   base_motion.cpp
+  encoder_signal.cpp
   flicker.cpp
   gyro_model.cpp
   gyro_presets.cpp
