@@ -6,3 +6,4 @@ nf_add_gtest(test_sim_instrument
   SOURCES attitude_test.cpp turntable_test.cpp inclinometer_test.cpp instrument_test.cpp
   LIBS nf::sim nf::dsp_northfinding TEST_PREFIX sim.)
 nf_add_gtest(test_sim_presets SOURCES preset_test.cpp LIBS nf::sim TEST_PREFIX sim.)
+nf_add_gtest(test_sim_encoder_signal SOURCES encoder_signal_test.cpp LIBS nf::sim nf::refmodel TEST_PREFIX sim.)
