@@ -65,7 +65,7 @@ inline std::vector<double> equally_spaced_dials(int n, double first_rad = 0.0) {
 
 // One position per dial with the noise-free means (plus bias) of `axes`, each with sigma `sigma`.
 inline std::vector<PositionMeasurement> make_positions(const Truth& truth, const std::vector<double>& dials,
-                                                       std::initializer_list<GyroAxis> axes, double sigma_radps,
+                                                       const std::vector<GyroAxis>& axes, double sigma_radps,
                                                        double duration_s = 120.0) {
   std::vector<PositionMeasurement> out;
   double t = 0.0;
