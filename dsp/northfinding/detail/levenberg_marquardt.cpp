@@ -15,8 +15,10 @@ namespace {
 constexpr double kInitialLambda = 1e-6;  // the starts are close: begin as plain Gauss-Newton
 constexpr double kMinLambda = 1e-12;
 constexpr double kMaxLambda = 1e16;
-constexpr double kUndampedLambda = 1e-3;
 constexpr double kStepTolerance = 1e-9;  // in units of each parameter's 1/sqrt(information)
+// Relative change of chi2 below which a step is lost in rounding: chi2 is a sum of squared
+// differences of nearly equal rates, so near the minimum it cannot rank steps this small.
+constexpr double kChi2Resolution = 1e-12;
 
 }  // namespace
 
@@ -34,21 +36,34 @@ Fit levenberg_marquardt(const Problem& p, const Eigen::VectorXd& x0, int max_ite
     for (Eigen::Index i = 0; i < n; ++i) d[i] = info(i, i) > 0.0 ? 1.0 / std::sqrt(info(i, i)) : 1.0;
     const Eigen::MatrixXd scaled = d.asDiagonal() * info * d.asDiagonal();
     const Eigen::VectorXd gradient = d.asDiagonal() * (j.transpose() * r);
-    for (;;) {
-      const Eigen::MatrixXd damped = scaled + lambda * Eigen::MatrixXd::Identity(n, n);
-      const Eigen::VectorXd step_scaled = damped.ldlt().solve(gradient);
-      const Eigen::VectorXd x_new = fit.x + d.asDiagonal() * step_scaled;
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+    // The (almost) undamped Gauss-Newton step and the decrease of chi2 it promises: g^T H^-1 g.
+    const Eigen::VectorXd newton = (scaled + kMinLambda * identity).ldlt().solve(gradient);
+    const double promised = gradient.dot(newton);
+    if (newton.lpNorm<Eigen::Infinity>() < kStepTolerance || promised <= kChi2Resolution * fit.chi2) {
+      // At the minimum to within what chi2 can resolve: take the last step unless it rounds uphill.
+      const Eigen::VectorXd x_new = fit.x + d.asDiagonal() * newton;
       const double chi2_new = chi_square(p, x_new);
-      const bool tiny = step_scaled.lpNorm<Eigen::Infinity>() < kStepTolerance && lambda <= kUndampedLambda;
       if (chi2_new <= fit.chi2) {
         fit.x = x_new;
         fit.chi2 = chi2_new;
+      }
+      fit.converged = true;
+      break;
+    }
+    for (;;) {
+      const Eigen::VectorXd step_scaled = (scaled + lambda * identity).ldlt().solve(gradient);
+      const Eigen::VectorXd x_new = fit.x + d.asDiagonal() * step_scaled;
+      const double chi2_new = chi_square(p, x_new);
+      // Strictly downhill only: accepting equal chi2 lets rounding cycle lambda up and down forever.
+      if (chi2_new < fit.chi2) {
+        fit.x = x_new;
+        fit.chi2 = chi2_new;
         lambda = std::max(lambda * 0.1, kMinLambda);
-        if (tiny) fit.converged = true;
         break;
       }
       lambda *= 10.0;
-      if (tiny || lambda > kMaxLambda) {
+      if (lambda > kMaxLambda) {
         fit.converged = true;  // no lower chi2 within reach: the minimum, to rounding
         break;
       }
