@@ -40,6 +40,16 @@ double four_position_eq8(double w1, double w2, double w3, double w4, double dial
 // heading (two positions). `tilt_compensated` selects eq. (15) over eq. (2), with the elevation
 // of g_y computed from the first position's dial, pitch and roll; the paper gives no tilted form
 // of eq. (8), so four positions ignore it.
+//
+// Eq. (15) is exact only when the tilt lies in the vertical plane of the sensitive axis (the
+// paper's derivation: roll = 0, axis along b_y; here: dial 0/180 for any pitch and roll, or a tilt
+// along or across the axis). Elsewhere the axis turns in the tilted table plane, and its horizontal
+// azimuth is not K - eta_1 but K - eta_1 + delta with
+//   delta = atan2(-sin(eta) cos(roll), cos(eta) cos(pitch) - sin(eta) sin(roll) sin(pitch)) + eta
+//         ~ -sin(2 eta) (pitch^2 - roll^2) / 4 - sin(eta)^2 pitch roll,
+// which eq. (15) returns as a heading error (independent of heading, latitude and noise): +266.6
+// arcsec at dials 45/225 with pitch 4 and roll -3 deg, the paper's coarse-step geometry. The
+// general solver models this and has no such error.
 Expected<double> paper_heading(const std::vector<PositionMeasurement>& positions, double latitude_rad,
                                std::optional<double> coarse_heading_rad, bool tilt_compensated);
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "dsp/math/earth.hpp"
+#include "dsp/math/frames.hpp"
+#include "dsp/northfinding/general_solver.hpp"
 #include "dsp/northfinding/plan.hpp"
 #include "tests/dsp/northfinding/solver_fixtures.hpp"
 
@@ -93,17 +95,123 @@ TEST(PaperEq15, TiltCompensationRemovesTheLargePitchErrorOfEq2) {
   }
 }
 
-TEST(PaperEq15, CrossTiltAwayFromDialZeroLeavesASecondOrderError) {
-  // Dial 45 deg: both tilts reach the axis; eq. (15) uses its elevation but ignores the small shift
-  // of its horizontal azimuth (order pitch * roll), as the paper does.
-  const double k = deg_to_rad(100.0), pitch = deg_to_rad(4.0), roll = deg_to_rad(-3.0);
-  std::vector<PositionMeasurement> pos =
-      test::make_positions(Truth{k, pitch, roll}, test::degrees_to_rad({45.0, 225.0}), {GyroAxis::Y}, 1e-8);
-  const double eq15 = *paper_heading(pos, kLatitude39, k, true);
-  const double err = std::abs(heading_error(eq15, k));
-  EXPECT_LT(err, deg_to_rad(4.0) * deg_to_rad(3.0));  // below pitch * roll (37 arcsec)
-  const double eq2 = *paper_heading(pos, kLatitude39, k, false);
-  EXPECT_GT(std::abs(heading_error(eq2, k)), 5.0 * err);
+// Azimuth of the horizontal projection of g_y at dial eta, minus the level relation K - eta: the
+// heading error of eq. (15) at that dial, computed here from C_n^b (eq. 9) alone.
+double axis_azimuth_shift(double k, double dial, double pitch, double roll) {
+  const Eigen::Vector3d axis_nav = dcm_nav_to_body(k, pitch, roll).transpose() * gyro_axis_in_body(GyroAxis::Y, dial);
+  return wrap_pi(std::atan2(axis_nav.x(), axis_nav.y()) - (k - dial));
+}
+
+TEST(PaperEq15, AwayFromTheAxisPlaneItIsOffByTheAzimuthShiftOfTheTiltedAxis) {
+  // Eq. (15) assumes the tilt lies in the vertical plane of the sensitive axis (the paper sets
+  // roll = 0 with the axis along b_y), so the axis' horizontal azimuth is K - eta_1. Turned to
+  // dial 45 on a base with pitch and roll, the axis (turning in the tilted plane) points
+  // delta = atan2(-sin(eta) cos(roll), cos(eta) cos(pitch) - sin(eta) sin(roll) sin(pitch)) + eta
+  //       ~ -sin(2 eta) (pitch^2 - roll^2) / 4 - sin(eta)^2 pitch roll
+  // away from K - eta; eq. (15) recovers that azimuth exactly (it uses the axis' true elevation) and
+  // returns K + delta. The error is independent of heading, latitude and noise: geometry, not a bug.
+  const double pitch = deg_to_rad(4.0), roll = deg_to_rad(-3.0);
+  const auto dials = test::degrees_to_rad({45.0, 225.0});
+  const double delta = axis_azimuth_shift(0.0, dials[0], pitch, roll);
+  const double second_order = -std::sin(2 * dials[0]) * (pitch * pitch - roll * roll) / 4.0 -
+                              std::pow(std::sin(dials[0]), 2) * pitch * roll;
+  EXPECT_NEAR(delta, second_order, arcsec_to_rad(1.0));
+  // The figure northfinder simulate reports for its default 2-position run (pitch 4, roll -3).
+  EXPECT_NEAR(rad_to_arcsec(delta), 266.65, 0.05);
+  for (double lat_deg : {-45.0, 39.1, 60.0})
+    for (double k_deg : {0.0, 5.0, 100.0, 175.0, 183.0, 300.0, 352.0}) {
+      const double k = deg_to_rad(k_deg), lat = deg_to_rad(lat_deg);
+      EXPECT_NEAR(axis_azimuth_shift(k, dials[0], pitch, roll), delta, 1e-12);
+      const auto pos = test::make_positions(Truth{k, pitch, roll, lat, {0.0, 3e-6, 0.0}}, dials, {GyroAxis::Y}, 1e-8);
+      const double eq15 = *paper_heading(pos, lat, k, true);
+      EXPECT_NEAR(heading_error(eq15, k), delta, kNoiseFreeTolRad) << k_deg << " " << lat_deg;
+      // The general solver models the dial turning in the tilted plane: exact.
+      SolverOptions o = test::known_latitude(lat);
+      o.coarse_heading_rad = k;
+      const Expected<Solution> s = solve_heading(pos, o);
+      ASSERT_TRUE(s) << s.error().message;
+      EXPECT_NEAR(heading_error(s->heading_rad, k), 0.0, kNoiseFreeTolRad) << k_deg << " " << lat_deg;
+    }
+  // Uncompensated, eq. (2) is worse by far (the Up-rate term through the elevation of the axis).
+  const auto pos = test::make_positions(Truth{deg_to_rad(100.0), pitch, roll}, dials, {GyroAxis::Y}, 1e-8);
+  EXPECT_GT(std::abs(heading_error(*paper_heading(pos, kLatitude39, deg_to_rad(100.0), false), deg_to_rad(100.0))),
+            5.0 * std::abs(delta));
+}
+
+TEST(PaperEq15, TheAzimuthShiftVanishesOnlyWhereTheTiltIsInTheAxisPlaneOrLevel) {
+  // Dial 0 (axis = b_y): zero for any roll. Dial 90 with pitch only (axis = -b_x, horizontal) or roll
+  // only (tilt in the axis plane): zero. Dial 90 with both: -pitch * roll to second order (754 arcsec
+  // at 4 and -3 deg). Dial 45 with pitch only: pitch^2 / 4.
+  const double p = deg_to_rad(4.0), r = deg_to_rad(-3.0);
+  EXPECT_NEAR(axis_azimuth_shift(1.0, 0.0, p, r), 0.0, 1e-15);
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi, p, r), 0.0, 1e-15);
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi / 2, p, 0.0), 0.0, 1e-15);
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi / 2, 0.0, r), 0.0, 1e-15);
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi / 2, p, r), -p * r, arcsec_to_rad(1.0));
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi / 4, p, 0.0), -p * p / 4, arcsec_to_rad(1.0));
+  EXPECT_NEAR(axis_azimuth_shift(1.0, kPi / 4, 0.0, 0.0), 0.0, 1e-15);
+}
+
+// Agreement with the general solver where the paper's assumptions hold. With two means and two
+// parameters (heading, bias) the solver fits them exactly, as the closed forms do, so the two agree
+// on noisy means too, not only noise-free.
+TEST(PaperVsSolver, Eq2AgreesOnALevelBaseWithNoise) {
+  test::Gaussian gauss(21);
+  for (double k_deg = 0.0; k_deg < 360.0; k_deg += 7.5) {
+    const double k = deg_to_rad(k_deg), coarse = k + deg_to_rad(2.0);
+    const double dial1 = first_dial_angle(FirstPositionRule::Paper, coarse);
+    auto pos = test::make_positions(Truth{k, 0.0, 0.0, kLatitude39, {0.0, 2e-6, 0.0}}, {dial1, dial1 + kPi},
+                                    {GyroAxis::Y}, 5e-8);
+    test::add_noise(pos, gauss);
+    SolverOptions o = test::known_latitude(kLatitude39);
+    o.coarse_heading_rad = coarse;
+    const Expected<Solution> s = solve_heading(pos, o);
+    ASSERT_TRUE(s) << k_deg << ": " << s.error().message;
+    EXPECT_NEAR(heading_error(*paper_heading(pos, kLatitude39, coarse, false), s->heading_rad), 0.0, 1e-9) << k_deg;
+  }
+}
+
+TEST(PaperVsSolver, Eq15AgreesWhenTheTiltIsInTheAxisPlane) {
+  // Dial 0/180 with any pitch and roll (axis = +-b_y), and dial 90/270 with roll only.
+  test::Gaussian gauss(22);
+  struct Geometry {
+    double dial1_deg, pitch_deg, roll_deg;
+  };
+  for (const Geometry& g : {Geometry{0.0, 4.0, -3.0}, Geometry{0.0, -15.0, 15.0}, Geometry{0.0, 9.0, 0.0},
+                            Geometry{90.0, 0.0, -3.0}, Geometry{90.0, 0.0, 12.0}})
+    for (double k_deg : {20.0, 60.0, 135.0, 160.0, 200.0, 250.0, 300.0, 340.0}) {
+      const double k = deg_to_rad(k_deg), dial1 = deg_to_rad(g.dial1_deg);
+      if (std::abs(std::sin(k - dial1)) < 0.3) continue;  // axis near north-south: no two-position heading
+      auto pos = test::make_positions(Truth{k, deg_to_rad(g.pitch_deg), deg_to_rad(g.roll_deg), kLatitude39,
+                                            {0.0, 2e-6, 0.0}},
+                                      {dial1, dial1 + kPi}, {GyroAxis::Y}, 5e-8);
+      test::add_noise(pos, gauss);
+      SolverOptions o = test::known_latitude(kLatitude39);
+      o.coarse_heading_rad = k + deg_to_rad(1.0);
+      const Expected<Solution> s = solve_heading(pos, o);
+      ASSERT_TRUE(s) << s.error().message;
+      const double eq15 = *paper_heading(pos, kLatitude39, *o.coarse_heading_rad, true);
+      EXPECT_NEAR(heading_error(eq15, s->heading_rad), 0.0, 1e-9) << g.dial1_deg << " " << k_deg;
+    }
+}
+
+TEST(PaperVsSolver, Eq8AgreesOnALevelBaseWithNoise) {
+  // Four dials 90 deg apart make the normal matrix isotropic: least squares projects the free fit
+  // ((w1 - w3) / 2, (w2 - w4) / 2) radially onto the Earth-rate circle, the angle eq. (8) takes.
+  test::Gaussian gauss(23);
+  for (double k_deg = 0.0; k_deg < 360.0; k_deg += 7.5)
+    for (bool estimate_latitude : {false, true}) {
+      const double k = deg_to_rad(k_deg);
+      auto pos = test::make_positions(Truth{k, 0.0, 0.0, kLatitude39, {0.0, -3e-6, 0.0}},
+                                      test::equally_spaced_dials(4, deg_to_rad(12.0)), {GyroAxis::Y}, 5e-8);
+      test::add_noise(pos, gauss);
+      SolverOptions o = test::known_latitude(kLatitude39);
+      o.estimate_latitude = estimate_latitude;
+      const Expected<Solution> s = solve_heading(pos, o);
+      ASSERT_TRUE(s) << s.error().message;
+      EXPECT_NEAR(heading_error(*paper_heading(pos, kLatitude39, std::nullopt, false), s->heading_rad), 0.0, 1e-9)
+          << k_deg << " " << estimate_latitude;
+    }
 }
 
 TEST(PaperEq8, HandComputedThirtyDegrees) {
