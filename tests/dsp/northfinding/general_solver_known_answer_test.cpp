@@ -1,6 +1,12 @@
-// General solver: the model, hand-computed solutions, recovered biases and latitude, and the
-// covariance checked against an independent (finite-difference) Fisher information.
+// General solver: the model, hand-computed solutions, recovered biases and latitude, the
+// covariance checked against an independent (finite-difference) Fisher information, and replay
+// files (data/) whose committed answer must not change.
 #include "dsp/northfinding/general_solver.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
 
 #include <Eigen/LU>
 
@@ -188,6 +194,92 @@ TEST(CramerRao, IgnoresTheRatesAndRefusesWhatTheSolverRefuses) {
   pos[2].pitch_rad = deg_to_rad(20.0);
   EXPECT_EQ(cramer_rao_heading_sigma(pos, 0.0, kLatitude39, {}).error().field, "positions[2].pitch");
 }
+
+
+// --- Replay regression: committed position summaries and the answer the solver gave for them ---
+
+struct Replay {
+  std::vector<PositionMeasurement> positions;
+  std::map<std::string, double> values;  // the 'key value' lines
+};
+
+std::optional<double> replay_number(const std::string& token) {
+  if (token == "-") return std::nullopt;
+  return std::stod(token);
+}
+
+// Reads data/<name> (format in the file's own header); fails the test on a malformed line.
+Replay read_replay(const std::string& name) {
+  const std::string path = std::string(NF_SOLVER_TEST_DATA_DIR) + "/" + name;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  Replay r;
+  std::string line;
+  for (int line_no = 1; std::getline(in, line); ++line_no) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key != "position") {
+      double v = 0.0;
+      EXPECT_TRUE(static_cast<bool>(words >> v)) << path << ":" << line_no << ": no number after " << key;
+      r.values[key] = v;
+      continue;
+    }
+    std::vector<std::string> t;
+    for (std::string w; words >> w;) t.push_back(w);
+    EXPECT_EQ(t.size(), 10U) << path << ":" << line_no;
+    if (t.size() != 10U) continue;
+    PositionMeasurement p;
+    p.dial_rad = deg_to_rad(std::stod(t[0]));
+    p.pitch_rad = deg_to_rad(std::stod(t[1]));
+    p.roll_rad = deg_to_rad(std::stod(t[2]));
+    p.duration_s = std::stod(t[3]);
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (const auto rate = replay_number(t[4 + a])) p.rate_radps[a] = dph_to_radps(*rate);
+      if (const auto sigma = replay_number(t[7 + a])) p.sigma_radps[a] = dph_to_radps(*sigma);
+    }
+    r.positions.push_back(p);
+  }
+  return r;
+}
+
+void check_replay(const std::string& name, std::size_t n_positions) {
+  const Replay r = read_replay(name);
+  ASSERT_EQ(r.positions.size(), n_positions) << name;
+  const auto value = [&](const char* key) {
+    const auto it = r.values.find(key);
+    EXPECT_NE(it, r.values.end()) << name << ": no " << key;
+    return it == r.values.end() ? std::nan("") : it->second;
+  };
+  SolverOptions o;
+  o.latitude_rad = deg_to_rad(value("latitude_deg"));
+  o.estimate_latitude = value("estimate_latitude") != 0.0;
+  o.coarse_heading_rad = deg_to_rad(value("coarse_heading_deg"));
+  const Expected<Solution> s = solve_heading(r.positions, o);
+  ASSERT_TRUE(s) << name << ": " << s.error().field << ": " << s.error().message;
+  std::ostringstream got;
+  got.precision(17);
+  got << "expected_heading_deg " << rad_to_deg(s->heading_rad) << "\nexpected_sigma_arcsec "
+      << rad_to_arcsec(s->sigma_heading_rad);
+  if (o.estimate_latitude) got << "\nexpected_latitude_deg " << rad_to_deg(s->latitude_rad);
+  const std::string answer = name + " now gives:\n" + got.str();
+  // A changed answer fails: 1e-4 arcsec (5e-10 rad) leaves room for rounding across compilers and
+  // optimisation levels, not for a change of the model, the weighting or the iteration.
+  EXPECT_NEAR(rad_to_arcsec(heading_error(s->heading_rad, deg_to_rad(value("expected_heading_deg")))), 0.0, 1e-4)
+      << answer;
+  EXPECT_NEAR(rad_to_arcsec(s->sigma_heading_rad) / value("expected_sigma_arcsec"), 1.0, 1e-8) << answer;
+  if (o.estimate_latitude) {
+    EXPECT_NEAR((rad_to_deg(s->latitude_rad) - value("expected_latitude_deg")) * 3600.0, 0.0, 1e-4) << answer;
+  }
+  // And the committed answer is a good one: within 3 sigma of the simulation's truth.
+  EXPECT_LT(std::abs(heading_error(s->heading_rad, deg_to_rad(value("truth_heading_deg")))), 3.0 * s->sigma_heading_rad)
+      << name;
+}
+
+TEST(SolverReplay, TwoPositionsPaperTilt) { check_replay("replay_2pos_paper_tilt.txt", 2); }
+TEST(SolverReplay, FourPositionsTilt) { check_replay("replay_4pos_tilt.txt", 4); }
+TEST(SolverReplay, EightPositionsThreeAxesLatitudeEstimated) { check_replay("replay_8pos_xyz_latitude.txt", 8); }
 
 }  // namespace
 }  // namespace nf::dsp
