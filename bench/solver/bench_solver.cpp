@@ -25,7 +25,7 @@ constexpr double kLatitude = deg_to_rad(39.1);
 constexpr double kHeading = deg_to_rad(123.4);
 constexpr double kPitch = deg_to_rad(4.0);
 constexpr double kRoll = deg_to_rad(-3.0);
-constexpr double kSigma = 7e-8;  // rad/s per mean: 60 s of a 0.003 deg/sqrt(h) gyro
+constexpr double kSigma = 7e-8;  // rad/s per mean: 60 s of a 0.0019 deg/sqrt(h) gyro
 
 std::vector<PositionMeasurement> positions(int n, bool xyz, std::uint64_t seed) {
   std::mt19937_64 engine(seed);

@@ -56,7 +56,7 @@ struct Outcome {
   int dof = 0;
 };
 
-// 60 s dwells of a 0.003 deg/sqrt(h) gyro: sigma of each mean 7.0e-8 rad/s (0.015 deg/h).
+// 60 s dwells of a 0.003 deg/sqrt(h) gyro: sigma of each mean 1.13e-7 rad/s (0.023 deg/h).
 const double kSigma = test::mean_sigma(0.003, 60.0);
 
 Outcome run(const Scenario& sc) {
