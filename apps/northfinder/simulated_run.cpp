@@ -36,7 +36,11 @@ std::optional<double> paper_error(const std::vector<dsp::PositionMeasurement>& p
 
 dsp::SolverOptions solver_options(const Scenario& s, double coarse_heading_rad) {
   dsp::SolverOptions o;
-  if (!s.estimate_latitude) o.latitude_rad = s.latitude_rad;
+  // With --estimate-latitude the site latitude (what the GPS or the host gives) is only the start:
+  // on a tilted base the mirror image of the Earth rate in the table plane fits as well as the
+  // truth, and the start picks the right one (docs/solver.md).
+  o.latitude_rad = s.latitude_rad;
+  o.estimate_latitude = s.estimate_latitude;
   o.coarse_heading_rad = coarse_heading_rad;
   o.use_axes = s.axes;
   return o;

@@ -6,6 +6,12 @@ nf_add_gtest(test_dsp_northfinding
   SOURCES
     northfinding/paper_formulas_test.cpp
     northfinding/general_solver_known_answer_test.cpp
+    northfinding/general_solver_sweep_test.cpp
+    northfinding/general_solver_statistics_test.cpp
+    northfinding/general_solver_refusal_test.cpp
+    northfinding/plan_test.cpp
+    northfinding/dwell_test.cpp
+    northfinding/allan_test.cpp
   LIBS nf::dsp_northfinding rapidcheck rapidcheck_gtest)
 target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE
