@@ -2,6 +2,7 @@
 # HLS kernels must match bit for bit. C++ standard library only.
 add_library(nf_refmodel STATIC
   encoder/encoder_interp.cpp
+  motor/pwm.cpp
 )
 add_library(nf::refmodel ALIAS nf_refmodel)
 target_include_directories(nf_refmodel PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,3 +2,5 @@
 # statements of its behaviour.
 nf_add_gtest(test_refmodel_encoder SOURCES encoder_accuracy_test.cpp encoder_model_test.cpp
              LIBS nf::refmodel)
+# The PWM model: ideal duty in double precision, safety properties, period model = cycle model.
+nf_add_gtest(test_refmodel_pwm SOURCES pwm_model_test.cpp LIBS nf::refmodel)
