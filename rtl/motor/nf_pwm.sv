@@ -1,0 +1,208 @@
+`default_nettype none
+// Motor PWM generator for the turntable's H-bridge (DESIGN.md "Block contracts", nf_pwm).
+//
+// Centre-aligned up/down counter: cnt counts 0 .. top-1 up, holds top-1 one more clock as it
+// turns, counts down to 0 and holds 0 one more clock: a period of exactly 2 top clocks,
+// f_pwm = f_clk / (2 top) (20 kHz at 100 MHz with top = 2500). A period begins at the edge where
+// the counter turns up at 0; period_start_o is high in its first clock (the firmware's control
+// interrupt and the ADC trigger: the middle of both legs' low-side conduction).
+//
+// duty_i (signed, -top..+top, clamped beyond) is stored on duty_valid_i; the stored value (or one
+// written in that very edge) and cfg_top_i become the period's duty and top at its first edge.
+// Sign and magnitude: duty > 0, leg A switches (high side while cnt + |duty| >= top, i.e. 2|duty|
+// clocks centred on the middle of the period) and leg B's low side is on; duty < 0 the same with
+// A and B exchanged; duty = 0 both low sides on. Each leg (nf_pwm_leg) enforces the dead time.
+//
+// Turn-off: every gate goes to "both off" at any edge where the synchronized fault line is low,
+// the fault is latched, enable_i is low or the watchdog trips or has tripped. fault_ni (asynchronous,
+// active low) passes nf_sync2: low at edge k, gates off after edge k + 2 (within 3 clocks of the
+// first edge that samples it low, 4 of its fall; a pulse must last a clock to be sure to be seen).
+// fault_latched_o holds until fault_clear_i with the synchronized line high.
+// Watchdog (cfg_watchdog_i = N, 0 off): a period start with N period starts counted since the last
+// duty_valid_i (or fault_clear_i) and no write in that edge trips it: gates off after that edge,
+// watchdog_o high until fault_clear_i (a trip wins over a clear in the same edge).
+//
+// Bit-accurate model: nf::ref::pwm::PwmCycle (refmodel/motor/pwm.hpp).
+module nf_pwm (
+  input  logic               clk_i,
+  input  logic               rst_ni,
+  input  logic        [15:0] cfg_top_i,
+  input  logic        [7:0]  cfg_deadtime_i,
+  input  logic signed [15:0] duty_i,
+  input  logic               duty_valid_i,
+  input  logic               enable_i,
+  input  logic               fault_ni,
+  input  logic               fault_clear_i,
+  input  logic        [7:0]  cfg_watchdog_i,
+  output logic               ah_o,
+  output logic               al_o,
+  output logic               bh_o,
+  output logic               bl_o,
+  output logic               fault_latched_o,
+  output logic               period_start_o,
+  output logic               watchdog_o
+);
+
+  localparam logic [1:0] LegOff  = 2'b00;
+  localparam logic [1:0] LegHigh = 2'b01;
+  localparam logic [1:0] LegLow  = 2'b10;
+
+  // ---- fault line ----
+  logic fault_sync;
+  nf_sync2 #(
+    .Width     (1),
+    .ResetValue(1'b1)
+  ) u_fault_sync (
+    .clk_i,
+    .rst_ni,
+    .d_i(fault_ni),
+    .q_o(fault_sync)
+  );
+
+  // ---- registers ----
+  logic        [15:0] cnt_d, cnt_q;
+  logic               up_d, up_q;
+  logic        [15:0] top_d, top_q;     // the period's top
+  logic        [15:0] cmp_d, cmp_q;     // the period's |duty|, clamped to top
+  logic               neg_d, neg_q;     // the period's duty < 0: leg B switches
+  logic signed [15:0] pend_d, pend_q;   // shadow of duty_i
+  logic               pstart_d, pstart_q;
+  logic        [7:0]  wd_cnt_d, wd_cnt_q;
+  logic               wd_d, wd_q;
+  logic               fault_d, fault_q;
+
+  logic               wrap, kill, sw_high, wd_trip, duty_neg;
+  logic signed [15:0] duty_in;
+  logic signed [16:0] duty_ext;
+  logic        [16:0] mag;
+  logic        [15:0] top_new;
+  logic        [1:0]  sw_want, want_a, want_b;
+
+  // The duty the period would take, and its magnitude in 17 bits (|-32768| too). Bit selects stay
+  // outside always_comb: Icarus 11 does not take constant selects there.
+  assign duty_in = duty_valid_i ? duty_i : pend_q;
+  assign duty_neg = duty_in[15];
+  assign duty_ext = {duty_in[15], duty_in};
+
+  always_comb begin
+    wrap = !up_q && (cnt_q == 16'd0);  // this edge begins a period
+    pend_d = duty_in;
+
+    // The period's modulation, taken at its first edge.
+    mag = duty_neg ? 17'(-duty_ext) : 17'(duty_ext);
+    top_new = (cfg_top_i == 16'd0) ? 16'd1 : cfg_top_i;
+    top_d = top_q;
+    cmp_d = cmp_q;
+    neg_d = neg_q;
+    if (wrap) begin
+      top_d = top_new;
+      cmp_d = (mag > {1'b0, top_new}) ? top_new : 16'(mag);
+      neg_d = duty_neg;
+    end
+    pstart_d = wrap;
+
+    // Counter: turns after top - 1 (held one more clock) and after 0 (likewise).
+    cnt_d = cnt_q;
+    up_d = up_q;
+    if (up_q) begin
+      if ({1'b0, cnt_q} + 17'd1 >= {1'b0, top_q}) begin
+        up_d = 1'b0;
+      end else begin
+        cnt_d = cnt_q + 16'd1;
+      end
+    end else begin
+      if (cnt_q == 16'd0) begin
+        up_d = 1'b1;
+      end else begin
+        cnt_d = cnt_q - 16'd1;
+      end
+    end
+
+    // Watchdog (a trip turns the gates off in its own edge).
+    wd_trip = (cfg_watchdog_i != 8'd0) && wrap && !duty_valid_i && (wd_cnt_q >= cfg_watchdog_i);
+
+    // Modulation and turn-off.
+    sw_high = ({1'b0, cnt_q} + {1'b0, cmp_q}) >= {1'b0, top_q};
+    sw_want = sw_high ? LegHigh : LegLow;
+    kill = !fault_sync || fault_q || !enable_i || wd_q || wd_trip;
+    want_a = kill ? LegOff : (neg_q ? LegLow : sw_want);
+    want_b = kill ? LegOff : (neg_q ? sw_want : LegLow);
+
+    wd_cnt_d = wd_cnt_q;
+    if (duty_valid_i || fault_clear_i) begin
+      wd_cnt_d = 8'd0;
+    end else if (wrap && wd_cnt_q != 8'hFF) begin
+      wd_cnt_d = wd_cnt_q + 8'd1;
+    end
+    wd_d = wd_trip || (wd_q && !fault_clear_i);
+
+    // Fault latch.
+    fault_d = !fault_sync || (fault_q && !(fault_clear_i && fault_sync));
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      cnt_q <= 16'd0;
+      up_q <= 1'b0;  // counting down at 0: the first edge begins a period
+      top_q <= 16'd1;
+      cmp_q <= 16'd0;
+      neg_q <= 1'b0;
+      pend_q <= 16'sd0;
+      pstart_q <= 1'b0;
+      wd_cnt_q <= 8'd0;
+      wd_q <= 1'b0;
+      fault_q <= 1'b0;
+    end else begin
+      cnt_q <= cnt_d;
+      up_q <= up_d;
+      top_q <= top_d;
+      cmp_q <= cmp_d;
+      neg_q <= neg_d;
+      pend_q <= pend_d;
+      pstart_q <= pstart_d;
+      wd_cnt_q <= wd_cnt_d;
+      wd_q <= wd_d;
+      fault_q <= fault_d;
+    end
+  end
+
+  nf_pwm_leg u_leg_a (
+    .clk_i,
+    .rst_ni,
+    .want_i        (want_a),
+    .cfg_deadtime_i,
+    .high_o        (ah_o),
+    .low_o         (al_o)
+  );
+
+  nf_pwm_leg u_leg_b (
+    .clk_i,
+    .rst_ni,
+    .want_i        (want_b),
+    .cfg_deadtime_i,
+    .high_o        (bh_o),
+    .low_o         (bl_o)
+  );
+
+  assign fault_latched_o = fault_q;
+  assign period_start_o = pstart_q;
+  assign watchdog_o = wd_q;
+
+`ifdef NF_PWM_ASSERT
+  // Simulation only (Verilator --assert, testbench/motor): a turn-off at an edge shows on every
+  // gate after it.
+  logic kill_seen_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      kill_seen_q <= 1'b0;
+    end else begin
+      kill_seen_q <= kill;
+      if (kill_seen_q) begin
+        assert (!(ah_o || al_o || bh_o || bl_o)) else $error("nf_pwm: a gate on after a turn-off");
+      end
+    end
+  end
+`endif
+
+endmodule
+`default_nettype wire

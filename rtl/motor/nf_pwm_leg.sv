@@ -1,0 +1,74 @@
+`default_nettype none
+// One H-bridge leg's gates with dead time: a three-state machine (high side on, low side on, both
+// off) that only ever goes through "both off", and leaves it only after max(cfg_deadtime_i, 1)
+// clocks in it (the value of cfg_deadtime_i at the leaving edge). So the two switches are never on
+// together, and every switch turn-on follows at least that many clocks with both off.
+// want_i is what the modulator asks for (LegOff when the gates are forced off); the gates are the
+// state register itself (decoded from two flops that never change together: glitch free).
+// Model: nf::ref::pwm::leg_next (refmodel/motor/pwm.cpp).
+module nf_pwm_leg (
+  input  logic       clk_i,
+  input  logic       rst_ni,
+  input  logic [1:0] want_i,          // 2'b00 off, 2'b01 high side, 2'b10 low side
+  input  logic [7:0] cfg_deadtime_i,
+  output logic       high_o,
+  output logic       low_o
+);
+
+  localparam logic [1:0] LegOff  = 2'b00;
+  localparam logic [1:0] LegHigh = 2'b01;
+  localparam logic [1:0] LegLow  = 2'b10;
+
+  logic [1:0] state_d, state_q;
+  logic [7:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
+  logic [7:0] dead;
+
+  always_comb begin
+    dead = (cfg_deadtime_i == 8'd0) ? 8'd1 : cfg_deadtime_i;
+    state_d = state_q;
+    // A plain case: Icarus 11 does not take `unique case` ("sorry"); the default covers 2'b11.
+    case (state_q)
+      LegOff: begin
+        if (want_i != LegOff && off_q >= dead) state_d = want_i;
+      end
+      LegHigh, LegLow: begin
+        if (want_i != state_q) state_d = LegOff;  // a switch always turns off first
+      end
+      default: state_d = LegOff;  // 2'b11 is unreachable; should it appear, both gates go off
+    endcase
+    if (state_d != LegOff) begin
+      off_d = 8'd0;
+    end else if (state_q != LegOff) begin
+      off_d = 8'd1;
+    end else begin
+      off_d = (off_q == 8'hFF) ? off_q : off_q + 8'd1;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= LegOff;
+      off_q <= 8'd0;
+    end else begin
+      state_q <= state_d;
+      off_q <= off_d;
+    end
+  end
+
+  assign high_o = (state_q == LegHigh);
+  assign low_o = (state_q == LegLow);
+
+`ifdef NF_PWM_ASSERT
+  // Simulation only (Verilator --assert, testbench/motor): the leg's own invariants.
+  always_ff @(posedge clk_i) begin
+    if (rst_ni) begin
+      assert (!(high_o && low_o)) else $error("nf_pwm_leg: both switches on");
+      if (state_q == LegOff && state_d != LegOff) begin
+        assert (off_q >= dead) else $error("nf_pwm_leg: switch on after %0d clocks off", off_q);
+      end
+    end
+  end
+`endif
+
+endmodule
+`default_nettype wire
