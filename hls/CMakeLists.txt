@@ -8,3 +8,4 @@ target_include_directories(nf_hls_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/in
 
 # One folder per kernel.
 add_subdirectory(encoder_interp)
+add_subdirectory(pwm)
