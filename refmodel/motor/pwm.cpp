@@ -66,9 +66,11 @@ LegState want_b(const Modulation& m, std::uint16_t cnt) {
 Output PwmCycle::tick(const Input& in) {
   // Everything below reads the registers as they are before the edge.
   const bool line_low = !sync_;
-  const bool kill = line_low || fault_ || !in.enable || wd_;
   const bool wrap = !up_ && cnt_ == 0;  // this edge begins a period
   const std::int16_t duty_in = in.duty_valid ? in.duty : pending_;
+  // Watchdog: a trip wins over a clear in the same edge, and turns the gates off in that edge.
+  const bool wd_trip = in.watchdog != 0 && wrap && !in.duty_valid && wd_cnt_ >= in.watchdog;
+  const bool kill = line_low || fault_ || !in.enable || wd_ || wd_trip;
 
   // Gates.
   const LegState wa = kill ? LegState::kOff : want_a(mod_, cnt_);
@@ -87,8 +89,7 @@ Output PwmCycle::tick(const Input& in) {
     else --cnt;
   }
 
-  // Watchdog: a trip wins over a clear in the same edge.
-  const bool wd_trip = in.watchdog != 0 && wrap && !in.duty_valid && wd_cnt_ >= in.watchdog;
+  // Watchdog count.
   std::uint8_t wd_cnt = wd_cnt_;
   if (in.duty_valid || in.fault_clear) wd_cnt = 0;
   else if (wrap && wd_cnt_ != 255) ++wd_cnt;

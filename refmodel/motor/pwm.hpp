@@ -21,15 +21,16 @@
 //     value of cfg_deadtime_i at the edge it leaves). In a steady period with 0 < 2|d| - D and
 //     2 top - 2|d| - D > 0 the switching leg's high side is on 2|d| - D clocks, its low side
 //     2 top - 2|d| - D clocks, both off 2 D clocks.
-//   - Turn-off: the gates are forced off (every leg to "both off") while any of
+//   - Turn-off: the gates are forced off (every leg to "both off") at an edge where any of
 //       fault_ni low (through the 2-flop synchronizer), the latched fault, enable_i low, the
-//       watchdog trip
-//     holds at an edge. fault_ni low latches fault_latched_o until fault_clear_i is high while the
+//       watchdog tripped (or tripping in this edge)
+//     holds. fault_ni low latches fault_latched_o until fault_clear_i is high while the
 //     synchronized line is high. fault_ni low at edge k: gates off after edge k + 2. enable_i low
 //     at edge k: gates off after edge k.
 //   - Watchdog (cfg_watchdog_i = N, 0 off): the count of period starts since the last duty_valid_i
 //     (or fault_clear_i); a period start with N already counted and no write in that edge trips it:
-//     gates off, watchdog_o high until fault_clear_i. A trip wins over a clear in the same edge.
+//     gates off after that edge, watchdog_o high until fault_clear_i. A trip wins over a clear in
+//     the same edge.
 // Two ways to run it:
 //   - PwmCycle:  one call per clock, ports as the RTL has them (the RTL and HLS semantics);
 //   - PwmPeriod: one call per PWM period, the gate pattern as run lengths (exact for inputs that
