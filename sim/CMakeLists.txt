@@ -12,10 +12,12 @@ add_library(nf_sim STATIC
   gyro_presets.cpp
   inclinometer.cpp
   instrument.cpp
+  motor_drive.cpp
+  motor_plant.cpp
   noise_theory.cpp
   slow_drift.cpp
   turntable.cpp
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_sim PUBLIC nf::dsp_math Boost::headers PRIVATE nf::options)
+target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::refmodel Boost::headers PRIVATE nf::options)

@@ -59,6 +59,7 @@ inline constexpr std::uint64_t kGyroAxisBase = 100;  // + axis_index: the seed o
 inline constexpr std::uint64_t kInclinometer = 200;
 inline constexpr std::uint64_t kCompass = 201;
 inline constexpr std::uint64_t kBaseDisturbance = 202;
+inline constexpr std::uint64_t kEncoderNoise = 203;  // the motor drive's encoder ADC
 }  // namespace stream
 
 }  // namespace nf::sim
