@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include "dsp/math/earth.hpp"
 #include "dsp/math/units.hpp"
@@ -35,6 +38,28 @@ double thermal_offset_c(const ThermalSpec& s, double t) {
 
 double quantize(double v, double step) { return step > 0.0 ? step * std::round(v / step) : v; }
 
+// A motor-driven turn as the drive recorded it: the true dial at every PWM period start, linearly
+// interpolated (20 kHz against the gyro's 1 kHz), at rest at the last value after the end.
+class RecordedTurn {
+ public:
+  RecordedTurn(std::vector<double> dial, double period_s) : dial_(std::move(dial)), period_(period_s) {}
+  bool moves() const { return dial_.size() > 1; }
+  double start_rad() const { return dial_.front(); }
+  double total_s() const { return period_ * static_cast<double>(dial_.size() - 1); }
+  double angle(double t) const {
+    if (t <= 0.0) return dial_.front();
+    const double x = t / period_;
+    const auto k = static_cast<std::size_t>(x);
+    if (k + 1 >= dial_.size()) return dial_.back();
+    const double f = x - static_cast<double>(k);
+    return dial_[k] + f * (dial_[k + 1] - dial_[k]);
+  }
+
+ private:
+  std::vector<double> dial_;
+  double period_;
+};
+
 }  // namespace
 
 struct SimulatedInstrument::Impl {
@@ -55,6 +80,12 @@ struct SimulatedInstrument::Impl {
       truth_buffer[i].resize(kThermalBlock);
     }
     static_earth_body = earth_in_body(c.base.pitch_rad, c.base.roll_rad);
+    if (c.motor) {
+      MotorDriveSpec m = *c.motor;
+      m.initial_dial_rad = 0.0;
+      m.seed = stream_seed(c.seed, stream::kEncoderNoise);
+      motor = std::make_unique<MotorDrive>(m);
+    }
     take_reading_if_due();  // the reading at t = 0
   }
 
@@ -75,7 +106,8 @@ struct SimulatedInstrument::Impl {
 
   // Truth of every present axis for the interval [t_n, t_n+1), the dial moving as `turn` from
   // `turn_start` (its sample index) on.
-  void truth(const TurnProfile& turn, std::uint64_t turn_start, std::size_t k, double& dial_mid) {
+  template <class Turn>
+  void truth(const Turn& turn, std::uint64_t turn_start, std::size_t k, double& dial_mid) {
     const double u0 = static_cast<double>(n - turn_start) / cfg.rate_hz;
     const double u1 = static_cast<double>(n + 1 - turn_start) / cfg.rate_hz;
     const double e0 = turn.angle(u0), e1 = turn.angle(u1);
@@ -92,7 +124,8 @@ struct SimulatedInstrument::Impl {
   }
 
   // Appends `count` samples with the dial following `turn` (which starts now).
-  void advance(const TurnProfile& turn, std::size_t count, dsp::SampleLog& log) {
+  template <class Turn>
+  void advance(const Turn& turn, std::size_t count, dsp::SampleLog& log) {
     const std::size_t first = log.size();
     assert(log.dial_rad.size() == first && log.pitch_rad.size() == first && log.roll_rad.size() == first);
     log.t_s.resize(first + count);
@@ -135,7 +168,26 @@ struct SimulatedInstrument::Impl {
     dial = turn.angle(time_of(n - turn_start));
   }
 
+  // A motor-driven turn: the drive steps until the loop settles or faults (then until the dial is
+  // at rest), recording the true dial at each period start.
+  RecordedTurn drive_turn(double target) {
+    MotorDrive& d = *motor;
+    std::vector<double> track{d.plant().dial_rad()};
+    d.loop().turn_to(target);
+    const auto max_periods = static_cast<std::uint64_t>(10.0 / d.period_s());
+    bool done = false;
+    for (std::uint64_t i = 0; i < max_periods && !done; ++i) {
+      d.step();
+      track.push_back(d.plant().dial_rad());
+      const dsp::LoopState st = d.loop().status().state;
+      done = (st == dsp::LoopState::kHolding || st == dsp::LoopState::kFault) && d.plant().at_rest() &&
+             d.plant().current_a() == 0.0;
+    }
+    return RecordedTurn(std::move(track), d.period_s());
+  }
+
   InstrumentConfig cfg;
+  std::unique_ptr<MotorDrive> motor;
   Eigen::Vector3d w_nav;
   Eigen::Vector3d static_earth_body;
   std::array<std::optional<GyroModel>, 3> gyro;
@@ -160,6 +212,14 @@ double SimulatedInstrument::read_compass_rad() {
 }
 
 void SimulatedInstrument::turn_to(double target_dial_rad, dsp::SampleLog& log) {
+  if (impl_->motor) {
+    const RecordedTurn turn = impl_->drive_turn(target_dial_rad);
+    if (!turn.moves()) return;
+    auto count = static_cast<std::size_t>(std::ceil(turn.total_s() * impl_->cfg.rate_hz - 1e-9));
+    if (static_cast<double>(count) / impl_->cfg.rate_hz < turn.total_s()) ++count;
+    impl_->advance(turn, count, log);
+    return;
+  }
   const TurnProfile turn(impl_->dial, target_dial_rad, impl_->cfg.turntable);
   if (!turn.moves()) return;
   // Enough samples to cover the whole turn, so that the dial ends exactly on the target (the
@@ -180,6 +240,7 @@ double SimulatedInstrument::time_s() const { return impl_->time_of(impl_->n); }
 double SimulatedInstrument::true_dial_rad() const { return impl_->dial; }
 double SimulatedInstrument::true_heading_rad() const { return dsp::wrap_two_pi(impl_->cfg.base.heading_rad); }
 const InstrumentConfig& SimulatedInstrument::config() const { return impl_->cfg; }
+const MotorDrive* SimulatedInstrument::motor_drive() const { return impl_->motor.get(); }
 
 double SimulatedInstrument::true_pitch_rad() const { return impl_->base.pitch_at(time_s()); }
 double SimulatedInstrument::true_roll_rad() const { return impl_->base.roll_at(time_s()); }

@@ -11,6 +11,7 @@
 
 #include "dsp/northfinding/sample_log.hpp"
 #include "sim/gyro_model.hpp"
+#include "sim/motor_drive.hpp"
 
 namespace nf::sim {
 
@@ -66,6 +67,13 @@ struct InstrumentConfig {
   ThermalSpec thermal;
   double rate_hz = 1000.0;  // gyro output rate
   std::uint64_t seed = 1;
+  // When set, every turn is driven in closed loop by the motor drive (sim/motor_drive.hpp: the
+  // firmware's position loop, nf_pwm, H-bridge, motor, dial, encoder) instead of following the
+  // kinematic profile of `turntable` (whose rates and ring-down are then unused; its
+  // encoder_resolution_rad still quantizes the logged dial). The drive's initial dial is 0 and its
+  // encoder noise seed comes from `seed`. The gyro sees the dial's true motion during the turn; a
+  // dwell holds the dial still (the passive hold: gates off, friction holds it).
+  std::optional<MotorDriveSpec> motor;
 };
 
 // Preconditions (the app validates its input; debug builds assert them): rate_hz > 0, |latitude|
@@ -86,7 +94,8 @@ class SimulatedInstrument {
 
   // Turns the dial to the absolute angle `target_dial_rad` (the direction is the sign of the
   // difference: no wrap, as a cabled turntable must), appending the samples of the turn and of
-  // the ring-down to `log`. Time advances.
+  // the ring-down to `log`. Time advances. With a motor drive: the samples until the position loop
+  // settles (or faults: then until the dial has coasted to rest), at most 10 s.
   void turn_to(double target_dial_rad, dsp::SampleLog& log);
 
   // Rests for `dwell_s` seconds, appending the samples to `log`. Time advances.
@@ -99,6 +108,9 @@ class SimulatedInstrument {
   double true_pitch_rad() const;
   double true_roll_rad() const;
   const InstrumentConfig& config() const;
+  // The motor drive of a motor-driven instrument (its loop's status tells whether the last turn
+  // settled or which fault it ended in); nullptr without one.
+  const MotorDrive* motor_drive() const;
 
  private:
   struct Impl;
