@@ -145,9 +145,6 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
     out.fault_clear = true;
     out.encoder_clear = true;
     clear_pending_ = false;
-    ignore_flags_ = true;
-  } else if (ignore_flags_) {
-    ignore_flags_ = false;
   } else if (st_.state != LoopState::kFault) {
     if (in.pwm_fault) fail(MotorFault::kOverCurrent);
     else if (in.encoder_fault) fail(MotorFault::kEncoder);
@@ -221,6 +218,8 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
           ++st_.hold_corrections;
           st_.integral_nm = 0;
           enter(LoopState::kSettling);
+          duty = control(at_target, saturated);  // driving again from this update
+          drive = true;
         }
       }
       break;

@@ -174,8 +174,7 @@ class PositionLoop {
   double kp_, kd_, ki_, rate_alpha_;
   LoopStatus st_;
   std::optional<Pending> pending_;
-  bool clear_pending_ = false;
-  bool ignore_flags_ = false;   // the flags read with the clear still show the cleared fault
+  bool clear_pending_ = false;  // the update that writes the clear ignores the flags it reads
   bool have_angle_ = false;
   double prev_angle_ = 0;
   MotionProfile profile_;

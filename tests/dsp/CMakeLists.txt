@@ -11,6 +11,9 @@ target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE
   NF_SOLVER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/northfinding/data")
 
-# Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel).
+# Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel),
+# motion profile, position loop (on a small ideal plant of its own; the closed loop on the real plant
+# model is in tests/sim/motor_drive_test.cpp).
 nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/encoder_calibration_test.cpp
+             control/motion_profile_test.cpp control/position_loop_test.cpp
              LIBS nf::dsp_control nf::sim nf::refmodel)
