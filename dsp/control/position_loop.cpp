@@ -99,6 +99,7 @@ void PositionLoop::start_turn(double target) {
   command_t_ = 0;
   st_.target_rad = target;
   st_.hold_corrections = 0;
+  st_.hold_active = false;
   enter(LoopState::kMoving);
 }
 
@@ -162,6 +163,8 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
       case Cmd::kTurnBy: start_turn((has_target ? st_.target_rad : angle) + p.angle); break;
       case Cmd::kHold:
         st_.target_rad = angle;
+        st_.hold_corrections = 0;
+        st_.hold_active = false;
         st_.integral_nm = 0;
         profile_ = MotionProfile(angle, 0.0, angle, spec_.limits);
         profile_t_ = 0;
@@ -197,7 +200,8 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
       if (in_band_t_ >= spec_.settle_hold_s - 0.5 * dt_) {
         st_.turn_s = command_t_;
         enter(LoopState::kHolding);
-        if (spec_.hold_mode == HoldMode::kPassive) {
+        st_.hold_active = spec_.hold_mode == HoldMode::kActive || st_.hold_corrections >= spec_.passive_hold_retries;
+        if (!st_.hold_active) {
           drive = false;  // off from this very update
           duty = 0;
         }
@@ -208,7 +212,7 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
       break;
     }
     case LoopState::kHolding:
-      if (spec_.hold_mode == HoldMode::kActive) {
+      if (st_.hold_active) {
         duty = control(at_target, saturated);
         drive = true;
       } else {

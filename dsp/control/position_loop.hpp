@@ -36,7 +36,9 @@
 //     dial is held by the bearing and slip-ring friction, which must exceed the cable torque over
 //     the travel (docs/motor.md, the plant's figures). The encoder is still watched: should the
 //     dial move beyond hold_band_rad the loop re-engages (settling again, counted in
-//     hold_corrections) so a dwell can be recognised as disturbed.
+//     hold_corrections) so a dwell can be recognised as disturbed. After passive_hold_retries
+//     re-engagements in one hold (the friction does not hold this dial here), it holds actively
+//     for the rest of that hold (LoopStatus::hold_active).
 //   HoldMode::kActive: the PID stays on at the target (a turntable with too little friction).
 //
 // Faults (named, latched until clear_fault(); every one turns the gates off at once, enable low,
@@ -98,6 +100,7 @@ struct PositionLoopSpec {
   double settle_hold_s = 0.05;
   HoldMode hold_mode = HoldMode::kPassive;
   double hold_band_rad = 1.9392547244381e-05;     // 4 arcsec
+  std::uint32_t passive_hold_retries = 3;
 
   // Faults.
   double stall_duty = 0.95;                // of duty_limit
@@ -134,6 +137,7 @@ struct LoopStatus {
   double integral_nm = 0;
   double turn_s = 0;          // command to settled, of the last settled turn
   std::uint32_t hold_corrections = 0;  // re-engagements during passive holds since the last turn
+  bool hold_active = false;            // holding with the loop on (kActive, or passive retries used up)
   std::uint64_t updates = 0;
 };
 
