@@ -1,3 +1,4 @@
 # Google Benchmark programs and accuracy/performance campaigns.
 add_subdirectory(accuracy)
 add_subdirectory(sim)
+add_subdirectory(motor)

@@ -202,6 +202,9 @@ TurnMetrics measure_turn(MotorDrive& drive, double target_rad, double max_s, dou
     m.peak_rate_radps = std::max(m.peak_rate_radps, std::abs(p.rate_radps()));
     m.peak_current_a = std::max(m.peak_current_a, std::abs(p.current_a()));
     const dsp::LoopState s = drive.loop().status().state;
+    if (s == dsp::LoopState::kMoving || s == dsp::LoopState::kSettling) {
+      m.max_following_error_rad = std::max(m.max_following_error_rad, std::abs(drive.loop().status().reference_rad - p.dial_rad()));
+    }
     if (s == dsp::LoopState::kFault) {
       m.fault = drive.loop().status().fault;
       m.elapsed_s = drive.time_s() - t0;

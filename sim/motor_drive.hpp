@@ -143,6 +143,7 @@ struct TurnMetrics {
   double measured_error_rad = 0;  // the firmware's angle - target when settled
   double max_hold_error_rad = 0;  // largest |true dial - target| from settling to hold_check_s after
   double overshoot_rad = 0;       // largest excursion past the target in the turn's direction
+  double max_following_error_rad = 0;  // largest |firmware reference - true dial| until settled
   double peak_rate_radps = 0;
   double peak_current_a = 0;
   std::uint32_t hold_corrections = 0;
