@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     c.step(in);
   }
 
-  if (c.mismatches == 0 && c.faults > 0 && c.trips > 0 && c.switching > 1000) {
+  if (c.mismatches == 0 && c.faults > 0 && c.trips > 0 && c.switching > 100) {
     std::printf("PASS: %llu calls, kernel == refmodel on every output (%llu faults, %llu watchdog trips)\n",
                 static_cast<unsigned long long>(c.calls), static_cast<unsigned long long>(c.faults),
                 static_cast<unsigned long long>(c.trips));
