@@ -1,4 +1,5 @@
 # Google Benchmark programs and accuracy/performance campaigns.
 add_subdirectory(accuracy)
+add_subdirectory(motor)
 add_subdirectory(sim)
 add_subdirectory(solver)
