@@ -11,6 +11,9 @@
 // then cover +-99.9 deg, more than the +-90 deg left.
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow (tests/refmodel/encoder_accuracy_test.cpp, WholeSeventeenBitRangeDoesNotOverflow).
+// z is not accumulated in the first ZStages iterations: they carry their rotation directions (one
+// bit each, plus the fold) and z enters iteration ZStages from a table of the 2^(ZStages+1) exact
+// sums (one 6-input function per z bit). Same z, bit for bit, fewer registers and adders.
 module nf_cordic_vector #(
   parameter int InWidth    = 17,
   parameter int GuardBits  = 5,
@@ -69,8 +72,8 @@ module nf_cordic_vector #(
   logic signed [XyWidth-1:0] cos_ext, sin_ext;
   assign cos_ext = {{(XyWidth-InWidth){cos_i[InWidth-1]}}, cos_i};
   assign sin_ext = {{(XyWidth-InWidth){sin_i[InWidth-1]}}, sin_i};
+  assign fold = cos_i[InWidth-1];  // the sign bit (cos_i < 0 would build a comparator)
   always_comb begin
-    fold = cos_i < 0;
     x0 = cos_ext <<< GuardBits;
     y0 = sin_ext <<< GuardBits;
     z0 = '0;
@@ -81,6 +84,23 @@ module nf_cordic_vector #(
     end
   end
 
+  localparam int ZStages = 5;
+
+  // z after iterations 0 .. ZStages-1 from their directions: bit 0 the fold, bit 1+i set when
+  // iteration i rotated by +atan(2^-i) (y >= 0).
+  function automatic logic [ZWidth-1:0] z_of(logic [ZStages:0] b);
+    logic [ZWidth-1:0] z;
+    z = b[0] ? {1'b1, {(ZWidth-1){1'b0}}} : '0;
+    for (int i = 0; i < ZStages; i++) begin
+      if (b[i+1]) begin
+        z = z + atan_step(i);
+      end else begin
+        z = z - atan_step(i);
+      end
+    end
+    z_of = z;
+  endfunction
+
   // Stage i takes slice i of x_w, y_w, z_w and drives slice i+1 (flat vectors: Yosys 0.23 reads no
   // packed multidimensional arrays).
   logic [(Iterations+1)*XyWidth-1:0] x_w, y_w;
@@ -89,7 +109,35 @@ module nf_cordic_vector #(
   assign y_w[XyWidth-1:0] = y0;
   assign z_w[ZWidth-1:0]  = z0;
 
+  // The direction bits after stage k (slice k), registered beside x and y.
+  logic [ZStages*(ZStages+1)-1:0] zb_d, zb_q;
+  for (genvar k = 0; k < ZStages; k++) begin : g_zbits
+    logic [ZStages:0] prev_bits, dir_bit;
+    if (k == 0) begin : g_first
+      assign prev_bits = {{ZStages{1'b0}}, fold};
+    end else begin : g_later
+      assign prev_bits = zb_q[(k-1)*(ZStages+1) +: (ZStages+1)];
+    end
+    assign dir_bit = {{ZStages{1'b0}}, ~y_w[k*XyWidth + XyWidth - 1]} << (k + 1);
+    assign zb_d[k*(ZStages+1) +: (ZStages+1)] = prev_bits | dir_bit;
+  end
+  always_ff @(posedge clk_i) begin
+    zb_q <= zb_d;
+  end
+  logic [ZWidth-1:0] z_table;
+  assign z_table = z_of(zb_q[(ZStages-1)*(ZStages+1) +: (ZStages+1)]);
+
   for (genvar i = 0; i < Iterations; i++) begin : g_stage
+    // The z input: none before ZStages (their z adders and registers are left unused and removed
+    // by synthesis), the table at ZStages, the previous stage's z after it.
+    logic [ZWidth-1:0] z_in;
+    if (i < ZStages) begin : g_no_z
+      assign z_in = '0;
+    end else if (i == ZStages) begin : g_table_z
+      assign z_in = z_table;
+    end else begin : g_chain_z
+      assign z_in = z_w[i*ZWidth +: ZWidth];
+    end
     nf_cordic_stage #(
       .XWidth   (XyWidth),
       .YOutWidth(y_width(i)),
@@ -100,7 +148,7 @@ module nf_cordic_vector #(
       .clk_i,
       .x_i(x_w[i*XyWidth +: XyWidth]),
       .y_i(y_w[i*XyWidth +: XyWidth]),
-      .z_i(z_w[i*ZWidth +: ZWidth]),
+      .z_i(z_in),
       .x_o(x_w[(i+1)*XyWidth +: XyWidth]),
       .y_o(y_w[(i+1)*XyWidth +: XyWidth]),
       .z_o(z_w[(i+1)*ZWidth +: ZWidth])
@@ -131,9 +179,10 @@ module nf_cordic_vector #(
   assign x_o = x_w[Iterations*XyWidth +: XyWidth];
   assign z_o = z_w[Iterations*ZWidth +: ZWidth];
 
-  // y after the last iteration is the residual, not an output.
-  logic unused_y;
-  assign unused_y = ^y_w[Iterations*XyWidth +: XyWidth];
+  // y after the last iteration is the residual, not an output; z of the stages before ZStages and
+  // the z0 of the fold are replaced by the table.
+  logic unused_yz;
+  assign unused_yz = ^{y_w[Iterations*XyWidth +: XyWidth], z_w[(ZStages+1)*ZWidth-1:0]};
 
 endmodule
 `default_nettype wire
