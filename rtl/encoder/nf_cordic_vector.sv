@@ -12,8 +12,9 @@
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow (tests/refmodel/encoder_accuracy_test.cpp, WholeSeventeenBitRangeDoesNotOverflow).
 // z is not accumulated in the first ZStages iterations: they carry their rotation directions (one
-// bit each, plus the fold) and z enters iteration ZStages from a table of the 2^(ZStages+1) exact
-// sums (one 6-input function per z bit). Same z, bit for bit, fewer registers and adders.
+// bit each, plus the fold), and in the clock of iteration ZStages-1 a table of the 2^(ZStages+1)
+// exact sums (one 6-input function per z bit, no carry chain) gives the z that enters iteration
+// ZStages. Same z, bit for bit, fewer registers and adders.
 module nf_cordic_vector #(
   parameter int InWidth    = 17,
   parameter int GuardBits  = 5,
@@ -33,30 +34,13 @@ module nf_cordic_vector #(
   output logic        [ZWidth-1:0]  z_o       // angle, 2^ZWidth per period
 );
 
-  // atan(2^-i) / (2 pi) * 2^20, rounded (nf::ref::encoder::Traits::kAtan).
-  function automatic logic [ZWidth-1:0] atan_step(int i);
-    logic [19:0] a;
-    case (i)
-      0:  a = 20'd131072;
-      1:  a = 20'd77376;
-      2:  a = 20'd40884;
-      3:  a = 20'd20753;
-      4:  a = 20'd10417;
-      5:  a = 20'd5213;
-      6:  a = 20'd2607;
-      7:  a = 20'd1304;
-      8:  a = 20'd652;
-      9:  a = 20'd326;
-      10: a = 20'd163;
-      11: a = 20'd81;
-      12: a = 20'd41;
-      13: a = 20'd20;
-      14: a = 20'd10;
-      15: a = 20'd5;
-      default: a = 20'd0;
-    endcase
-    atan_step = a[ZWidth-1:0];
-  endfunction
+  // atan(2^-i) / (2 pi) * 2^20, rounded (nf::ref::encoder::Traits::kAtan): entry i in bits
+  // [20i+19 : 20i]. (A table, not a function: Icarus evaluates no constant function that calls
+  // another function, and the z table below needs it.)
+  localparam logic [16*20-1:0] AtanTable = {
+    20'd5,     20'd10,    20'd20,    20'd41,    20'd81,    20'd163,   20'd326,   20'd652,
+    20'd1304,  20'd2607,  20'd5213,  20'd10417, 20'd20753, 20'd40884, 20'd77376, 20'd131072
+  };
 
   // Width of y after iteration i: |y| < x * tan(atan(2^-i)) < 2^(23-i) (the residual angle after
   // iteration i is below atan(2^-i), x < 2^23), plus one bit of margin: 25 - i bits, at most XyWidth
@@ -86,20 +70,30 @@ module nf_cordic_vector #(
 
   localparam int ZStages = 5;
 
-  // z after iterations 0 .. ZStages-1 from their directions: bit 0 the fold, bit 1+i set when
-  // iteration i rotated by +atan(2^-i) (y >= 0).
-  function automatic logic [ZWidth-1:0] z_of(logic [ZStages:0] b);
+  // z after iterations 0 .. ZStages-1 from their directions: entry b of the table, with bit 0 of
+  // b the fold and bit 1+i set when iteration i rotated by +atan(2^-i) (y >= 0). Stored bit-sliced:
+  // bit j of entry b is bit j * 2^(ZStages+1) + b, so that each z bit is one constant indexed by b
+  // (a 6-input function: one LUT6), not a shifter across the whole table.
+  function automatic logic [(2**(ZStages+1))*ZWidth-1:0] z_table_of(int entries);
+    logic [(2**(ZStages+1))*ZWidth-1:0] t;
     logic [ZWidth-1:0] z;
-    z = b[0] ? {1'b1, {(ZWidth-1){1'b0}}} : '0;
-    for (int i = 0; i < ZStages; i++) begin
-      if (b[i+1]) begin
-        z = z + atan_step(i);
-      end else begin
-        z = z - atan_step(i);
+    t = '0;
+    for (int b = 0; b < entries; b++) begin
+      z = (b % 2 == 1) ? {1'b1, {(ZWidth-1){1'b0}}} : '0;
+      for (int i = 0; i < ZStages; i++) begin
+        if (((b >> (i + 1)) % 2) == 1) begin
+          z = z + AtanTable[i*20 +: ZWidth];
+        end else begin
+          z = z - AtanTable[i*20 +: ZWidth];
+        end
+      end
+      for (int j = 0; j < ZWidth; j++) begin
+        t[j*entries + b] = z[j];
       end
     end
-    z_of = z;
+    z_table_of = t;
   endfunction
+  localparam logic [(2**(ZStages+1))*ZWidth-1:0] ZTable = z_table_of(2**(ZStages+1));
 
   // Stage i takes slice i of x_w, y_w, z_w and drives slice i+1 (flat vectors: Yosys 0.23 reads no
   // packed multidimensional arrays).
@@ -109,7 +103,8 @@ module nf_cordic_vector #(
   assign y_w[XyWidth-1:0] = y0;
   assign z_w[ZWidth-1:0]  = z0;
 
-  // The direction bits after stage k (slice k), registered beside x and y.
+  // The direction bits after stage k (slice k), registered beside x and y, for k < ZStages - 1;
+  // in the clock of stage ZStages - 1 they and its own direction address the table.
   logic [ZStages*(ZStages+1)-1:0] zb_d, zb_q;
   for (genvar k = 0; k < ZStages; k++) begin : g_zbits
     logic [ZStages:0] prev_bits, dir_bit;
@@ -121,11 +116,16 @@ module nf_cordic_vector #(
     assign dir_bit = {{ZStages{1'b0}}, ~y_w[k*XyWidth + XyWidth - 1]} << (k + 1);
     assign zb_d[k*(ZStages+1) +: (ZStages+1)] = prev_bits | dir_bit;
   end
+  logic [ZStages:0]  z_index;
+  logic [ZWidth-1:0] z_table_d, z_table_q;
+  assign z_index = zb_d[(ZStages-1)*(ZStages+1) +: (ZStages+1)];
+  for (genvar j = 0; j < ZWidth; j++) begin : g_ztable
+    assign z_table_d[j] = ZTable[j*(2**(ZStages+1)) + z_index];
+  end
   always_ff @(posedge clk_i) begin
     zb_q <= zb_d;
+    z_table_q <= z_table_d;
   end
-  logic [ZWidth-1:0] z_table;
-  assign z_table = z_of(zb_q[(ZStages-1)*(ZStages+1) +: (ZStages+1)]);
 
   for (genvar i = 0; i < Iterations; i++) begin : g_stage
     // The z input: none before ZStages (their z adders and registers are left unused and removed
@@ -134,7 +134,7 @@ module nf_cordic_vector #(
     if (i < ZStages) begin : g_no_z
       assign z_in = '0;
     end else if (i == ZStages) begin : g_table_z
-      assign z_in = z_table;
+      assign z_in = z_table_q;
     end else begin : g_chain_z
       assign z_in = z_w[i*ZWidth +: ZWidth];
     end
@@ -143,7 +143,7 @@ module nf_cordic_vector #(
       .YOutWidth(y_width(i)),
       .ZWidth   (ZWidth),
       .Shift    (i),
-      .Atan     (atan_step(i))
+      .Atan     (AtanTable[i*20 +: ZWidth])
     ) u_stage (
       .clk_i,
       .x_i(x_w[i*XyWidth +: XyWidth]),
@@ -180,9 +180,10 @@ module nf_cordic_vector #(
   assign z_o = z_w[Iterations*ZWidth +: ZWidth];
 
   // y after the last iteration is the residual, not an output; z of the stages before ZStages and
-  // the z0 of the fold are replaced by the table.
+  // the z0 of the fold are replaced by the table, whose registered index is not needed.
   logic unused_yz;
-  assign unused_yz = ^{y_w[Iterations*XyWidth +: XyWidth], z_w[(ZStages+1)*ZWidth-1:0]};
+  assign unused_yz = ^{y_w[Iterations*XyWidth +: XyWidth], z_w[(ZStages+1)*ZWidth-1:0],
+                       zb_q[(ZStages-1)*(ZStages+1) +: (ZStages+1)]};
 
 endmodule
 `default_nettype wire
