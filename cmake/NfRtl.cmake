@@ -37,6 +37,8 @@
 # The `resources` target (not part of `all`: it runs Yosys and nextpnr for a minute or more per block)
 # regenerates docs/resources.md as a whole from every registered block:
 #     cmake --build --preset ci --target resources
+# The `lint` target runs the lint, Icarus and Yosys tests (CTest label lint) of every block:
+#     cmake --build --preset ci --target lint
 
 include_guard(GLOBAL)
 
@@ -158,6 +160,12 @@ endfunction()
 
 # Called once at the end of the top-level CMakeLists.txt (deferred), when every block is registered.
 function(_nf_rtl_resources_target)
+  if(NF_BUILD_RTL AND NOT TARGET lint)
+    add_custom_target(lint
+      COMMAND ${CMAKE_CTEST_COMMAND} -L lint --output-on-failure
+      WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+      COMMENT "RTL lint (verilator --lint-only -Wall), Icarus and Yosys checks" VERBATIM)
+  endif()
   get_property(blocks GLOBAL PROPERTY NF_RTL_BLOCKS)
   set(jsons "")
   foreach(name IN LISTS blocks)

@@ -120,7 +120,10 @@ module nf_cordic_vector #(
   logic [ZWidth-1:0] z_table_d, z_table_q;
   assign z_index = zb_d[(ZStages-1)*(ZStages+1) +: (ZStages+1)];
   for (genvar j = 0; j < ZWidth; j++) begin : g_ztable
-    assign z_table_d[j] = ZTable[j*(2**(ZStages+1)) + z_index];
+    // A 64-bit constant indexed by the 6-bit z_index (indexing the whole table with j * 64 +
+    // z_index instead makes Yosys spend minutes in proc_mux on a 32-bit index).
+    localparam logic [2**(ZStages+1)-1:0] Bit = ZTable[j*(2**(ZStages+1)) +: 2**(ZStages+1)];
+    assign z_table_d[j] = Bit[z_index];
   end
   always_ff @(posedge clk_i) begin
     zb_q <= zb_d;
