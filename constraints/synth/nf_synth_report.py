@@ -195,9 +195,9 @@ def doc(args):
             "",
             "- No open place-and-route exists for 7-series: the xc7 columns are Yosys cell counts after",
             "  technology mapping (LUT = LUT1..LUT6, FF = FDRE/FDSE/FDCE/FDPE). Vivado usually lands a",
-            "  little lower (better LUT packing, retiming). Yosys also emits one `INV` cell per",
-            "  asynchronously reset flop for the active-low `rst_ni`; Vivado folds that into the flop",
-            "  (IS_CLR_INVERTED), so INV cells are not counted as LUTs (per block: " +
+            "  little lower (better LUT packing, retiming). Yosys also leaves `INV` cells, mostly one",
+            "  per asynchronously reset flop for the active-low `rst_ni`, which Vivado folds into the",
+            "  flop (IS_CLR_INVERTED) or into a LUT: INV cells are not counted as LUTs (per block: " +
             ", ".join(f"{b['name']} {b['xc7']['INV']}" for b in blocks) + ").",
             "- Timing comes from the iCE40 flow only, as a relative estimate (iCE40 fabric is slower",
             "  than Artix-7: a design that closes about 100 MHz on HX8K has ample margin at 100 MHz on",
