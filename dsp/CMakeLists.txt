@@ -7,3 +7,4 @@ target_include_directories(nf_dsp_math INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_dsp_math INTERFACE Eigen3::Eigen)
 
 add_subdirectory(northfinding)
+add_subdirectory(protocol)

@@ -12,6 +12,7 @@ add_library(nf_sim STATIC
   inclinometer.cpp
   instrument.cpp
   noise_theory.cpp
+  sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp
 )

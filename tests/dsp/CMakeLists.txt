@@ -10,3 +10,8 @@ nf_add_gtest(test_dsp_northfinding
 target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE
   NF_SOLVER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/northfinding/data")
+
+# Serial protocols: frame and sentence decoders, output sentences, host commands (with sim's encoders).
+nf_add_gtest(test_dsp_protocol
+  SOURCES protocol/binary_frames_test.cpp protocol/sentences_test.cpp
+  LIBS nf::dsp_protocol nf::sim)

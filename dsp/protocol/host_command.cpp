@@ -1,0 +1,101 @@
+#include "dsp/protocol/host_command.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dsp/math/units.hpp"
+#include "dsp/protocol/nmea.hpp"
+#include "dsp/protocol/text.hpp"
+
+namespace nf::dsp::protocol {
+namespace {
+
+Error bad(const char* field, std::string_view value, const std::string& expected) {
+  return make_error(field, "'" + printable(value) + "': expected " + expected);
+}
+
+Error arity(const char* verb, std::size_t got, const char* expected) {
+  return make_error(std::string(verb), std::to_string(got) + " arguments, expected " + expected);
+}
+
+Expected<std::optional<double>> dwell(const std::vector<std::string_view>& f, std::size_t at) {
+  if (f.size() <= at) return std::optional<double>();
+  const std::optional<double> d = parse_decimal(f[at]);
+  if (!d || *d < kMinDwellS || *d > kMaxDwellS)
+    return bad("SEEK.dwell_s", f[at], "a dwell of 5 to 3600 s");
+  return std::optional<double>(*d);
+}
+
+Expected<HostCommand> seek(const std::vector<std::string_view>& f) {
+  // f[0] is "SEEK".
+  if (f.size() < 2) return arity("SEEK", 0, "a mode: 2POS, 4POS or NPOS,<n>");
+  HostCommand c;
+  c.kind = HostCommandKind::Seek;
+  std::size_t dwell_at = 2;
+  if (f[1] == "2POS") {
+    c.mode = SeekMode::TwoPosition;
+    c.positions = 2;
+  } else if (f[1] == "4POS") {
+    c.mode = SeekMode::FourPosition;
+    c.positions = 4;
+  } else if (f[1] == "NPOS") {
+    if (f.size() < 3) return arity("SEEK", f.size() - 1, "NPOS,<n>[,<dwell s>]");
+    const std::optional<long> n = parse_count(f[2]);
+    if (!n || *n < 3 || *n > 36) return bad("SEEK.positions", f[2], "3 to 36 positions");
+    c.mode = SeekMode::NPosition;
+    c.positions = static_cast<int>(*n);
+    dwell_at = 3;
+  } else {
+    return bad("SEEK.mode", f[1], "2POS, 4POS or NPOS");
+  }
+  if (f.size() > dwell_at + 1) return arity("SEEK", f.size() - 1, "a mode and an optional dwell");
+  auto d = dwell(f, dwell_at);
+  if (!d) return d.error();
+  c.dwell_s = *d;
+  return c;
+}
+
+Expected<double> angle(std::string_view value, std::string_view hemi, const char* field, const char* hemi_field,
+                       char positive, char negative, double max_deg) {
+  const std::optional<double> v = parse_decimal(value);
+  if (!v || *v < 0.0 || *v > max_deg)
+    return bad(field, value, "decimal degrees 0 to " + std::to_string(static_cast<int>(max_deg)));
+  if (hemi.size() != 1 || (hemi[0] != positive && hemi[0] != negative))
+    return bad(hemi_field, hemi, std::string("'") + positive + "' or '" + negative + "'");
+  return deg_to_rad(hemi[0] == positive ? *v : -*v);
+}
+
+Expected<HostCommand> position(const std::vector<std::string_view>& f) {
+  if (f.size() != 5) return arity("POS", f.size() - 1, "4: <lat deg>,<N|S>,<lon deg>,<E|W>");
+  auto lat = angle(f[1], f[2], "POS.latitude", "POS.latitude_hemisphere", 'N', 'S', 90.0);
+  if (!lat) return lat.error();
+  auto lon = angle(f[3], f[4], "POS.longitude", "POS.longitude_hemisphere", 'E', 'W', 180.0);
+  if (!lon) return lon.error();
+  HostCommand c;
+  c.kind = HostCommandKind::Position;
+  c.latitude_rad = *lat;
+  c.longitude_rad = *lon;
+  return c;
+}
+
+}  // namespace
+
+Expected<HostCommand> parse_host_command(std::string_view line) {
+  const Expected<NmeaSentence> s = split_nmea(line);
+  if (!s) return s.error();
+  if (s->address != "PNSKCMD") return make_error("address", "'" + std::string(s->address) + "' is not PNSKCMD");
+  const std::vector<std::string_view>& f = s->fields;
+  if (f.empty() || f[0].empty()) return make_error("command", "expected SEEK, POS, ABORT or STATUS");
+  if (f[0] == "SEEK") return seek(f);
+  if (f[0] == "POS") return position(f);
+  if (f[0] == "ABORT" || f[0] == "STATUS") {
+    if (f.size() != 1) return arity(f[0] == "ABORT" ? "ABORT" : "STATUS", f.size() - 1, "none");
+    HostCommand c;
+    c.kind = f[0] == "ABORT" ? HostCommandKind::Abort : HostCommandKind::Status;
+    return c;
+  }
+  return bad("command", f[0], "SEEK, POS, ABORT or STATUS");
+}
+
+}  // namespace nf::dsp::protocol

@@ -1,0 +1,50 @@
+#include "dsp/protocol/output_sentence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "dsp/math/units.hpp"
+#include "dsp/protocol/nmea.hpp"
+
+namespace nf::dsp::protocol {
+namespace {
+
+// Heading in [0, 360) with 4 decimals (0.36 arcsec), rounded so that 359.99996 is sent as 0.0000.
+std::string heading_field(double heading_rad) {
+  double deg = rad_to_deg(wrap_two_pi(heading_rad));
+  if (std::round(deg * 1e4) >= 360.0 * 1e4) deg = 0.0;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.4f", deg);
+  return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string format_hehdt(std::optional<double> heading_rad) {
+  const bool ok = heading_rad && std::isfinite(*heading_rad);
+  return finish_nmea("HEHDT," + (ok ? heading_field(*heading_rad) : std::string()) + ",T");
+}
+
+std::string format_heading_report(const HeadingReport& r) {
+  const bool ok = r.heading_rad && r.sigma_rad && std::isfinite(*r.heading_rad) && std::isfinite(*r.sigma_rad) &&
+                  *r.sigma_rad >= 0.0;
+  std::string body = "PNSKHDG,";
+  if (ok) body += heading_field(*r.heading_rad) + "," + fixed(rad_to_deg(*r.sigma_rad), 4);
+  else body += ",";
+  body += "," + std::string(r.state) + "," + std::to_string(r.fault_code);
+  return finish_nmea(body);
+}
+
+std::string format_progress(const ProgressReport& r) {
+  return finish_nmea("PNSKPRG," + std::string(r.state) + "," + std::to_string(r.position) + "," +
+                     std::to_string(r.positions) + "," + fixed(std::max(0.0, r.seconds_left), 0));
+}
+
+}  // namespace nf::dsp::protocol

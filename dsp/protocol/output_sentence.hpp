@@ -1,0 +1,36 @@
+#pragma once
+// Sentences the instrument sends on its output port (DESIGN.md "Serial protocols", docs/protocols.md):
+//   $HEHDT,<heading deg>,T*hh            standard true heading; the heading field is empty when
+//                                        there is no valid heading
+//   $PNSKHDG,<heading deg>,<1-sigma deg>,<state>,<fault code>*hh
+//                                        the project's sentence: the heading always with its 1-sigma,
+//                                        the workflow state and a fault code (0 none)
+//   $PNSKPRG,<state>,<position>,<positions>,<seconds left>*hh
+//                                        progress while seeking, once per second
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace nf::dsp::protocol {
+
+struct HeadingReport {
+  std::optional<double> heading_rad;  // absent: no valid heading (then the sigma is absent too)
+  std::optional<double> sigma_rad;
+  std::string_view state;             // workflow state name, upper case, e.g. "DONE", "FAULT"
+  int fault_code = 0;
+};
+
+std::string format_hehdt(std::optional<double> heading_rad);
+// A heading without its sigma is sent as no heading: never a heading without its validity.
+std::string format_heading_report(const HeadingReport& report);
+
+struct ProgressReport {
+  std::string_view state;  // e.g. "DWELL", "TURN", "COARSE"
+  int position = 0;        // 1-based, 0 before the first
+  int positions = 0;
+  double seconds_left = 0.0;
+};
+std::string format_progress(const ProgressReport& report);
+
+}  // namespace nf::dsp::protocol
