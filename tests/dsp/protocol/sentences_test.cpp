@@ -49,6 +49,16 @@ TEST(Nmea, RefusesEachKindOfDamageByName) {
   EXPECT_EQ(field_of(finish_nmea("G,1")), "address");
 }
 
+TEST(Nmea, EightyTwoCharactersIncludingTheLineEnd) {
+  const std::string body80 = "GPTXT," + std::string(70, 'A');  // "$" + 76 + "*hh" = 80, + CR LF = 82
+  EXPECT_TRUE(split_nmea(finish_nmea(body80)));
+  const std::string no_crlf = finish_nmea(body80).substr(0, 80);
+  EXPECT_TRUE(split_nmea(no_crlf));  // found by the fuzzer: the limit holds with or without CR LF
+  const std::string body81 = body80 + "A";
+  EXPECT_EQ(split_nmea(finish_nmea(body81)).error().field, "length");
+  EXPECT_EQ(split_nmea(finish_nmea(body81).substr(0, 81)).error().field, "length");
+}
+
 TEST(Nmea, LowerCaseChecksumDigitsAreAccepted) {
   EXPECT_TRUE(split_nmea("$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6a"));
 }
