@@ -1,3 +1,6 @@
-# Tests of the bit-accurate reference models (refmodel/).
+# Tests of refmodel/: the encoder model against double precision and against independent
+# statements of its behaviour; the serial models (checksums, profiles).
+nf_add_gtest(test_refmodel_encoder SOURCES encoder_accuracy_test.cpp encoder_model_test.cpp
+             LIBS nf::refmodel)
 nf_add_gtest(test_refmodel_serial SOURCES checksum_test.cpp)
 target_include_directories(test_refmodel_serial PRIVATE ${PROJECT_SOURCE_DIR})
