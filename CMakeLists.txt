@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(refmodel)
 add_subdirectory(hls)
 add_subdirectory(dsp)
 add_subdirectory(sim)
