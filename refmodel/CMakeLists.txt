@@ -2,6 +2,10 @@
 # HLS kernels must match bit for bit. C++ standard library only.
 add_library(nf_refmodel STATIC
   encoder/encoder_interp.cpp
+  serial/fifo.cpp
+  serial/frame_asm.cpp
+  serial/uart_rx.cpp
+  serial/uart_tx.cpp
 )
 add_library(nf::refmodel ALIAS nf_refmodel)
 target_include_directories(nf_refmodel PUBLIC ${PROJECT_SOURCE_DIR})

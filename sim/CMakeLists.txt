@@ -15,6 +15,7 @@ add_library(nf_sim STATIC
   sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp
+  uart_line.cpp
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})

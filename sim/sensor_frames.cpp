@@ -23,10 +23,8 @@ void put_be(std::uint8_t* p, std::uint32_t v, int bytes) {
 
 template <std::size_t N>
 void seal(std::array<std::uint8_t, N>& f, const ref::FrameProfile& p) {
-  std::copy(p.sync.begin(), p.sync.begin() + p.sync_len, f.begin());
-  const std::size_t at = p.frame_len - ref::checksum_size(p.checksum);
-  ref::write_checksum(p.checksum, ref::checksum_of(p.checksum, f.data() + p.checksum_from, at - p.checksum_from),
-                      f.data() + at);
+  static_assert(N <= ref::kMaxFrameLen);
+  seal_frame(f.data(), p);
 }
 
 std::uint32_t temp16(double c) { return static_cast<std::uint32_t>(round_saturate(c * 100.0, -32768, 32767)) & 0xFFFFu; }
@@ -58,6 +56,13 @@ std::string finish(const std::string& body) {
 }
 
 }  // namespace
+
+void seal_frame(std::uint8_t* frame, const ref::FrameProfile& p) {
+  std::copy(p.sync.begin(), p.sync.begin() + p.sync_len, frame);
+  const std::size_t at = p.frame_len - ref::checksum_size(p.checksum);
+  ref::write_checksum(p.checksum, ref::checksum_of(p.checksum, frame + p.checksum_from, at - p.checksum_from),
+                      frame + at);
+}
 
 std::array<std::uint8_t, ref::kFogProfile.frame_len> encode_fog_frame(const FogFrameValues& v) {
   std::array<std::uint8_t, ref::kFogProfile.frame_len> f{};

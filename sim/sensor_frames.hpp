@@ -11,6 +11,10 @@
 
 namespace nf::sim {
 
+// Any profile's frame: writes the header and the checksum into frame[0 .. p.frame_len) around the
+// payload already there.
+void seal_frame(std::uint8_t* frame, const ref::FrameProfile& p);
+
 struct FogFrameValues {
   double rate_radps = 0.0;
   double t1_c = 25.0, t2_c = 25.0, t_circuit_c = 30.0;

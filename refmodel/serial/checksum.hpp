@@ -25,33 +25,40 @@ constexpr std::size_t checksum_size(ChecksumKind k) {
   }
 }
 
-// Running checksum state: feed bytes one at a time (the way the hardware sees them).
+// The checksum register of each kind: its value before the first byte, and one byte's update
+// (the way the hardware sees the bytes, one a clock). A kind outside the enum (5..7 in a register)
+// starts at 0 and never changes.
+constexpr std::uint32_t checksum_initial(ChecksumKind k) {
+  return k == ChecksumKind::Crc16Ccitt ? 0xFFFFu : k == ChecksumKind::Crc32Mpeg2 ? 0xFFFFFFFFu : 0u;
+}
+
+constexpr std::uint32_t checksum_update(ChecksumKind k, std::uint32_t state, std::uint8_t b) {
+  switch (k) {
+    case ChecksumKind::Sum256: return (state + b) & 0xFFu;
+    case ChecksumKind::Sum255: return (state + b) % 255u;
+    case ChecksumKind::Xor8: return state ^ b;
+    case ChecksumKind::Crc16Ccitt:
+      state ^= static_cast<std::uint32_t>(b) << 8;
+      for (int i = 0; i < 8; ++i) state = ((state & 0x8000u) ? (state << 1) ^ 0x1021u : state << 1) & 0xFFFFu;
+      return state;
+    case ChecksumKind::Crc32Mpeg2:
+      state ^= static_cast<std::uint32_t>(b) << 24;
+      for (int i = 0; i < 8; ++i) state = (state & 0x80000000u) ? (state << 1) ^ 0x04C11DB7u : state << 1;
+      return state;
+  }
+  return state;
+}
+
+// Running checksum state: feed bytes one at a time.
 class Checksum {
  public:
-  explicit constexpr Checksum(ChecksumKind kind) : kind_(kind), state_(initial(kind)) {}
+  explicit constexpr Checksum(ChecksumKind kind) : kind_(kind), state_(checksum_initial(kind)) {}
 
-  constexpr void add(std::uint8_t b) {
-    switch (kind_) {
-      case ChecksumKind::Sum256: state_ = (state_ + b) & 0xFFu; break;
-      case ChecksumKind::Sum255: state_ = (state_ + b) % 255u; break;
-      case ChecksumKind::Xor8: state_ ^= b; break;
-      case ChecksumKind::Crc16Ccitt:
-        state_ ^= static_cast<std::uint32_t>(b) << 8;
-        for (int i = 0; i < 8; ++i) state_ = ((state_ & 0x8000u) ? (state_ << 1) ^ 0x1021u : state_ << 1) & 0xFFFFu;
-        break;
-      case ChecksumKind::Crc32Mpeg2:
-        state_ ^= static_cast<std::uint32_t>(b) << 24;
-        for (int i = 0; i < 8; ++i) state_ = (state_ & 0x80000000u) ? (state_ << 1) ^ 0x04C11DB7u : state_ << 1;
-        break;
-    }
-  }
+  constexpr void add(std::uint8_t b) { state_ = checksum_update(kind_, state_, b); }
   constexpr std::uint32_t value() const { return state_; }
   constexpr ChecksumKind kind() const { return kind_; }
 
  private:
-  static constexpr std::uint32_t initial(ChecksumKind k) {
-    return k == ChecksumKind::Crc16Ccitt ? 0xFFFFu : k == ChecksumKind::Crc32Mpeg2 ? 0xFFFFFFFFu : 0u;
-  }
   ChecksumKind kind_;
   std::uint32_t state_;
 };

@@ -2,5 +2,6 @@
 # statements of its behaviour; the serial models (checksums, profiles).
 nf_add_gtest(test_refmodel_encoder SOURCES encoder_accuracy_test.cpp encoder_model_test.cpp
              LIBS nf::refmodel)
-nf_add_gtest(test_refmodel_serial SOURCES checksum_test.cpp)
-target_include_directories(test_refmodel_serial PRIVATE ${PROJECT_SOURCE_DIR})
+nf_add_gtest(test_refmodel_serial
+             SOURCES checksum_test.cpp uart_rx_test.cpp fifo_test.cpp frame_asm_test.cpp uart_tx_test.cpp
+             LIBS nf::refmodel nf::sim)

@@ -1,0 +1,45 @@
+#pragma once
+// The baud generator of the UART receiver and transmitter (rtl/serial/nf_baud_gen.sv): a 24-bit
+// phase accumulator that adds cfg_baud_inc_i every clock; its carry out is the 16x oversampling
+// tick. The tick rate is f_clk * inc / 2^24, so the bit rate is f_clk * inc / 2^28: at 100 MHz every
+// standard rate from 9600 to 2 Mbaud is within 1e-5 of nominal (baud_increment() below).
+
+#include <cmath>
+#include <cstdint>
+
+namespace nf::ref::serial {
+
+inline constexpr int kBaudAccBits = 24;
+inline constexpr std::uint32_t kBaudAccMask = (1u << kBaudAccBits) - 1;
+inline constexpr int kOversample = 16;  // ticks per bit
+
+class BaudGen {
+ public:
+  void reset() { acc_ = 0; }
+
+  // The tick of this clock: the carry out of acc + inc (combinational on the register before the
+  // edge, as in the RTL).
+  bool tick(std::uint32_t inc) const { return ((acc_ + (inc & kBaudAccMask)) >> kBaudAccBits) != 0; }
+
+  // One clock edge. `clear` (the transmitter while idle) sets the accumulator to 0.
+  void edge(std::uint32_t inc, bool clear) { acc_ = clear ? 0 : (acc_ + (inc & kBaudAccMask)) & kBaudAccMask; }
+
+  std::uint32_t acc() const { return acc_; }
+
+ private:
+  std::uint32_t acc_ = 0;
+};
+
+// The increment for `baud` at clock `clock_hz`: round(16 * baud / f_clk * 2^24). 0 when the rate
+// is out of range (more than one tick per clock).
+inline std::uint32_t baud_increment(double baud, double clock_hz) {
+  const double inc = std::round(kOversample * baud / clock_hz * static_cast<double>(1u << kBaudAccBits));
+  return inc >= 1.0 && inc <= static_cast<double>(kBaudAccMask) ? static_cast<std::uint32_t>(inc) : 0u;
+}
+
+// The bit rate an increment gives at clock `clock_hz`.
+inline double baud_of_increment(std::uint32_t inc, double clock_hz) {
+  return clock_hz * static_cast<double>(inc) / static_cast<double>(1u << kBaudAccBits) / kOversample;
+}
+
+}  // namespace nf::ref::serial
