@@ -8,3 +8,4 @@ target_link_libraries(nf_dsp_math INTERFACE Eigen3::Eigen)
 
 add_subdirectory(northfinding)
 add_subdirectory(protocol)
+add_subdirectory(control)

@@ -15,3 +15,7 @@ target_compile_definitions(test_dsp_northfinding PRIVATE
 nf_add_gtest(test_dsp_protocol
   SOURCES protocol/binary_frames_test.cpp protocol/sentences_test.cpp
   LIBS nf::dsp_protocol nf::sim)
+
+# Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel).
+nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/encoder_calibration_test.cpp
+             LIBS nf::dsp_control nf::sim nf::refmodel)
