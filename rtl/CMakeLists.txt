@@ -2,3 +2,4 @@
 # once with nf_rtl_block() (cmake/NfRtl.cmake): Verilated model, lint, Icarus and Yosys checks, and
 # its entry in the `resources` report.
 add_subdirectory(encoder)
+add_subdirectory(serial)

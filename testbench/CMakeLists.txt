@@ -2,3 +2,4 @@
 # base in common/.
 add_subdirectory(common)
 add_subdirectory(encoder)
+add_subdirectory(serial)

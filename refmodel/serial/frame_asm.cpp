@@ -75,7 +75,7 @@ const FrameAsmOutput& FrameAsm::tick(const FrameAsmInput& in, const FrameAsmConf
       fail(k_, p);  // bytes dropped before this one: restart the scan here
     } else if (b.err) {
       fail(k_ + 1, p + 1);  // no frame can hold this byte
-    } else if (k_ < sync_len && b.data != ((cfg.sync >> (8 * k_)) & 0xFFu)) {
+    } else if (k_ < sync_len && b.data != (k_ < 4 ? (cfg.sync >> (8 * k_)) & 0xFFu : 0u)) {
       fail(1, s_ + 1);  // not a header here
     } else {
       const std::uint32_t cs_in = k_ == 0 ? checksum_initial(kind) : cs_;

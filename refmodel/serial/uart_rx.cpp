@@ -79,7 +79,7 @@ const UartRxOutput& UartRx::tick(bool rxd, std::uint32_t time, const UartConfig&
               out.parity_err = pe && parity_acc_ != parity_odd(cfg.parity);
               out.brk = !any_high;
               out.noise = noise;
-              state = out.brk ? State::WaitHigh : State::Idle;
+              state = value ? State::Idle : State::WaitHigh;
             }
           }
         }

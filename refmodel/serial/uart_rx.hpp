@@ -22,8 +22,10 @@
 //     sender that is a few percent fast, or sends the next start bit right after one stop bit, loses
 //     nothing; the bit counters start from zero at every start bit.
 //   - Break: every data bit, the parity bit and the stop bit(s) low. Flagged as break and framing
-//     error (data 0). After a break the receiver waits for a high sample before it hunts again
-//     (after a framing error that is not a break it hunts at once, like after a good character).
+//     error (data 0).
+//   - After a character whose last stop bit is low (a break, or a framing error) the receiver waits
+//     for a high sample before it hunts again: hunting at once would take the rest of the low stop
+//     bit for a start bit (with a slow sender, a valid one) and deliver a byte that was never sent.
 // Outputs: m_valid_o is a one-clock strobe. m_data_o, m_time_o and the flags are registers; they
 // are valid with the strobe and hold their values until the next character changes them (m_data_o
 // shifts while a character comes in).

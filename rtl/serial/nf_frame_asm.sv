@@ -1,0 +1,295 @@
+`default_nettype none
+// Frame assembler: finds a port's binary frames in the received bytes by a profile held in
+// registers (sync bytes, sync_len 1..4, frame_len up to 64, checksum kind, checksum_from), checks
+// the checksum and sends the good frames on as a byte stream (m_valid_o for frame_len consecutive
+// clocks, m_first_o / m_last_o, m_time_o = the start-bit time of the frame's first byte; no
+// back-pressure). A 64-byte ring buffer holds the candidate frame, so on a bad checksum the scan
+// restarts at the byte after the false header and a good frame inside the false one is found.
+// Counters: good frames, checksum errors, bytes skipped while hunting, overruns (bytes with the
+// FIFO's gap bit), line errors (bytes with a framing, parity or break flag).
+// The specification is the model nf::ref::serial::FrameAsm (refmodel/serial/frame_asm.hpp); the
+// checksums are those of refmodel/serial/checksum.hpp (cfg_checksum_i is its ChecksumKind).
+module nf_frame_asm #(
+  parameter int TimeWidth  = 32,
+  parameter int CountWidth = 32
+) (
+  input  logic                  clk_i,
+  input  logic                  rst_ni,
+  // Bytes in (from the receive FIFO).
+  input  logic                  s_valid_i,
+  output logic                  s_ready_o,
+  input  logic [7:0]            s_data_i,
+  input  logic [TimeWidth-1:0]  s_time_i,
+  input  logic                  s_err_i,
+  input  logic                  s_gap_i,
+  // The profile.
+  input  logic [31:0]           cfg_sync_i,        // sync byte i in bits 8i+7..8i
+  input  logic [2:0]            cfg_sync_len_i,
+  input  logic [6:0]            cfg_frame_len_i,
+  input  logic [2:0]            cfg_checksum_i,
+  input  logic [5:0]            cfg_checksum_from_i,
+  // Good frames out.
+  output logic                  m_valid_o,
+  output logic [7:0]            m_data_o,
+  output logic                  m_first_o,
+  output logic                  m_last_o,
+  output logic [TimeWidth-1:0]  m_time_o,
+  // Counters (wrapping).
+  output logic [CountWidth-1:0] cnt_good_o,
+  output logic [CountWidth-1:0] cnt_checksum_o,
+  output logic [CountWidth-1:0] cnt_skipped_o,
+  output logic [CountWidth-1:0] cnt_overrun_o,
+  output logic [CountWidth-1:0] cnt_line_err_o
+);
+
+  localparam int EntryWidth = TimeWidth + 10;  // {gap, err, time, data}
+
+  // ---- Checksums, one byte a clock (refmodel/serial/checksum.hpp) ------------------------------
+
+  function automatic logic [31:0] checksum_initial(logic [2:0] kind);
+    logic [31:0] v;
+    case (kind)
+      3'd3:    v = 32'h0000_FFFF;
+      3'd4:    v = 32'hFFFF_FFFF;
+      default: v = 32'd0;
+    endcase
+    checksum_initial = v;
+  endfunction
+
+  function automatic logic [31:0] checksum_update(logic [2:0] kind, logic [31:0] state, logic [7:0] b);
+    logic [31:0] v;
+    logic [8:0]  sum;
+    logic [7:0]  sub;
+    logic [15:0] c16;
+    logic [31:0] c32;
+    sum = {1'b0, state[7:0]} + {1'b0, b};
+    sub = sum[7:0] + 8'd1;  // sum - 255 when sum >= 255
+    c16 = state[15:0] ^ {b, 8'd0};
+    c32 = state ^ {b, 24'd0};
+    for (int i = 0; i < 8; i++) begin
+      c16 = c16[15] ? ((c16 << 1) ^ 16'h1021) : (c16 << 1);
+      c32 = c32[31] ? ((c32 << 1) ^ 32'h04C1_1DB7) : (c32 << 1);
+    end
+    case (kind)
+      3'd0:    v = {24'd0, sum[7:0]};                                  // sum mod 256
+      3'd1:    v = {24'd0, (sum >= 9'd255) ? sub[7:0] : sum[7:0]};       // sum mod 255
+      3'd2:    v = {state[31:8], state[7:0] ^ b};                      // XOR
+      3'd3:    v = {16'd0, c16};                                       // CRC-16/CCITT-FALSE
+      3'd4:    v = c32;                                                // CRC-32/MPEG-2
+      default: v = state;
+    endcase
+    checksum_update = v;
+  endfunction
+
+  // ---- State -------------------------------------------------------------------------------------
+
+  typedef enum logic {
+    StScan = 1'b0,
+    StEmit = 1'b1
+  } state_e;
+
+  state_e                state_q, state_d;
+  logic [6:0]            wr_q, wr_d;   // write pointer (7 bits: full vs empty)
+  logic [6:0]            s_q, s_d;     // candidate frame start
+  logic [5:0]            k_q, k_d;     // offset in the candidate (or the frame being sent)
+  logic [31:0]           cs_q, cs_d;
+  logic                  cs_ok_q, cs_ok_d;
+  logic [TimeWidth-1:0]  ftime_q, ftime_d;
+  logic                  valid_q, valid_d, first_q, first_d, last_q, last_d;
+  logic [7:0]            data_q, data_d;
+  logic [TimeWidth-1:0]  time_q, time_d;
+  logic [CountWidth-1:0] good_q, good_d, cks_q, cks_d, skip_q, skip_d, ovr_q, ovr_d, lerr_q, lerr_d;
+
+  // The ring buffer: a memory without reset (distributed RAM, asynchronous read). Its process is
+  // the one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p). The scanner
+  // reads only entries written since reset.
+  logic [EntryWidth-1:0] ring_q [64];
+  logic                  take;
+  logic [EntryWidth-1:0] wr_entry, rd_entry;
+
+  always_ff @(posedge clk_i) begin
+    if (take) ring_q[wr_q[5:0]] <= wr_entry;
+  end
+
+  // ---- Decoded profile and the byte under the scanner (outside the process: Icarus does not take
+  // part-selects into an always_comb's sensitivity) -------------------------------------------------
+
+  logic [6:0]           p, held, last_k, cs_start, cs_size;
+  logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, cs_match;
+  logic [7:0]           b_data, sync_byte, cs_top;
+  logic [TimeWidth-1:0] b_time;
+  logic [31:0]          cs_in, cs_added, cs_shifted;
+  logic [CountWidth-1:0] k_count;
+
+  assign take     = s_valid_i && s_ready_o;
+  assign wr_entry = {s_gap_i, s_err_i, s_time_i, s_data_i};
+  assign p        = s_q + {1'b0, k_q};
+  assign rd_entry = ring_q[p[5:0]];
+  assign b_data   = rd_entry[7:0];
+  assign b_time   = rd_entry[8 +: TimeWidth];
+  assign b_err    = rd_entry[TimeWidth + 8];
+  assign b_gap    = rd_entry[TimeWidth + 9];
+  assign held     = wr_q - s_q;
+  assign avail    = (p != wr_q);
+
+  assign cs_size  = (cfg_checksum_i == 3'd3) ? 7'd2 : (cfg_checksum_i == 3'd4) ? 7'd4 : 7'd1;
+  assign last_k   = cfg_frame_len_i - 7'd1;
+  assign cs_start = cfg_frame_len_i - cs_size;
+  assign sync_byte = (k_q >= 6'd4)    ? 8'd0 :
+                     (k_q[1:0] == 2'd0) ? cfg_sync_i[7:0] :
+                     (k_q[1:0] == 2'd1) ? cfg_sync_i[15:8] :
+                     (k_q[1:0] == 2'd2) ? cfg_sync_i[23:16] : cfg_sync_i[31:24];
+  assign sync_mismatch = (k_q < {3'd0, cfg_sync_len_i}) && (b_data != sync_byte);
+  assign at_cs    = ({1'b0, k_q} >= cs_start);
+  assign in_sum   = (k_q >= cfg_checksum_from_i);
+  assign cs_in    = (k_q == 6'd0) ? checksum_initial(cfg_checksum_i) : cs_q;
+  assign cs_top   = (cs_size == 7'd4) ? cs_in[31:24] : (cs_size == 7'd2) ? cs_in[15:8] : cs_in[7:0];
+  assign cs_match = (b_data == cs_top);
+  assign cs_added = checksum_update(cfg_checksum_i, cs_in, b_data);
+  assign cs_shifted = {cs_in[23:0], 8'd0};
+  assign k_count  = CountWidth'(k_q);
+
+  always_comb begin
+    state_d = state_q;
+    wr_d    = wr_q;
+    s_d     = s_q;
+    k_d     = k_q;
+    cs_d    = cs_q;
+    cs_ok_d = cs_ok_q;
+    ftime_d = ftime_q;
+    valid_d = 1'b0;
+    first_d = first_q;
+    last_d  = last_q;
+    data_d  = data_q;
+    time_d  = time_q;
+    good_d  = good_q;
+    cks_d   = cks_q;
+    skip_d  = skip_q;
+    ovr_d   = ovr_q;
+    lerr_d  = lerr_q;
+
+`ifdef __ICARUS__
+    case (state_q)
+`else
+    unique case (state_q)  // Icarus 11 ignores `unique` with a "sorry"; it is for Verilator and synthesis
+`endif
+      StEmit: begin
+        valid_d = 1'b1;
+        data_d  = b_data;
+        first_d = (k_q == 6'd0);
+        last_d  = ({1'b0, k_q} == last_k);
+        time_d  = ftime_q;
+        if ({1'b0, k_q} == last_k) begin
+          state_d = StScan;
+          s_d     = s_q + cfg_frame_len_i;
+          k_d     = 6'd0;
+          good_d  = good_q + 1'b1;
+        end else begin
+          k_d = k_q + 6'd1;
+        end
+      end
+      StScan: begin
+        if (avail) begin
+          if (b_gap && (k_q != 6'd0)) begin
+            skip_d = skip_q + k_count;        // bytes dropped before this one: restart here
+            s_d    = p;
+            k_d    = 6'd0;
+          end else if (b_err) begin
+            skip_d = skip_q + k_count + 1'b1; // no frame can hold this byte
+            s_d    = p + 7'd1;
+            k_d    = 6'd0;
+          end else if (sync_mismatch) begin
+            skip_d = skip_q + 1'b1;           // not a header here
+            s_d    = s_q + 7'd1;
+            k_d    = 6'd0;
+          end else begin
+            if (k_q == 6'd0) ftime_d = b_time;
+            if (at_cs) begin
+              cs_ok_d = ((({1'b0, k_q} == cs_start) || cs_ok_q) && cs_match);
+              cs_d    = cs_shifted;
+            end else if (in_sum) begin
+              cs_d = cs_added;
+            end else begin
+              cs_d = cs_in;
+            end
+            if ({1'b0, k_q} == last_k) begin
+              if (cs_ok_d) begin
+                state_d = StEmit;
+                k_d     = 6'd0;
+              end else begin
+                cks_d  = cks_q + 1'b1;
+                skip_d = skip_q + 1'b1;
+                s_d    = s_q + 7'd1;
+                k_d    = 6'd0;
+              end
+            end else begin
+              k_d = k_q + 6'd1;
+            end
+          end
+        end
+      end
+      default: state_d = StScan;
+    endcase
+
+    // The input side: a byte is taken unless the ring is full.
+    if (take) begin
+      wr_d = wr_q + 7'd1;
+      if (s_gap_i) ovr_d = ovr_q + 1'b1;
+      if (s_err_i) lerr_d = lerr_q + 1'b1;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= StScan;
+      wr_q    <= 7'd0;
+      s_q     <= 7'd0;
+      k_q     <= 6'd0;
+      cs_q    <= 32'd0;
+      cs_ok_q <= 1'b0;
+      ftime_q <= '0;
+      valid_q <= 1'b0;
+      first_q <= 1'b0;
+      last_q  <= 1'b0;
+      data_q  <= 8'd0;
+      time_q  <= '0;
+      good_q  <= '0;
+      cks_q   <= '0;
+      skip_q  <= '0;
+      ovr_q   <= '0;
+      lerr_q  <= '0;
+    end else begin
+      state_q <= state_d;
+      wr_q    <= wr_d;
+      s_q     <= s_d;
+      k_q     <= k_d;
+      cs_q    <= cs_d;
+      cs_ok_q <= cs_ok_d;
+      ftime_q <= ftime_d;
+      valid_q <= valid_d;
+      first_q <= first_d;
+      last_q  <= last_d;
+      data_q  <= data_d;
+      time_q  <= time_d;
+      good_q  <= good_d;
+      cks_q   <= cks_d;
+      skip_q  <= skip_d;
+      ovr_q   <= ovr_d;
+      lerr_q  <= lerr_d;
+    end
+  end
+
+  assign s_ready_o      = (held != 7'd64);
+  assign m_valid_o      = valid_q;
+  assign m_data_o       = data_q;
+  assign m_first_o      = first_q;
+  assign m_last_o       = last_q;
+  assign m_time_o       = time_q;
+  assign cnt_good_o     = good_q;
+  assign cnt_checksum_o = cks_q;
+  assign cnt_skipped_o  = skip_q;
+  assign cnt_overrun_o  = ovr_q;
+  assign cnt_line_err_o = lerr_q;
+
+endmodule
+`default_nettype wire
