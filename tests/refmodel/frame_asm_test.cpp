@@ -1,6 +1,6 @@
 // The frame assembler model against an independent statement of what it must find: a left-to-right
-// scan over the whole byte sequence (the oracle below), which knows nothing of clocks, the ring
-// buffer or back-pressure. Every profile shape (1 to 4 sync bytes, every checksum kind, frames up to
+// scan over the whole byte sequence (refmodel/serial/frame_scan.hpp), which knows nothing of
+// clocks, the ring buffer or back-pressure; the scan itself against frames built by sim/. Every profile shape (1 to 4 sync bytes, every checksum kind, frames up to
 // 64 bytes), false headers, corrupted frames, bytes with line errors and overrun gaps.
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "refmodel/serial/checksum.hpp"
 #include "refmodel/serial/frame_asm.hpp"
 #include "refmodel/serial/frame_profile.hpp"
+#include "refmodel/serial/frame_scan.hpp"
 #include "sim/sensor_frames.hpp"
 
 namespace nf::ref::serial {
@@ -29,41 +30,10 @@ struct Result {
   std::size_t held = 0;             // bytes from the last candidate start on
 };
 
-// The oracle: candidate starts from left to right, as the profile says.
+// The yardstick: refmodel/serial/frame_scan.hpp.
 Result oracle(const std::vector<Byte>& in, const FrameProfile& p) {
-  Result r;
-  const std::size_t n = in.size(), len = p.frame_len, cs = checksum_size(p.checksum);
-  std::size_t i = 0;
-  while (i < n) {
-    std::size_t next = i;
-    bool decided = false;
-    for (std::size_t k = 0; k < len; ++k) {
-      const std::size_t j = i + k;
-      if (j >= n) break;  // not all here yet
-      if (in[j].gap && k > 0) { r.skipped += static_cast<std::uint32_t>(k); next = j; decided = true; break; }
-      if (in[j].err) { r.skipped += static_cast<std::uint32_t>(k + 1); next = j + 1; decided = true; break; }
-      if (k < p.sync_len && in[j].data != p.sync[k]) { r.skipped += 1; next = i + 1; decided = true; break; }
-      if (k == len - 1) {
-        std::vector<std::uint8_t> d;
-        for (std::size_t m = 0; m < len; ++m) d.push_back(in[i + m].data);
-        const auto want = checksum_of(p.checksum, d.data() + p.checksum_from, len - cs - p.checksum_from);
-        if (read_checksum(p.checksum, d.data() + len - cs) == want) {
-          r.frames.push_back(i);
-          ++r.good;
-          next = i + len;
-        } else {
-          ++r.checksum_errors;
-          ++r.skipped;
-          next = i + 1;
-        }
-        decided = true;
-      }
-    }
-    if (!decided) break;
-    i = next;
-  }
-  r.held = n - i;
-  return r;
+  const ScanResult s = scan_frames(in, p);
+  return Result{s.frames, static_cast<std::uint32_t>(s.frames.size()), s.checksum_errors, s.skipped, s.held};
 }
 
 struct ModelRun {

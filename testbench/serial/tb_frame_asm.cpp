@@ -1,0 +1,220 @@
+// Verilator testbench of nf_frame_asm: the RTL against the cycle model nf::ref::serial::FrameAsm,
+// every output on every clock cycle, fed byte by byte at full speed (a byte offered every clock,
+// so re-scans fill the ring and stall the input) down to sparse; and at the end of each segment
+// the frames and counters against refmodel/serial/frame_scan.hpp over the bytes offered.
+// Profiles: the FOG's, the inclinometer's, and test profiles of every checksum kind, 1 to 4 sync
+// bytes, repeated header bytes and the longest frame (64 bytes). Streams: good frames, corrupted
+// frames, false headers with a good frame inside their extent, junk, bytes with line errors, bytes
+// with the gap bit. --samples N bytes (default 10^6).
+//
+//   tb_frame_asm [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
+
+#include <Vnf_frame_asm.h>
+
+#include <cstdint>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "refmodel/serial/frame_asm.hpp"
+#include "refmodel/serial/frame_profile.hpp"
+#include "refmodel/serial/frame_scan.hpp"
+#include "sim/sensor_frames.hpp"
+#include "testbench/common/options.hpp"
+#include "testbench/common/rng.hpp"
+#include "testbench/common/scoreboard.hpp"
+#include "testbench/common/testbench.hpp"
+
+namespace {
+
+using nf::ref::ChecksumKind;
+using nf::ref::FrameProfile;
+using nf::ref::serial::FrameAsm;
+using nf::ref::serial::FrameAsmConfig;
+using nf::ref::serial::FrameAsmInput;
+using nf::ref::serial::FrameAsmOutput;
+
+constexpr FrameProfile kCrc16Profile{"crc16", {0xA5, 0x5A, 0xC3, 0}, 3, 24, ChecksumKind::Crc16Ccitt, 3, 921600};
+constexpr FrameProfile kCrc32Profile{"crc32", {0x7E, 0x81, 0x7E, 0x42}, 4, 64, ChecksumKind::Crc32Mpeg2, 0, 921600};
+constexpr FrameProfile kSum256Profile{"sum256", {0x24, 0, 0, 0}, 1, 8, ChecksumKind::Sum256, 1, 921600};
+constexpr FrameProfile kRepeatProfile{"repeat", {0xAA, 0xAA, 0xAB, 0}, 3, 10, ChecksumKind::Xor8, 0, 921600};
+constexpr FrameProfile kShortProfile{"short", {0x81, 0, 0, 0}, 1, 2, ChecksumKind::Sum255, 0, 921600};
+const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kCrc16Profile,
+                                         &kCrc32Profile, &kSum256Profile, &kRepeatProfile, &kShortProfile};
+
+struct InByte {
+  std::uint8_t data = 0;
+  bool err = false, gap = false;
+  std::uint32_t time = 0;
+};
+
+class AsmBench {
+ public:
+  AsmBench(const nf::tb::Options& opt, int argc, char** argv)
+      : tb_(opt, argc, argv), sb_("nf_frame_asm", opt.inject_mismatch), rng_(opt.seed) {
+    for (const char* p : {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall",
+                          "crc16", "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4",
+                          "frame_len_64", "truth_segment"}) {
+      sb_.declare(p);
+    }
+  }
+
+  void start(const FrameProfile& p) {
+    tb_.reset();
+    model_.reset();
+    cfg_ = FrameAsmConfig::from(p);
+    profile_ = &p;
+    frames_.clear();
+    const char* kinds[] = {"sum256", "sum255", "xor", "crc16", "crc32"};
+    sb_.cover(kinds[static_cast<int>(p.checksum)]);
+    sb_.cover("sync" + std::to_string(p.sync_len));
+    sb_.cover("frame_len_64", p.frame_len == 64);
+  }
+
+  void cycle(const FrameAsmInput& in) {
+    auto& d = tb_.dut();
+    d.s_valid_i = in.valid;
+    d.s_data_i = in.data;
+    d.s_time_i = in.time;
+    d.s_err_i = in.err;
+    d.s_gap_i = in.gap;
+    d.cfg_sync_i = cfg_.sync;
+    d.cfg_sync_len_i = cfg_.sync_len;
+    d.cfg_frame_len_i = cfg_.frame_len;
+    d.cfg_checksum_i = cfg_.checksum;
+    d.cfg_checksum_from_i = cfg_.checksum_from;
+    const FrameAsmOutput before = model_.output();
+    const std::uint64_t cyc = tb_.cycle();
+    tb_.tick();
+    const FrameAsmOutput& o = model_.tick(in, cfg_);
+    sb_.check(cyc, frames_total_, [&] { return describe(in); },
+              {{"s_ready_o", d.s_ready_o, o.ready},
+               {"m_valid_o", d.m_valid_o, o.valid},
+               {"m_data_o", d.m_data_o, o.data},
+               {"m_first_o", d.m_first_o, o.first},
+               {"m_last_o", d.m_last_o, o.last},
+               {"m_time_o", d.m_time_o, o.time},
+               {"cnt_good_o", d.cnt_good_o, o.good},
+               {"cnt_checksum_o", d.cnt_checksum_o, o.checksum_errors},
+               {"cnt_skipped_o", d.cnt_skipped_o, o.skipped},
+               {"cnt_overrun_o", d.cnt_overrun_o, o.overruns},
+               {"cnt_line_err_o", d.cnt_line_err_o, o.line_errors}});
+    if (in.valid && !before.ready) sb_.cover("ring_full_stall");
+    if (o.checksum_errors != before.checksum_errors) {
+      sb_.cover("checksum_error");
+      rescan_pending_ = true;
+    }
+    sb_.cover("line_error", o.line_errors != before.line_errors);
+    sb_.cover("gap", o.overruns != before.overruns);
+    if (o.valid && o.last) {
+      sb_.cover("good_frame");
+      sb_.cover("rescan_finds_frame", rescan_pending_ && model_.held() < profile_->frame_len);
+      rescan_pending_ = false;
+      ++frames_total_;
+    }
+    if (o.valid && o.first) frames_.push_back(o.time);
+  }
+
+  // Offers the bytes with probability `busy` per clock; then checks against frame_scan.
+  void run(const std::vector<InByte>& bytes, double busy) {
+    std::size_t next = 0;
+    while (next < bytes.size()) {
+      FrameAsmInput in;
+      if (rng_.chance(busy)) {
+        const auto& b = bytes[next];
+        in = FrameAsmInput{true, b.data, b.time, b.err, b.gap};
+      }
+      const bool ready = model_.output().ready;
+      cycle(in);
+      if (in.valid && ready) ++next;
+    }
+    for (int i = 0; i < 3 * 64 + 10; ++i) cycle(FrameAsmInput{});
+    const auto scan = nf::ref::serial::scan_frames(bytes, *profile_);
+    const auto& o = model_.output();
+    std::int64_t time_ok = frames_.size() == scan.frames.size();
+    for (std::size_t i = 0; time_ok && i < frames_.size(); ++i) time_ok = frames_[i] == bytes[scan.frames[i]].time;
+    sb_.check(tb_.cycle(), 0, [&] { return std::string("segment on ") + profile_->name + ": model vs frame_scan"; },
+              {{"truth.good", o.good, static_cast<std::int64_t>(scan.frames.size())},
+               {"truth.checksum_errors", o.checksum_errors, scan.checksum_errors},
+               {"truth.skipped", o.skipped, scan.skipped},
+               {"truth.held", model_.held(), static_cast<std::int64_t>(scan.held)},
+               {"truth.frame_times", time_ok, 1}});
+    sb_.cover("truth_segment");
+    bytes_ += bytes.size();
+  }
+
+  nf::tb::Rng& rng() { return rng_; }
+  std::uint64_t bytes() const { return bytes_; }
+  int finish() {
+    std::cout << "tb_frame_asm: " << tb_.cycle() << " cycles, " << bytes_ << " bytes in, " << frames_total_
+              << " frames out, " << static_cast<std::uint64_t>(tb_.cycles_per_second()) << " cycles/s\n";
+    return sb_.verdict(std::cout);
+  }
+
+ private:
+  std::string describe(const FrameAsmInput& in) const {
+    std::ostringstream os;
+    os << "s_valid_i " << in.valid << " s_data_i " << int(in.data) << " s_err_i " << in.err << " s_gap_i " << in.gap
+       << " s_time_i " << in.time << " | profile " << profile_->name;
+    return os.str();
+  }
+
+  nf::tb::Testbench<Vnf_frame_asm> tb_;
+  nf::tb::Scoreboard sb_;
+  nf::tb::Rng rng_;
+  FrameAsm model_;
+  FrameAsmConfig cfg_;
+  const FrameProfile* profile_ = &nf::ref::kFogProfile;
+  std::vector<std::uint32_t> frames_;
+  std::uint64_t frames_total_ = 0, bytes_ = 0;
+  bool rescan_pending_ = false;
+};
+
+std::vector<InByte> stream(const FrameProfile& p, std::size_t frames, nf::tb::Rng& rng) {
+  std::vector<InByte> s;
+  std::uint32_t t = static_cast<std::uint32_t>(rng.next());
+  auto push = [&](std::uint8_t d) { s.push_back(InByte{d, false, false, t += static_cast<std::uint32_t>(rng.range(1, 90))}); };
+  const double p_corrupt = rng.uniform() * 0.3, p_false = rng.uniform() * 0.3, p_junk = rng.uniform() * 0.3;
+  const double p_err = rng.uniform() * 0.1, p_gap = rng.uniform() * 0.1;
+  for (std::size_t f = 0; f < frames; ++f) {
+    std::vector<std::uint8_t> fr(p.frame_len);
+    for (auto& b : fr) b = static_cast<std::uint8_t>(rng.next());
+    nf::sim::seal_frame(fr.data(), p);
+    if (rng.chance(p_corrupt)) fr[static_cast<std::size_t>(rng.range(0, fr.size() - 1))] ^= static_cast<std::uint8_t>(1u << rng.range(0, 7));
+    if (rng.chance(p_false)) {
+      for (std::size_t k = 0; k < p.sync_len; ++k) push(p.sync[k]);
+      for (std::int64_t k = rng.range(0, p.frame_len - 1); k > 0; --k) push(static_cast<std::uint8_t>(rng.next()));
+    }
+    if (rng.chance(p_junk)) {
+      for (std::int64_t k = rng.range(1, 20); k > 0; --k) push(static_cast<std::uint8_t>(rng.next()));
+    }
+    const std::size_t at = s.size();
+    for (auto b : fr) push(b);
+    if (rng.chance(p_err)) s[at + static_cast<std::size_t>(rng.range(0, fr.size() - 1))].err = true;
+    if (rng.chance(p_gap)) s[at + static_cast<std::size_t>(rng.range(0, fr.size() - 1))].gap = true;
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "tb_frame_asm");
+  AsmBench b(opt, argc, argv);
+  const std::uint64_t target = opt.samples != 0 ? opt.samples : 1'000'000;
+  // Every profile at full speed, half speed and sparse first; then random segments.
+  for (const FrameProfile* p : kProfiles) {
+    for (double busy : {1.0, 0.5, 0.05}) {
+      b.start(*p);
+      b.run(stream(*p, 40, b.rng()), busy);
+    }
+  }
+  while (b.bytes() < target) {
+    const FrameProfile* p = kProfiles[b.rng().range(0, std::size(kProfiles) - 1)];
+    b.start(*p);
+    const double busy = b.rng().chance(0.5) ? 1.0 : b.rng().uniform();
+    b.run(stream(*p, static_cast<std::size_t>(b.rng().range(50, 800)), b.rng()), busy);
+  }
+  return b.finish();
+}
