@@ -8,3 +8,7 @@ target_include_directories(nf_hls_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/in
 
 # One folder per kernel.
 add_subdirectory(encoder_interp)
+add_subdirectory(uart_rx)
+add_subdirectory(fifo)
+add_subdirectory(frame_asm)
+add_subdirectory(uart_tx)

@@ -1,0 +1,22 @@
+# Vitis HLS flow of the uart_tx kernel (vendor tool, not run in CI):
+#   cd hls/uart_tx && vitis_hls -f run_hls.tcl
+# csim runs uart_tx_test.cpp against the refmodel (the same test as CTest hls.csim.uart_tx), csynth
+# targets xc7a35t at 10 ns, cosim replays the C test bench on the generated RTL.
+# The repository root is the include root of the kernel and of its test.
+set root [file normalize [file join [file dirname [info script]] .. ..]]
+set cflags "-std=c++17 -I${root} -I${root}/hls/include -DNF_HLS_USE_AP_TYPES"
+
+open_project -reset proj_uart_tx
+set_top uart_tx
+add_files uart_tx.cpp -cflags $cflags
+add_files -tb uart_tx_test.cpp -cflags $cflags
+add_files -tb ${root}/refmodel/serial/uart_tx.cpp -cflags $cflags
+
+open_solution -reset solution1 -flow_target vivado
+set_part xc7a35ticsg324-1L
+create_clock -period 10 -name default
+
+csim_design -argv 20000
+csynth_design
+cosim_design -argv 200
+exit
