@@ -2,23 +2,20 @@
 // nf::ref::serial::Fifo (44-bit words, 16 deep, as nf_serial_port has it), every output (the data
 // where the memory has been written), under write and read probabilities that change in phases
 // (bursts, stalls, overruns, clears). Exit status 0 means the kernel matched.
-// Seed: NF_SEED or 1; clocks: argv[1] or 10^6.
+// Seed: NF_SEED or --seed; clocks: --samples N (default 10^6).
 
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 
 #include "fifo.hpp"
 #include "refmodel/serial/fifo.hpp"
+#include "testbench/common/options.hpp"
 #include "testbench/common/rng.hpp"
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("NF_SEED");
-  const std::uint64_t seed = env != nullptr ? std::strtoull(env, nullptr, 0) : 1;
-  const std::uint64_t clocks = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 1000000;
-  std::printf("hls fifo csim: seed %llu (rerun: NF_SEED=%llu), %llu clocks\n", static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(clocks));
-  nf::tb::Rng rng(seed);
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "hls_csim_fifo");
+  const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 1000000;
+  nf::tb::Rng rng(opt.seed);
   nf::ref::serial::Fifo model(nf::hls::serial::kFifoDepthLog2, nf::hls::serial::kFifoWidth, 16);
   std::uint64_t mismatches = 0, overruns = 0, calls = 0;
   while (calls < clocks) {

@@ -10,13 +10,14 @@ open_project -reset proj_fifo
 set_top fifo
 add_files fifo.cpp -cflags $cflags
 add_files -tb fifo_test.cpp -cflags $cflags
+add_files -tb ${root}/testbench/common/options.cpp -cflags $cflags
 add_files -tb ${root}/refmodel/serial/fifo.cpp -cflags $cflags
 
 open_solution -reset solution1 -flow_target vivado
 set_part xc7a35ticsg324-1L
 create_clock -period 10 -name default
 
-csim_design -argv 1000000
+csim_design -argv "--samples 1000000"
 csynth_design
-cosim_design -argv 20000
+cosim_design -argv "--samples 20000"
 exit

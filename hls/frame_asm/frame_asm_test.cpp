@@ -2,16 +2,16 @@
 // nf::ref::serial::FrameAsm, every output, on byte streams of good, corrupted and false frames,
 // junk, line errors and gaps, for the FOG's and the inclinometer's profiles and test profiles of
 // every checksum kind, offered from every clock to sparse. Exit status 0 means the kernel matched.
-// Seed: NF_SEED or 1; bytes: argv[1] or 300000.
+// Seed: NF_SEED or --seed; bytes: --samples N (default 300000).
 
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include "frame_asm.hpp"
 #include "refmodel/serial/frame_asm.hpp"
 #include "sim/sensor_frames.hpp"
+#include "testbench/common/options.hpp"
 #include "testbench/common/rng.hpp"
 
 namespace {
@@ -25,13 +25,9 @@ const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kIncli
 }  // namespace
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("NF_SEED");
-  const std::uint64_t seed = env != nullptr ? std::strtoull(env, nullptr, 0) : 1;
-  const std::uint64_t target = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 300000;
-  std::printf("hls frame_asm csim: seed %llu (rerun: NF_SEED=%llu), %llu bytes\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(target));
-  nf::tb::Rng rng(seed);
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "hls_csim_frame_asm");
+  const std::uint64_t target = opt.samples != 0 ? opt.samples : 300000;
+  nf::tb::Rng rng(opt.seed);
   nf::ref::serial::FrameAsm model;
   std::uint64_t calls = 0, mismatches = 0, bytes = 0, frames = 0;
   std::uint32_t t = 0;

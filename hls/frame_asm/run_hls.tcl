@@ -10,6 +10,7 @@ open_project -reset proj_frame_asm
 set_top frame_asm
 add_files frame_asm.cpp -cflags $cflags
 add_files -tb frame_asm_test.cpp -cflags $cflags
+add_files -tb ${root}/testbench/common/options.cpp -cflags $cflags
 add_files -tb ${root}/refmodel/serial/frame_asm.cpp -cflags $cflags
 add_files -tb ${root}/sim/sensor_frames.cpp -cflags $cflags
 
@@ -17,7 +18,7 @@ open_solution -reset solution1 -flow_target vivado
 set_part xc7a35ticsg324-1L
 create_clock -period 10 -name default
 
-csim_design -argv 300000
+csim_design -argv "--samples 300000"
 csynth_design
-cosim_design -argv 3000
+cosim_design -argv "--samples 3000"
 exit

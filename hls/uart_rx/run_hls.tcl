@@ -10,6 +10,7 @@ open_project -reset proj_uart_rx
 set_top uart_rx
 add_files uart_rx.cpp -cflags $cflags
 add_files -tb uart_rx_test.cpp -cflags $cflags
+add_files -tb ${root}/testbench/common/options.cpp -cflags $cflags
 add_files -tb ${root}/refmodel/serial/uart_rx.cpp -cflags $cflags
 add_files -tb ${root}/sim/uart_line.cpp -cflags $cflags
 
@@ -17,7 +18,7 @@ open_solution -reset solution1 -flow_target vivado
 set_part xc7a35ticsg324-1L
 create_clock -period 10 -name default
 
-csim_design -argv 30000
+csim_design -argv "--samples 30000"
 csynth_design
-cosim_design -argv 500
+cosim_design -argv "--samples 500"
 exit

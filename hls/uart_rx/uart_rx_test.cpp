@@ -2,25 +2,23 @@
 // nf::ref::serial::UartRx, every output, on line waveforms from sim/uart_line.hpp: every format,
 // rates from 2 Mbaud to 115200 and faster-than-real ratios, +-3 % rate errors, gaps, parity and
 // framing errors, breaks, glitches and bit errors. Exit status 0 means the kernel matched (the Vitis
-// HLS csim convention; run_hls.tcl runs this same file). Seed: NF_SEED or 1; bytes: argv[1] or 30000.
+// HLS csim convention; run_hls.tcl runs this same file). Seed: NF_SEED or --seed; bytes: --samples N
+// (default 30000).
 
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 
 #include "refmodel/serial/baud_gen.hpp"
 #include "refmodel/serial/uart_rx.hpp"
 #include "sim/uart_line.hpp"
+#include "testbench/common/options.hpp"
 #include "testbench/common/rng.hpp"
 #include "uart_rx.hpp"
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("NF_SEED");
-  const std::uint64_t seed = env != nullptr ? std::strtoull(env, nullptr, 0) : 1;
-  const std::uint64_t bytes = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 30000;
-  std::printf("hls uart_rx csim: seed %llu (rerun: NF_SEED=%llu), %llu bytes\n", static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(bytes));
-  nf::tb::Rng rng(seed);
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "hls_csim_uart_rx");
+  const std::uint64_t bytes = opt.samples != 0 ? opt.samples : 30000;
+  nf::tb::Rng rng(opt.seed);
   nf::ref::serial::UartRx model;
   std::uint64_t calls = 0, mismatches = 0, received = 0, sent = 0;
   std::uint32_t time = 0;

@@ -10,13 +10,14 @@ open_project -reset proj_uart_tx
 set_top uart_tx
 add_files uart_tx.cpp -cflags $cflags
 add_files -tb uart_tx_test.cpp -cflags $cflags
+add_files -tb ${root}/testbench/common/options.cpp -cflags $cflags
 add_files -tb ${root}/refmodel/serial/uart_tx.cpp -cflags $cflags
 
 open_solution -reset solution1 -flow_target vivado
 set_part xc7a35ticsg324-1L
 create_clock -period 10 -name default
 
-csim_design -argv 20000
+csim_design -argv "--samples 20000"
 csynth_design
-cosim_design -argv 200
+cosim_design -argv "--samples 200"
 exit

@@ -1,24 +1,21 @@
 // C-simulation test of the uart_tx HLS kernel: every call (one clock) against the refmodel
 // nf::ref::serial::UartTx, every output, for random bytes offered back to back and with gaps in
 // every format and at several rates. Exit status 0 means the kernel matched.
-// Seed: NF_SEED or 1; bytes: argv[1] or 20000.
+// Seed: NF_SEED or --seed; bytes: --samples N (default 20000).
 
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 
 #include "refmodel/serial/baud_gen.hpp"
 #include "refmodel/serial/uart_tx.hpp"
+#include "testbench/common/options.hpp"
 #include "testbench/common/rng.hpp"
 #include "uart_tx.hpp"
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("NF_SEED");
-  const std::uint64_t seed = env != nullptr ? std::strtoull(env, nullptr, 0) : 1;
-  const std::uint64_t target = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 20000;
-  std::printf("hls uart_tx csim: seed %llu (rerun: NF_SEED=%llu), %llu bytes\n", static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(target));
-  nf::tb::Rng rng(seed);
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "hls_csim_uart_tx");
+  const std::uint64_t target = opt.samples != 0 ? opt.samples : 20000;
+  nf::tb::Rng rng(opt.seed);
   nf::ref::serial::UartTx model;
   std::uint64_t calls = 0, mismatches = 0, sent = 0;
   while (sent < target) {
