@@ -17,13 +17,13 @@ void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_
   // Registers.
   static bool meta = true, line = true;  // the 2-flop synchronizer (reset value: idle line)
   static uint_t<24> acc = 0;             // baud phase accumulator
+  static bool tick = false;              // its carry, registered: the 16x tick
   static uint_t<2> state = kIdle;
   static uint_t<4> phase = 0, bit = 0;
   static bool s7 = false, s8 = false, parity_acc = false, stop_low = false, any_high = false, noise = false;
   static nf::hls::serial::UartRxOut out = {false, 0, false, false, false, false, 0};
 
   const uint_t<25> sum = uint_t<25>(acc) + cfg_baud_inc;
-  const bool tick = sum[24];
   const bool pe = cfg_parity == 1 || cfg_parity == 2;
   const bool odd = cfg_parity == 2;
   const uint_t<4> last_bit = uint_t<4>(9 + (pe ? 1 : 0) + (cfg_stop2 ? 1 : 0));
@@ -88,6 +88,7 @@ void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_
   line = meta;
   meta = rxd;
   acc = sum;  // the low 24 bits
+  tick = sum[24];
   state = state_n;
   phase = phase_n;
   bit = bit_n;

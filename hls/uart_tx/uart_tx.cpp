@@ -13,13 +13,13 @@ void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bo
 #pragma HLS PIPELINE II=1
   using nf::hls::uint_t;
 
-  static uint_t<24> acc = 0;  // baud accumulator, held at 0 while idle
+  static uint_t<24> acc = 0;  // baud accumulator, held at inc while idle
+  static bool tick = false;   // its carry, registered
   static bool busy = false, txd = true;
   static uint_t<4> phase = 0, bit = 0;
   static uint_t<11> shift = 0;  // the bits after the current one, next in bit 0
 
   const uint_t<25> sum = uint_t<25>(acc) + cfg_baud_inc;
-  const bool tick = sum[24];
   const bool pe = cfg_parity == 1 || cfg_parity == 2;
   const uint_t<4> last_bit = uint_t<4>(9 + (pe ? 1 : 0) + (cfg_stop2 ? 1 : 0));
 
@@ -49,7 +49,8 @@ void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bo
     }
   }
 
-  acc = busy ? uint_t<24>(sum) : uint_t<24>(0);
+  acc = busy ? uint_t<24>(sum) : cfg_baud_inc;  // held one step ahead while idle
+  tick = busy && sum[24];
   busy = busy_n;
   txd = txd_n;
   phase = phase_n;

@@ -1,7 +1,7 @@
 #pragma once
 // The baud generator of the UART receiver and transmitter (rtl/serial/nf_baud_gen.sv): a 24-bit
-// phase accumulator that adds cfg_baud_inc_i every clock; its carry out is the 16x oversampling
-// tick. The tick rate is f_clk * inc / 2^24, so the bit rate is f_clk * inc / 2^28: at 100 MHz every
+// phase accumulator that adds cfg_baud_inc_i every clock; its carry out, registered, is the 16x
+// oversampling tick. The tick rate is f_clk * inc / 2^24, so the bit rate is f_clk * inc / 2^28: at 100 MHz every
 // standard rate from 9600 to 2 Mbaud is within 1e-5 of nominal (baud_increment() below).
 
 #include <cmath>
@@ -15,19 +15,30 @@ inline constexpr int kOversample = 16;  // ticks per bit
 
 class BaudGen {
  public:
-  void reset() { acc_ = 0; }
+  void reset() {
+    acc_ = 0;
+    tick_ = false;
+  }
 
-  // The tick of this clock: the carry out of acc + inc (combinational on the register before the
-  // edge, as in the RTL).
-  bool tick(std::uint32_t inc) const { return ((acc_ + (inc & kBaudAccMask)) >> kBaudAccBits) != 0; }
+  // The tick of this clock: a register holding the carry out of acc + inc of the clock before
+  // (registered so that the 24-bit carry chain does not feed the receiver's logic in the same
+  // clock: iCE40 timing).
+  bool tick() const { return tick_; }
 
-  // One clock edge. `clear` (the transmitter while idle) sets the accumulator to 0.
-  void edge(std::uint32_t inc, bool clear) { acc_ = clear ? 0 : (acc_ + (inc & kBaudAccMask)) & kBaudAccMask; }
+  // One clock edge. `clear` (the transmitter while idle) holds the tick at 0 and the accumulator at
+  // inc: one step ahead, which the tick register takes back, so the first tick after the clear
+  // comes ceil(2^24 / inc) clocks after it, as from a combinational carry starting at 0.
+  void edge(std::uint32_t inc, bool clear) {
+    const std::uint32_t sum = acc_ + (inc & kBaudAccMask);
+    tick_ = !clear && (sum >> kBaudAccBits) != 0;
+    acc_ = clear ? (inc & kBaudAccMask) : sum & kBaudAccMask;
+  }
 
   std::uint32_t acc() const { return acc_; }
 
  private:
   std::uint32_t acc_ = 0;
+  bool tick_ = false;
 };
 
 // The increment for `baud` at clock `clock_hz`: round(16 * baud / f_clk * 2^24). 0 when the rate

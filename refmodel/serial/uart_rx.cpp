@@ -18,7 +18,7 @@ void UartRx::reset() {
 
 const UartRxOutput& UartRx::tick(bool rxd, std::uint32_t time, const UartConfig& cfg) {
   const bool line = sync_.out();  // the synchronized line before this edge
-  const bool t = baud_.tick(cfg.baud_inc);
+  const bool t = baud_.tick();
 
   // Next values; by default every register holds and the strobe is low.
   State state = state_;

@@ -74,7 +74,7 @@ class UartRx {
 
   // Inside, for the tests.
   State state() const { return state_; }
-  bool baud_tick(const UartConfig& cfg) const { return baud_.tick(cfg.baud_inc); }
+  bool baud_tick() const { return baud_.tick(); }
 
  private:
   DelayLine<bool, 2> sync_{true};

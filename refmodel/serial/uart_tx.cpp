@@ -13,7 +13,7 @@ void UartTx::reset() {
 }
 
 const UartTxOutput& UartTx::tick(bool valid, std::uint8_t data, const UartConfig& cfg) {
-  const bool t = baud_.tick(cfg.baud_inc);
+  const bool t = baud_.tick();
   bool busy = busy_;
   std::uint8_t phase = phase_, bit = bit_;
   std::uint16_t shift = shift_;

@@ -2,10 +2,10 @@
 // Cycle-accurate model of the UART transmitter nf_uart_tx (rtl/serial/nf_uart_tx.sv) for the
 // output port: 8 data bits LSB first, parity none/even/odd, 1 or 2 stop bits, the baud generator
 // of the receiver (baud_gen.hpp), a valid/ready byte input.
-//   - Idle: txd_o high, s_ready_o high, the baud accumulator held at 0.
+//   - Idle: txd_o high, s_ready_o high, the baud generator cleared (baud_gen.hpp).
 //   - A byte is taken at an edge with s_valid_i and s_ready_o; txd_o goes low (the start bit)
-//     after that edge. Every bit lasts 16 ticks of the baud generator, which starts counting from
-//     0 at the start bit, so bit edges are within one clock of their ideal time.
+//     after that edge. Every bit lasts 16 ticks of the baud generator, which starts counting at
+//     the start bit, so bit edges are within one clock of their ideal time.
 //   - After the 16th tick of the last stop bit the transmitter is idle again (txd_o high): the
 //     next byte can be taken at the next edge, so back-to-back bytes have stop bits one clock
 //     longer than 16 ticks.

@@ -1,6 +1,6 @@
 `default_nettype none
 // UART transmitter for the output port: 8 data bits LSB first, parity none/even/odd
-// (cfg_parity_i as nf_uart_rx), one or two stop bits, the 16x ticks of nf_baud_gen (held at 0 while
+// (cfg_parity_i as nf_uart_rx), one or two stop bits, the 16x ticks of nf_baud_gen (cleared while
 // idle, so every bit lasts 16 ticks from the start bit on), a valid/ready byte input.
 // s_ready_o is high while idle; a byte taken at an edge starts its start bit after that edge.
 // Model: nf::ref::serial::UartTx (refmodel/serial/uart_tx.hpp).

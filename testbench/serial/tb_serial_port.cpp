@@ -355,12 +355,12 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
       const std::size_t at = scan.frames[i];
       bool same = fr.bytes.size() == s.profile->frame_len;
       for (std::size_t m = 0; same && m < fr.bytes.size(); ++m) same = fr.bytes[m] == sent_bytes[at + m].data;
-      // The start-bit time of the first byte: tick 1 comes 2 clocks (synchronizer) and up to one
-      // tick after the edge.
+      // The start-bit time of the first byte: tick 1 comes 3 clocks (synchronizer, tick register)
+      // and up to one tick after the edge.
       const double edge = static_cast<double>(base) + sent_starts[at];
       const double tick = (1 << 24) / static_cast<double>(b.config().uart.baud_inc);
       const auto lo = static_cast<std::uint32_t>(std::floor((edge + 1) / kClocksPerUs));
-      const auto hi = static_cast<std::uint32_t>(std::floor((edge + 3 + tick) / kClocksPerUs));
+      const auto hi = static_cast<std::uint32_t>(std::floor((edge + 4 + tick) / kClocksPerUs));
       b.sb().check(b.cycle_count(), i, [&] { return "segment " + s.name + ": frame " + std::to_string(i) + " vs the line"; },
                    {{"truth.frame_bytes", same, 1}, {"truth.frame_time_in_window", fr.time >= lo && fr.time <= hi, 1}});
       b.sb().cover("truth_frames");

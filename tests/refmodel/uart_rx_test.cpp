@@ -68,7 +68,7 @@ TEST(BaudGen, TickRateIsIncOver2To24) {
   int ticks = 0;
   const int clocks = 1 << 20;
   for (int i = 0; i < clocks; ++i) {
-    ticks += g.tick(inc) ? 1 : 0;
+    ticks += g.tick() ? 1 : 0;
     g.edge(inc, false);
   }
   EXPECT_NEAR(ticks, static_cast<double>(clocks) * inc / (1 << 24), 1.0);
@@ -100,10 +100,11 @@ TEST(UartRx, StrobeAtTheMiddleOfTheLastStopBitAndTimeAtTheStartEdge) {
   ASSERT_EQ(got.size(), sent.size());
   const double tick = (1 << 24) / static_cast<double>(baud_increment(baud, kClock));
   for (std::size_t i = 0; i < got.size(); ++i) {
-    // Tick 1 of the start bit comes within one tick after the edge (plus the 2-flop synchronizer).
+    // Tick 1 of the start bit comes within one tick after the edge, plus the 2-flop synchronizer
+    // and the tick register (3 clocks), plus the clock the edge falls in.
     const double t1 = got[i].time - sent[i].start_clock;
-    EXPECT_GE(t1, 2.0 - 1.0);
-    EXPECT_LE(t1, 2.0 + tick + 1.0);
+    EXPECT_GE(t1, 3.0 - 1.0);
+    EXPECT_LE(t1, 3.0 + tick + 1.0);
     // The strobe: tick 9 of the stop bit, 9 bits and 8 ticks after tick 1.
     const double strobe = static_cast<double>(got[i].clock) - got[i].time;
     EXPECT_NEAR(strobe, (9 * 16 + 8) * tick, 1.0) << i;
