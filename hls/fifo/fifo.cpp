@@ -18,12 +18,13 @@ void fifo(bool wr_valid, nf::hls::uint_t<nf::hls::serial::kFifoWidth> wr_data, b
   static bool mem_gap[1 << A];
   static uint_t<A + 1> wr = 0, rd = 0;
   static bool gap_pending = false, overrun = false;
+  static bool pushed = false;  // a word was written at the last call (not readable yet if alone)
   static uint_t<16> overrun_count = 0;
 
   const uint_t<A + 1> count = wr - rd;
-  const bool empty = count == 0;
   const bool full = count == (1 << A);
-  const bool pop = rd_ready && !empty;
+  const bool readable = count != 0 && !(pushed && count == 1);
+  const bool pop = rd_ready && readable;
   const bool push = wr_valid && (!full || pop);
   const bool drop = wr_valid && !push;
 
@@ -36,9 +37,10 @@ void fifo(bool wr_valid, nf::hls::uint_t<nf::hls::serial::kFifoWidth> wr_data, b
   gap_pending = drop || (gap_pending && !push);
   overrun = drop || (overrun && !clear_overrun);
   if (drop) overrun_count = overrun_count + 1;
+  pushed = push;
 
   const uint_t<A + 1> count_n = wr - rd;
-  m.rd_valid = count_n != 0;
+  m.rd_valid = count_n != 0 && !(pushed && count_n == 1);
   m.rd_data = mem_data[rd.range(A - 1, 0)];
   m.rd_gap = mem_gap[rd.range(A - 1, 0)];
   m.full = count_n == (1 << A);

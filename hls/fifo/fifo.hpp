@@ -2,8 +2,9 @@
 // HLS kernel of the receive FIFO: the same block as rtl/serial/nf_fifo.sv (as nf_serial_port uses
 // it: 44-bit words, 16 deep) and the refmodel nf::ref::serial::Fifo (refmodel/serial/fifo.hpp, the
 // specification), for Vitis HLS (xc7a35t, 10 ns): free-running (ap_ctrl_none, PIPELINE II=1), one
-// call per clock, the memory with one write and one read a clock. Overrun flag and counter, the
-// gap bit on the word after a loss. C simulation: fifo_test.cpp, against the refmodel.
+// call per clock, the memory with one write and one read a clock (a word written into an empty
+// FIFO is readable from the second call on, as the model says). Overrun flag and counter, the gap
+// bit on the word after a loss. C simulation: fifo_test.cpp, against the refmodel.
 
 #include "nf_hls/int.hpp"
 

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       fifo(in.wr_valid, in.wr_data, in.rd_ready, in.clear_overrun, m);
       const auto& o = model.tick(in);
       overruns = o.overrun_count;
-      const bool any = o.count != 0;
+      const bool any = o.rd_valid;  // data meaningful while readable
       const bool same = m.rd_valid == o.rd_valid && (!any || (m.rd_data.to_uint64() == o.rd_data && m.rd_gap == o.rd_gap)) &&
                         m.full == o.full && m.count.to_uint() == o.count && m.overrun == o.overrun &&
                         m.overrun_count.to_uint() == o.overrun_count;

@@ -20,6 +20,7 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
   static uint_t<32> ring_time[64];
   static bool ring_err[64], ring_gap[64];
   static bool emit = false;
+  static bool took = false;  // a byte was taken at the last call: not readable by the scanner yet
   static uint_t<7> wr = 0, st = 0;  // write pointer, candidate start
   static uint_t<6> k = 0;
   static uint_t<32> cs = 0;
@@ -58,7 +59,7 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
     } else {
       k_n = k + 1;
     }
-  } else if (p != wr) {
+  } else if (p != wr && !(took && p == uint_t<7>(wr - 1))) {
     const uint_t<8> sync_byte = k < 4 ? uint_t<8>(cfg.sync.range(8 * k.to_uint() + 7, 8 * k.to_uint())) : uint_t<8>(0);
     if (b_gap && k != 0) {  // bytes dropped before this one: restart here
       out_n.skipped = out.skipped + k;
@@ -101,7 +102,8 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
   }
 
   // The input side: a byte is taken unless the ring is full.
-  if (s.valid && out.ready) {
+  took = s.valid && out.ready;
+  if (took) {
     const unsigned w = wr.range(5, 0);
     ring_data[w] = s.data;
     ring_time[w] = s.time;

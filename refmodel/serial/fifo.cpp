@@ -12,11 +12,11 @@ Fifo::Fifo(unsigned depth_log2, unsigned width, unsigned count_width)
 }
 
 void Fifo::reset() {
-  // The memory has no reset; its contents are never visible before they are written... except
-  // through rd_data_o while empty, which the RTL shows as whatever the memory holds. The model
-  // and the testbench compare rd_data_o only while rd_valid_o.
+  // The memory has no reset; rd_data_o shows whatever it holds while rd_valid_o is low (the
+  // testbenches compare rd_data_o only while rd_valid_o).
   wr_ = rd_ = 0;
   gap_pending_ = false;
+  pushed_ = false;
   overrun_ = false;
   overrun_count_ = 0;
   update_outputs();
@@ -25,9 +25,8 @@ void Fifo::reset() {
 const FifoOutput& Fifo::tick(const FifoInput& in) {
   const std::uint32_t ptr_mask = (2u << depth_log2_) - 1;
   const std::uint32_t addr_mask = (1u << depth_log2_) - 1;
-  const bool empty = wr_ == rd_;
   const bool full = ((wr_ - rd_) & ptr_mask) == (1u << depth_log2_);
-  const bool pop = in.rd_ready && !empty;
+  const bool pop = in.rd_ready && out_.rd_valid;
   const bool push = in.wr_valid && (!full || pop);
   const bool drop = in.wr_valid && !push;
 
@@ -39,6 +38,7 @@ const FifoOutput& Fifo::tick(const FifoInput& in) {
   gap_pending_ = drop || (gap_pending_ && !push);
   overrun_ = drop || (overrun_ && !in.clear_overrun);
   if (drop) overrun_count_ = (overrun_count_ + 1) & count_mask_;
+  pushed_ = push;
   update_outputs();
   return out_;
 }
@@ -48,7 +48,8 @@ void Fifo::update_outputs() {
   const std::uint32_t addr_mask = (1u << depth_log2_) - 1;
   const std::uint32_t count = (wr_ - rd_) & ptr_mask;
   const std::uint64_t word = mem_[rd_ & addr_mask];
-  out_.rd_valid = count != 0;
+  // The word written at the last edge into an otherwise empty FIFO is not readable yet.
+  out_.rd_valid = count != 0 && !(pushed_ && count == 1);
   out_.rd_data = word & width_mask_;
   out_.rd_gap = ((word >> width_) & 1u) != 0;
   out_.full = count == (1u << depth_log2_);

@@ -10,8 +10,11 @@
 // The FIFO does not look inside a word: a receiver's error flags travel as data bits and cannot
 // cause an overrun (the field failure mode "overrun raised by a parity or framing error while the
 // FIFO is full" cannot happen by construction; the testbenches check it anyway).
-// Every output is a register or the memory at the read pointer: outputs after an edge depend only
-// on the state, not on the inputs of the next clock.
+// The memory is read one clock ahead (block RAM friendly): a word written into an empty FIFO is
+// readable (rd_valid_o) from the second clock after it was written; count_o and full_o count it at
+// once. rd_data_o and rd_gap_o are meaningful while rd_valid_o.
+// Every output is a register or decoded from registers: outputs after an edge depend only on the
+// state, not on the inputs of the next clock.
 
 #include <cstddef>
 #include <cstdint>
@@ -27,7 +30,7 @@ struct FifoInput {
 };
 
 struct FifoOutput {
-  bool rd_valid = false;        // rd_valid_o: not empty
+  bool rd_valid = false;        // rd_valid_o: a word is readable
   std::uint64_t rd_data = 0;    // rd_data_o: the oldest word (meaningful when rd_valid)
   bool rd_gap = false;          // rd_gap_o: words were dropped just before this one
   bool full = false;            // full_o
@@ -54,6 +57,7 @@ class Fifo {
   unsigned width_;
   std::uint32_t wr_ = 0, rd_ = 0;   // pointers with one extra bit (full vs empty)
   bool gap_pending_ = false;
+  bool pushed_ = false;             // a word was written at the last edge
   bool overrun_ = false;
   std::uint32_t overrun_count_ = 0;
   FifoOutput out_;

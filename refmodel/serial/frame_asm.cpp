@@ -23,6 +23,7 @@ void FrameAsm::reset() {
   // The ring has no reset (the RTL's memory neither); the scanner never reads an entry that has
   // not been written since reset.
   emit_ = false;
+  took_ = false;
   wr_ = s_ = k_ = 0;
   cs_ = 0;
   cs_ok_ = false;
@@ -64,8 +65,8 @@ const FrameAsmOutput& FrameAsm::tick(const FrameAsmInput& in, const FrameAsmConf
     } else {
       k = (k_ + 1) & kOffsetMask;
     }
-  } else if (p != wr_) {
-    // Scanning: the byte at s + k is in the ring.
+  } else if (p != wr_ && !(took_ && p == ((wr_ - 1) & kPtrMask))) {
+    // Scanning: the byte at s + k is in the ring (and was not taken at the last edge).
     auto fail = [&](std::uint32_t skip, std::uint32_t next_s) {
       out.skipped = out_.skipped + skip;
       s = next_s & kPtrMask;
@@ -104,7 +105,8 @@ const FrameAsmOutput& FrameAsm::tick(const FrameAsmInput& in, const FrameAsmConf
   }
 
   // The input side: a byte is taken unless the ring is full.
-  if (in.valid && out_.ready) {
+  took_ = in.valid && out_.ready;
+  if (took_) {
     ring_[wr_ & kAddrMask] = Entry{in.data, in.time, in.err, in.gap};
     wr_ = (wr_ + 1) & kPtrMask;
     if (in.gap) out.overruns = out_.overruns + 1;

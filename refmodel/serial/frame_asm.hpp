@@ -33,8 +33,10 @@
 // sent), checksum errors, bytes skipped while hunting, overruns (bytes taken with the gap bit),
 // line errors (bytes taken with a line error). At every clock
 //     bytes taken = good * frame_len + skipped + (bytes in the ring from s on).
-// Latency: a frame's last byte taken at edge t is checked at the earliest at edge t + 1 and its
-// first byte leaves at edge t + 2 (m_valid_o high after it); more when a re-scan is under way.
+// The ring is read one clock ahead (block RAM friendly): the scanner cannot use a byte at the
+// clock right after it was taken.
+// Latency: a frame's last byte taken at edge t is checked at the earliest at edge t + 2 and its
+// first byte leaves at edge t + 3 (m_valid_o high after it); more when a re-scan is under way.
 // The profile must satisfy profile_is_valid() and stay constant while bytes come in.
 
 #include <array>
@@ -100,6 +102,7 @@ class FrameAsm {
   };
   std::array<Entry, kRingSize> ring_{};
   bool emit_ = false;          // sending a good frame (else scanning)
+  bool took_ = false;          // a byte was taken at the last edge
   std::uint32_t wr_ = 0;       // 7-bit pointers: write, candidate start
   std::uint32_t s_ = 0;
   std::uint32_t k_ = 0;        // 6-bit offset in the candidate (or in the frame being sent)

@@ -100,15 +100,19 @@ module nf_frame_asm #(
   logic [TimeWidth-1:0]  time_q, time_d;
   logic [CountWidth-1:0] good_q, good_d, cks_q, cks_d, skip_q, skip_d, ovr_q, ovr_d, lerr_q, lerr_d;
 
-  // The ring buffer: a memory without reset (distributed RAM, asynchronous read). Its process is
-  // the one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p). The scanner
-  // reads only entries written since reset.
+  // The ring buffer: a memory without reset, read one clock ahead at the next clock's address
+  // (block RAM with a registered read, or distributed RAM). The byte taken at the last edge is
+  // not in the read register yet: the scanner waits a clock for it (took_q). Its process is the
+  // one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p). The scanner reads
+  // only entries written since reset.
   logic [EntryWidth-1:0] ring_q [64];
-  logic                  take;
-  logic [EntryWidth-1:0] wr_entry, rd_entry;
+  logic                  take, took_q, took_d;
+  logic [EntryWidth-1:0] wr_entry, rd_entry, rd_mem_q;
+  logic [5:0]            p_next;  // the ring address of the next clock's s + k
 
   always_ff @(posedge clk_i) begin
     if (take) ring_q[wr_q[5:0]] <= wr_entry;
+    rd_mem_q <= ring_q[p_next];
   end
 
   // ---- Decoded profile and the byte under the scanner (outside the process: Icarus does not take
@@ -124,13 +128,14 @@ module nf_frame_asm #(
   assign take     = s_valid_i && s_ready_o;
   assign wr_entry = {s_gap_i, s_err_i, s_time_i, s_data_i};
   assign p        = s_q + {1'b0, k_q};
-  assign rd_entry = ring_q[p[5:0]];
+  assign p_next   = s_d[5:0] + k_d;
+  assign rd_entry = rd_mem_q;
   assign b_data   = rd_entry[7:0];
   assign b_time   = rd_entry[8 +: TimeWidth];
   assign b_err    = rd_entry[TimeWidth + 8];
   assign b_gap    = rd_entry[TimeWidth + 9];
   assign held     = wr_q - s_q;
-  assign avail    = (p != wr_q);
+  assign avail    = (p != wr_q) && !(took_q && (p == wr_q - 7'd1));
 
   assign cs_size  = (cfg_checksum_i == 3'd3) ? 7'd2 : (cfg_checksum_i == 3'd4) ? 7'd4 : 7'd1;
   assign last_k   = cfg_frame_len_i - 7'd1;
@@ -167,6 +172,7 @@ module nf_frame_asm #(
     skip_d  = skip_q;
     ovr_d   = ovr_q;
     lerr_d  = lerr_q;
+    took_d  = take;
 
 `ifdef __ICARUS__
     case (state_q)
@@ -258,6 +264,7 @@ module nf_frame_asm #(
       skip_q  <= '0;
       ovr_q   <= '0;
       lerr_q  <= '0;
+      took_q  <= 1'b0;
     end else begin
       state_q <= state_d;
       wr_q    <= wr_d;
@@ -276,6 +283,7 @@ module nf_frame_asm #(
       skip_q  <= skip_d;
       ovr_q   <= ovr_d;
       lerr_q  <= lerr_d;
+      took_q  <= took_d;
     end
   end
 

@@ -49,7 +49,7 @@ class FifoBench {
     const std::uint64_t cyc = tb_.cycle();
     tb_.tick();
     const FifoOutput& o = model_.tick(in);
-    const bool any = o.count != 0;  // the memory is defined where it has been written
+    const bool any = o.rd_valid;  // rd_data_o and rd_gap_o are meaningful while rd_valid_o
     sb_.check(cyc, cyc, [&] { return describe(in); },
               {{"rd_valid_o", d.rd_valid_o, o.rd_valid},
                {"rd_data_o", any ? d.rd_data_o : 0, any ? static_cast<std::int64_t>(o.rd_data) : 0},
@@ -108,8 +108,10 @@ void directed(FifoBench& b) {
                {{"directed.overrun", b.out().overrun, 1}, {"directed.overrun_count", b.out().overrun_count, 1}});
   while (b.out().rd_valid) b.cycle(FifoInput{false, 0, true, false});
   b.cycle(FifoInput{true, 0x55, false, true});
+  b.cycle(FifoInput{});  // readable from the second clock after the write
   b.sb().check(b.cycles(), 0, [] { return "the word after the loss"; },
-               {{"directed.gap", b.out().rd_gap, 1}, {"directed.overrun", b.out().overrun, 0}});
+               {{"directed.rd_valid", b.out().rd_valid, 1}, {"directed.gap", b.out().rd_gap, 1},
+                {"directed.overrun", b.out().overrun, 0}});
   b.cycle(FifoInput{false, 0, true, false});
 }
 

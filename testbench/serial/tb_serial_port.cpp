@@ -115,7 +115,7 @@ class PortBench {
     const SerialPortOutput before = model_.output();
     tb_.tick();
     const SerialPortOutput& o = model_.tick(in, cfg_);
-    const bool any = o.fifo_count != 0;  // the FIFO memory is defined where it has been written
+    const bool any = model_.fifo().output().rd_valid;  // the FIFO's data are meaningful while readable
     const auto& f = o.frame;
     sb_.check(cyc, frames_seen_, [&] { return describe(in); },
               {{"m_byte_valid_o", d.m_byte_valid_o, o.byte_valid},

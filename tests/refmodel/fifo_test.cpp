@@ -20,6 +20,7 @@ TEST(Fifo, KeepsOrderAgainstAQueueUnderRandomTraffic) {
   std::mt19937_64 rng(7);
   std::uint64_t written = 0, dropped = 0;
   bool gap_expected = false;
+  bool pushed = false;  // a word went in at the last edge
   std::deque<bool> gaps;
   for (int i = 0; i < 200000; ++i) {
     FifoInput in;
@@ -35,8 +36,10 @@ TEST(Fifo, KeepsOrderAgainstAQueueUnderRandomTraffic) {
       q.pop_front();
       gaps.pop_front();
     }
+    pushed = false;
     if (in.wr_valid) {
       if (q.size() < f.depth()) {
+        pushed = true;
         q.push_back(in.wr_data);
         gaps.push_back(gap_expected);
         gap_expected = false;
@@ -48,7 +51,8 @@ TEST(Fifo, KeepsOrderAgainstAQueueUnderRandomTraffic) {
     }
     const FifoOutput& o = f.tick(in);
     ASSERT_EQ(o.count, q.size());
-    ASSERT_EQ(o.rd_valid, !q.empty());
+    // Readable from the second clock after it was written (the memory is read a clock ahead).
+    ASSERT_EQ(o.rd_valid, !q.empty() && !(pushed && q.size() == 1));
     ASSERT_EQ(o.full, q.size() == f.depth());
     ASSERT_EQ(o.overrun_count, dropped & 0xFFFF);
     ASSERT_EQ(o.overrun, dropped > 0);
@@ -91,6 +95,9 @@ TEST(Fifo, ErrorFlagsNeverRaiseOverrun) {
   EXPECT_FALSE(f.output().overrun);
   EXPECT_EQ(f.output().overrun_count, 1u);
   f.tick(FifoInput{true, 0x55, false, false});
+  EXPECT_FALSE(f.output().rd_valid);  // readable one clock later
+  f.tick(FifoInput{});
+  EXPECT_TRUE(f.output().rd_valid);
   EXPECT_TRUE(f.output().rd_gap);
   EXPECT_EQ(f.output().rd_data, 0x55u);
 }
