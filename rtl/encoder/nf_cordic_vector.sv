@@ -11,6 +11,10 @@
 // then cover +-99.9 deg, more than the +-90 deg left.
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow (tests/refmodel/encoder_accuracy_test.cpp, WholeSeventeenBitRangeDoesNotOverflow).
+// z is not accumulated in the first ZStages iterations: they carry their rotation directions (one
+// bit each, plus the fold), and in the clock of iteration ZStages-1 a table of the 2^(ZStages+1)
+// exact sums (one 6-input function per z bit, no carry chain) gives the z that enters iteration
+// ZStages. Same z, bit for bit, fewer registers and adders.
 module nf_cordic_vector #(
   parameter int InWidth    = 17,
   parameter int GuardBits  = 5,
@@ -30,30 +34,13 @@ module nf_cordic_vector #(
   output logic        [ZWidth-1:0]  z_o       // angle, 2^ZWidth per period
 );
 
-  // atan(2^-i) / (2 pi) * 2^20, rounded (nf::ref::encoder::Traits::kAtan).
-  function automatic logic [ZWidth-1:0] atan_step(int i);
-    logic [19:0] a;
-    case (i)
-      0:  a = 20'd131072;
-      1:  a = 20'd77376;
-      2:  a = 20'd40884;
-      3:  a = 20'd20753;
-      4:  a = 20'd10417;
-      5:  a = 20'd5213;
-      6:  a = 20'd2607;
-      7:  a = 20'd1304;
-      8:  a = 20'd652;
-      9:  a = 20'd326;
-      10: a = 20'd163;
-      11: a = 20'd81;
-      12: a = 20'd41;
-      13: a = 20'd20;
-      14: a = 20'd10;
-      15: a = 20'd5;
-      default: a = 20'd0;
-    endcase
-    atan_step = a[ZWidth-1:0];
-  endfunction
+  // atan(2^-i) / (2 pi) * 2^20, rounded (nf::ref::encoder::Traits::kAtan): entry i in bits
+  // [20i+19 : 20i]. (A table, not a function: Icarus evaluates no constant function that calls
+  // another function, and the z table below needs it.)
+  localparam logic [16*20-1:0] AtanTable = {
+    20'd5,     20'd10,    20'd20,    20'd41,    20'd81,    20'd163,   20'd326,   20'd652,
+    20'd1304,  20'd2607,  20'd5213,  20'd10417, 20'd20753, 20'd40884, 20'd77376, 20'd131072
+  };
 
   // Width of y after iteration i: |y| < x * tan(atan(2^-i)) < 2^(23-i) (the residual angle after
   // iteration i is below atan(2^-i), x < 2^23), plus one bit of margin: 25 - i bits, at most XyWidth
@@ -69,8 +56,8 @@ module nf_cordic_vector #(
   logic signed [XyWidth-1:0] cos_ext, sin_ext;
   assign cos_ext = {{(XyWidth-InWidth){cos_i[InWidth-1]}}, cos_i};
   assign sin_ext = {{(XyWidth-InWidth){sin_i[InWidth-1]}}, sin_i};
+  assign fold = cos_i[InWidth-1];  // the sign bit (cos_i < 0 would build a comparator)
   always_comb begin
-    fold = cos_i < 0;
     x0 = cos_ext <<< GuardBits;
     y0 = sin_ext <<< GuardBits;
     z0 = '0;
@@ -81,6 +68,33 @@ module nf_cordic_vector #(
     end
   end
 
+  localparam int ZStages = 5;
+
+  // z after iterations 0 .. ZStages-1 from their directions: entry b of the table, with bit 0 of
+  // b the fold and bit 1+i set when iteration i rotated by +atan(2^-i) (y >= 0). Stored bit-sliced:
+  // bit j of entry b is bit j * 2^(ZStages+1) + b, so that each z bit is one constant indexed by b
+  // (a 6-input function: one LUT6), not a shifter across the whole table.
+  function automatic logic [(2**(ZStages+1))*ZWidth-1:0] z_table_of(int entries);
+    logic [(2**(ZStages+1))*ZWidth-1:0] t;
+    logic [ZWidth-1:0] z;
+    t = '0;
+    for (int b = 0; b < entries; b++) begin
+      z = (b % 2 == 1) ? {1'b1, {(ZWidth-1){1'b0}}} : '0;
+      for (int i = 0; i < ZStages; i++) begin
+        if (((b >> (i + 1)) % 2) == 1) begin
+          z = z + AtanTable[i*20 +: ZWidth];
+        end else begin
+          z = z - AtanTable[i*20 +: ZWidth];
+        end
+      end
+      for (int j = 0; j < ZWidth; j++) begin
+        t[j*entries + b] = z[j];
+      end
+    end
+    z_table_of = t;
+  endfunction
+  localparam logic [(2**(ZStages+1))*ZWidth-1:0] ZTable = z_table_of(2**(ZStages+1));
+
   // Stage i takes slice i of x_w, y_w, z_w and drives slice i+1 (flat vectors: Yosys 0.23 reads no
   // packed multidimensional arrays).
   logic [(Iterations+1)*XyWidth-1:0] x_w, y_w;
@@ -89,18 +103,52 @@ module nf_cordic_vector #(
   assign y_w[XyWidth-1:0] = y0;
   assign z_w[ZWidth-1:0]  = z0;
 
+  // The direction bits after stage k (slice k), registered beside x and y, for k < ZStages - 1;
+  // in the clock of stage ZStages - 1 they and its own direction address the table.
+  logic [ZStages*(ZStages+1)-1:0] zb_d, zb_q;
+  for (genvar k = 0; k < ZStages; k++) begin : g_zbits
+    logic [ZStages:0] prev_bits, dir_bit;
+    if (k == 0) begin : g_first
+      assign prev_bits = {{ZStages{1'b0}}, fold};
+    end else begin : g_later
+      assign prev_bits = zb_q[(k-1)*(ZStages+1) +: (ZStages+1)];
+    end
+    assign dir_bit = {{ZStages{1'b0}}, ~y_w[k*XyWidth + XyWidth - 1]} << (k + 1);
+    assign zb_d[k*(ZStages+1) +: (ZStages+1)] = prev_bits | dir_bit;
+  end
+  logic [ZStages:0]  z_index;
+  logic [ZWidth-1:0] z_table_d, z_table_q;
+  assign z_index = zb_d[(ZStages-1)*(ZStages+1) +: (ZStages+1)];
+  for (genvar j = 0; j < ZWidth; j++) begin : g_ztable
+    assign z_table_d[j] = ZTable[j*(2**(ZStages+1)) + z_index];
+  end
+  always_ff @(posedge clk_i) begin
+    zb_q <= zb_d;
+    z_table_q <= z_table_d;
+  end
+
   for (genvar i = 0; i < Iterations; i++) begin : g_stage
+    // The z input: none before ZStages (their z adders and registers are left unused and removed
+    // by synthesis), the table at ZStages, the previous stage's z after it.
+    logic [ZWidth-1:0] z_in;
+    if (i < ZStages) begin : g_no_z
+      assign z_in = '0;
+    end else if (i == ZStages) begin : g_table_z
+      assign z_in = z_table_q;
+    end else begin : g_chain_z
+      assign z_in = z_w[i*ZWidth +: ZWidth];
+    end
     nf_cordic_stage #(
       .XWidth   (XyWidth),
       .YOutWidth(y_width(i)),
       .ZWidth   (ZWidth),
       .Shift    (i),
-      .Atan     (atan_step(i))
+      .Atan     (AtanTable[i*20 +: ZWidth])
     ) u_stage (
       .clk_i,
       .x_i(x_w[i*XyWidth +: XyWidth]),
       .y_i(y_w[i*XyWidth +: XyWidth]),
-      .z_i(z_w[i*ZWidth +: ZWidth]),
+      .z_i(z_in),
       .x_o(x_w[(i+1)*XyWidth +: XyWidth]),
       .y_o(y_w[(i+1)*XyWidth +: XyWidth]),
       .z_o(z_w[(i+1)*ZWidth +: ZWidth])
@@ -131,9 +179,11 @@ module nf_cordic_vector #(
   assign x_o = x_w[Iterations*XyWidth +: XyWidth];
   assign z_o = z_w[Iterations*ZWidth +: ZWidth];
 
-  // y after the last iteration is the residual, not an output.
-  logic unused_y;
-  assign unused_y = ^y_w[Iterations*XyWidth +: XyWidth];
+  // y after the last iteration is the residual, not an output; z of the stages before ZStages and
+  // the z0 of the fold are replaced by the table, whose registered index is not needed.
+  logic unused_yz;
+  assign unused_yz = ^{y_w[Iterations*XyWidth +: XyWidth], z_w[(ZStages+1)*ZWidth-1:0],
+                       zb_q[(ZStages-1)*(ZStages+1) +: (ZStages+1)]};
 
 endmodule
 `default_nettype wire
