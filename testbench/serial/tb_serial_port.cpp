@@ -8,7 +8,7 @@
 // Directed: FOG frames (sim's encoder) at 921600 back to back, inclinometer frames at 115200, a
 // false header before a good frame, frames split by a noise burst, a FIFO filled with bytes carrying
 // parity and framing errors and breaks (no overrun until a byte finds no room: the field failure
-// mode), BER 1e-3 on FOG frames and on a CRC-16 profile (no false frame may pass the CRC).
+// mode), BER 1e-3 on FOG frames and on a CRC-32 profile (no false frame may pass the CRC).
 // Randomised: --samples N bytes (default 350000) in segments of random profile, rate (mostly
 // 2 Mbaud and 921600), rate error, junk, corruption, glitches, bit errors, byte mode with a DSP
 // that stalls.
@@ -536,17 +536,31 @@ void directed(PortBench& b) {
     const FrameStats st = run_frames(b, s);
     print_stats(s.name, st);
     // Each burst breaks one frame, at most the one after it too (resynchronisation); nothing else.
+    // A one-byte checksum passes about one corrupted candidate in 256: false frames are asserted
+    // absent only behind a CRC (a CRC-16 passes one in 65536; ten bursts never get there).
+    const bool crc = p->checksum == nf::ref::ChecksumKind::Crc16Ccitt || p->checksum == nf::ref::ChecksumKind::Crc32Mpeg2;
     b.sb().check(b.cycle_count(), 0, [&] { return s.name + ": frames lost to the noise bursts"; },
                  {{"directed.lost_at_most_2_per_burst", st.lost <= 2 * (s.frames / 10), 1},
-                  {"directed.no_false_frame", static_cast<std::int64_t>(st.false_frames), 0}});
+                  {"directed.no_false_frame_behind_crc", crc ? static_cast<std::int64_t>(st.false_frames) : 0, 0}});
   }
+
+  s = SegmentSpec{};
+  s.baud = 2e6;
+  s.frames = 200;
+  s.glitch_rate = 1.0 / 4000;
+  s.glitch_max = 8;
+  s.truth = false;
+  s.name = "fog_random_glitches";
+  print_stats(s.name, run_frames(b, s));
 
   fifo_full_of_errors(b);
   run_bytes(b, 921600, 0, false, 400, 1.0, 0, 0, false, "dsp_always_ready");
   run_bytes(b, 2e6, 2, true, 600, 0.01, 100, 40, true, "dsp_stalls_with_errors");
 
-  // BER 1e-3: the FOG's sum mod 255 and a CRC-16 profile.
-  for (const FrameProfile* p : {&nf::ref::kFogProfile, &kCrc16Profile}) {
+  // BER 1e-3: the FOG's sum mod 255 (false frames reported) and a CRC-32 profile (none may pass:
+  // a CRC-32 lets one random candidate in 4e9 through; a CRC-16's one in 65536 would make this a
+  // one-in-a-hundred-runs failure, so bench/serial/serial_ber measures CRC-16 on 10^5 frames).
+  for (const FrameProfile* p : {&nf::ref::kFogProfile, &kCrc32Profile}) {
     s = SegmentSpec{};
     s.profile = p;
     s.baud = 2e6;
@@ -556,7 +570,7 @@ void directed(PortBench& b) {
     s.name = std::string("ber_1e-3_") + p->name;
     const FrameStats st = run_frames(b, s);
     print_stats(s.name, st);
-    if (p->checksum == nf::ref::ChecksumKind::Crc16Ccitt) {
+    if (p->checksum == nf::ref::ChecksumKind::Crc32Mpeg2) {
       b.sb().check(b.cycle_count(), 0, [&] { return s.name + ": false frames"; },
                    {{"directed.crc_false_frames", static_cast<std::int64_t>(st.false_frames), 0}});
     }

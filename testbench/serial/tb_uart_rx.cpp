@@ -7,7 +7,8 @@
 // receiver that waits for the end of the stop bit loses bytes unless the sender sends two); two
 // stop bits each checked; bit counters restarted by every start bit (after a false start, a
 // framing error, a break); sampling in the middle of the bit (each bit right only in its middle
-// third); single-sample glitches at every sixteenth of every bit; parity and framing errors; breaks.
+// third); single-sample glitches at every sixteenth of every bit; parity and framing errors; breaks;
+// random glitches and bit errors (BER 1e-3) on a long stream.
 // Randomised part: --samples N bytes (default 700000) in segments of random rate (mostly 2 Mbaud
 // and 921600, some 115200, 9600 and faster-than-real ratios), rate error (+-3 %), format, gaps,
 // errors, breaks, random glitches and bit errors (BER 1e-3), from the seed (NF_SEED or --seed).
@@ -222,7 +223,7 @@ void every_byte_every_format(RxBench& b) {
 // A sender 3 % fast or slow, back to back, at the project's rates (the FOG's 921600, the
 // inclinometer's and the host's 115200, the GPS's 9600), with one stop bit; then two.
 void rate_errors_back_to_back(RxBench& b) {
-  for (double baud : {921600.0, 115200.0, 9600.0, 2e6}) {
+  for (double baud : {921600.0, 115200.0, 9600.0, 2e6, 100e6 / 16 / 1.3}) {  // the last: 1.3 clocks a tick
     for (double err : {0.03, -0.03}) {
       for (bool stop2 : {false, true}) {
         const Segment s = segment(baud, err, 0, stop2, stop2 ? 2 : 1, "rate_" + std::to_string(err));
@@ -351,6 +352,26 @@ void errors_and_breaks(RxBench& b) {
   }
 }
 
+// Random glitches (up to a tick and a half: some reach two samples) and bit errors at 1e-3 on a
+// long stream: no certainty about the bytes, the RTL must still be the model.
+void impairments(RxBench& b) {
+  for (int kind = 0; kind < 2; ++kind) {
+    Segment s = segment(kind == 0 ? 921600 : 2e6, 0.01, 1, false, 1, kind == 0 ? "random_glitches" : "ber_1e-3");
+    s.truth = false;
+    UartLine line(b.line_config(s), b.rng().next());
+    if (kind == 0) {
+      line.set_glitches(1.0 / 3000, static_cast<unsigned>(1.5 * 100e6 / 16 / s.baud));
+      b.sb().cover("glitches");
+    } else {
+      line.set_bit_error_rate(1e-3);
+      b.sb().cover("bit_errors");
+    }
+    b.begin(s);
+    for (int i = 0; i < 3000; ++i) line.send(static_cast<std::uint8_t>(b.rng().next()));
+    b.run(line);
+  }
+}
+
 void randomised(RxBench& b, std::uint64_t bytes) {
   auto& rng = b.rng();
   std::uint64_t sent = 0;
@@ -413,8 +434,10 @@ void randomised(RxBench& b, std::uint64_t bytes) {
             c.data |= 1u;  // data 0 with a low stop bit is a break on the line
           }
         }
-        if (kind == 5 && rng.chance(0.3)) {  // placed single-sample glitches
-          c.glitch_at = rng.uniform() * (nf::ref::serial::char_bits(s.cfg) - 0.6);
+        if (kind == 5 && rng.chance(0.3)) {  // placed single-sample glitches, before the last stop bit
+          // (one after the last stop bit's samples is a false start that a 3 % slow sender's next
+          // start bit may run into: single_sample_glitches() covers the stop bit at 1 %)
+          c.glitch_at = rng.uniform() * (nf::ref::serial::char_bits(s.cfg) - 1.0);
           c.glitch_clocks = static_cast<unsigned>(std::floor(tick));
           c.idle_bits_before = std::max(c.idle_bits_before, 1.0);
         }
@@ -444,6 +467,7 @@ int main(int argc, char** argv) {
   mid_bit_sampling(b);
   single_sample_glitches(b);
   errors_and_breaks(b);
+  impairments(b);
   const std::uint64_t directed = b.bytes();
   randomised(b, opt.samples != 0 ? opt.samples : 700'000);
   std::cout << "tb_uart_rx: " << directed << " bytes in the directed cases, " << b.bytes() - directed
