@@ -3,6 +3,10 @@
 add_library(nf_refmodel STATIC
   encoder/encoder_interp.cpp
   motor/pwm.cpp
+  serial/fifo.cpp
+  serial/frame_asm.cpp
+  serial/uart_rx.cpp
+  serial/uart_tx.cpp
 )
 add_library(nf::refmodel ALIAS nf_refmodel)
 target_include_directories(nf_refmodel PUBLIC ${PROJECT_SOURCE_DIR})

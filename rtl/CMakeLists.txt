@@ -3,3 +3,4 @@
 # its entry in the `resources` report.
 add_subdirectory(encoder)
 add_subdirectory(motor)
+add_subdirectory(serial)

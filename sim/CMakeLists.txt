@@ -15,8 +15,10 @@ add_library(nf_sim STATIC
   motor_drive.cpp
   motor_plant.cpp
   noise_theory.cpp
+  sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp
+  uart_line.cpp
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,3 +3,4 @@
 add_subdirectory(common)
 add_subdirectory(encoder)
 add_subdirectory(motor)
+add_subdirectory(serial)

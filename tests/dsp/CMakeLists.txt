@@ -17,6 +17,11 @@ target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE
   NF_SOLVER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/northfinding/data")
 
+# Serial protocols: frame and sentence decoders, output sentences, host commands (with sim's encoders).
+nf_add_gtest(test_dsp_protocol
+  SOURCES protocol/binary_frames_test.cpp protocol/sentences_test.cpp
+  LIBS nf::dsp_protocol nf::sim)
+
 # Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel),
 # motion profile, position loop (on a small ideal plant of its own; the closed loop on the real plant
 # model is in tests/sim/motor_drive_test.cpp).

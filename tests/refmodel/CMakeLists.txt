@@ -1,6 +1,9 @@
 # Tests of refmodel/: the encoder model against double precision and against independent
-# statements of its behaviour.
+# statements of its behaviour; the serial models (checksums, profiles).
 nf_add_gtest(test_refmodel_encoder SOURCES encoder_accuracy_test.cpp encoder_model_test.cpp
              LIBS nf::refmodel)
 # The PWM model: ideal duty in double precision, safety properties, period model = cycle model.
 nf_add_gtest(test_refmodel_pwm SOURCES pwm_model_test.cpp LIBS nf::refmodel)
+nf_add_gtest(test_refmodel_serial
+             SOURCES checksum_test.cpp uart_rx_test.cpp fifo_test.cpp frame_asm_test.cpp uart_tx_test.cpp
+             LIBS nf::refmodel nf::sim)
