@@ -36,6 +36,10 @@ endif()
 # The FPGA flow functions (nf_rtl_block, nf_rtl_testbench, nf_hls_csim; docs/fpga-flow.md).
 include(NfRtl)
 
+if(NF_BUILD_TESTS)
+  # nf::tb, the testbench base: the Verilator testbenches and the HLS C-simulation tests use it.
+  add_subdirectory(testbench/common)
+endif()
 add_subdirectory(refmodel)
 add_subdirectory(hls)
 add_subdirectory(dsp)

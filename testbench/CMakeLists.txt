@@ -1,6 +1,6 @@
 # Verilator testbenches, one per RTL block (each against its refmodel, bit for bit), on the shared
 # base in common/.
-add_subdirectory(common)
+# common/ (nf::tb) is added from the top, before hls/ whose C-simulation tests use it too.
 add_subdirectory(encoder)
 add_subdirectory(motor)
 add_subdirectory(serial)
