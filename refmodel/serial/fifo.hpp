@@ -46,6 +46,8 @@ class Fifo {
   const FifoOutput& tick(const FifoInput& in);
   const FifoOutput& output() const { return out_; }
   std::size_t depth() const { return mem_.size(); }
+  // Words were dropped since the last word stored: the next word stored carries the gap bit.
+  bool gap_pending() const { return gap_pending_; }
 
  private:
   void update_outputs();

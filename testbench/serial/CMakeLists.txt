@@ -2,11 +2,7 @@
 # tb_uart_rx: directed cases and 7e5 random bytes, about 5e8 cycles (~60 s here).
 nf_rtl_testbench(tb_uart_rx BLOCK uart_rx SOURCES tb_uart_rx.cpp LIBS nf::refmodel nf::sim TIMEOUT 600)
 # tb_serial_port: line -> frames and counters; directed cases and 3.5e5 random bytes.
-# Fixed seed for now: with NF_SEED=1797192161 the truth check of a random byte segment fails (bytes
-# read vs sent; RTL and refmodel still agree every cycle), open in issue 4. Back to the CI-varied
-# seed once the oracle or the model is fixed.
-nf_rtl_testbench(tb_serial_port BLOCK serial_port SOURCES tb_serial_port.cpp LIBS nf::refmodel nf::sim TIMEOUT 600
-                 ARGS --seed 1)
+nf_rtl_testbench(tb_serial_port BLOCK serial_port SOURCES tb_serial_port.cpp LIBS nf::refmodel nf::sim TIMEOUT 600)
 # tb_frame_asm: byte-level, full speed to sparse, 10^6 bytes (a few seconds).
 nf_rtl_testbench(tb_frame_asm BLOCK frame_asm SOURCES tb_frame_asm.cpp LIBS nf::refmodel nf::sim TIMEOUT 300)
 # tb_fifo: 2*10^6 clocks of random traffic plus the directed overrun cases.

@@ -390,6 +390,9 @@ void run_bytes(PortBench& b, double baud, std::uint8_t parity, bool stop2, std::
   UartLine line(lc, rng.next());
   b.bytes_read().clear();
   const std::uint32_t ovr0 = b.model().output().overrun_count;
+  // An overrun at the end of an earlier segment leaves the gap bit pending for the next byte stored:
+  // the first byte of this segment then carries it although none of this segment's bytes was lost.
+  const bool gap_from_before = b.model().fifo().gap_pending();
   std::vector<std::uint8_t> sent;
   std::vector<bool> flagged;
   std::size_t i = 0;
@@ -429,7 +432,8 @@ void run_bytes(PortBench& b, double baud, std::uint8_t parity, bool stop2, std::
   for (const auto& g : got) {
     std::size_t k = j;
     while (k < sent.size() && sent[k] != g.byte_data) ++k;
-    if (k == sent.size() || ((k > j) != g.byte_gap)) {
+    const bool gap_expected = k > j || (&g == &got.front() && gap_from_before);
+    if (k == sent.size() || gap_expected != g.byte_gap) {
       ok = false;
       break;
     }
