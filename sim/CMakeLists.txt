@@ -15,6 +15,8 @@ add_library(nf_sim STATIC
   motor_drive.cpp
   motor_plant.cpp
   noise_theory.cpp
+  plant.cpp
+  pwm_bridge.cpp
   sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp

@@ -21,8 +21,10 @@
 #include "dsp/math/units.hpp"
 #include "sim/attitude.hpp"
 #include "sim/base_motion.hpp"
+#include "sim/compass.hpp"
 #include "sim/inclinometer.hpp"
 #include "sim/random.hpp"
+#include "sim/thermal.hpp"
 #include "sim/turntable.hpp"
 
 namespace nf::sim {
@@ -31,10 +33,6 @@ namespace {
 // The gyro temperature is held over blocks of this many samples on a grid fixed to the start of
 // the run (so splitting a dwell into two calls changes nothing), taken at the block's middle.
 constexpr std::uint64_t kThermalBlock = 256;
-
-double thermal_offset_c(const ThermalSpec& s, double t) {
-  return s.final_offset_c + (s.initial_offset_c - s.final_offset_c) * std::exp(-t / s.tau_s);
-}
 
 double quantize(double v, double step) { return step > 0.0 ? step * std::round(v / step) : v; }
 
@@ -207,8 +205,7 @@ SimulatedInstrument::SimulatedInstrument(SimulatedInstrument&&) noexcept = defau
 SimulatedInstrument& SimulatedInstrument::operator=(SimulatedInstrument&&) noexcept = default;
 
 double SimulatedInstrument::read_compass_rad() {
-  const CompassSpec& c = impl_->cfg.compass;
-  return dsp::wrap_two_pi(impl_->cfg.base.heading_rad + c.bias_rad + c.noise_rad * impl_->compass());
+  return compass_reading_rad(impl_->cfg.compass, impl_->cfg.base.heading_rad, impl_->compass);
 }
 
 void SimulatedInstrument::turn_to(double target_dial_rad, dsp::SampleLog& log) {

@@ -68,24 +68,7 @@ MotorDrive::MotorDrive(const MotorDriveSpec& spec)
   assert(spec.substeps >= 1 && spec.firmware_write_clock < 2u * static_cast<unsigned>(spec.loop.pwm_top));
 }
 
-MotorDrive::Integrated MotorDrive::integrate(const ref::pwm::PeriodPattern& p, std::uint32_t cut) {
-  const double clk = 1.0 / spec_.clock_hz;
-  double trip = -1.0;
-  const std::uint32_t bounds[] = {0, std::min(cut, p.clocks), p.clocks};
-  for (int k = 0; k < 2; ++k) {
-    const std::uint32_t b = bounds[k], e = bounds[k + 1];
-    if (e <= b) continue;
-    BridgeWindow w{ref::pwm::counts(p.a, b, e), ref::pwm::counts(p.b, b, e), e - b};
-    const int n = std::max(1, static_cast<int>(std::lround(static_cast<double>(spec_.substeps) * (e - b) / p.clocks)));
-    const double t = plant_.advance(w, (e - b) * clk, n);
-    if (trip < 0 && t >= 0) trip = b * clk + t;
-  }
-  return Integrated{trip};
-}
-
 void MotorDrive::step() {
-  const std::uint32_t clocks = 2u * static_cast<std::uint32_t>(std::max(spec_.loop.pwm_top, 1));
-  const double clk = 1.0 / spec_.clock_hz;
   const auto top = static_cast<std::uint16_t>(spec_.loop.pwm_top);
   const auto dead = static_cast<std::uint8_t>(spec_.loop.deadtime_clocks);
 
@@ -131,37 +114,13 @@ void MotorDrive::step() {
   }
 
   // 4. The period's gates drive the plant; an over-current inside it turns them off.
-  const ref::pwm::PwmPeriod pwm_at_start = pwm_;
   const MotorPlant plant_at_start = plant_;
-  ref::pwm::PeriodPattern pat = pwm_.run(duty, top, dead, off_from);
-  Integrated r = integrate(pat, off_from);
-  if (r.trip_offset_s >= 0 && !fault_latched_) {
-    // The first edge that samples the line low, then the synchronizer's two edges.
-    const auto sampled = static_cast<std::uint32_t>(std::ceil(r.trip_offset_s / clk - 1e-9));
-    const std::uint32_t off = sampled + ref::pwm::Traits::kFaultSyncStages;
-    trip_ = trip_ < 0 ? time_ + r.trip_offset_s : trip_;
-    if (off < clocks) {
-      pwm_ = pwm_at_start;
-      plant_ = plant_at_start;
-      pat = pwm_.run(duty, top, dead, std::min(off_from, off));
-      integrate(pat, std::min(off_from, off));
-    }
-    fault_latched_ = true;  // latched at that edge (or at the first edge of the next period)
-  } else if (r.trip_offset_s >= 0 && trip_ < 0) {
-    trip_ = time_ + r.trip_offset_s;
-  }
-
-  // Gates: the last clock any was on.
-  bool on = false;
-  for (const ref::pwm::LegPattern* leg : {&pat.a, &pat.b}) {
-    for (int i = 0; i < leg->count; ++i) {
-      const ref::pwm::Segment& sg = leg->seg[static_cast<std::size_t>(i)];
-      if (sg.state != ref::pwm::LegState::kOff && sg.end > sg.begin) {
-        on = true;
-        last_gate_on_ = std::max(last_gate_on_, time_ + sg.end * clk);
-      }
-    }
-  }
+  const BridgePeriod r =
+      run_bridge_period(plant_, pwm_, duty, top, dead, off_from, fault_latched_, BridgeTiming{spec_.clock_hz, spec_.substeps});
+  if (r.trip_offset_s >= 0 && trip_ < 0) trip_ = time_ + r.trip_offset_s;
+  if (r.latched) fault_latched_ = true;
+  const bool on = r.gates_on;
+  if (on) last_gate_on_ = std::max(last_gate_on_, time_ + r.last_gate_on_offset_s);
   if (trace_ != nullptr) {
     DriveSample d;
     d.t_s = time_;

@@ -15,11 +15,9 @@
 //      register, enable_i (a falling enable turns the gates off from that clock; a rising one is
 //      taken from the next period start, a conservative simplification of at most one period),
 //      fault clears (the PWM's only with the comparator's line high, as the RTL does);
-//   4. the gate pattern of the period drives the plant, averaged over the period, or over its parts
-//      before and after a turn-off clock; should the current reach the over-current trip inside
-//      the period, the comparator's fall is placed on the clock grid, nf_pwm's synchronizer delay
-//      added (gates off kFaultSyncStages edges after the first edge that samples the line low) and
-//      the period is integrated again with that turn-off (the pattern before it is unchanged).
+//   4. the gate pattern of the period drives the plant (run_bridge_period, sim/pwm_bridge.hpp: the
+//      plant half, shared with the FPGA model), averaged over the period, or over its parts before
+//      and after a turn-off clock, an over-current inside the period turning the gates off.
 // Everything is deterministic for a spec (the encoder's ADC noise comes from `seed`).
 
 #include <cstdint>
@@ -30,6 +28,7 @@
 #include "refmodel/motor/pwm.hpp"
 #include "sim/encoder_signal.hpp"
 #include "sim/motor_plant.hpp"
+#include "sim/pwm_bridge.hpp"
 
 namespace nf::sim {
 
@@ -105,11 +104,6 @@ class MotorDrive {
   const MotorDriveSpec& spec() const { return spec_; }
 
  private:
-  struct Integrated {
-    double trip_offset_s;  // comparator fall inside the period, or negative
-  };
-  Integrated integrate(const nf::ref::pwm::PeriodPattern& p, std::uint32_t cut);
-
   MotorDriveSpec spec_;
   MotorPlant plant_;
   EncoderSignal encoder_;

@@ -1,0 +1,152 @@
+#pragma once
+// The plant at model fidelity as a time-stepped model: everything outside the FPGA that the FPGA
+// model (sim/fpga_model.hpp) connects to. A site on the rotating Earth; a base with a heading, a
+// tilt, its disturbances (sway, jitter, a scripted bump); the FOG on the dial (one axis, g_y by
+// default) with the gyro error model; its temperatures and status; the inclinometer, the compass
+// and the GPS receiver on the base; the motor and dial driven by nf_pwm's gate patterns period by
+// period; the encoder's sin/cos signals and index at any time.
+//
+// The models are SimulatedInstrument's (docs/simulation.md), reused, not copied: GyroModel,
+// BaseMotion, Inclinometer, the compass reading, ThermalSpec; MotorPlant through run_bridge_period
+// (sim/pwm_bridge.hpp); EncoderSignal; the frame and sentence encoders of sim/sensor_frames.hpp.
+//
+// Two clocks advance:
+//   - the motor: pwm_period() integrates one PWM period from motor_time_s(); rest_until() lets
+//     the dial rest (or coast with the gates off) until a time. The dial angle is recorded at every
+//     step boundary while it moves (dial_at()).
+//   - the sensors: each sensor port has a schedule of transmissions (next_start_s()); take() makes
+//     the next one, its content computed then. The FOG frame of sample k covers [k dt, (k+1) dt)
+//     and starts (k+1) dt + fog_latency_s; its truth needs the dial up to (k+1) dt, so take()
+//     requires motor_time_s() >= its start (the FPGA model takes a transmission at its start time,
+//     after moving the motor there). Samples are generated in order, so takes in start-time order.
+// Fault injections are data (PlantFaults): each acts from its time on.
+// Deterministic for a config (seed included) and a sequence of calls.
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dsp/math/frames.hpp"
+#include "refmodel/motor/pwm.hpp"
+#include "sim/encoder_signal.hpp"
+#include "sim/gyro_model.hpp"
+#include "sim/instrument.hpp"
+#include "sim/motor_drive.hpp"
+#include "sim/motor_plant.hpp"
+#include "sim/pwm_bridge.hpp"
+
+namespace nf::sim {
+
+// The "base disturbed" fault: the base knocked to another attitude at t_s, along a raised-cosine
+// ramp of rise_s; with duration_s > 0 it returns (another ramp) duration_s after the first began
+// (an impulse); with 0 it stays (a step).
+struct BaseBump {
+  double t_s = 0.0;
+  double heading_rad = 0.0, pitch_rad = 0.0, roll_rad = 0.0;
+  double rise_s = 0.05;
+  double duration_s = 0.0;
+};
+
+struct PlantFaults {
+  std::optional<double> gyro_frames_stop_s;   // the FOG sends nothing from t on
+  std::optional<double> gyro_status_bad_s;    // the FOG's status byte is gyro_bad_status from t on
+  std::uint8_t gyro_bad_status = 0x05;        // light source ok, loop not locked, self-test ok
+  double fog_drop_probability = 0.0;          // each frame lost with this probability (its counter still counts)
+  std::optional<double> inclinometer_silent_s;
+  std::optional<double> encoder_open_s;       // the sin wire open from t on: the ADC reads mid-scale (0)
+  std::optional<double> dial_jammed_s;        // the dial jammed (held whatever the torque) from t on
+  bool gps_never_fixes = false;
+  std::optional<BaseBump> bump;
+};
+
+struct PlantConfig {
+  double latitude_rad = 0.0;
+  double longitude_rad = 0.0;
+  double altitude_m = 50.0;
+  BaseSpec base;
+  GyroSpec gyro;  // the FOG (a preset, or zeros for a perfect one)
+  dsp::GyroAxis gyro_axis = dsp::GyroAxis::Y;
+  InclinometerSpec inclinometer;
+  CompassSpec compass;
+  ThermalSpec thermal;
+  MotorPlantSpec motor;
+  EncoderSignalSpec encoder = MotorDriveSpec::default_encoder();
+  double initial_dial_rad = 0.0;
+  // Timing of the sensors' transmissions.
+  double fog_rate_hz = 1000.0;
+  double fog_latency_s = 20e-6;           // frame start after its sample interval ends
+  double fog_reference_c = 25.0;          // T1, T2 = reference + the thermal offset
+  double fog_circuit_offset_c = 5.0;      // T_circuit - T1
+  double inclinometer_latency_s = 2e-3;   // frame start after its reading (>= one FOG sample)
+  double compass_rate_hz = 8.0;
+  double compass_phase_s = 0.01;
+  double gps_phase_s = 0.1;               // GGA then RMC each second, from this offset
+  double gps_first_fix_s = 1.0;           // no fix before (time to first fix)
+  double gps_utc_start_s = 12.0 * 3600.0; // UTC time of day at t = 0
+  std::uint64_t seed = 1;
+  PlantFaults faults;
+};
+
+enum class SensorPort : int { kFog = 0, kInclinometer = 1, kCompass = 2, kGps = 3 };
+inline constexpr int kSensorPorts = 4;
+
+// One message on a sensor's line: bytes back to back, 8N1, from the start bit at start_s.
+struct Transmission {
+  double start_s = 0.0;
+  double baud = 0.0;
+  std::vector<std::uint8_t> bytes;
+  bool sent = true;  // false: the sensor stayed silent (a dropped or stopped frame): nothing on the line
+};
+
+class Plant {
+ public:
+  explicit Plant(const PlantConfig& config);
+  ~Plant();
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+
+  const PlantConfig& config() const;
+
+  // ---- Motor and dial
+  double motor_time_s() const;
+  // One PWM period from motor_time_s() (2 top clocks): nf_pwm's pattern on the bridge and motor.
+  BridgePeriod pwm_period(nf::ref::pwm::PwmPeriod& pwm, std::int16_t duty, std::uint16_t top, std::uint8_t deadtime,
+                          std::uint32_t off_from, bool fault_latched, const BridgeTiming& timing);
+  // The gates off until t_s (>= motor_time_s()): the dial rests, or coasts to rest if it moves.
+  void rest_until(double t_s);
+  // No current, no motion: nothing changes until the gates switch again.
+  bool motor_at_rest() const;
+  bool over_current() const;  // the comparator's line is low
+  // The motor state at the start of a period, to integrate it again with another turn-off.
+  struct MotorSnapshot;
+  std::shared_ptr<const MotorSnapshot> snapshot() const;
+  void restore(const MotorSnapshot& s);
+
+  // The true dial angle at t_s <= motor_time_s() (linear between the recorded steps).
+  double dial_at(double t_s) const;
+  double dial_rad() const;
+  double dial_rate_radps() const;
+
+  // ---- Encoder: one ADC conversion at t_s <= motor_time_s() (noise, quantization, the open wire).
+  EncoderSample encoder_sample(double t_s);
+
+  // ---- Sensors
+  double next_start_s(SensorPort port) const;
+  Transmission take(SensorPort port);
+
+  // ---- Truth
+  double true_heading_rad(double t_s) const;  // nominal plus the bump, [0, 2 pi)
+  // The gyro samples generated so far and the last one's true rate (rad/s, before the error model).
+  std::uint64_t fog_samples() const;
+  // Times at which a fault injection changes something no transmission announces (the encoder
+  // wire, the jam), in order: the FPGA model takes an encoder sample there.
+  std::vector<double> fault_times() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nf::sim
