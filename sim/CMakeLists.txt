@@ -8,6 +8,7 @@ add_library(nf_sim STATIC
   base_motion.cpp
   encoder_signal.cpp
   flicker.cpp
+  fpga_model.cpp
   gyro_model.cpp
   gyro_presets.cpp
   inclinometer.cpp

@@ -43,7 +43,6 @@ struct Attitude {
 struct Plant::MotorSnapshot {
   MotorPlant motor;
   double time;
-  std::size_t history;
   bool jam_applied;
 };
 
@@ -328,13 +327,13 @@ bool Plant::motor_at_rest() const { return impl_->motor.at_rest() && impl_->moto
 bool Plant::over_current() const { return impl_->motor.over_current(); }
 
 std::shared_ptr<const Plant::MotorSnapshot> Plant::snapshot() const {
-  return std::make_shared<MotorSnapshot>(MotorSnapshot{impl_->motor, impl_->motor_time, impl_->history.size(), impl_->jam_applied});
+  return std::make_shared<MotorSnapshot>(MotorSnapshot{impl_->motor, impl_->motor_time, impl_->jam_applied});
 }
 void Plant::restore(const MotorSnapshot& s) {
   impl_->motor = s.motor;
   impl_->motor_time = s.time;
   impl_->jam_applied = s.jam_applied;
-  while (impl_->history.size() > s.history && impl_->history.size() > 1) impl_->history.pop_back();
+  while (impl_->history.size() > 1 && impl_->history.back().t > s.time) impl_->history.pop_back();
 }
 
 double Plant::dial_at(double t_s) const { return impl_->dial_at(t_s); }
@@ -343,7 +342,11 @@ double Plant::dial_rate_radps() const { return impl_->motor.rate_radps(); }
 
 EncoderSample Plant::encoder_sample(double t_s) {
   EncoderSample s = impl_->encoder.sample(impl_->dial_at(t_s));
-  if (impl_->cfg.faults.encoder_open_s && t_s >= *impl_->cfg.faults.encoder_open_s) s.sin = 0;
+  const PlantFaults& f = impl_->cfg.faults;
+  if (f.encoder_open_s && t_s >= *f.encoder_open_s && f.encoder_break != EncoderBreak::kNone) {
+    s.sin = 0;
+    if (f.encoder_break == EncoderBreak::kBothOpen) s.cos = 0;
+  }
   return s;
 }
 

@@ -55,7 +55,8 @@ struct PlantFaults {
   std::uint8_t gyro_bad_status = 0x05;        // light source ok, loop not locked, self-test ok
   double fog_drop_probability = 0.0;          // each frame lost with this probability (its counter still counts)
   std::optional<double> inclinometer_silent_s;
-  std::optional<double> encoder_open_s;       // the sin wire open from t on: the ADC reads mid-scale (0)
+  std::optional<double> encoder_open_s;       // the encoder's wires open from t on: the ADC reads mid-scale (0)
+  EncoderBreak encoder_break = EncoderBreak::kBothOpen;  // which: the connector off, or the sin wire only
   std::optional<double> dial_jammed_s;        // the dial jammed (held whatever the torque) from t on
   bool gps_never_fixes = false;
   std::optional<BaseBump> bump;
@@ -124,7 +125,9 @@ class Plant {
   std::shared_ptr<const MotorSnapshot> snapshot() const;
   void restore(const MotorSnapshot& s);
 
-  // The true dial angle at t_s <= motor_time_s() (linear between the recorded steps).
+  // The true dial angle at t_s <= motor_time_s() (linear between the recorded steps). The record
+  // keeps what the sensors still need: from the oldest gyro sample not yet made, and at least the
+  // last millisecond; earlier times give the oldest kept angle.
   double dial_at(double t_s) const;
   double dial_rad() const;
   double dial_rate_radps() const;

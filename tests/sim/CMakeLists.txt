@@ -10,3 +10,4 @@ nf_add_gtest(test_sim_encoder_signal SOURCES encoder_signal_test.cpp LIBS nf::si
 nf_add_gtest(test_sim_motor SOURCES motor_plant_test.cpp motor_drive_test.cpp LIBS nf::sim TEST_PREFIX sim.)
 nf_add_gtest(test_sim_instrument_motor SOURCES instrument_motor_test.cpp LIBS nf::sim nf::dsp_northfinding
              TEST_PREFIX sim.)
+nf_add_gtest(test_sim_fpga_model SOURCES fpga_model_test.cpp LIBS nf::sim nf::dsp_protocol TEST_PREFIX sim.)

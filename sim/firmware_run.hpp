@@ -1,0 +1,71 @@
+#pragma once
+// Runs a firmware main loop against the FPGA model:
+//   for (;;) { poll(); bus.wait_for_interrupt(next_timeout_us()); }
+// until `done()` says so or `max_sim_s` of FPGA time have passed. The firmware is anything with
+// poll() and next_timeout_us() (nf::dsp::app::Firmware, or a test's scripted stand-in); a host
+// hook runs after every wait (a host model that sends commands at given times, say).
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/fpga_model.hpp"
+
+namespace nf::sim {
+
+struct RunResult {
+  double sim_s = 0.0;     // FPGA time at the end
+  double wall_s = 0.0;    // host time the loop took
+  std::uint64_t polls = 0;
+  bool done = false;      // done() ended it (not the time limit)
+};
+
+template <class Poll, class Timeout, class Done, class Host>
+RunResult run_main_loop(FpgaModel& bus, Poll&& poll, Timeout&& next_timeout_us, Done&& done, Host&& host,
+                        double max_sim_s) {
+  RunResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(r.done = done()) && bus.time_s() < max_sim_s) {
+    poll();
+    ++r.polls;
+    const double left_us = (max_sim_s - bus.time_s()) * 1e6;
+    std::uint32_t timeout = next_timeout_us();
+    if (static_cast<double>(timeout) > left_us) timeout = static_cast<std::uint32_t>(left_us) + 1;
+    bus.wait_for_interrupt(timeout);
+    host(bus);
+  }
+  r.sim_s = bus.time_s();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// The same for a firmware object with poll() and next_timeout_us().
+template <class Firmware, class Done, class Host>
+RunResult run_firmware(FpgaModel& bus, Firmware& fw, Done&& done, Host&& host, double max_sim_s) {
+  return run_main_loop(
+      bus, [&] { fw.poll(); }, [&] { return static_cast<std::uint32_t>(fw.next_timeout_us()); },
+      std::forward<Done>(done), std::forward<Host>(host), max_sim_s);
+}
+
+// A host that sends each line at its time (seconds of FPGA time), in order.
+class ScriptedHost {
+ public:
+  void at(double t_s, std::string line) { script_.push_back({t_s, std::move(line)}); }
+  void operator()(FpgaModel& bus) {
+    while (next_ < script_.size() && bus.time_s() >= script_[next_].t) bus.host_send(script_[next_++].line);
+  }
+  // The FPGA time of the next line (none: a large value), for a firmware timeout that wakes it.
+  double next_s() const { return next_ < script_.size() ? script_[next_].t : 1e300; }
+
+ private:
+  struct Line {
+    double t;
+    std::string line;
+  };
+  std::vector<Line> script_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace nf::sim
