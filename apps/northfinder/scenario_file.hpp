@@ -1,0 +1,68 @@
+#pragma once
+// `--scenario FILE.json`: a whole simulated run as data, the same file for both fidelities (model and
+// rtl): site, base attitude and disturbances, sensors, the workflow asked for, faults to inject and
+// when, and what the run must end in. Example (sim/scenarios/ holds the shipped ones):
+//   {
+//     "description": "Paper table 1: heading 0, pitch 4, roll -3, 1-minute dwells",
+//     "site":     {"latitude_deg": 39.1, "longitude_deg": 116.3, "position_from": "gps"},
+//     "base":     {"heading_deg": 0, "pitch_deg": 4, "roll_deg": -3, "sway_deg": 0, "sway_hz": 0.5},
+//     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5},
+//     "workflow": {"mode": "2pos", "dwell_s": 60, "rtl_dwell_s": 2},
+//     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30}],
+//     "expect":   {"fault": "no_gyro_frames"},
+//     "seed": 1
+//   }
+// Every key is optional except where noted; the defaults are the command line's. A value the
+// command line would refuse is refused here with the file, line and field.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/northfinder/json_file.hpp"
+#include "apps/northfinder/scenario_flags.hpp"
+
+namespace nf::app {
+
+// What a fault injection does (sim/plant's fault model); `at_s` is instrument time from power-on.
+enum class FaultKind {
+  kGyroFramesStop,     // the FOG goes silent
+  kGyroStatusBad,      // the FOG reports its light source failed
+  kGyroFramesDropped,  // frames lost on the line with `probability` each (the counter shows the gaps)
+  kInclinometerSilent, // the inclinometer goes silent
+  kEncoderOpen,        // the encoder's sin wire opens
+  kDialJammed,         // the dial cannot turn (the motor stalls)
+  kMotorWeak,          // the motor's torque falls to `value` (0..1) of nominal: turns run out of time
+  kGpsNoFix,           // the GPS never reports a fix
+  kBaseBump,           // the base's attitude steps by `pitch_deg`, `roll_deg` (someone knocks the tripod)
+};
+
+struct FaultInjection {
+  FaultKind kind = FaultKind::kGyroFramesStop;
+  double at_s = 0.0;
+  double probability = 0.0;  // kGyroFramesDropped
+  double value = 0.0;        // kMotorWeak
+  double pitch_deg = 0.0;    // kBaseBump
+  double roll_deg = 0.0;
+};
+
+struct ScenarioFile {
+  std::string name;         // the file
+  std::string description;
+  ScenarioFlags flags;      // everything the command line can say
+  double longitude_deg = 116.3;
+  bool position_from_gps = true;     // false: the host sends $PNSKCMD,POS (no GPS fitted)
+  std::optional<double> rtl_dwell_s; // dwell at rtl fidelity (short: cycle-accurate time is slow)
+  std::vector<FaultInjection> faults;
+  // What the run must end in: a state name ("done") or a fault name ("motor_stall"); empty: not checked.
+  std::string expect_state = "done";
+  std::string expect_fault;
+};
+
+// Throws InputError (file, line, field) for anything the run cannot use.
+ScenarioFile read_scenario_file(const JsonFile& file);
+ScenarioFile load_scenario_file(const std::string& path);
+
+const char* fault_kind_name(FaultKind kind);
+
+}  // namespace nf::app
