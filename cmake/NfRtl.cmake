@@ -81,6 +81,9 @@ function(nf_rtl_block name)
     add_library(nf::rtl_${name} ALIAS ${lib})
     verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${sources}
              VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+    # verilate() lists the generated C++ files at configure time: re-configure when the RTL changes,
+    # or an edit that adds a generated file (a constant pool, a split) fails to link incrementally.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sources})
     target_link_libraries(${lib} PUBLIC Threads::Threads)
     get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
     target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
