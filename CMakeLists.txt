@@ -35,6 +35,8 @@ if(NF_BUILD_TESTS)
 endif()
 # The FPGA flow functions (nf_rtl_block, nf_rtl_testbench, nf_hls_csim; docs/fpga-flow.md).
 include(NfRtl)
+# The register map generated from rtl/top/regmap.json (nf::regmap, NF_REGMAP_PKG_SV, NF_REGS_SV).
+include(NfRegmap)
 
 if(NF_BUILD_TESTS)
   # nf::tb, the testbench base: the Verilator testbenches and the HLS C-simulation tests use it.

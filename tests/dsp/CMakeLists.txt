@@ -28,3 +28,6 @@ nf_add_gtest(test_dsp_protocol
 nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/encoder_calibration_test.cpp
              control/motion_profile_test.cpp control/position_loop_test.cpp
              LIBS nf::dsp_control nf::sim nf::refmodel)
+
+# The generated register-map header (rtl/top/regmap.json -> dsp/hal/registers.hpp).
+nf_add_gtest(test_dsp_hal_registers SOURCES hal/registers_test.cpp LIBS nf::regmap)

@@ -1,0 +1,81 @@
+# The register map: rtl/top/regmap.json is the one source; scripts/gen_regmap.py generates at build
+# time, into ${CMAKE_BINARY_DIR}/generated/:
+#   dsp/hal/registers.hpp    (C++, namespace nf::dsp::hal::reg)
+#   rtl/nf_regmap_pkg.sv     (package nf_regmap_pkg)  -> NF_REGMAP_PKG_SV
+#   rtl/nf_regs.sv           (module nf_regs)         -> NF_REGS_SV
+# and it provides
+#   nf::regmap      INTERFACE library: include dir generated/ (#include "dsp/hal/registers.hpp"),
+#                   depends on the generation;
+#   nf_regmap_gen   the generation target (an RTL target using the .sv files adds a dependency on it);
+#   registers_doc   rewrites the committed docs/registers.md;
+#   CTests regmap.docs_current, regmap.reject_bad_input.*, regmap.lint.{verilator,icarus,yosys}.
+
+include_guard(GLOBAL)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(NF_REGMAP_JSON ${PROJECT_SOURCE_DIR}/rtl/top/regmap.json)
+set(NF_REGMAP_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/gen_regmap.py)
+set(NF_REGMAP_DOC ${PROJECT_SOURCE_DIR}/docs/registers.md)
+set(NF_REGMAP_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
+set(NF_REGMAP_HEADER ${NF_REGMAP_GEN_DIR}/dsp/hal/registers.hpp)
+set(NF_REGMAP_PKG_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regmap_pkg.sv)
+set(NF_REGS_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regs.sv)
+
+add_custom_command(
+  OUTPUT ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}
+  COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
+          --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
+  # The script leaves unchanged files alone; touch them so the rule is not rerun every build.
+  COMMAND ${CMAKE_COMMAND} -E touch ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}
+  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
+  COMMENT "Generating the register map (dsp/hal/registers.hpp, nf_regmap_pkg.sv, nf_regs.sv)" VERBATIM)
+add_custom_target(nf_regmap_gen ALL DEPENDS ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
+
+add_library(nf_regmap INTERFACE)
+add_library(nf::regmap ALIAS nf_regmap)
+target_include_directories(nf_regmap INTERFACE ${NF_REGMAP_GEN_DIR})
+add_dependencies(nf_regmap nf_regmap_gen)
+
+add_custom_target(registers_doc
+  COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON} --doc ${NF_REGMAP_DOC}
+  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
+  COMMENT "Writing docs/registers.md from rtl/top/regmap.json" VERBATIM)
+
+if(NF_BUILD_TESTS)
+  add_test(NAME regmap.docs_current
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${NF_REGMAP_SCRIPT}
+                   -DJSON=${NF_REGMAP_JSON} -DDOC=${NF_REGMAP_DOC}
+                   -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regmap_docs_check.md
+                   -P ${PROJECT_SOURCE_DIR}/tests/regmap/docs_current.cmake)
+  set_tests_properties(regmap.docs_current PROPERTIES LABELS unit TIMEOUT 30)
+
+  # Each broken map must be refused with exit 2 and the message its first line announces
+  # ("// expect: <regex>" is not json, so the message lives in a .expect file beside it).
+  file(GLOB bad_maps ${PROJECT_SOURCE_DIR}/tests/regmap/bad_*.json)
+  foreach(bad IN LISTS bad_maps)
+    get_filename_component(stem ${bad} NAME_WE)
+    file(READ ${PROJECT_SOURCE_DIR}/tests/regmap/${stem}.expect expect)
+    string(STRIP "${expect}" expect)
+    add_test(NAME regmap.reject_bad_input.${stem}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${NF_REGMAP_SCRIPT}
+                     -DJSON=${bad} -DEXPECT=${expect}
+                     -P ${PROJECT_SOURCE_DIR}/tests/regmap/reject.cmake)
+    set_tests_properties(regmap.reject_bad_input.${stem} PROPERTIES LABELS unit TIMEOUT 30)
+  endforeach()
+
+  if(NF_BUILD_RTL)
+    # The generated RTL under the three tools, as every hand-written RTL file (cmake/NfRtl.cmake's
+    # per-file helper lints one file alone; the decode module needs its package beside it).
+    add_test(NAME regmap.lint.verilator
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_regs ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
+    add_test(NAME regmap.lint.icarus
+             COMMAND ${NF_IVERILOG} -g2012 -Wall -s nf_regs -o ${CMAKE_CURRENT_BINARY_DIR}/nf_regs.vvp
+                     ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
+    add_test(NAME regmap.lint.yosys
+             COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}; synth_xilinx -family xc7 -flatten -noiopad -top nf_regs; check -assert")
+    set_tests_properties(regmap.lint.verilator regmap.lint.icarus regmap.lint.yosys PROPERTIES
+                         LABELS "rtl;lint" TIMEOUT 300 FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror|ERROR"
+                         REQUIRED_FILES "${NF_REGMAP_PKG_SV};${NF_REGS_SV}")
+  endif()
+endif()
