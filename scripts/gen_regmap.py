@@ -534,6 +534,26 @@ def gen_doc(m):
     o.append(md_escape(m["wide_registers"]))
     o.append("")
     o.append("Unmapped addresses read 0. Bits outside a register's fields read 0 and are not stored.")
+    o.append("")
+    o.append("## Hardware side (`nf_regs`)")
+    o.append("")
+    o.append("The bus side is `reg_we_i` / `reg_re_i` (one-clock strobes in the FPGA clock domain), "
+             "`reg_addr_i[11:0]` (word address), `reg_wdata_i[15:0]`; `reg_rdata_o[15:0]` is registered: "
+             "valid the clock after `reg_re_i`, held until the next read. Per register (`<block>[_<instance>]_<name>`, "
+             "e.g. `uart_fog_ctrl_q_o`):")
+    o.append("")
+    o.append("| Kind | Ports | Timing |")
+    o.append("|---|---|---|")
+    o.append("| rw | `_q_o` (32-bit: `[31:0]`) | each written word takes effect the clock after its write |")
+    o.append("| rws | `_q_o`, `_we_o` | `_we_o` is high for one clock, the first clock `_q_o` holds the new value |")
+    o.append("| ro | `_i` (32-bit: `[31:0]`) | sampled by the read; a low-word read of a 32-bit one captures `[31:16]` for the high-word read |")
+    o.append("| rc | `_i`, `_re_o` | `_re_o` (the pop) is high in the clock of `reg_re_i`, while `_i` (the FIFO's head) is captured: one pop per bus read |")
+    o.append("| wo | `_wdata_o`, `_we_o` | the clock after the write, for one clock |")
+    o.append("| wp | `_pulse_o[15:0]` | the bits written 1, the clock after the write, for one clock |")
+    o.append("| w1c | `_set_i[15:0]`, `_q_o[15:0]` | sticky; a 1 written clears the bit, a set in the same clock wins |")
+    o.append("")
+    o.append("A block that must act on a read itself (enc: the low-word read of `position` also captures phase "
+             "and magnitude) decodes `reg_re_i && reg_addr_i == nf_regmap_pkg::ENC_POSITION_LO_ADDR` in the top.")
     for b in m["blocks"]:
         o.append("")
         o.append(f"## {b['name']} (base 0x{b['base']:03X})")
