@@ -65,8 +65,8 @@ if(NF_BUILD_TESTS)
   endforeach()
 
   if(NF_BUILD_RTL)
-    # The generated RTL under the three tools, as every hand-written RTL file (cmake/NfRtl.cmake's
-    # per-file helper lints one file alone; the decode module needs its package beside it).
+    # The generated RTL under the three tools, as every hand-written RTL file. nf_regs stands alone;
+    # the package has no module, so it is checked with nf_regs (a package alone is no lint top).
     add_test(NAME regmap.lint.verilator
              COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_regs ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
     add_test(NAME regmap.lint.icarus

@@ -357,34 +357,36 @@ def gen_regs(m):
         comb_def.append(f"    {name}_d = {name}_q;")
 
     for b in m["blocks"]:
-        B = b["name"].upper()
-        for p, P, _ in reg_instances(b):
+        for p, _, ibase in reg_instances(b):
             for r in b["registers"]:
                 n = f"{p}_{r['name']}"
-                A = f"nf_regmap_pkg::{P}_{r['name'].upper()}"
-                R = f"nf_regmap_pkg::{B}_{r['name'].upper()}"
                 acc, w, mask = r["access"], r["width"], r["mask"]
-                we = f"(reg_we_i && reg_addr_i == {A}_ADDR)"
+                # Literal addresses and resets (the package holds the same values by name): nf_regs
+                # needs no package, so it lints, simulates and synthesizes as a file on its own.
+                a0 = ibase + r["offset"]
+                A_ADDR, A_LO_ADDR, A_HI_ADDR = (f"{aw}'h{a0:03X}", f"{aw}'h{a0:03X}", f"{aw}'h{a0 + 1:03X}")
+                we = f"(reg_we_i && reg_addr_i == {A_ADDR})"
                 hx = f"{w}'h{mask:0{w // 4}X}"
-                rst = f"{R}_RESET" if r["reset"] is not None else f"{w}'h0"
+                rv = r["reset"] or 0
+                rst = f"{w}'h{rv:0{w // 4}X}"
                 if acc in ("rw", "rws"):
                     ports.append(("output", w, f"{n}_q_o", f"{acc}, reset {rst}"))
                     if w == 32:
                         # Two 16-bit halves (Icarus has no constant part-selects in always_*).
-                        flop(f"{n}_lo", 16, f"{rst}[15:0]")
-                        flop(f"{n}_hi", 16, f"{rst}[31:16]")
+                        flop(f"{n}_lo", 16, f"16'h{rv & 0xFFFF:04X}")
+                        flop(f"{n}_hi", 16, f"16'h{rv >> 16:04X}")
                         assigns.append(f"  assign {n}_q_o = {{{n}_hi_q, {n}_lo_q}};")
-                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A}_LO_ADDR) "
+                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A_LO_ADDR}) "
                                        f"{n}_lo_d = reg_wdata_i & 16'h{mask & 0xFFFF:04X};")
-                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A}_HI_ADDR) "
+                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A_HI_ADDR}) "
                                        f"{n}_hi_d = reg_wdata_i & 16'h{mask >> 16:04X};")
-                        read_items.append((f"{A}_LO_ADDR", f"{n}_lo_q"))
-                        read_items.append((f"{A}_HI_ADDR", f"{n}_hi_q"))
+                        read_items.append((A_LO_ADDR, f"{n}_lo_q"))
+                        read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
                         flop(n, w, rst)
                         assigns.append(f"  assign {n}_q_o = {n}_q;")
                         comb_wr.append(f"    if {we} {n}_d = reg_wdata_i & {hx};")
-                        read_items.append((f"{A}_ADDR", f"{n}_q"))
+                        read_items.append((A_ADDR, f"{n}_q"))
                     if acc == "rws":
                         ports.append(("output", 1, f"{n}_we_o", "one clock after the write, with the new q"))
                         flop(f"{n}_we", 1, "1'b0")
@@ -397,18 +399,18 @@ def gen_regs(m):
                         flop(f"{n}_hi", 16, "16'h0")
                         decls.append(f"  logic [15:0] {n}_lo_w, {n}_hi_w;")
                         assigns.append(f"  assign {{{n}_hi_w, {n}_lo_w}} = {n}_i;")
-                        comb_wr.append(f"    if (reg_re_i && reg_addr_i == {A}_LO_ADDR) {n}_hi_d = {n}_hi_w;")
-                        read_items.append((f"{A}_LO_ADDR", f"{n}_lo_w"))
-                        read_items.append((f"{A}_HI_ADDR", f"{n}_hi_q"))
+                        comb_wr.append(f"    if (reg_re_i && reg_addr_i == {A_LO_ADDR}) {n}_hi_d = {n}_hi_w;")
+                        read_items.append((A_LO_ADDR, f"{n}_lo_w"))
+                        read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
-                        read_items.append((f"{A}_ADDR", f"{n}_i & {hx}"))
+                        read_items.append((A_ADDR, f"{n}_i & {hx}"))
                         if mask != 0xFFFF:
                             unused.append(f"{n}_i")
                 elif acc == "rc":
                     ports.append(("input", 16, f"{n}_i", "rc: the FIFO's head"))
                     ports.append(("output", 1, f"{n}_re_o", "pop, in the clock of the bus read"))
-                    assigns.append(f"  assign {n}_re_o = reg_re_i && reg_addr_i == {A}_ADDR;")
-                    read_items.append((f"{A}_ADDR", f"{n}_i & {hx}"))
+                    assigns.append(f"  assign {n}_re_o = reg_re_i && reg_addr_i == {A_ADDR};")
+                    read_items.append((A_ADDR, f"{n}_i & {hx}"))
                     if mask != 0xFFFF:
                         unused.append(f"{n}_i")
                 elif acc == "wo":
@@ -437,7 +439,7 @@ def gen_regs(m):
                     comb_wr.append(f"    if {we} {n}_d = {n}_d & ~reg_wdata_i;")
                     comb_wr.append(f"    {n}_d = ({n}_d | {n}_set_i) & {hx};")
                     assigns.append(f"  assign {n}_q_o = {n}_q;")
-                    read_items.append((f"{A}_ADDR", f"{n}_q"))
+                    read_items.append((A_ADDR, f"{n}_q"))
                     if mask != 0xFFFF:
                         unused.append(f"{n}_set_i")
     flop("rdata", 16, "16'h0")
@@ -451,6 +453,7 @@ def gen_regs(m):
     o.append("// value on *_q_o / *_wdata_o. Reading a 32-bit ro register's low word captures its high")
     o.append("// word into a shadow that the high-word read returns. Unmapped addresses read 0; only the")
     o.append("// bits covered by fields (the whole word without fields) are stored and read back.")
+    o.append("// Addresses and resets are literals (nf_regmap_pkg has them by name): this file stands alone.")
     o.append("")
     o.append("`default_nettype none")
     o.append("")
