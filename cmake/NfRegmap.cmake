@@ -6,7 +6,8 @@
 # and it provides
 #   nf::regmap      INTERFACE library: include dir generated/ (#include "dsp/hal/registers.hpp"),
 #                   depends on the generation;
-#   nf_regmap_gen   the generation target (an RTL target using the .sv files adds a dependency on it);
+#   nf_regmap_gen   the generation target (an RTL target using the .sv files adds a dependency on it:
+#                   add_dependencies(nf_rtl_<name> nf_regmap_gen));
 #   registers_doc   rewrites the committed docs/registers.md;
 #   CTests regmap.docs_current, regmap.reject_bad_input.*, regmap.lint.{verilator,icarus,yosys}.
 
@@ -22,6 +23,20 @@ set(NF_REGMAP_HEADER ${NF_REGMAP_GEN_DIR}/dsp/hal/registers.hpp)
 set(NF_REGMAP_PKG_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regmap_pkg.sv)
 set(NF_REGS_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regs.sv)
 
+# Also at configure time: verilate() runs Verilator while configuring, so an RTL target that lists
+# NF_REGS_SV needs the file to exist then. A json or script change reconfigures (and a broken map
+# stops the configure with the generator's message).
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
+          --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
+  RESULT_VARIABLE _nf_regmap_rc ERROR_VARIABLE _nf_regmap_err)
+if(NOT _nf_regmap_rc EQUAL 0)
+  message(FATAL_ERROR "rtl/top/regmap.json refused by scripts/gen_regmap.py:\n${_nf_regmap_err}")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT})
+
+# At build time (the same files; targets in other directories that use them add a dependency on
+# nf_regmap_gen, nf::regmap carries it).
 add_custom_command(
   OUTPUT ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
