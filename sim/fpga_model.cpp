@@ -363,7 +363,9 @@ struct FpgaModel::Impl {
       ++pt.cnt_good;
       ++stats.frames;
       const std::uint32_t t = pt.scan.front().time_us;
-      if (pt.frames.size() + len > cfg.frame_fifo_words) {
+      std::size_t waiting = 0;
+      for (const FrameWord& w : pt.frames) waiting += (w.word & 0x100u) ? 1 : 0;
+      if (pt.frames.size() + len > cfg.frame_fifo_words || waiting >= cfg.frame_fifo_frames) {
         pt.frame_overflow = true;
         ++pt.frame_drop_count;
       } else {

@@ -169,11 +169,16 @@ TEST(FpgaModel, InterruptLineIsStatusAndEnableAndW1cClears) {
   EXPECT_EQ(f.clock(), 500000u);
   f.write(r::sys::kIrqStatus, r::sys::kIrqFog);
   EXPECT_FALSE(f.irq_line());
-  // Raw stays high while frames wait; the sticky bit only comes back with the next frame.
+  // Raw stays high while frames wait; the sticky bit only comes back with the next frame kept.
+  // The FIFO (64 words) is full with 3 frames: the frames since were dropped whole, raising nothing.
   EXPECT_TRUE(f.read(r::sys::kIrqRaw) & r::sys::kIrqFog);
+  EXPECT_EQ(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameFifoCount)), 57u);
+  EXPECT_EQ(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameDropCount)), 1u);
+  EXPECT_FALSE(f.wait_for_interrupt(1000));
+  for (int i = 0; i < 19; ++i) f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameData));
   EXPECT_TRUE(f.wait_for_interrupt(2000));
   EXPECT_GT(f.clock(), 500000u);
-  EXPECT_LE(f.clock(), 500000u + 100000u);
+  EXPECT_LE(f.clock(), 600000u + 100000u);
 }
 
 TEST(FpgaModel, FrameDataPopsExactlyOnce) {
@@ -184,6 +189,7 @@ TEST(FpgaModel, FrameDataPopsExactlyOnce) {
   ASSERT_TRUE(f.wait_for_interrupt(2000));
   const std::uint16_t fifo = f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameFifoCount));
   ASSERT_EQ(fifo, 19u);
+  EXPECT_EQ(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameDropCount)), 0u);
   EXPECT_TRUE(f.read(r::uart::addr(r::uart::kFog, r::uart::kStatus)) & 0x400u);
   std::vector<std::uint16_t> w;
   for (int i = 0; i < 20; ++i) w.push_back(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameData)));
@@ -206,8 +212,8 @@ TEST(FpgaModel, InclinometerCompassAndGpsPorts) {
   f.wait_for_interrupt(2'500'000);
   int incl = 0;
   std::vector<Frame> frames = drain_frames(f, r::uart::kIncl);
-  // The frame FIFO holds 256 words: 21 frames of 12 bytes; the rest were dropped whole, counted.
-  EXPECT_EQ(frames.size(), 21u);
+  // The frame FIFO holds 64 words: 5 frames of 12 bytes; the rest were dropped whole, counted.
+  EXPECT_EQ(frames.size(), 5u);
   EXPECT_TRUE(f.read(r::uart::addr(r::uart::kIncl, r::uart::kStatus)) & 0x800u);
   EXPECT_EQ(f.read(r::uart::addr(r::uart::kIncl, r::uart::kFrameDropCount)) + frames.size(),
             get32(f, r::uart::addr(r::uart::kIncl, r::uart::kCntGoodLo)));
