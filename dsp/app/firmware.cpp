@@ -1,0 +1,239 @@
+#include "dsp/app/firmware.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dsp/protocol/compass_sentence.hpp"
+#include "dsp/protocol/gps_sentence.hpp"
+#include "dsp/protocol/host_command.hpp"
+#include "dsp/protocol/inclinometer_frame.hpp"
+
+namespace nf::dsp::app {
+namespace {
+
+namespace irq = hal::reg::sys::irq_status;
+
+constexpr std::uint16_t kSensorIrqs = irq::kFog | irq::kIncl | irq::kCompass | irq::kGps | irq::kHost | irq::kFault;
+constexpr double kSweepPeriodS = 0.1;     // every port drained at least this often
+constexpr double kCountersPeriodS = 1.0;  // FOG port counters read this often
+constexpr double kAttachAfterS = 0.001;   // the encoder has converted (20 kS/s) before its reference is taken
+
+bool encoder_faulted(std::uint16_t status) {
+  return (status & (hal::reg::enc::status::kFaultAmplitude | hal::reg::enc::status::kFaultOverspeed)) != 0;
+}
+
+}  // namespace
+
+Firmware::Firmware(hal::Bus& bus, const FirmwareConfig& config)
+    : cfg_(config), fpga_(bus), workflow_(config), angle_(config.encoder) {
+  fpga_.irq_enable(0);
+  bus_ok_ = fpga_.id() == hal::reg::sys::id::kReset && fpga_.scratch_test();
+  fpga_.configure_tx(115200);  // so that even a bus fault may reach the host
+  if (bus_ok_) {
+    fpga_.configure_instrument_ports();
+    fpga_.configure_encoder(cfg_.encoder_fpga);
+    hal::PwmConfig pwm;
+    pwm.top = static_cast<std::uint16_t>(cfg_.loop.pwm_top);
+    pwm.deadtime = static_cast<std::uint8_t>(cfg_.loop.deadtime_clocks);
+    pwm.watchdog = 0;  // armed only while the loop runs (a dwell writes no duty)
+    fpga_.configure_pwm(pwm);
+    fpga_.configure_watchdog(cfg_.limits.fpga_watchdog_ms);
+    fpga_.irq_ack(0xFFFF);
+    fpga_.irq_enable(kSensorIrqs);
+  }
+  last_us_ = fpga_.time_us();
+  now_us_ = last_us_;
+  next_sweep_s_ = time_s() + kSweepPeriodS;
+  next_counters_s_ = time_s() + kCountersPeriodS;
+  workflow_.start(time_s(), bus_ok_);
+  send_output();
+}
+
+void Firmware::update_time() {
+  const std::uint32_t t = fpga_.time_us();
+  now_us_ += static_cast<std::uint32_t>(t - last_us_);  // the 32-bit counter wraps
+  last_us_ = t;
+}
+
+double Firmware::frame_time_s(std::uint32_t frame_us) const {
+  // The frame is older than now: its age is the 32-bit difference.
+  const std::uint32_t age = static_cast<std::uint32_t>(last_us_ - frame_us);
+  return static_cast<double>(now_us_ - std::min<std::uint64_t>(age, now_us_)) * 1e-6;
+}
+
+void Firmware::attach_loop() {
+  EncoderAngleSpec spec = cfg_.encoder;
+  EncoderAngle a(spec);
+  // Dial 0 is where the dial stood at power-on (the plan's angles are relative to it).
+  a.set_reference(fpga_.encoder_position());
+  angle_ = a;
+  loop_.emplace(cfg_.loop, a);
+  workflow_.attach_loop(&*loop_);
+}
+
+void Firmware::engage(bool on) {
+  if (on == engaged_) return;
+  engaged_ = on;
+  if (on) {
+    fpga_.set_duty(0);  // refreshes the PWM watchdog before it is armed
+    fpga_.set_pwm_watchdog(cfg_.pwm_watchdog_periods);
+  } else {
+    fpga_.set_pwm_enable(false);
+    pwm_enable_ = false;
+    fpga_.set_duty(0);
+    fpga_.set_pwm_watchdog(0);
+  }
+  fpga_.irq_set_enabled(irq::kPwmPeriod, on);
+}
+
+void Firmware::run_loop() {
+  LoopInput in;
+  in.encoder_position = fpga_.encoder_position();
+  in.encoder_fault = encoder_faulted(fpga_.encoder_status());
+  const std::uint16_t pwm = fpga_.pwm_status();
+  in.pwm_fault = (pwm & hal::reg::pwm::status::kFaultLatched) != 0;
+  in.pwm_watchdog = (pwm & hal::reg::pwm::status::kWatchdog) != 0;
+  const LoopOutput out = loop_->update(in);
+  ++counters_.loop_updates;
+  if (out.fault_clear) fpga_.pwm_fault_clear();
+  // The loop's encoder clear means the sticky fault flags (not the position: cmd.clear restarts it).
+  if (out.encoder_clear) fpga_.encoder_command(hal::reg::enc::cmd::kFaultClear);
+  fpga_.set_duty(out.duty);
+  if (out.enable != pwm_enable_) {
+    fpga_.set_pwm_enable(out.enable);
+    pwm_enable_ = out.enable;
+  }
+}
+
+void Firmware::drain_fog() {
+  while (const std::optional<hal::Frame> f = fpga_.pop_frame(hal::Port::kFog)) {
+    const Expected<protocol::FogFrame> d = protocol::decode_fog_frame(f->bytes.data(), f->size);
+    if (!d) {
+      ++counters_.fog_decode_errors;
+      continue;
+    }
+    ++counters_.fog_frames;
+    GyroSample s;
+    s.t_s = frame_time_s(f->time_us);
+    s.rate_radps = cfg_.fog_sign * d->rate_radps;
+    s.healthy = d->healthy();
+    s.lost_before = fog_counter_.observe(d->counter);
+    counters_.fog_lost += s.lost_before;
+    if (loop_) {
+      s.dial_rad = angle_.dial_unwrapped_rad(fpga_.encoder_position());
+      s.encoder_fault = encoder_faulted(fpga_.encoder_status());
+    }
+    workflow_.on_gyro(s);
+  }
+}
+
+void Firmware::drain_inclinometer() {
+  while (const std::optional<hal::Frame> f = fpga_.pop_frame(hal::Port::kIncl)) {
+    const Expected<protocol::InclinometerFrame> d = protocol::decode_inclinometer_frame(f->bytes.data(), f->size);
+    if (!d) {
+      ++counters_.incl_decode_errors;
+      continue;
+    }
+    ++counters_.incl_frames;
+    workflow_.on_tilt({frame_time_s(f->time_us), d->pitch_rad, d->roll_rad});
+  }
+}
+
+template <class OnLine>
+void Firmware::drain_lines(hal::Port port, LineBuffer& buffer, OnLine on_line) {
+  std::uint8_t bytes[64];
+  for (;;) {
+    const std::size_t n = fpga_.pop_bytes(port, bytes, sizeof bytes);
+    for (std::size_t i = 0; i < n; ++i)
+      if (const std::optional<std::string_view> line = buffer.push(static_cast<char>(bytes[i]))) on_line(*line);
+    if (n < sizeof bytes) return;
+  }
+}
+
+void Firmware::take_counters() {
+  const hal::PortCounters c = fpga_.counters(hal::Port::kFog);
+  const std::uint32_t refused = c.checksum + c.overrun + c.frame_drop_count;
+  if (last_refused_) {
+    const std::uint32_t d = refused - *last_refused_;
+    counters_.fog_refused += d;
+    workflow_.on_frames_refused(d);
+  }
+  last_refused_ = refused;
+}
+
+void Firmware::clear_fpga_faults() {
+  fpga_.encoder_command(hal::reg::enc::cmd::kFaultClear);
+  if (fpga_.watchdog_expired()) fpga_.clear_watchdog_expired();
+}
+
+void Firmware::send_output() {
+  for (const std::string& s : workflow_.take_output()) fpga_.write_tx(s);
+  fpga_.flush_tx();
+  fpga_.irq_set_enabled(irq::kTxEmpty, fpga_.tx_pending() > 0);
+}
+
+void Firmware::poll() {
+  ++counters_.polls;
+  update_time();
+  const double now = time_s();
+  if (!bus_ok_) {
+    workflow_.tick(now);
+    send_output();
+    return;
+  }
+  const std::uint16_t pending = fpga_.irq_status();
+  fpga_.irq_ack(pending);
+
+  if (!loop_ && now >= kAttachAfterS) attach_loop();
+  if ((pending & irq::kPwmPeriod) != 0 && engaged_ && loop_) run_loop();
+
+  const bool sweep = now >= next_sweep_s_;
+  if (sweep) next_sweep_s_ = now + kSweepPeriodS;
+  if (sweep || (pending & irq::kFog) != 0) drain_fog();
+  if (sweep || (pending & irq::kIncl) != 0) drain_inclinometer();
+  if (sweep || (pending & irq::kCompass) != 0)
+    drain_lines(hal::Port::kCompass, compass_, [&](std::string_view line) {
+      ++counters_.compass_lines;
+      if (const auto r = protocol::decode_compass_sentence(line)) workflow_.on_compass(now, r->heading_rad);
+      else ++counters_.bad_lines;
+    });
+  if (sweep || (pending & irq::kGps) != 0)
+    drain_lines(hal::Port::kGps, gps_, [&](std::string_view line) {
+      ++counters_.gps_lines;
+      const auto fix = protocol::decode_gps_sentence(line);
+      if (!fix) ++counters_.bad_lines;
+      else if (fix->valid && fix->latitude_rad && fix->longitude_rad)
+        workflow_.on_position(now, *fix->latitude_rad, *fix->longitude_rad);
+    });
+  if (sweep || (pending & irq::kHost) != 0)
+    drain_lines(hal::Port::kHost, host_, [&](std::string_view line) {
+      ++counters_.host_lines;
+      const auto c = protocol::parse_host_command(line);
+      if (!c) {
+        ++counters_.bad_lines;
+        return;
+      }
+      if (c->kind == protocol::HostCommandKind::Seek) clear_fpga_faults();  // recovery starts clean
+      workflow_.on_command(now, *c);
+    });
+  if ((pending & irq::kFault) != 0 && fpga_.watchdog_expired()) workflow_.fail(now, FaultCode::kWatchdog);
+  if (now >= next_counters_s_) {
+    next_counters_s_ = now + kCountersPeriodS;
+    take_counters();
+  }
+
+  workflow_.tick(now);
+  engage(workflow_.loop_wanted());
+  send_output();
+  fpga_.kick_watchdog();
+}
+
+std::uint32_t Firmware::next_timeout_us() const {
+  const double now = time_s();
+  double d = std::min({workflow_.next_deadline_s(), next_sweep_s_, next_counters_s_, now + cfg_.limits.max_sleep_s});
+  if (!loop_) d = std::min(d, kAttachAfterS);
+  const double us = std::ceil((d - now) * 1e6);
+  return static_cast<std::uint32_t>(std::clamp(us, 1.0, cfg_.limits.max_sleep_s * 1e6));
+}
+
+}  // namespace nf::dsp::app

@@ -1,0 +1,24 @@
+#pragma once
+// The workflow's states (DESIGN.md "Workflow"). The upper-case names go into the output sentences.
+
+#include <cstdint>
+
+namespace nf::dsp::app {
+
+enum class State : std::uint8_t {
+  kPowerOn = 0,
+  kBuiltInTest,
+  kWaitPosition,  // no site latitude yet (GPS or the host's POS)
+  kReady,         // waiting for a SEEK
+  kCoarse,        // the compass's coarse heading (two-position mode)
+  kTurning,
+  kDwell,
+  kSolving,
+  kDone,
+  kFault,
+};
+
+// "POWER_ON", "BIT", "WAIT_POSITION", "READY", "COARSE", "TURNING", "DWELL", "SOLVING", "DONE", "FAULT".
+const char* to_string(State s);
+
+}  // namespace nf::dsp::app
