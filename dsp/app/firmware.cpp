@@ -176,13 +176,13 @@ void Firmware::poll() {
   ++counters_.polls;
   update_time();
   const double now = time_s();
-  if (!bus_ok_) {
+  const std::uint16_t pending = fpga_.irq_status();
+  fpga_.irq_ack(pending);
+  if (!bus_ok_) {  // nothing but the fault report: the output UART may still work
     workflow_.tick(now);
     send_output();
     return;
   }
-  const std::uint16_t pending = fpga_.irq_status();
-  fpga_.irq_ack(pending);
 
   if (!loop_ && now >= kAttachAfterS) attach_loop();
   if ((pending & irq::kPwmPeriod) != 0 && engaged_ && loop_) run_loop();

@@ -28,3 +28,14 @@ nf_add_gtest(test_dsp_protocol
 nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/encoder_calibration_test.cpp
              control/motion_profile_test.cpp control/position_loop_test.cpp
              LIBS nf::dsp_control nf::sim nf::refmodel)
+
+# The FPGA driver on a fake register file (tests/dsp/hal/fake_fpga: the map's semantics, scripted
+# sensors, an ideal motor), and the board's MmioBus over an array.
+add_library(nf_test_fake_fpga STATIC hal/fake_fpga.cpp)
+target_include_directories(nf_test_fake_fpga PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nf_test_fake_fpga PUBLIC nf::dsp_hal nf::dsp_control nf::dsp_northfinding nf::sim
+                      PRIVATE nf::options)
+nf_add_gtest(test_dsp_hal SOURCES hal/fpga_test.cpp LIBS nf::dsp_hal nf_test_fake_fpga nf::refmodel)
+
+# The firmware (workflow, faults, recovery) end to end over the fake FPGA.
+nf_add_gtest(test_dsp_app SOURCES app/firmware_test.cpp LIBS nf::dsp_app nf_test_fake_fpga)

@@ -1,0 +1,445 @@
+// The firmware end to end over the fake FPGA (tests/dsp/hal/fake_fpga.hpp) with the platform's
+// main loop: the built-in test, the wait for a position, the two-, four- and N-position seeks
+// (heading within its predicted sigma of the truth, the output sentences, progress at least every
+// second, the PWM interrupt only while turning), every fault path ending in its named fault with
+// the code in $PNSKHDG, recovery on a new SEEK, ABORT and STATUS.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dsp/app/firmware.hpp"
+#include "dsp/math/units.hpp"
+#include "dsp/protocol/nmea.hpp"
+#include "tests/dsp/hal/fake_fpga.hpp"
+
+namespace nf::dsp::app {
+namespace {
+
+using nf::testing::FakeFpga;
+using nf::testing::FakeScenario;
+
+std::string cmd(const std::string& body) { return protocol::finish_nmea(body); }
+
+FirmwareConfig test_config() {
+  FirmwareConfig c;
+  c.dwell_s = 5.0;
+  c.limits.settle_s = 0.5;
+  return c;
+}
+
+struct Rig {
+  explicit Rig(const FakeScenario& sc = {}, const FirmwareConfig& cfg = test_config())
+      : fake(sc, cfg.loop), fw(fake, cfg) {}
+
+  // The platform's main loop until `done` or max_s of FPGA time; `each` runs after every poll.
+  bool run(const std::function<bool()>& done, double max_s, const std::function<void()>& each = {}) {
+    while (fake.time_s() < max_s) {
+      fw.poll();
+      if (each) each();
+      if (done()) return true;
+      fake.wait_for_interrupt(fw.next_timeout_us());
+    }
+    return false;
+  }
+  bool run_until_state(State s, double max_s) {
+    return run([&] { return fw.state() == s; }, max_s);
+  }
+  bool run_until_finished(double max_s) {
+    return run([&] { return fw.state() == State::kDone || fw.state() == State::kFault; }, max_s);
+  }
+  // Sentences of one kind that were sent (the body between $ and *).
+  std::vector<std::vector<std::string>> sent(const std::string& address) const {
+    std::vector<std::vector<std::string>> v;
+    for (const auto& l : fake.tx_lines()) {
+      auto s = protocol::split_nmea(l.text);
+      if (!s || s->address != address) continue;
+      std::vector<std::string> f;
+      for (auto x : s->fields) f.emplace_back(x);
+      v.push_back(f);
+    }
+    return v;
+  }
+  // Lets the output UART finish what is queued.
+  void drain_tx() {
+    for (int i = 0; i < 200; ++i) {
+      fw.poll();
+      fake.wait_for_interrupt(2000);
+    }
+  }
+  FakeFpga fake;
+  Firmware fw;
+};
+
+void expect_fault_reported(Rig& r, FaultCode f) {
+  ASSERT_EQ(r.fw.state(), State::kFault) << "fault " << to_string(r.fw.fault());
+  EXPECT_EQ(r.fw.fault(), f) << to_string(r.fw.fault()) << " instead of " << to_string(f);
+  EXPECT_EQ(r.fw.result(), nullptr);
+  r.drain_tx();
+  const auto hdg = r.sent("PNSKHDG");
+  ASSERT_FALSE(hdg.empty());
+  const auto& last = hdg.back();  // heading, sigma, state, code
+  ASSERT_EQ(last.size(), 4u);
+  EXPECT_EQ(last[0], "");
+  EXPECT_EQ(last[1], "");
+  EXPECT_EQ(last[2], "FAULT");
+  EXPECT_EQ(last[3], std::to_string(code(f)));
+  const auto hdt = r.sent("HEHDT");
+  ASSERT_FALSE(hdt.empty());
+  EXPECT_EQ(hdt.back()[0], "");  // never a heading without its validity
+  EXPECT_FALSE(r.fake.pwm_enabled());
+}
+
+// ---- built-in test and position --------------------------------------------------------------
+
+TEST(Firmware, BuiltInTestPassesAndTheMotorReturns) {
+  Rig r;
+  EXPECT_EQ(r.fw.state(), State::kBuiltInTest);
+  double max_dial = 0;
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 5.0, [&] { max_dial = std::max(max_dial, r.fake.dial_rad()); }));
+  EXPECT_NEAR(max_dial, deg_to_rad(5.0), deg_to_rad(0.1));  // out by the BIT turn ...
+  EXPECT_NEAR(r.fake.dial_rad(), 0.0, arcsec_to_rad(5.0));   // ... and back
+  EXPECT_FALSE(r.fake.pwm_enabled());
+  EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);  // no PWM interrupt while nothing turns
+  ASSERT_TRUE(r.fw.workflow().latitude_rad());
+  EXPECT_NEAR(*r.fw.workflow().latitude_rad(), r.fake.scenario().latitude_rad, 1e-6);
+}
+
+TEST(Firmware, WaitsForAPositionFromTheHost) {
+  FakeScenario sc;
+  sc.gps = false;
+  Rig r(sc);
+  ASSERT_TRUE(r.run_until_state(State::kWaitPosition, 5.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.5, cmd("PNSKCMD,POS,39.1,N,116.3,E"));
+  ASSERT_TRUE(r.run_until_state(State::kReady, r.fake.time_s() + 2.0));
+  EXPECT_NEAR(*r.fw.workflow().latitude_rad(), deg_to_rad(39.1), 1e-9);
+}
+
+// ---- happy paths ------------------------------------------------------------------------------
+
+struct SeekOutcome {
+  std::vector<std::string> states;  // the state field of each $PNSKPRG, deduplicated in order
+  double max_progress_gap_s = 0;
+  bool pwm_irq_in_dwell = false;
+};
+
+SeekOutcome seek_to_done(Rig& r, const std::string& seek, double max_s) {
+  SeekOutcome o;
+  r.fake.host_line_at(0.2, cmd(seek));  // arrives during the BIT: it waits for it
+  const bool finished = r.run(
+      [&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, max_s, [&] {
+        if (r.fw.state() == State::kDwell && ((r.fake.reg(0x006) & (1u << 6)) != 0 || r.fake.pwm_enabled()))
+          o.pwm_irq_in_dwell = true;
+      });
+  EXPECT_TRUE(finished);
+  r.drain_tx();
+  double last = -1;
+  for (const auto& l : r.fake.tx_lines()) {
+    auto s = protocol::split_nmea(l.text);
+    if (!s || s->address != "PNSKPRG") continue;
+    const std::string st(s->fields[0]);
+    if (o.states.empty() || o.states.back() != st) o.states.push_back(st);
+    if (last >= 0 && st != "DONE") o.max_progress_gap_s = std::max(o.max_progress_gap_s, l.t_s - last);
+    last = l.t_s;
+  }
+  return o;
+}
+
+void expect_heading_found(Rig& r) {
+  ASSERT_EQ(r.fw.state(), State::kDone) << to_string(r.fw.fault());
+  ASSERT_NE(r.fw.result(), nullptr);
+  const Result& res = *r.fw.result();
+  const double err = wrap_pi(res.heading_rad - r.fake.scenario().heading_rad);
+  EXPECT_GT(res.sigma_rad, 0.0);
+  EXPECT_LT(res.sigma_rad, deg_to_rad(0.5));
+  EXPECT_LT(std::abs(err), 5.0 * res.sigma_rad) << "error " << rad_to_deg(err) << " deg, sigma "
+                                                << rad_to_deg(res.sigma_rad);
+  const auto hdg = r.sent("PNSKHDG");
+  ASSERT_FALSE(hdg.empty());
+  EXPECT_EQ(hdg.back()[2], "DONE");
+  EXPECT_EQ(hdg.back()[3], "0");
+  EXPECT_NEAR(std::stod(hdg.back()[0]), rad_to_deg(res.heading_rad), 1e-4);
+  EXPECT_NEAR(std::stod(hdg.back()[1]), rad_to_deg(res.sigma_rad), 1e-4);
+  const auto hdt = r.sent("HEHDT");
+  ASSERT_FALSE(hdt.empty());
+  EXPECT_EQ(hdt.back()[0], hdg.back()[0]);
+  EXPECT_FALSE(r.fake.pwm_enabled());
+}
+
+TEST(Firmware, TwoPositionSeekFindsNorth) {
+  Rig r;
+  const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  const std::vector<std::string> want{"BIT", "READY", "COARSE", "TURNING", "DWELL", "TURNING", "DWELL", "SOLVING", "DONE"};
+  EXPECT_EQ(o.states, want);
+  EXPECT_LE(o.max_progress_gap_s, 1.05);
+  EXPECT_FALSE(o.pwm_irq_in_dwell);
+  ASSERT_EQ(r.fw.result()->positions.size(), 2u);
+  // Heading 40 deg: no first turn; positions at dial 0 and 180.
+  EXPECT_NEAR(r.fw.result()->positions[0].dial_rad, 0.0, deg_to_rad(0.01));
+  EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, kPi, deg_to_rad(0.01));
+  EXPECT_NEAR(r.fw.result()->positions[0].pitch_rad, r.fake.scenario().pitch_rad, 1e-6);
+  // The loop ran only for the turns (about 1.5 s of 20 kHz), not the dwells.
+  EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 5.0 * 20000);
+  EXPECT_GT(r.fake.wdog_kicks(), 100u);
+  EXPECT_FALSE(r.fake.wdog_expired());
+}
+
+TEST(Firmware, TwoPositionNearNorthTurnsFortyFiveFirst) {
+  FakeScenario sc;
+  sc.heading_rad = deg_to_rad(5.0);
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  ASSERT_EQ(r.fw.result()->positions.size(), 2u);
+  EXPECT_NEAR(r.fw.result()->positions[0].dial_rad, deg_to_rad(45.0), deg_to_rad(0.01));
+  EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, deg_to_rad(225.0), deg_to_rad(0.01));
+}
+
+TEST(Firmware, FourPositionSeekFindsNorth) {
+  FakeScenario sc;
+  sc.heading_rad = deg_to_rad(250.0);
+  Rig r(sc);
+  const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,4POS,5", 60.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_EQ(std::count(o.states.begin(), o.states.end(), "DWELL"), 4);
+  EXPECT_EQ(std::count(o.states.begin(), o.states.end(), "COARSE"), 0);
+  EXPECT_LE(o.max_progress_gap_s, 1.05);
+  ASSERT_EQ(r.fw.result()->positions.size(), 4u);
+  EXPECT_NEAR(r.fw.result()->positions[3].dial_rad, deg_to_rad(270.0), deg_to_rad(0.01));
+}
+
+TEST(Firmware, NPositionSeekFindsNorth) {
+  FakeScenario sc;
+  sc.heading_rad = deg_to_rad(123.0);
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,NPOS,6,5", 80.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  ASSERT_EQ(r.fw.result()->positions.size(), 6u);
+  EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, deg_to_rad(60.0), deg_to_rad(0.01));
+}
+
+TEST(Firmware, FourPositionOnALevelBaseNeedsNoPosition) {
+  FakeScenario sc;
+  sc.gps = false;
+  sc.pitch_rad = sc.roll_rad = 0.0;
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,4POS,5", 70.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_TRUE(r.fw.result()->solution.latitude_estimated);
+}
+
+// ---- faults -----------------------------------------------------------------------------------
+
+// The state the progress sentences showed last before FAULT: where the fault was found.
+std::string state_before_fault(const Rig& r) {
+  std::string before;
+  for (const auto& f : r.sent("PNSKPRG")) {
+    if (f[0] == "FAULT") return before;
+    before = f[0];
+  }
+  return "(no fault)";
+}
+
+// Seeks (2POS, 5 s dwells by default) with the scenario's fault, runs until the firmware stops;
+// the fault must be the named one, found in state `during`.
+void seek_into_fault(Rig& r, FaultCode f, const std::string& during, const std::string& seek = "PNSKCMD,SEEK,2POS,5",
+                     double max_s = 40.0) {
+  r.fake.host_line_at(0.2, cmd(seek));
+  r.run_until_finished(max_s);
+  expect_fault_reported(r, f);
+  EXPECT_EQ(state_before_fault(r), during);
+}
+
+TEST(FirmwareFault, NoGyroFrames) {
+  FakeScenario sc;
+  sc.fog_stop_s = 6.0;  // during the first dwell
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kNoGyroFrames, "DWELL");
+}
+
+TEST(FirmwareFault, NoGyroFramesAtPowerOn) {
+  FakeScenario sc;
+  sc.fog_stop_s = 0.0;
+  Rig r(sc);
+  r.run_until_finished(10.0);
+  expect_fault_reported(r, FaultCode::kNoGyroFrames);
+  EXPECT_EQ(state_before_fault(r), "BIT");
+}
+
+TEST(FirmwareFault, GyroStatus) {
+  FakeScenario sc;
+  sc.fog_bad_status_s = 6.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kGyroStatus, "DWELL");
+}
+
+TEST(FirmwareFault, GyroFramesLost) {
+  FakeScenario sc;
+  sc.fog_skip_every = 20;  // 5 % lost, limit 1 %
+  sc.fog_skip_s = 4.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kGyroFramesLost, "DWELL");
+}
+
+TEST(FirmwareFault, InclinometerMissing) {
+  FakeScenario sc;
+  sc.incl_stop_s = 6.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kInclinometerMissing, "DWELL");
+}
+
+TEST(FirmwareFault, TiltRange) {
+  FakeScenario sc;
+  sc.pitch_rad = deg_to_rad(20.0);
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kTiltRange, "READY");
+}
+
+TEST(FirmwareFault, EncoderSignal) {
+  FakeScenario sc;
+  sc.encoder_fault_s = 7.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kEncoderSignal, "DWELL");
+}
+
+TEST(FirmwareFault, MotorStall) {
+  FakeScenario sc;
+  sc.heading_rad = deg_to_rad(5.0);  // the 45 deg first turn
+  sc.jam_s = 1.5;                    // after the BIT
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kMotorStall, "TURNING");
+}
+
+TEST(FirmwareFault, MotorTimeout) {
+  FirmwareConfig cfg = test_config();
+  cfg.limits.turn_timeout_s = 0.5;  // a 180 deg turn takes longer
+  Rig r(FakeScenario{}, cfg);
+  seek_into_fault(r, FaultCode::kMotorTimeout, "TURNING");
+}
+
+TEST(FirmwareFault, MotorOverCurrent) {
+  FakeScenario sc;
+  sc.overcurrent_s = 3.0;  // the first turn of the seek
+  sc.heading_rad = deg_to_rad(5.0);
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kMotorOverCurrent, "TURNING");
+}
+
+TEST(FirmwareFault, BaseDisturbed) {
+  FakeScenario sc;
+  sc.tilt_step_s = 6.5;
+  sc.tilt_step_rad = deg_to_rad(0.1);
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kBaseDisturbed, "DWELL");
+}
+
+TEST(FirmwareFault, PositionUnknown) {
+  FakeScenario sc;
+  sc.gps = false;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kPositionUnknown, "WAIT_POSITION");
+}
+
+TEST(FirmwareFault, CompassMissing) {
+  FakeScenario sc;
+  sc.compass = false;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kCompassMissing, "COARSE");
+}
+
+TEST(FirmwareFault, Solver) {
+  // Near the pole the horizontal Earth rate vanishes: the solver refuses the latitude.
+  FakeScenario sc;
+  sc.latitude_rad = deg_to_rad(89.5);
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kSolver, "SOLVING", "PNSKCMD,SEEK,4POS,5", 70.0);
+}
+
+TEST(FirmwareFault, Bus) {
+  FakeScenario sc;
+  sc.id = 0x1234;
+  Rig r(sc);
+  EXPECT_EQ(r.fw.state(), State::kFault);
+  expect_fault_reported(r, FaultCode::kBus);
+  EXPECT_EQ(state_before_fault(r), "");  // found at power-on, before any other state was reported
+}
+
+TEST(FirmwareFault, Watchdog) {
+  FakeScenario sc;
+  sc.watchdog_s = 7.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kWatchdog, "DWELL");
+}
+
+// ---- recovery, abort, status --------------------------------------------------------------------
+
+TEST(Firmware, RecoversOnANewSeek) {
+  FakeScenario sc;
+  sc.fog_stop_s = 6.0;
+  Rig r(sc);
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  r.run_until_finished(40.0);
+  ASSERT_EQ(r.fw.fault(), FaultCode::kNoGyroFrames);
+  r.fake.scenario().fog_stop_s = -1;  // the gyro is back
+  r.fake.host_line_at(r.fake.time_s() + 0.5, cmd("PNSKCMD,SEEK,2POS,5"));
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone; }, r.fake.time_s() + 40.0));
+  EXPECT_EQ(r.fw.fault(), FaultCode::kNone);
+  r.drain_tx();
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+}
+
+TEST(Firmware, RecoversFromAnEncoderFault) {
+  FakeScenario sc;
+  sc.encoder_fault_s = 7.0;
+  Rig r(sc);
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  r.run_until_finished(40.0);
+  ASSERT_EQ(r.fw.fault(), FaultCode::kEncoderSignal);
+  r.fake.host_line_at(r.fake.time_s() + 0.5, cmd("PNSKCMD,SEEK,2POS,5"));  // the SEEK clears the sticky flags
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || (r.fw.state() == State::kFault && r.fake.time_s() > 30); },
+                    r.fake.time_s() + 40.0));
+  r.drain_tx();
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+}
+
+TEST(Firmware, AbortReleasesTheTurntable) {
+  Rig r;
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning; }, 20.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,ABORT"));
+  ASSERT_TRUE(r.run_until_state(State::kReady, r.fake.time_s() + 2.0));
+  r.drain_tx();
+  EXPECT_FALSE(r.fake.pwm_enabled());
+  EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);
+  const auto hdg = r.sent("PNSKHDG");
+  ASSERT_FALSE(hdg.empty());
+  EXPECT_EQ(hdg.back()[0], "");
+  EXPECT_EQ(hdg.back()[2], "READY");
+  EXPECT_EQ(hdg.back()[3], "0");
+}
+
+TEST(Firmware, StatusReportsTheStateNow) {
+  Rig r;
+  ASSERT_TRUE(r.run_until_state(State::kReady, 5.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,STATUS"));
+  r.drain_tx();
+  const auto hdg = r.sent("PNSKHDG");
+  ASSERT_EQ(hdg.size(), 1u);
+  EXPECT_EQ(hdg[0][2], "READY");
+  EXPECT_EQ(hdg[0][3], "0");
+}
+
+}  // namespace
+}  // namespace nf::dsp::app

@@ -1,0 +1,322 @@
+#include "tests/dsp/hal/fake_fpga.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dsp/control/encoder_angle.hpp"
+#include "dsp/northfinding/general_solver.hpp"
+#include "sim/sensor_frames.hpp"
+
+namespace nf::testing {
+namespace {
+
+// Word addresses of the map (rtl/top/regmap.json), written out here so that the fake checks the
+// driver's use of the generated names against the data file's numbers.
+constexpr std::uint16_t kUartBase = 0x100, kUartStride = 0x20;
+constexpr int kFog = 0, kIncl = 1, kCompass = 2, kGps = 3, kHost = 5;
+constexpr std::uint16_t kIrqFog = 1u << 0, kIrqIncl = 1u << 1, kIrqCompass = 1u << 2, kIrqGps = 1u << 3,
+                        kIrqHost = 1u << 5, kIrqPwm = 1u << 6, kIrqFault = 1u << 7, kIrqTxEmpty = 1u << 8;
+constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+
+std::uint64_t at_us(double t_s) { return t_s < 0 ? kNever : static_cast<std::uint64_t>(std::llround(t_s * 1e6)); }
+
+}  // namespace
+
+FakeFpga::FakeFpga(const FakeScenario& scenario, const dsp::PositionLoopSpec& motor)
+    : sc_(scenario), motor_(motor), rng_(scenario.seed) {
+  regs_[0x382] = 2500;  // pwm.top reset
+}
+
+bool FakeFpga::irq_line() const { return (irq_status_ & regs_[0x006]) != 0; }
+
+double FakeFpga::true_pitch() const {
+  return sc_.pitch_rad + (sc_.tilt_step_s >= 0 && time_s() >= sc_.tilt_step_s ? sc_.tilt_step_rad : 0.0);
+}
+
+std::uint32_t FakeFpga::value32(std::uint16_t lo) {
+  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_);
+  if (lo == 0x30A) {
+    const dsp::EncoderAngle a;
+    return static_cast<std::uint32_t>(static_cast<std::int64_t>(sc_.encoder_offset) +
+                                      std::llround(dial_ / a.count_rad()));
+  }
+  if (lo >= kUartBase && lo < kUartBase + 6 * kUartStride) {
+    const int p = (lo - kUartBase) / kUartStride;
+    const std::uint16_t off = (lo - kUartBase) % kUartStride;
+    if (off == 0x0D) return ports_[static_cast<std::size_t>(p)].frame_time;
+    if (off == 0x12) return ports_[static_cast<std::size_t>(p)].checksum_count;
+  }
+  return 0;
+}
+
+std::uint16_t FakeFpga::read(std::uint16_t addr) {
+  ++reads_;
+  // The low word of a 32-bit register latches its high word.
+  static constexpr std::uint16_t kWide[] = {0x003, 0x30A};
+  for (std::uint16_t w : kWide) {
+    if (addr == w) {
+      const std::uint32_t v = value32(w);
+      shadow_[w + 1] = static_cast<std::uint16_t>(v >> 16);
+      return static_cast<std::uint16_t>(v & 0xFFFF);
+    }
+    if (addr == w + 1) return shadow_[addr];
+  }
+  switch (addr) {
+    case 0x000: return sc_.id;
+    case 0x001: return 0x0100;
+    case 0x002: return sc_.scratch_ok ? regs_[addr] : static_cast<std::uint16_t>(regs_[addr] ^ 0x0100);
+    case 0x005: return irq_status_;
+    case 0x007: return irq_status_;
+    case 0x00A: return wdog_status_;
+    case 0x204: {  // tx.status
+      std::uint16_t st = static_cast<std::uint16_t>(kTxDepth - tx_fifo_.size());
+      if (tx_fifo_.empty()) st = static_cast<std::uint16_t>(st | (1u << 9));
+      return st;
+    }
+    case 0x30C: return 0;
+    case 0x30D: return 24000;
+    case 0x310:
+      if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) enc_fault_ |= 0x2;
+      return static_cast<std::uint16_t>(enc_fault_ | (enc_fault_ & 0x2 ? 0x8 : 0));
+    case 0x386: return pwm_status_;
+    default: break;
+  }
+  if (addr >= kUartBase && addr < kUartBase + 6 * kUartStride) {
+    Port& p = ports_[static_cast<std::size_t>((addr - kUartBase) / kUartStride)];
+    const std::uint16_t off = (addr - kUartBase) % kUartStride;
+    if (off == 0x09) {  // rx_data: pop
+      if (p.rx.empty()) return 0;
+      const std::uint16_t w = p.rx.front();
+      p.rx.pop_front();
+      return w;
+    }
+    if (off == 0x0C) {  // frame_data: pop; a first word's time goes to frame_time
+      if (p.frame_words.empty()) return 0;
+      const std::uint16_t w = p.frame_words.front();
+      p.frame_words.pop_front();
+      if ((w & 0x100) != 0 && !p.frame_times.empty()) {
+        p.frame_time = p.frame_times.front();
+        p.frame_times.pop_front();
+      }
+      return w;
+    }
+    if (off == 0x0D || off == 0x12) {
+      const std::uint32_t v = value32(addr);
+      shadow_[addr + 1] = static_cast<std::uint16_t>(v >> 16);
+      return static_cast<std::uint16_t>(v & 0xFFFF);
+    }
+    if (off == 0x0E || off == 0x13) return shadow_[addr];
+    if (off == 0x07) {
+      std::uint16_t st = static_cast<std::uint16_t>(std::min<std::size_t>(p.rx.size(), 63));
+      if (!p.rx.empty()) st = static_cast<std::uint16_t>(st | (1u << 9));
+      if (!p.frame_words.empty()) st = static_cast<std::uint16_t>(st | (1u << 10));
+      return st;
+    }
+    return regs_[addr];
+  }
+  return regs_[addr];
+}
+
+void FakeFpga::write(std::uint16_t addr, std::uint16_t value) {
+  switch (addr) {
+    case 0x005: irq_status_ = static_cast<std::uint16_t>(irq_status_ & ~value); return;  // w1c
+    case 0x009:
+      if (value == 0xA5C3) {
+        ++kicks_;
+        last_kick_us_ = now_us_;
+      }
+      return;
+    case 0x00A: wdog_status_ = static_cast<std::uint16_t>(wdog_status_ & ~value); return;
+    case 0x203:  // tx.data
+      if (tx_fifo_.size() >= kTxDepth) {
+        ++tx_overflows_;
+        return;
+      }
+      if (tx_fifo_.empty()) next_tx_ = now_us_ + kTxByteUs;
+      tx_fifo_.push_back(static_cast<std::uint8_t>(value & 0xFF));
+      return;
+    case 0x301:  // enc.cmd
+      if ((value & 0x4) != 0) {
+        enc_fault_ = 0;
+        if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) sc_.encoder_fault_s = -1;  // a fixed wire
+      }
+      return;
+    case 0x381:  // pwm.cmd
+      if ((value & 1) != 0) pwm_status_ = 0;
+      return;
+    default: regs_[addr] = value; return;
+  }
+}
+
+void FakeFpga::host_line_at(double t_s, const std::string& line) { host_script_.emplace(at_us(t_s), line); }
+
+void FakeFpga::push_frame(int port, const std::vector<std::uint8_t>& bytes, std::uint32_t time_us) {
+  Port& p = ports_[static_cast<std::size_t>(port)];
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::uint16_t w = static_cast<std::uint16_t>(0x8000u | bytes[i]);
+    if (i == 0) w = static_cast<std::uint16_t>(w | 0x100);
+    if (i + 1 == bytes.size()) w = static_cast<std::uint16_t>(w | 0x200);
+    p.frame_words.push_back(w);
+  }
+  p.frame_times.push_back(time_us);
+}
+
+void FakeFpga::push_frame_words(int port, const std::vector<std::uint16_t>& words, std::uint32_t time_us) {
+  Port& p = ports_[static_cast<std::size_t>(port)];
+  for (std::uint16_t w : words) p.frame_words.push_back(w);
+  p.frame_times.push_back(time_us);
+}
+
+void FakeFpga::push_rx_bytes(int port, const std::string& bytes) {
+  for (char c : bytes)
+    ports_[static_cast<std::size_t>(port)].rx.push_back(static_cast<std::uint16_t>(0x8000u | static_cast<std::uint8_t>(c)));
+}
+
+std::uint64_t FakeFpga::next_event_us() const {
+  std::uint64_t t = std::min({next_fog_, next_incl_, next_compass_, next_gps_});
+  if (!host_script_.empty()) t = std::min(t, host_script_.begin()->first);
+  if (!tx_fifo_.empty()) t = std::min(t, next_tx_);
+  const bool pwm_active = (regs_[0x380] & 1u) != 0 || (regs_[0x006] & kIrqPwm) != 0;
+  if (pwm_active) t = std::min(t, pwm_due());
+  return t;
+}
+
+// The next period start on the 50 us grid (periods run while nobody looks: the grid is kept).
+std::uint64_t FakeFpga::pwm_due() const {
+  return next_pwm_ > now_us_ ? next_pwm_ : (now_us_ / kPwmPeriodUs + 1) * kPwmPeriodUs;
+}
+
+void FakeFpga::run_event(std::uint64_t t) {
+  const bool pwm_active = (regs_[0x380] & 1u) != 0 || (regs_[0x006] & kIrqPwm) != 0;
+  const std::uint64_t pwm_at = pwm_due();
+  t = std::max(t, now_us_);  // a host line scripted in the past arrives now
+  now_us_ = t;
+  if (t == next_fog_) {
+    fog_frame();
+    next_fog_ += 1000;
+  }
+  if (t == next_incl_) {
+    incl_frame();
+    next_incl_ += 20000;
+  }
+  if (t == next_compass_) {
+    if (sc_.compass) {
+      const double h = dsp::wrap_two_pi(sc_.heading_rad + sc_.compass_error_rad);
+      push_rx_bytes(kCompass, sim::encode_compass_sentence(h, sc_.roll_rad, true_pitch()));
+      raise(kIrqCompass);
+    }
+    next_compass_ += 125000;
+  }
+  if (t == next_gps_) {
+    if (sc_.gps) {
+      push_rx_bytes(kGps, sim::encode_gga(sc_.latitude_rad, sc_.longitude_rad, 3600.0 + time_s()));
+      raise(kIrqGps);
+    }
+    next_gps_ += 1000000;
+  }
+  while (!host_script_.empty() && host_script_.begin()->first <= t) {
+    push_rx_bytes(kHost, host_script_.begin()->second);
+    host_script_.erase(host_script_.begin());
+    raise(kIrqHost);
+  }
+  if (!tx_fifo_.empty() && t == next_tx_) {
+    const char c = static_cast<char>(tx_fifo_.front());
+    tx_fifo_.pop_front();
+    tx_out_.push_back(c);
+    tx_partial_.push_back(c);
+    if (c == '\n') {
+      tx_lines_.push_back({time_s(), tx_partial_});
+      tx_partial_.clear();
+    }
+    if (tx_fifo_.empty()) raise(kIrqTxEmpty);
+    else next_tx_ = t + kTxByteUs;
+  }
+  if (pwm_active && t == pwm_at) {
+    pwm_period();
+    next_pwm_ = pwm_at + kPwmPeriodUs;
+  }
+  // The FPGA watchdog: expires without a kick for wdog_timeout ms (or when the scenario says).
+  const bool starved = regs_[0x008] != 0 && now_us_ > last_kick_us_ + 1000ull * regs_[0x008];
+  if ((starved || (sc_.watchdog_s >= 0 && time_s() >= sc_.watchdog_s)) && !wdog_raised_) {
+    wdog_raised_ = true;
+    wdog_status_ |= 1;
+    raise(kIrqFault);
+  }
+  if ((enc_fault_ != 0 || (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s)) && !enc_fault_raised_) {
+    enc_fault_raised_ = true;
+    enc_fault_ |= 0x2;
+    raise(kIrqFault);
+  }
+}
+
+void FakeFpga::fog_frame() {
+  const double t = time_s();
+  if (sc_.fog_stop_s >= 0 && t >= sc_.fog_stop_s) return;
+  const std::uint8_t counter = fog_counter_++;
+  ++fog_index_;
+  if (sc_.fog_skip_every > 0 && t >= sc_.fog_skip_s && fog_index_ % static_cast<unsigned long>(sc_.fog_skip_every) == 0)
+    return;  // lost on the line: the counter shows the gap
+  sim::FogFrameValues v;
+  v.rate_radps = dsp::model_rate(dsp::GyroAxis::Y, sc_.heading_rad, sc_.latitude_rad, dial_, true_pitch(), sc_.roll_rad) +
+                 sc_.gyro_bias_radps + sc_.gyro_noise_radps * normal_(rng_);
+  v.counter = counter;
+  if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
+  const auto f = sim::encode_fog_frame(v);
+  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 206));
+  raise(kIrqFog);
+}
+
+void FakeFpga::incl_frame() {
+  if (sc_.incl_stop_s >= 0 && time_s() >= sc_.incl_stop_s) return;
+  sim::InclinometerFrameValues v;
+  v.pitch_rad = true_pitch();
+  v.roll_rad = sc_.roll_rad;
+  const auto f = sim::encode_inclinometer_frame(v);
+  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 1042));
+  raise(kIrqIncl);
+}
+
+void FakeFpga::pwm_period() {
+  if ((regs_[0x006] & kIrqPwm) != 0) ++pwm_irq_periods_;
+  raise(kIrqPwm);
+  const bool enabled = (regs_[0x380] & 1u) != 0 && pwm_status_ == 0;
+  if (enabled && sc_.overcurrent_s >= 0 && time_s() >= sc_.overcurrent_s) {
+    pwm_status_ |= 1;  // latched: the gates are off until a clear
+    raise(kIrqFault);
+    sc_.overcurrent_s = -1;
+  }
+  const bool jammed = sc_.jam_s >= 0 && time_s() >= sc_.jam_s;
+  if (!enabled || jammed) {
+    rate_ = 0;  // perfect friction with the gates off; a jam holds the dial whatever the torque
+    return;
+  }
+  // J w' = Kt / R (V - Ke w) - b w; V from the duty with the dead time taken off.
+  const auto duty = static_cast<std::int16_t>(regs_[0x384]);
+  const double eff = std::max(0.0, std::abs(duty) - 0.5 * motor_.deadtime_clocks) * (duty > 0 ? 1 : -1);
+  const double volts = motor_.supply_v * eff / motor_.pwm_top;
+  const double dt = static_cast<double>(kPwmPeriodUs) * 1e-6;
+  const double torque = motor_.torque_constant_nm_per_a / motor_.resistance_ohm * (volts - motor_.back_emf_v_per_radps * rate_) -
+                        motor_.viscous_nm_per_radps * rate_;
+  rate_ += dt * torque / motor_.inertia_kgm2;
+  dial_ += dt * rate_;
+}
+
+void FakeFpga::advance_us(std::uint64_t us) {
+  const std::uint64_t end = now_us_ + us;
+  for (std::uint64_t t = next_event_us(); t <= end; t = next_event_us()) run_event(t);
+  now_us_ = end;
+}
+
+bool FakeFpga::wait_for_interrupt(std::uint32_t timeout_us) {
+  if (irq_line()) return true;
+  const std::uint64_t end = now_us_ + timeout_us;
+  for (std::uint64_t t = next_event_us(); t <= end; t = next_event_us()) {
+    run_event(t);
+    if (irq_line()) return true;
+  }
+  now_us_ = end;
+  return false;
+}
+
+}  // namespace nf::testing
