@@ -11,6 +11,7 @@ add_library(nf_sim STATIC
   fpga_model.cpp
   gyro_model.cpp
   gyro_presets.cpp
+  host_session.cpp
   inclinometer.cpp
   instrument.cpp
   motor_drive.cpp
@@ -25,4 +26,4 @@ add_library(nf_sim STATIC
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::refmodel nf::regmap Boost::headers PRIVATE nf::options)
+target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::dsp_protocol nf::refmodel nf::regmap Boost::headers PRIVATE nf::options fmt::fmt)

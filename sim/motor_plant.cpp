@@ -74,7 +74,7 @@ void MotorPlant::substep(double v, bool open_bridge, double h) {
       w1 = h * (drive - k.coulomb_nm * sgn(drive)) / k.inertia_kgm2;
     }
   } else {
-    w1 = w0 + h * (drive - k.coulomb_nm * sgn(w0) - k.viscous_nm_per_radps * w0) / k.inertia_kgm2;
+    w1 = w0 + h * (drive - k.coulomb_nm * sgn(w0) - (k.viscous_nm_per_radps + extra_viscous_) * w0) / k.inertia_kgm2;
     if (sgn(w1) != sgn(w0)) w1 = 0.0;  // the rate reached zero inside the substep: stop; the next
                                        // substep decides whether the dial breaks away again
   }

@@ -87,6 +87,8 @@ class MotorPlant {
   // resistance and inductance scaled by `factor`, e.g. 0.05).
   void set_jammed(bool jammed) { jammed_ = jammed; }
   void short_winding(double factor) { r_scale_ = factor; }
+  // A dragging bearing: viscous torque added to the dial's own (N m per rad/s).
+  void add_drag(double nm_per_radps) { extra_viscous_ += nm_per_radps; }
 
   const MotorPlantSpec& spec() const { return spec_; }
 
@@ -97,6 +99,7 @@ class MotorPlant {
   double eta_ = 0, w_ = 0, i_ = 0;
   bool jammed_ = false;
   double r_scale_ = 1.0;
+  double extra_viscous_ = 0.0;
 };
 
 }  // namespace nf::sim

@@ -44,6 +44,7 @@ struct Plant::MotorSnapshot {
   MotorPlant motor;
   double time;
   bool jam_applied;
+  bool drag_applied;
 };
 
 struct Plant::Impl {
@@ -103,6 +104,10 @@ struct Plant::Impl {
     if (!jam_applied && cfg.faults.dial_jammed_s && motor_time >= *cfg.faults.dial_jammed_s) {
       motor.set_jammed(true);
       jam_applied = true;
+    }
+    if (!drag_applied && cfg.faults.dial_drag_s && motor_time >= *cfg.faults.dial_drag_s) {
+      motor.add_drag(cfg.faults.dial_drag_nm_per_radps);
+      drag_applied = true;
     }
   }
 
@@ -181,7 +186,7 @@ struct Plant::Impl {
     f.counter = static_cast<std::uint8_t>(k);
     const auto bytes = encode_fog_frame(f);
     tr.bytes.assign(bytes.begin(), bytes.end());
-    if (pf.fog_drop_probability > 0.0) {
+    if (pf.fog_drop_probability > 0.0 && tr.start_s >= pf.fog_drop_from_s) {
       const double u = static_cast<double>(drop() >> 11) * 0x1.0p-53;
       if (u < pf.fog_drop_probability) tr.sent = false;
     }
@@ -265,6 +270,7 @@ struct Plant::Impl {
   boost::random::mt19937_64 drop;
   double motor_time = 0.0;
   bool jam_applied = false;
+  bool drag_applied = false;
   std::deque<Point> history;
   std::uint64_t n = 0;  // gyro samples made
   double next_reading = 0.0;
@@ -327,12 +333,13 @@ bool Plant::motor_at_rest() const { return impl_->motor.at_rest() && impl_->moto
 bool Plant::over_current() const { return impl_->motor.over_current(); }
 
 std::shared_ptr<const Plant::MotorSnapshot> Plant::snapshot() const {
-  return std::make_shared<MotorSnapshot>(MotorSnapshot{impl_->motor, impl_->motor_time, impl_->jam_applied});
+  return std::make_shared<MotorSnapshot>(MotorSnapshot{impl_->motor, impl_->motor_time, impl_->jam_applied, impl_->drag_applied});
 }
 void Plant::restore(const MotorSnapshot& s) {
   impl_->motor = s.motor;
   impl_->motor_time = s.time;
   impl_->jam_applied = s.jam_applied;
+  impl_->drag_applied = s.drag_applied;
   while (impl_->history.size() > 1 && impl_->history.back().t > s.time) impl_->history.pop_back();
 }
 
@@ -381,6 +388,7 @@ std::vector<double> Plant::fault_times() const {
   std::vector<double> t;
   if (impl_->cfg.faults.encoder_open_s) t.push_back(*impl_->cfg.faults.encoder_open_s);
   if (impl_->cfg.faults.dial_jammed_s) t.push_back(*impl_->cfg.faults.dial_jammed_s);
+  if (impl_->cfg.faults.dial_drag_s) t.push_back(*impl_->cfg.faults.dial_drag_s);
   std::sort(t.begin(), t.end());
   return t;
 }

@@ -54,10 +54,13 @@ struct PlantFaults {
   std::optional<double> gyro_status_bad_s;    // the FOG's status byte is gyro_bad_status from t on
   std::uint8_t gyro_bad_status = 0x05;        // light source ok, loop not locked, self-test ok
   double fog_drop_probability = 0.0;          // each frame lost with this probability (its counter still counts)
+  double fog_drop_from_s = 0.0;               // ... from this time on
   std::optional<double> inclinometer_silent_s;
   std::optional<double> encoder_open_s;       // the encoder's wires open from t on: the ADC reads mid-scale (0)
   EncoderBreak encoder_break = EncoderBreak::kBothOpen;  // which: the connector off, or the sin wire only
   std::optional<double> dial_jammed_s;        // the dial jammed (held whatever the torque) from t on
+  std::optional<double> dial_drag_s;          // a dragging bearing from t on: extra viscous torque
+  double dial_drag_nm_per_radps = 0.0;
   bool gps_never_fixes = false;
   std::optional<BaseBump> bump;
 };

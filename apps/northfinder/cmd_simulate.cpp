@@ -1,11 +1,18 @@
-// northfinder simulate: one simulated north-finding run (the README's main job).
+// northfinder simulate: one simulated north-finding run (the README's main job). By default the
+// real firmware runs the workflow against the simulated FPGA and plant (model fidelity, or the
+// Verilated FPGA with --fidelity rtl); --no-firmware runs the app's own orchestration of the same
+// dsp math on the simulated instrument (what montecarlo uses).
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 
+#include <unistd.h>
+
 #include "apps/northfinder/commands.hpp"
 #include "apps/northfinder/csv_log.hpp"
+#include "apps/northfinder/firmware_sim.hpp"
+#include "apps/northfinder/rtl_fidelity.hpp"
 #include "apps/northfinder/input_error.hpp"
 #include "apps/northfinder/report.hpp"
 #include "apps/northfinder/scenario_flags.hpp"
@@ -17,6 +24,11 @@ namespace {
 
 struct SimulateFlags {
   ScenarioFlags scenario;
+  std::string scenario_file;
+  std::string fidelity = "model";
+  bool no_firmware = false;
+  bool quiet = false;
+  std::string trace_path;
   bool json = false;
   std::string log_path;
   std::string summary_path;
@@ -28,7 +40,51 @@ std::ofstream open_output(const std::string& path, const char* flag) {
   return out;
 }
 
+void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
+  if (!f.log_path.empty()) throw InputError("", 0, "--log", "the sample log comes from --no-firmware runs");
+  ScenarioFile s;
+  if (!f.scenario_file.empty()) {
+    // The file says everything; a scenario flag beside it would be silently overridden.
+    for (const CLI::Option* o : cmd.get_options())
+      if (o->count() > 0 && o->get_group() == kScenarioGroup)
+        throw InputError("", 0, o->get_name(), "give the scenario either as flags or as --scenario FILE, not both");
+    s = load_scenario_file(f.scenario_file);
+  } else {
+    s.name = "command line";
+    s.flags = f.scenario;
+    (void)build_scenario(s.flags);  // the flags' own checks
+  }
+  const bool show_progress = !f.quiet && isatty(STDERR_FILENO);
+  const ProgressLine progress = [&](const std::string& line) {
+    if (show_progress) std::cerr << line << "\n";
+  };
+  FirmwareRun r;
+  if (f.fidelity == "rtl") {
+    RtlOptions o;
+    o.trace_path = f.trace_path;
+    r = run_rtl_fidelity(s, o, progress);
+  } else {
+    if (!f.trace_path.empty()) throw InputError("", 0, "--trace", "a waveform needs --fidelity rtl");
+    r = run_model_fidelity(s, progress);
+  }
+  if (!f.summary_path.empty()) {
+    if (!r.result) throw InputError("", 0, "--summary", "the run gave no positions to summarise");
+    PositionSummary summary;
+    summary.latitude_rad = dsp::deg_to_rad(s.flags.latitude_deg);
+    summary.coarse_heading_rad = r.result->coarse_heading_rad.value_or(0.0);
+    summary.positions = r.result->positions;
+    open_output(f.summary_path, "--summary") << position_summary_to_json(summary).dump(2) << "\n";
+  }
+  if (f.json)
+    std::cout << firmware_run_json(s, r).dump(2) << "\n";
+  else
+    std::cout << firmware_run_text(s, r);
+  if (!r.as_expected) throw ScenarioMismatch(r.verdict);
+}
+
 void run(const SimulateFlags& f) {
+  if (f.fidelity == "rtl" || !f.scenario_file.empty())
+    throw InputError("", 0, f.fidelity == "rtl" ? "--fidelity" : "--scenario", "needs the firmware (drop --no-firmware)");
   const Scenario s = build_scenario(f.scenario);
   const RunResult r = simulate_run(s, RunOptions{!f.log_path.empty(), true});
   if (!f.log_path.empty()) {
@@ -54,10 +110,27 @@ void add_simulate_command(CLI::App& app) {
   auto flags = std::make_shared<SimulateFlags>();
   CLI::App* cmd = app.add_subcommand("simulate", "run the north-finding workflow on simulated sensors");
   add_scenario_flags(*cmd, flags->scenario);
+  cmd->add_option("--scenario", flags->scenario_file,
+                  "the whole run as a JSON file (site, base, sensors, workflow, faults, expected end; sim/scenarios/)");
+  cmd->add_option("--fidelity", flags->fidelity,
+                  "model (transaction-level FPGA, the default) or rtl (the Verilated FPGA top in the SystemC "
+                  "virtual platform; short dwells)")
+      ->check(CLI::IsMember({"model", "rtl"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-firmware", flags->no_firmware,
+                "the app's own workflow on the simulated instrument instead of the firmware (kinematic turns; "
+                "what montecarlo runs; gives --log)");
+  cmd->add_option("--trace", flags->trace_path, "rtl fidelity: write an FST waveform of the FPGA top (GTKWave)");
+  cmd->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", flags->json, "print one JSON object");
   cmd->add_option("--log", flags->log_path, "write the sample-level log (CSV, the `solve` input format)");
   cmd->add_option("--summary", flags->summary_path, "write the position summaries (JSON, the `solve` input format)");
-  cmd->callback([flags] { run(*flags); });
+  cmd->callback([flags, cmd] {
+    if (flags->no_firmware)
+      run(*flags);
+    else
+      run_firmware(*flags, *cmd);
+  });
 }
 
 }  // namespace nf::app

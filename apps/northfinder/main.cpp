@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/northfinder/commands.hpp"
+#include "apps/northfinder/firmware_sim.hpp"
 #include "apps/northfinder/input_error.hpp"
 #include "apps/northfinder/simulated_run.hpp"
 
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
   } catch (const nf::app::InputError& e) {
     std::cerr << "northfinder: " << e.one_line() << "\n";
     return nf::app::kExitBadInput;
+  } catch (const nf::app::ScenarioMismatch& e) {
+    std::cerr << "northfinder: not as the scenario expects: " << e.what() << "\n";
+    return 1;
   } catch (const nf::app::RunFailure& e) {
     std::cerr << "northfinder: no heading: " << e.what() << "\n";
     return 1;

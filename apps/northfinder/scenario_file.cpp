@@ -60,7 +60,7 @@ constexpr KindName kKinds[] = {
     {FaultKind::kGyroFramesStop, "gyro_frames_stop"},       {FaultKind::kGyroStatusBad, "gyro_status_bad"},
     {FaultKind::kGyroFramesDropped, "gyro_frames_dropped"}, {FaultKind::kInclinometerSilent, "inclinometer_silent"},
     {FaultKind::kEncoderOpen, "encoder_open"},              {FaultKind::kDialJammed, "dial_jammed"},
-    {FaultKind::kMotorWeak, "motor_weak"},                  {FaultKind::kGpsNoFix, "gps_no_fix"},
+    {FaultKind::kDialDrag, "dial_drag"},                  {FaultKind::kGpsNoFix, "gps_no_fix"},
     {FaultKind::kBaseBump, "base_bump"},
 };
 
@@ -87,7 +87,7 @@ void one_of(const JsonFile& f, const std::string& pointer, const std::string& va
 }
 
 FaultInjection read_fault(const JsonFile& f, const std::string& at) {
-  f.only_keys(at, {"kind", "at_s", "probability", "value", "pitch_deg", "roll_deg"});
+  f.only_keys(at, {"kind", "at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg"});
   FaultInjection fi;
   const std::string kind = f.string(at + "/kind");
   bool known = false;
@@ -105,11 +105,12 @@ FaultInjection read_fault(const JsonFile& f, const std::string& at) {
   } else if (f.has(at + "/probability")) {
     f.fail(at + "/probability", "only gyro_frames_dropped takes a probability");
   }
-  if (fi.kind == FaultKind::kMotorWeak) {
-    fi.value = f.number(at + "/value");
-    if (!(fi.value >= 0.0 && fi.value < 1.0)) f.fail(at + "/value", "expected a torque fraction 0 <= value < 1");
-  } else if (f.has(at + "/value")) {
-    f.fail(at + "/value", "only motor_weak takes a value");
+  if (fi.kind == FaultKind::kDialDrag) {
+    fi.drag_nm_per_radps = f.number(at + "/drag_nm_per_radps");
+    if (!(fi.drag_nm_per_radps > 0.0 && fi.drag_nm_per_radps <= 100.0))
+      f.fail(at + "/drag_nm_per_radps", "expected 0 < drag <= 100 N m s/rad");
+  } else if (f.has(at + "/drag_nm_per_radps")) {
+    f.fail(at + "/drag_nm_per_radps", "only dial_drag takes a drag");
   }
   if (fi.kind == FaultKind::kBaseBump) {
     fi.pitch_deg = f.optional_number(at + "/pitch_deg").value_or(0.0);

@@ -32,7 +32,7 @@ enum class FaultKind {
   kInclinometerSilent, // the inclinometer goes silent
   kEncoderOpen,        // the encoder's sin wire opens
   kDialJammed,         // the dial cannot turn (the motor stalls)
-  kMotorWeak,          // the motor's torque falls to `value` (0..1) of nominal: turns run out of time
+  kDialDrag,           // a dragging bearing adds `drag_nm_per_radps` of viscous torque: turns run out of time
   kGpsNoFix,           // the GPS never reports a fix
   kBaseBump,           // the base's attitude steps by `pitch_deg`, `roll_deg` (someone knocks the tripod)
 };
@@ -41,7 +41,7 @@ struct FaultInjection {
   FaultKind kind = FaultKind::kGyroFramesStop;
   double at_s = 0.0;
   double probability = 0.0;  // kGyroFramesDropped
-  double value = 0.0;        // kMotorWeak
+  double drag_nm_per_radps = 0.0;  // kDialDrag
   double pitch_deg = 0.0;    // kBaseBump
   double roll_deg = 0.0;
 };

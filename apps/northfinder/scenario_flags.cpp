@@ -7,6 +7,8 @@
 namespace nf::app {
 
 void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
+  const std::string group_before = app.option_defaults()->get_group();
+  app.option_defaults()->group(kScenarioGroup);
   app.add_option("--mode", f.mode, "2pos (paper section 2.3), 4pos (2.4) or npos")
       ->check(CLI::IsMember({"2pos", "4pos", "npos"}))
       ->capture_default_str();
@@ -34,6 +36,7 @@ void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("--inclinometer-bias-deg", f.inclinometer_bias_deg, "bias on pitch and roll")->capture_default_str();
   app.add_option("--compass-noise-deg", f.compass_noise_deg, "1-sigma per compass reading")->capture_default_str();
   app.add_option("--seed", f.seed, "random seed (runs are deterministic for a seed)")->capture_default_str();
+  app.option_defaults()->group(group_before);
 }
 
 Scenario build_scenario(const ScenarioFlags& f) {

@@ -10,6 +10,9 @@
 
 namespace nf::app {
 
+// The option group the scenario flags are in (help output; simulate refuses them beside --scenario).
+inline constexpr const char* kScenarioGroup = "Scenario";
+
 struct ScenarioFlags {
   std::string mode = "2pos";
   int positions = 0;  // npos: how many; 0 = 8

@@ -23,7 +23,7 @@ Expected<std::optional<double>> dwell(const std::vector<std::string_view>& f, st
   if (f.size() <= at) return std::optional<double>();
   const std::optional<double> d = parse_decimal(f[at]);
   if (!d || *d < kMinDwellS || *d > kMaxDwellS)
-    return bad("SEEK.dwell_s", f[at], "a dwell of 5 to 3600 s");
+    return bad("SEEK.dwell_s", f[at], "a dwell of 1 to 3600 s");
   return std::optional<double>(*d);
 }
 

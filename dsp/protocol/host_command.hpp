@@ -26,7 +26,7 @@ struct HostCommand {
   double longitude_rad = 0.0;             // Position
 };
 
-inline constexpr double kMinDwellS = 5.0;
+inline constexpr double kMinDwellS = 1.0;  // short dwells prove the chain at rtl fidelity
 inline constexpr double kMaxDwellS = 3600.0;
 
 // Refuses what split_nmea refuses, another address ("address"), an unknown verb ("command"), and

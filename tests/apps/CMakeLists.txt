@@ -6,5 +6,16 @@ target_compile_definitions(test_northfinder_core PRIVATE NF_SCENARIO_DIR="${PROJ
 
 nf_add_gtest(test_northfinder_cli SOURCES northfinder_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_northfinder_cli PRIVATE NF_NORTHFINDER="$<TARGET_FILE:northfinder>")
+target_compile_definitions(test_northfinder_cli PRIVATE NF_NORTHFINDER="$<TARGET_FILE:northfinder>"
+                                                   NF_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
 add_dependencies(test_northfinder_cli northfinder)
+
+# Every shipped scenario through the real firmware at model fidelity: the exit status says whether
+# the run ended as the scenario expects (a heading with its sigma, or the named fault).
+file(GLOB nf_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/scenarios/*.json)
+foreach(scenario IN LISTS nf_scenarios)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME apps.scenario.model.${name}
+           COMMAND northfinder simulate --scenario ${scenario} --quiet)
+  set_tests_properties(apps.scenario.model.${name} PROPERTIES LABELS "scenario" TIMEOUT 120)
+endforeach()

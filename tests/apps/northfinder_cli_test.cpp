@@ -62,8 +62,41 @@ void expect_bad_input(const std::string& args, const std::string& expected) {
   EXPECT_EQ(o.out.find("heading"), std::string::npos) << "a heading was printed for bad input: " << o.out;
 }
 
-TEST(NorthfinderCli, SimulateJsonHasTheDocumentedFields) {
+TEST(NorthfinderCli, SimulateRunsTheFirmwareAndReportsWhatTheHostReceived) {
   const Outcome o = northfinder("simulate --json --dwell-s 20 --seed 7");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  for (const char* key : {"heading_deg", "sigma_deg", "truth_deg", "error_arcsec", "state", "fault", "fault_code",
+                          "fidelity", "instrument_s", "positions", "sentences", "as_expected"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["fidelity"], "model");
+  EXPECT_EQ(j["state"], "DONE");
+  EXPECT_EQ(j["fault"], "none");
+  EXPECT_TRUE(j["as_expected"].get<bool>());
+  EXPECT_EQ(j["positions"].size(), 2u);
+  // The host received progress sentences and the heading report last.
+  const auto& sentences = j["sentences"];
+  ASSERT_GE(sentences.size(), 20u);
+  EXPECT_EQ(sentences.back().get<std::string>().rfind("$PNSKHDG,", 0), 0u);
+  EXPECT_GE(j["heading_deg"].get<double>(), 0.0);
+  EXPECT_LT(j["heading_deg"].get<double>(), 360.0);
+  const double sigma_arcsec = j["sigma_deg"].get<double>() * 3600.0;
+  EXPECT_GT(sigma_arcsec, 0.0);
+  EXPECT_LT(std::abs(j["error_arcsec"].get<double>()), 5.0 * sigma_arcsec);
+}
+
+TEST(NorthfinderCli, SimulateAFaultScenarioEndsInItsFault) {
+  const Outcome o = northfinder(std::string("simulate --json --scenario ") + NF_SCENARIO_DIR + "/fault_tilt_range.json");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["state"], "FAULT");
+  EXPECT_EQ(j["fault"], "tilt_range");
+  EXPECT_EQ(j["fault_code"], 5);
+  EXPECT_TRUE(j["heading_deg"].is_null());  // never a heading without its validity
+}
+
+TEST(NorthfinderCli, SimulateWithoutFirmwareJsonHasTheDocumentedFields) {
+  const Outcome o = northfinder("simulate --no-firmware --json --dwell-s 20 --seed 7");
   ASSERT_EQ(o.status, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   for (const char* key : {"heading_deg", "sigma_deg", "truth_deg", "error_arcsec", "duration_s", "positions_used"})
@@ -77,15 +110,20 @@ TEST(NorthfinderCli, SimulateJsonHasTheDocumentedFields) {
 }
 
 TEST(NorthfinderCli, SimulateIsDeterministicForASeed) {
-  const Outcome a = northfinder("simulate --json --mode 4pos --dwell-s 10 --seed 11");
-  const Outcome b = northfinder("simulate --json --mode 4pos --dwell-s 10 --seed 11");
-  ASSERT_EQ(a.status, 0) << a.err;
-  EXPECT_EQ(a.out, b.out);
+  for (const char* firmware : {"", " --no-firmware"}) {
+    const std::string cmd = std::string("simulate --json --mode 4pos --dwell-s 10 --seed 11") + firmware;
+    const Outcome a = northfinder(cmd), b = northfinder(cmd);
+    ASSERT_EQ(a.status, 0) << a.err;
+    nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+    ja.erase("wall_s");  // host time
+    jb.erase("wall_s");
+    EXPECT_EQ(ja, jb) << cmd;
+  }
 }
 
 TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
   const std::string summary = temp_path("summary.json"), log = temp_path("log.csv");
-  const Outcome sim = northfinder("simulate --json --mode npos --positions 6 --dwell-s 12 --seed 3 --summary " +
+  const Outcome sim = northfinder("simulate --no-firmware --json --mode npos --positions 6 --dwell-s 12 --seed 3 --summary " +
                                   summary + " --log " + log);
   ASSERT_EQ(sim.status, 0) << sim.err;
   const double heading = nlohmann::json::parse(sim.out)["heading_deg"].get<double>();
@@ -107,7 +145,7 @@ TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   const std::string gyro = write_temp("white.json", "{\"base\": \"f120h-m\", \"bias_instability_dph\": 0, "
                                                    "\"rrw_dphprh\": 0, \"quantization_dph\": 0, \"temp_coeff_dph_per_c\": 0}\n");
   const std::string log = temp_path("allan_run.csv");
-  ASSERT_EQ(northfinder("simulate --seed 11 --dwell-s 120 --rate-hz 200 --gyro " + gyro + " --log " + log).status, 0);
+  ASSERT_EQ(northfinder("simulate --no-firmware --seed 11 --dwell-s 120 --rate-hz 200 --gyro " + gyro + " --log " + log).status, 0);
   const Outcome o = northfinder("allan --json --input " + log);
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.err.find("using its longest dwell"), std::string::npos) << o.err;
@@ -126,6 +164,10 @@ TEST(NorthfinderCli, BadCommandLineValues) {
   expect_bad_input("simulate --mode npos --positions 1", "--positions: 1 positions");
   expect_bad_input("simulate --gyro nosuch", "--gyro: 'nosuch' is neither a preset");
   expect_bad_input("simulate --axes yq", "--axes");
+  expect_bad_input(std::string("simulate --pitch-deg 3 --scenario ") + NF_SCENARIO_DIR + "/fault_tilt_range.json",
+                   "--pitch-deg: give the scenario either as flags or as --scenario FILE, not both");
+  expect_bad_input("simulate --log x.csv", "--log: the sample log comes from --no-firmware runs");
+  expect_bad_input("simulate --scenario /nonexistent.json", "/nonexistent.json: cannot open the file");
   expect_bad_input("frobnicate", "frobnicate");
 }
 

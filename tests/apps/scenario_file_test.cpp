@@ -81,7 +81,7 @@ TEST(ScenarioFile, RefusalsNameFileLineAndField) {
             "s.json:3: workflow.mode: '3pos': expected one of 2pos, 4pos, npos");
   EXPECT_EQ(error_of("{\"faults\": [\n {\"kind\": \"gremlins\"}]}"),
             "s.json:2: faults[0].kind: unknown fault 'gremlins' (expected one of: gyro_frames_stop, gyro_status_bad, "
-            "gyro_frames_dropped, inclinometer_silent, encoder_open, dial_jammed, motor_weak, gps_no_fix, base_bump)");
+            "gyro_frames_dropped, inclinometer_silent, encoder_open, dial_jammed, dial_drag, gps_no_fix, base_bump)");
   EXPECT_EQ(error_of("{\"faults\": [\n {\"kind\": \"gyro_frames_dropped\"}]}"),
             "s.json:2: faults[0].probability: missing (required)");
   EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"probability\": 0.5}]}"),

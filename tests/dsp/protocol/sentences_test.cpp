@@ -220,7 +220,7 @@ TEST(HostCommand, RefusesBadCommandsByName) {
   EXPECT_EQ(field_of("PNSKXXX,SEEK,2POS"), "address");
   EXPECT_EQ(field_of("PNSKCMD,SEEK"), "SEEK");
   EXPECT_EQ(field_of("PNSKCMD,SEEK,3POS"), "SEEK.mode");
-  EXPECT_EQ(field_of("PNSKCMD,SEEK,2POS,2"), "SEEK.dwell_s");
+  EXPECT_EQ(field_of("PNSKCMD,SEEK,2POS,0.5"), "SEEK.dwell_s");
   EXPECT_EQ(field_of("PNSKCMD,SEEK,2POS,60,1"), "SEEK");
   EXPECT_EQ(field_of("PNSKCMD,SEEK,NPOS"), "SEEK");
   EXPECT_EQ(field_of("PNSKCMD,SEEK,NPOS,2"), "SEEK.positions");

@@ -1,0 +1,62 @@
+// The firmware run's report: what the host received, against the truth and the scenario.
+
+#include <fmt/format.h>
+
+#include "apps/northfinder/firmware_sim.hpp"
+#include "apps/northfinder/report.hpp"
+#include "dsp/math/units.hpp"
+
+namespace nf::app {
+namespace {
+
+const char* fidelity_name(Fidelity f) { return f == Fidelity::kRtl ? "rtl" : "model"; }
+
+}  // namespace
+
+nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
+  using dsp::rad_to_arcsec;
+  using dsp::rad_to_deg;
+  nlohmann::json j;
+  j["scenario"] = s.name;
+  j["fidelity"] = fidelity_name(r.fidelity);
+  j["state"] = r.state;
+  j["fault"] = r.fault;
+  j["fault_code"] = r.fault_code;
+  j["heading_deg"] = r.heading_rad ? nlohmann::json(rad_to_deg(*r.heading_rad)) : nlohmann::json();
+  j["sigma_deg"] = r.sigma_rad ? nlohmann::json(rad_to_deg(*r.sigma_rad)) : nlohmann::json();
+  j["sigma_arcsec"] = r.sigma_rad ? nlohmann::json(rad_to_arcsec(*r.sigma_rad)) : nlohmann::json();
+  j["truth_deg"] = rad_to_deg(r.truth_rad);
+  j["error_arcsec"] = r.error_rad ? nlohmann::json(rad_to_arcsec(*r.error_rad)) : nlohmann::json();
+  j["instrument_s"] = r.sim_s;
+  j["wall_s"] = r.wall_s;
+  if (r.fidelity == Fidelity::kRtl) j["fpga_cycles_per_s"] = r.cycles_per_s;
+  j["answered"] = r.answered;
+  j["as_expected"] = r.as_expected;
+  j["verdict"] = r.verdict;
+  if (r.result) {
+    if (r.result->coarse_heading_rad) j["coarse_heading_deg"] = rad_to_deg(*r.result->coarse_heading_rad);
+    j["positions"] = positions_json(r.result->positions);
+  }
+  j["sentences"] = r.sentences;
+  return j;
+}
+
+std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
+  using dsp::rad_to_arcsec;
+  using dsp::rad_to_deg;
+  std::string t;
+  if (!s.description.empty()) t += s.description + "\n";
+  t += fmt::format("firmware at {} fidelity: {} after {:.1f} s of instrument time ({:.2f} s wall)\n",
+                   fidelity_name(r.fidelity), r.state.empty() ? "no answer" : r.state, r.sim_s, r.wall_s);
+  if (r.heading_rad && r.sigma_rad)
+    t += fmt::format("heading {:.4f} deg, 1-sigma {:.1f}\", truth {:.4f} deg, error {:+.1f}\"\n", rad_to_deg(*r.heading_rad),
+                     rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad), rad_to_arcsec(*r.error_rad));
+  else
+    t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
+  if (r.result && !r.result->positions.empty()) t += positions_text(r.result->positions);
+  if (r.fidelity == Fidelity::kRtl) t += fmt::format("{:.2f} M FPGA cycles per second\n", r.cycles_per_s * 1e-6);
+  t += r.verdict + "\n";
+  return t;
+}
+
+}  // namespace nf::app

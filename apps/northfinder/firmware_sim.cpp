@@ -1,0 +1,198 @@
+#include "apps/northfinder/firmware_sim.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "apps/northfinder/gyro_spec_file.hpp"
+#include "dsp/app/firmware.hpp"
+#include "dsp/math/units.hpp"
+#include "sim/firmware_run.hpp"
+#include "sim/fpga_model.hpp"
+
+namespace nf::app {
+namespace {
+
+constexpr int kLastFaultCode = 15;  // dsp/app/faults.hpp
+
+std::string fault_name(int code) {
+  if (code < 0 || code > kLastFaultCode) return "unknown";
+  return dsp::app::to_string(static_cast<dsp::app::FaultCode>(code));
+}
+
+int positions(const ScenarioFile& s) {
+  if (s.flags.mode == "2pos") return 2;
+  if (s.flags.mode == "4pos") return 4;
+  return s.flags.positions > 0 ? s.flags.positions : 8;
+}
+
+}  // namespace
+
+double dwell_s(const ScenarioFile& s, Fidelity fidelity) {
+  return fidelity == Fidelity::kRtl && s.rtl_dwell_s ? *s.rtl_dwell_s : s.flags.dwell_s;
+}
+
+sim::PlantConfig plant_config(const ScenarioFile& s) {
+  const ScenarioFlags& f = s.flags;
+  if (f.axes != "y")
+    throw InputError(s.name, 0, "sensors.axes", "the firmware runs the single-FOG design: expected \"y\"");
+  if (f.estimate_latitude)
+    throw InputError(s.name, 0, "workflow.estimate_latitude",
+                     "the firmware takes the latitude from the GPS or the host (use --no-firmware to estimate it)");
+  if (f.drift_cancelling)
+    throw InputError(s.name, 0, "workflow.drift_cancelling", "the firmware has no drift-cancelling order yet");
+  sim::PlantConfig c;
+  c.latitude_rad = dsp::deg_to_rad(f.latitude_deg);
+  c.longitude_rad = dsp::deg_to_rad(s.longitude_deg);
+  c.base.heading_rad = dsp::wrap_two_pi(dsp::deg_to_rad(f.heading_deg));
+  c.base.pitch_rad = dsp::deg_to_rad(f.pitch_deg);
+  c.base.roll_rad = dsp::deg_to_rad(f.roll_deg);
+  c.base.sway_amplitude_rad = dsp::deg_to_rad(f.sway_deg);
+  c.base.sway_frequency_hz = f.sway_hz;
+  c.gyro = resolve_gyro(f.gyro);
+  if (f.white_noise) c.gyro = white_noise_only(c.gyro);
+  c.inclinometer = Scenario::default_inclinometer();
+  c.inclinometer.noise_rad = dsp::deg_to_rad(f.inclinometer_noise_deg);
+  c.inclinometer.bias_pitch_rad = c.inclinometer.bias_roll_rad = dsp::deg_to_rad(f.inclinometer_bias_deg);
+  c.compass.noise_rad = dsp::deg_to_rad(f.compass_noise_deg);
+  c.fog_rate_hz = f.rate_hz;
+  c.seed = f.seed;
+  c.faults.gps_never_fixes = !s.position_from_gps;  // no GPS fitted: the host gives the position
+  for (const FaultInjection& fi : s.faults) {
+    switch (fi.kind) {
+      case FaultKind::kGyroFramesStop: c.faults.gyro_frames_stop_s = fi.at_s; break;
+      case FaultKind::kGyroStatusBad: c.faults.gyro_status_bad_s = fi.at_s; break;
+      case FaultKind::kGyroFramesDropped:
+        c.faults.fog_drop_probability = fi.probability;
+        c.faults.fog_drop_from_s = fi.at_s;
+        break;
+      case FaultKind::kInclinometerSilent: c.faults.inclinometer_silent_s = fi.at_s; break;
+      case FaultKind::kEncoderOpen:
+        c.faults.encoder_open_s = fi.at_s;
+        c.faults.encoder_break = sim::EncoderBreak::kSinOpen;
+        break;
+      case FaultKind::kDialJammed: c.faults.dial_jammed_s = fi.at_s; break;
+      case FaultKind::kDialDrag:
+        c.faults.dial_drag_s = fi.at_s;
+        c.faults.dial_drag_nm_per_radps = fi.drag_nm_per_radps;
+        break;
+      case FaultKind::kGpsNoFix: c.faults.gps_never_fixes = true; break;
+      case FaultKind::kBaseBump: {
+        sim::BaseBump b;
+        b.t_s = fi.at_s;
+        b.pitch_rad = dsp::deg_to_rad(fi.pitch_deg);
+        b.roll_rad = dsp::deg_to_rad(fi.roll_deg);
+        c.faults.bump = b;
+        break;
+      }
+    }
+  }
+  return c;
+}
+
+dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s) {
+  dsp::app::FirmwareConfig c;
+  c.dwell_s = s.flags.dwell_s;
+  c.limits.settle_s = s.flags.settle_s;
+  c.limits.gyro_rate_hz = s.flags.rate_hz;
+  c.first_position =
+      s.flags.first_position == "optimal" ? dsp::FirstPositionRule::Optimal : dsp::FirstPositionRule::Paper;
+  return c;
+}
+
+sim::HostSessionConfig host_config(const ScenarioFile& s, Fidelity fidelity) {
+  sim::HostSessionConfig h;
+  const std::string dwell = fmt::format("{:g}", dwell_s(s, fidelity));
+  if (s.flags.mode == "2pos")
+    h.seek_command = "SEEK,2POS," + dwell;
+  else if (s.flags.mode == "4pos")
+    h.seek_command = "SEEK,4POS," + dwell;
+  else
+    h.seek_command = fmt::format("SEEK,NPOS,{},{}", positions(s), dwell);
+  const bool gps_dead = [&] {
+    for (const FaultInjection& fi : s.faults)
+      if (fi.kind == FaultKind::kGpsNoFix) return true;
+    return false;
+  }();
+  // Without a GPS the host gives the position; a scenario whose GPS fails gets none (the fault).
+  h.send_position = !s.position_from_gps && !gps_dead;
+  h.latitude_deg = s.flags.latitude_deg;
+  h.longitude_deg = s.longitude_deg;
+  return h;
+}
+
+double time_limit_s(const ScenarioFile& s, Fidelity fidelity) {
+  // Power-on and BIT, the position wait, the coarse step, and per position a turn (at most the
+  // firmware's turn timeout), the settling and the dwell; then a margin.
+  const dsp::app::FirmwareConfig fw = firmware_config(s);
+  return 30.0 + positions(s) * (fw.limits.turn_timeout_s + fw.limits.settle_s + dwell_s(s, fidelity)) * 1.5;
+}
+
+void judge(const ScenarioFile& s, FirmwareRun& r) {
+  r.fault = fault_name(r.fault_code);
+  if (r.heading_rad) r.error_rad = dsp::wrap_pi(*r.heading_rad - r.truth_rad);
+  if (!r.answered) {
+    r.as_expected = false;
+    r.verdict = fmt::format("no answer to the seek within {:.0f} s of instrument time", r.sim_s);
+    return;
+  }
+  if (!s.expect_fault.empty()) {
+    r.as_expected = r.state == "FAULT" && r.fault == s.expect_fault && !r.heading_rad;
+    r.verdict = r.as_expected ? "ended in fault " + r.fault + " as the scenario expects"
+                              : fmt::format("ended in {} (fault {}) but the scenario expects fault {}", r.state,
+                                            r.fault, s.expect_fault);
+    return;
+  }
+  const std::string want = s.expect_state.empty() ? "DONE" : s.expect_state;
+  std::string upper;
+  for (char c : want) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  r.as_expected = r.state == upper && (upper != "DONE" || (r.heading_rad && r.sigma_rad));
+  r.verdict = r.as_expected ? "ended in " + r.state + " as the scenario expects"
+                            : fmt::format("ended in {} (fault {}) but the scenario expects {}", r.state, r.fault, upper);
+}
+
+FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress) {
+  sim::Plant plant(plant_config(s));
+  sim::FpgaModel fpga(plant);
+  dsp::app::Firmware fw(fpga, firmware_config(s));
+  sim::HostSession host(host_config(s, Fidelity::kModel));
+
+  FirmwareRun r;
+  r.fidelity = Fidelity::kModel;
+  std::string shown_state;
+  double shown_at = -1e9;
+  auto on_host = [&](sim::FpgaModel& bus) {
+    const double now = bus.time_s();
+    host.feed(bus.take_host_received(), now);
+    if (auto line = host.pending(now)) bus.host_send(*line);
+    if (progress && !host.lines().empty()) {
+      const std::string& state = host.last_state();
+      if (state != shown_state || now - shown_at >= 10.0) {
+        progress(fmt::format("{:7.1f} s  {}", now, host.lines().back()));
+        shown_state = state;
+        shown_at = now;
+      }
+    }
+  };
+  const sim::RunResult loop =
+      sim::run_firmware(fpga, fw, [&] { return host.finished(); }, on_host, time_limit_s(s, Fidelity::kModel));
+  r.sim_s = loop.sim_s;
+  r.wall_s = loop.wall_s;
+  r.cycles_per_s = loop.wall_s > 0 ? loop.sim_s * 100e6 / loop.wall_s : 0.0;
+  r.answered = host.finished();
+  r.sentences = host.lines();
+  r.truth_rad = plant.true_heading_rad(r.sim_s);
+  if (const auto& h = host.last_heading()) {
+    r.state = h->state;
+    r.fault_code = h->fault_code;
+    if (h->heading_deg && h->sigma_deg) {
+      r.heading_rad = dsp::deg_to_rad(*h->heading_deg);
+      r.sigma_rad = dsp::deg_to_rad(*h->sigma_deg);
+    }
+  }
+  if (const dsp::app::Result* res = fw.result()) r.result = *res;
+  judge(s, r);
+  return r;
+}
+
+}  // namespace nf::app

@@ -1,0 +1,71 @@
+#pragma once
+// A scenario run the way the instrument runs: the real firmware (nf::dsp::app::Firmware) on the
+// simulated FPGA and plant, a host on the output port asking for the seek and reading the answer.
+// Model fidelity: the transaction-level FPGA (sim/fpga_model). The same scenario, firmware and host
+// run at rtl fidelity in the SystemC virtual platform (testbench/vp).
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/northfinder/scenario_file.hpp"
+#include "dsp/app/config.hpp"
+#include "dsp/app/workflow.hpp"
+#include "sim/host_session.hpp"
+#include "sim/plant.hpp"
+
+namespace nf::app {
+
+enum class Fidelity { kModel, kRtl };
+
+// A run that did not end as its scenario expects (exit status 1, after the result is printed).
+class ScenarioMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What the scenario asks of each part (throws InputError for what the firmware cannot run).
+sim::PlantConfig plant_config(const ScenarioFile& scenario);
+dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario);
+sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
+double dwell_s(const ScenarioFile& scenario, Fidelity fidelity);
+// Instrument time after which a run that has not answered is stopped (a firmware hang is a failure).
+double time_limit_s(const ScenarioFile& scenario, Fidelity fidelity);
+
+struct FirmwareRun {
+  Fidelity fidelity = Fidelity::kModel;
+  bool answered = false;             // the host got a DONE or FAULT heading report after its seek
+  std::string state;                 // the report's state ("DONE", "FAULT")
+  int fault_code = 0;
+  std::string fault;                 // the fault's name ("none", "motor_stall", ...)
+  std::optional<double> heading_rad; // as the host received it (absent: no valid heading)
+  std::optional<double> sigma_rad;
+  double truth_rad = 0.0;
+  std::optional<double> error_rad;   // heading - truth, wrapped to [-pi, pi)
+  double sim_s = 0.0;                // instrument time at the end
+  double wall_s = 0.0;
+  double cycles_per_s = 0.0;         // simulated FPGA clocks per wall second (rtl fidelity)
+  std::vector<std::string> sentences;           // everything the host received
+  std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
+  // The scenario's "expect": met or not, and a sentence saying what happened against it.
+  bool as_expected = false;
+  std::string verdict;
+};
+
+// Progress while the run goes: each state change and once per instrument second while dwelling.
+using ProgressLine = std::function<void(const std::string& line)>;
+
+FirmwareRun run_model_fidelity(const ScenarioFile& scenario, const ProgressLine& progress = {});
+
+// Fills fault, error and the verdict of a run from what the host received.
+void judge(const ScenarioFile& scenario, FirmwareRun& run);
+
+// The run for the command line: --json as one object, or a few readable lines.
+nlohmann::json firmware_run_json(const ScenarioFile& scenario, const FirmwareRun& run);
+std::string firmware_run_text(const ScenarioFile& scenario, const FirmwareRun& run);
+
+}  // namespace nf::app
