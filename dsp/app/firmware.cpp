@@ -27,7 +27,7 @@ bool encoder_faulted(std::uint16_t status) {
 Firmware::Firmware(hal::Bus& bus, const FirmwareConfig& config)
     : cfg_(config), fpga_(bus), workflow_(config), angle_(config.encoder) {
   fpga_.irq_enable(0);
-  bus_ok_ = fpga_.id() == hal::reg::sys::id::kReset && fpga_.scratch_test();
+  bus_ok_ = fpga_.id() == hal::reg::sys::kIdReset && fpga_.scratch_test();
   fpga_.configure_tx(115200);  // so that even a bus fault may reach the host
   if (bus_ok_) {
     fpga_.configure_instrument_ports();
@@ -194,14 +194,17 @@ void Firmware::poll() {
   if (sweep || (pending & irq::kCompass) != 0)
     drain_lines(hal::Port::kCompass, compass_, [&](std::string_view line) {
       ++counters_.compass_lines;
-      if (const auto r = protocol::decode_compass_sentence(line)) workflow_.on_compass(now, r->heading_rad);
-      else ++counters_.bad_lines;
+      if (const auto r = protocol::decode_compass_sentence(line))
+        workflow_.on_compass(now, r->heading_rad);
+      else
+        ++counters_.bad_lines;
     });
   if (sweep || (pending & irq::kGps) != 0)
     drain_lines(hal::Port::kGps, gps_, [&](std::string_view line) {
       ++counters_.gps_lines;
       const auto fix = protocol::decode_gps_sentence(line);
-      if (!fix) ++counters_.bad_lines;
+      if (!fix)
+        ++counters_.bad_lines;
       else if (fix->valid && fix->latitude_rad && fix->longitude_rad)
         workflow_.on_position(now, *fix->latitude_rad, *fix->longitude_rad);
     });

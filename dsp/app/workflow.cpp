@@ -64,8 +64,7 @@ void Workflow::enter(double t_s, State s) {
 }
 
 bool Workflow::seeking() const {
-  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell ||
-         state_ == State::kSolving;
+  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell || state_ == State::kSolving;
 }
 
 void Workflow::fail(double t_s, FaultCode f) {
@@ -123,8 +122,10 @@ void Workflow::record(const GyroSample& s) {
     const double mean = run_.rate_block_sum / run_.rate_block_n;
     run_.rate_block_sum = 0;
     run_.rate_block_n = 0;
-    if (!run_.rate_ref) run_.rate_ref = mean;
-    else if (std::abs(mean - *run_.rate_ref) > L.disturbance_rate_radps) return fail(s.t_s, FaultCode::kBaseDisturbed);
+    if (!run_.rate_ref)
+      run_.rate_ref = mean;
+    else if (std::abs(mean - *run_.rate_ref) > L.disturbance_rate_radps)
+      return fail(s.t_s, FaultCode::kBaseDisturbed);
   }
 
   Block& b = run_.block;
@@ -164,7 +165,8 @@ void Workflow::on_tilt(const TiltSample& s) {
   if (std::abs(s.pitch_rad) > L.max_tilt_rad || std::abs(s.roll_rad) > L.max_tilt_rad)
     return fail(s.t_s, FaultCode::kTiltRange);
   if (state_ == State::kDwell && run_.recording) {
-    if (!run_.tilt_ref) run_.tilt_ref = s;
+    if (!run_.tilt_ref)
+      run_.tilt_ref = s;
     else if (std::abs(s.pitch_rad - run_.tilt_ref->pitch_rad) > L.disturbance_tilt_rad ||
              std::abs(s.roll_rad - run_.tilt_ref->roll_rad) > L.disturbance_tilt_rad)
       return fail(s.t_s, FaultCode::kBaseDisturbed);
@@ -182,8 +184,10 @@ void Workflow::on_position(double t_s, double latitude_rad, double longitude_rad
   latitude_ = latitude_rad;
   longitude_ = longitude_rad;
   if (state_ != State::kWaitPosition) return;
-  if (seek_waiting_) continue_seek(t_s);
-  else enter(t_s, State::kReady);
+  if (seek_waiting_)
+    continue_seek(t_s);
+  else
+    enter(t_s, State::kReady);
 }
 
 void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
@@ -193,9 +197,7 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       pending_seek_ = c;
       if (state_ != State::kPowerOn && state_ != State::kBuiltInTest) begin_seek(t_s);
       return;
-    case protocol::HostCommandKind::Position:
-      on_position(t_s, c.latitude_rad, c.longitude_rad);
-      return;
+    case protocol::HostCommandKind::Position: on_position(t_s, c.latitude_rad, c.longitude_rad); return;
     case protocol::HostCommandKind::Abort:
       pending_seek_.reset();
       if (seeking() || seek_waiting_) {
@@ -259,8 +261,10 @@ void Workflow::continue_seek(double t_s) {
     if (run_.mode == protocol::SeekMode::TwoPosition) return fail(t_s, FaultCode::kPositionUnknown);
   }
   seek_waiting_ = false;
-  if (run_.mode == protocol::SeekMode::TwoPosition) enter(t_s, State::kCoarse);
-  else plan(t_s);
+  if (run_.mode == protocol::SeekMode::TwoPosition)
+    enter(t_s, State::kCoarse);
+  else
+    plan(t_s);
 }
 
 void Workflow::plan(double t_s) {
@@ -318,8 +322,10 @@ void Workflow::finish_dwell(double t_s) {
   run_.measured.push_back(*m);
   run_.log = SampleLog{};
   ++run_.index;
-  if (run_.index < run_.dials.size()) start_turn(t_s);
-  else solve(t_s);
+  if (run_.index < run_.dials.size())
+    start_turn(t_s);
+  else
+    solve(t_s);
 }
 
 void Workflow::solve(double t_s) {
@@ -366,8 +372,10 @@ void Workflow::tick(double t_s) {
     default: break;
   }
   if (seeking()) {
-    if (t_s - last_gyro_s_ > L.gyro_timeout_s) fail(t_s, FaultCode::kNoGyroFrames);
-    else if (t_s - last_tilt_s_ > L.inclinometer_timeout_s) fail(t_s, FaultCode::kInclinometerMissing);
+    if (t_s - last_gyro_s_ > L.gyro_timeout_s)
+      fail(t_s, FaultCode::kNoGyroFrames);
+    else if (t_s - last_tilt_s_ > L.inclinometer_timeout_s)
+      fail(t_s, FaultCode::kInclinometerMissing);
   }
   if (t_s >= next_report_s_) report_progress(t_s);
 }
@@ -446,7 +454,7 @@ double Workflow::seconds_left(double t_s) const {
     case State::kTurning: return (n - static_cast<double>(run_.index)) * per_position;
     case State::kDwell: {
       const double here = run_.recording ? run_.dwell_s - (t_s - run_.record_start_s)
-                                          : run_.dwell_s + cfg_.limits.settle_s - (t_s - state_s_);
+                                         : run_.dwell_s + cfg_.limits.settle_s - (t_s - state_s_);
       return here + (n - static_cast<double>(run_.index) - 1.0) * per_position;
     }
     default: return 0.0;
@@ -457,8 +465,10 @@ void Workflow::report_progress(double t_s) {
   protocol::ProgressReport p;
   p.state = to_string(state_);
   p.positions = static_cast<int>(run_.dials.size());
-  if (state_ == State::kTurning || state_ == State::kDwell) p.position = static_cast<int>(run_.index) + 1;
-  else if (state_ == State::kSolving || state_ == State::kDone) p.position = p.positions;
+  if (state_ == State::kTurning || state_ == State::kDwell)
+    p.position = static_cast<int>(run_.index) + 1;
+  else if (state_ == State::kSolving || state_ == State::kDone)
+    p.position = p.positions;
   p.seconds_left = seconds_left(t_s);
   out_.push_back(protocol::format_progress(p));
   next_report_s_ = t_s + cfg_.report_period_s;

@@ -114,8 +114,8 @@ class Workflow {
     protocol::SeekMode mode = protocol::SeekMode::TwoPosition;
     int positions = 2;
     double dwell_s = 60;
-    bool started = false;        // planned and turning (false while waiting for a position)
-    double seek_s = 0;           // when the SEEK came
+    bool started = false;  // planned and turning (false while waiting for a position)
+    double seek_s = 0;     // when the SEEK came
     std::optional<double> coarse_rad;
     double compass_s = 0, compass_c = 0;
     int compass_n = 0;
@@ -163,7 +163,7 @@ class Workflow {
   bool loop_wanted_ = false;
   std::vector<std::string> out_;
   double now_s_ = 0;
-  double state_s_ = 0;       // when the current state was entered
+  double state_s_ = 0;  // when the current state was entered
   double next_report_s_ = 0;
 
   // Sensors.

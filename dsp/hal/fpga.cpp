@@ -10,7 +10,7 @@ namespace {
 constexpr std::uint16_t lo16(std::uint32_t v) { return static_cast<std::uint16_t>(v & 0xFFFFu); }
 constexpr std::uint16_t hi16(std::uint32_t v) { return static_cast<std::uint16_t>(v >> 16); }
 
-std::uint16_t put(std::uint32_t value, std::uint16_t mask, std::uint16_t shift) {
+std::uint16_t put(std::uint32_t value, std::uint16_t mask, unsigned shift) {
   return static_cast<std::uint16_t>((value << shift) & mask);
 }
 
@@ -29,32 +29,32 @@ void Fpga::write32(std::uint16_t lo_addr, std::uint32_t value) {
   bus_.write(static_cast<std::uint16_t>(lo_addr + 1), hi16(value));
 }
 
-std::uint16_t Fpga::id() { return bus_.read(reg::sys::kId); }
-std::uint16_t Fpga::version() { return bus_.read(reg::sys::kVersion); }
+std::uint16_t Fpga::id() { return bus_.read(reg::sys::addr(reg::sys::kId)); }
+std::uint16_t Fpga::version() { return bus_.read(reg::sys::addr(reg::sys::kVersion)); }
 
 bool Fpga::scratch_test() {
   bool ok = true;
   for (std::uint16_t pattern : {std::uint16_t{0x5AA5}, std::uint16_t{0xA55A}}) {
-    bus_.write(reg::sys::kScratch, pattern);
-    ok = ok && bus_.read(reg::sys::kScratch) == pattern;
+    bus_.write(reg::sys::addr(reg::sys::kScratch), pattern);
+    ok = ok && bus_.read(reg::sys::addr(reg::sys::kScratch)) == pattern;
   }
-  bus_.write(reg::sys::kScratch, 0);
+  bus_.write(reg::sys::addr(reg::sys::kScratch), 0);
   return ok;
 }
 
-std::uint32_t Fpga::time_us() { return read32(reg::sys::kTimeLo); }
+std::uint32_t Fpga::time_us() { return read32(reg::sys::addr(reg::sys::kTimeLo)); }
 
-std::uint16_t Fpga::irq_status() { return bus_.read(reg::sys::kIrqStatus); }
+std::uint16_t Fpga::irq_status() { return bus_.read(reg::sys::addr(reg::sys::kIrqStatus)); }
 void Fpga::irq_ack(std::uint16_t bits) {
-  if (bits != 0) bus_.write(reg::sys::kIrqStatus, bits);
+  if (bits != 0) bus_.write(reg::sys::addr(reg::sys::kIrqStatus), bits);
 }
 void Fpga::irq_enable(std::uint16_t mask) {
   irq_enable_ = mask;
-  bus_.write(reg::sys::kIrqEnable, mask);
+  bus_.write(reg::sys::addr(reg::sys::kIrqEnable), mask);
 }
 void Fpga::irq_set_enabled(std::uint16_t bits, bool on) {
-  const std::uint16_t m = on ? static_cast<std::uint16_t>(irq_enable_ | bits)
-                             : static_cast<std::uint16_t>(irq_enable_ & ~bits);
+  const std::uint16_t m =
+      on ? static_cast<std::uint16_t>(irq_enable_ | bits) : static_cast<std::uint16_t>(irq_enable_ & ~bits);
   if (m != irq_enable_) irq_enable(m);
 }
 
@@ -169,9 +169,9 @@ void Fpga::clear_port_sticky(Port port) {
 }
 
 void Fpga::configure_tx(std::uint32_t baud) {
-  bus_.write(reg::tx::kCtrl, 0);
-  bus_.write(reg::tx::kCmd, reg::tx::cmd::kClearDropped);
-  write32(reg::tx::kBaudLo, ref::serial::baud_increment(baud, clock_hz_));
+  bus_.write(reg::tx::addr(reg::tx::kCtrl), 0);
+  bus_.write(reg::tx::addr(reg::tx::kCmd), reg::tx::cmd::kClearDropped);
+  write32(reg::tx::addr(reg::tx::kBaudLo), ref::serial::baud_increment(baud, clock_hz_));
 }
 
 void Fpga::write_tx(std::string_view text) {
@@ -189,11 +189,12 @@ void Fpga::write_tx(std::string_view text) {
 
 std::size_t Fpga::flush_tx() {
   if (tx_pending() == 0) return 0;
-  const std::uint16_t st = bus_.read(reg::tx::kStatus);
-  const std::size_t free_places = static_cast<std::size_t>((st & reg::tx::status::kFreeMask) >> reg::tx::status::kFreeShift);
+  const std::uint16_t st = bus_.read(reg::tx::addr(reg::tx::kStatus));
+  const std::size_t free_places =
+      static_cast<std::size_t>((st & reg::tx::status::kFreeMask) >> reg::tx::status::kFreeShift);
   const std::size_t n = std::min(free_places, tx_pending());
   for (std::size_t i = 0; i < n; ++i)
-    bus_.write(reg::tx::kData, static_cast<std::uint8_t>(tx_queue_[tx_head_ + i]));
+    bus_.write(reg::tx::addr(reg::tx::kData), static_cast<std::uint8_t>(tx_queue_[tx_head_ + i]));
   tx_head_ += n;
   if (tx_head_ == tx_queue_.size()) {
     tx_queue_.clear();
@@ -207,60 +208,70 @@ std::size_t Fpga::flush_tx() {
 
 void Fpga::configure_encoder(const EncoderConfig& c) {
   namespace e = reg::enc;
-  bus_.write(e::kAdcPeriod, c.adc_period);
-  bus_.write(e::kSinOffset, static_cast<std::uint16_t>(c.sin_offset));
-  bus_.write(e::kCosOffset, static_cast<std::uint16_t>(c.cos_offset));
-  bus_.write(e::kSinGain, c.sin_gain);
-  bus_.write(e::kCosGain, c.cos_gain);
-  bus_.write(e::kQuad, static_cast<std::uint16_t>(c.quad));
-  bus_.write(e::kAmpMin, c.amp_min);
-  bus_.write(e::kAmpMax, c.amp_max);
-  bus_.write(e::kCtrl, e::ctrl::kAdcEn);
-  bus_.write(e::kCmd, static_cast<std::uint16_t>(e::cmd::kStatClear | e::cmd::kFaultClear));
+  bus_.write(e::addr(e::kAdcPeriod), c.adc_period);
+  bus_.write(e::addr(e::kSinOffset), static_cast<std::uint16_t>(c.sin_offset));
+  bus_.write(e::addr(e::kCosOffset), static_cast<std::uint16_t>(c.cos_offset));
+  bus_.write(e::addr(e::kSinGain), c.sin_gain);
+  bus_.write(e::addr(e::kCosGain), c.cos_gain);
+  bus_.write(e::addr(e::kQuad), static_cast<std::uint16_t>(c.quad));
+  bus_.write(e::addr(e::kAmpMin), c.amp_min);
+  bus_.write(e::addr(e::kAmpMax), c.amp_max);
+  bus_.write(e::addr(e::kCtrl), e::ctrl::kAdcEn);
+  bus_.write(e::addr(e::kCmd), static_cast<std::uint16_t>(e::cmd::kStatClear | e::cmd::kFaultClear));
 }
 
 EncoderReading Fpga::read_encoder() {
   namespace e = reg::enc;
   EncoderReading r;
-  r.position = static_cast<std::int32_t>(read32(e::kPositionLo));
-  r.phase = bus_.read(e::kPhase);
-  r.magnitude = bus_.read(e::kMagnitude);
-  r.status = bus_.read(e::kStatus);
+  r.position = static_cast<std::int32_t>(read32(e::addr(e::kPositionLo)));
+  r.phase = bus_.read(e::addr(e::kPhase));
+  r.magnitude = bus_.read(e::addr(e::kMagnitude));
+  r.status = bus_.read(e::addr(e::kStatus));
   return r;
 }
 
-std::int32_t Fpga::encoder_position() { return static_cast<std::int32_t>(read32(reg::enc::kPositionLo)); }
-std::uint16_t Fpga::encoder_status() { return bus_.read(reg::enc::kStatus); }
-std::int32_t Fpga::encoder_index_position() { return static_cast<std::int32_t>(read32(reg::enc::kIndexPositionLo)); }
+std::int32_t Fpga::encoder_position() {
+  return static_cast<std::int32_t>(read32(reg::enc::addr(reg::enc::kPositionLo)));
+}
+std::uint16_t Fpga::encoder_status() { return bus_.read(reg::enc::addr(reg::enc::kStatus)); }
+std::int32_t Fpga::encoder_index_position() {
+  return static_cast<std::int32_t>(read32(reg::enc::addr(reg::enc::kIndexPositionLo)));
+}
 void Fpga::encoder_command(std::uint16_t bits) {
-  if (bits != 0) bus_.write(reg::enc::kCmd, bits);
+  if (bits != 0) bus_.write(reg::enc::addr(reg::enc::kCmd), bits);
 }
 
 void Fpga::configure_pwm(const PwmConfig& c) {
   set_pwm_enable(false);
-  bus_.write(reg::pwm::kTop, c.top);
-  bus_.write(reg::pwm::kDeadtime, c.deadtime);
+  bus_.write(reg::pwm::addr(reg::pwm::kTop), c.top);
+  bus_.write(reg::pwm::addr(reg::pwm::kDeadtime), c.deadtime);
   set_duty(0);
   set_pwm_watchdog(c.watchdog);
   pwm_fault_clear();
 }
 
-void Fpga::set_pwm_watchdog(std::uint8_t periods) { bus_.write(reg::pwm::kWatchdog, periods); }
-void Fpga::set_duty(std::int16_t duty) { bus_.write(reg::pwm::kDuty, static_cast<std::uint16_t>(duty)); }
-void Fpga::set_pwm_enable(bool on) {
-  bus_.write(reg::pwm::kCtrl, on ? reg::pwm::ctrl::kEnable : std::uint16_t{0});
+void Fpga::set_pwm_watchdog(std::uint8_t periods) { bus_.write(reg::pwm::addr(reg::pwm::kWatchdog), periods); }
+void Fpga::set_duty(std::int16_t duty) {
+  bus_.write(reg::pwm::addr(reg::pwm::kDuty), static_cast<std::uint16_t>(duty));
 }
-void Fpga::pwm_fault_clear() { bus_.write(reg::pwm::kCmd, reg::pwm::cmd::kFaultClear); }
-std::uint16_t Fpga::pwm_status() { return bus_.read(reg::pwm::kStatus); }
-std::uint16_t Fpga::pwm_period_count() { return bus_.read(reg::pwm::kPeriodCount); }
+void Fpga::set_pwm_enable(bool on) {
+  bus_.write(reg::pwm::addr(reg::pwm::kCtrl), on ? reg::pwm::ctrl::kEnable : std::uint16_t{0});
+}
+void Fpga::pwm_fault_clear() { bus_.write(reg::pwm::addr(reg::pwm::kCmd), reg::pwm::cmd::kFaultClear); }
+std::uint16_t Fpga::pwm_status() { return bus_.read(reg::pwm::addr(reg::pwm::kStatus)); }
+std::uint16_t Fpga::pwm_period_count() { return bus_.read(reg::pwm::addr(reg::pwm::kPeriodCount)); }
 
 void Fpga::configure_watchdog(std::uint16_t timeout_ms) {
   kick_watchdog();
-  bus_.write(reg::sys::kWdogTimeout, timeout_ms);
+  bus_.write(reg::sys::addr(reg::sys::kWdogTimeout), timeout_ms);
   clear_watchdog_expired();
 }
-void Fpga::kick_watchdog() { bus_.write(reg::sys::kWdogKick, kWatchdogKickValue); }
-bool Fpga::watchdog_expired() { return (bus_.read(reg::sys::kWdogStatus) & reg::sys::wdog_status::kExpired) != 0; }
-void Fpga::clear_watchdog_expired() { bus_.write(reg::sys::kWdogStatus, reg::sys::wdog_status::kExpired); }
+void Fpga::kick_watchdog() { bus_.write(reg::sys::addr(reg::sys::kWdogKick), kWatchdogKickValue); }
+bool Fpga::watchdog_expired() {
+  return (bus_.read(reg::sys::addr(reg::sys::kWdogStatus)) & reg::sys::wdog_status::kExpired) != 0;
+}
+void Fpga::clear_watchdog_expired() {
+  bus_.write(reg::sys::addr(reg::sys::kWdogStatus), reg::sys::wdog_status::kExpired);
+}
 
 }  // namespace nf::dsp::hal

@@ -39,3 +39,6 @@ nf_add_gtest(test_dsp_hal SOURCES hal/fpga_test.cpp LIBS nf::dsp_hal nf_test_fak
 
 # The firmware (workflow, faults, recovery) end to end over the fake FPGA.
 nf_add_gtest(test_dsp_app SOURCES app/firmware_test.cpp LIBS nf::dsp_app nf_test_fake_fpga)
+
+# The generated register-map header (rtl/top/regmap.json -> dsp/hal/registers.hpp).
+nf_add_gtest(test_dsp_hal_registers SOURCES hal/registers_test.cpp LIBS nf::regmap)

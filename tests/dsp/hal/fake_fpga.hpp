@@ -27,8 +27,8 @@ struct FakeScenario {
   double heading_rad = 0.7;
   double latitude_rad = 0.6824;  // 39.1 N
   double longitude_rad = 2.03;
-  double pitch_rad = 0.0698;     // 4 deg
-  double roll_rad = -0.0524;     // -3 deg
+  double pitch_rad = 0.0698;         // 4 deg
+  double roll_rad = -0.0524;         // -3 deg
   double gyro_bias_radps = 2.4e-6;   // 0.5 deg/h
   double gyro_noise_radps = 2.4e-6;  // per frame
   std::uint64_t seed = 1;

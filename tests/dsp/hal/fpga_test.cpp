@@ -3,13 +3,14 @@
 // w1c interrupts, the transmit queue under the FIFO's back-pressure, the encoder and PWM registers,
 // the counters; and the board's MmioBus over an array standing in for the EMIF window.
 
+#include "dsp/hal/fpga.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "dsp/hal/fpga.hpp"
 #include "dsp/hal/mmio_bus.hpp"
 #include "refmodel/serial/baud_gen.hpp"
 #include "tests/dsp/hal/fake_fpga.hpp"
