@@ -174,10 +174,25 @@ void Workflow::on_tilt(const TiltSample& s) {
 }
 
 void Workflow::on_compass(double t_s, double heading_rad) {
+  const int i = compass_count_++ % kRecentCompass;
+  compass_sin_[static_cast<std::size_t>(i)] = std::sin(heading_rad);
+  compass_cos_[static_cast<std::size_t>(i)] = std::cos(heading_rad);
+  last_compass_s_ = t_s;
   if (state_ != State::kCoarse || t_s < state_s_) return;
   run_.compass_s += std::sin(heading_rad);
   run_.compass_c += std::cos(heading_rad);
   ++run_.compass_n;
+}
+
+std::optional<double> Workflow::recent_compass_heading(double t_s) const {
+  if (compass_count_ == 0 || t_s - last_compass_s_ > cfg_.limits.compass_timeout_s) return std::nullopt;
+  const int n = std::min(compass_count_, kRecentCompass);
+  double sn = 0, cs = 0;
+  for (int i = 0; i < n; ++i) {
+    sn += compass_sin_[static_cast<std::size_t>(i)];
+    cs += compass_cos_[static_cast<std::size_t>(i)];
+  }
+  return wrap_two_pi(std::atan2(sn, cs) + cfg_.limits.compass_declination_rad);
 }
 
 void Workflow::on_position(double t_s, double latitude_rad, double longitude_rad) {
@@ -332,7 +347,9 @@ void Workflow::solve(double t_s) {
   enter(t_s, State::kSolving);
   SolverOptions o;
   o.latitude_rad = latitude_;
-  o.coarse_heading_rad = run_.coarse_rad;
+  // Two positions have their coarse step; other modes take the compass when it is there: the
+  // tie-break between the truth and its mirror when the latitude is estimated on a tilted base.
+  o.coarse_heading_rad = run_.coarse_rad ? run_.coarse_rad : recent_compass_heading(t_s);
   o.use_axes = {false, false, false};
   o.use_axes[static_cast<std::size_t>(axis_index(cfg_.fog_axis))] = true;
   o.max_tilt_rad = cfg_.limits.max_tilt_rad;
@@ -429,18 +446,28 @@ void Workflow::tick_turn(double t_s) {
 double Workflow::next_deadline_s() const {
   const Limits& L = cfg_.limits;
   double d = next_report_s_;
+  // Only deadlines still ahead: one that passed has done its work (or waits for an event).
+  auto consider = [&](double t) {
+    if (t > now_s_) d = std::min(d, t);
+  };
   switch (state_) {
     case State::kBuiltInTest:
-      d = std::min(d, bit_step_ == BitStep::kSensors ? state_s_ + L.bit_timeout_s : turn_start_s_ + L.turn_timeout_s);
+      consider(bit_step_ == BitStep::kSensors ? state_s_ + L.bit_timeout_s : turn_start_s_ + L.turn_timeout_s);
       break;
     case State::kWaitPosition:
-      if (seek_waiting_) d = std::min(d, run_.seek_s + L.position_wait_s);
+      if (seek_waiting_) consider(run_.seek_s + L.position_wait_s);
       break;
-    case State::kCoarse: d = std::min(d, state_s_ + L.coarse_s); break;
-    case State::kTurning: d = std::min(d, turn_start_s_ + L.turn_timeout_s); break;
+    case State::kCoarse:
+      consider(state_s_ + L.coarse_s);
+      consider(state_s_ + L.compass_timeout_s);
+      break;
+    case State::kTurning: consider(turn_start_s_ + L.turn_timeout_s); break;
     default: break;
   }
-  if (seeking()) d = std::min({d, last_gyro_s_ + L.gyro_timeout_s, last_tilt_s_ + L.inclinometer_timeout_s});
+  if (seeking()) {
+    consider(last_gyro_s_ + L.gyro_timeout_s);
+    consider(last_tilt_s_ + L.inclinometer_timeout_s);
+  }
   return d;
 }
 

@@ -24,6 +24,7 @@
 // Output (take_output()): $PNSKPRG at each state change and every report_period_s; $PNSKHDG +
 // $HEHDT at DONE (heading and 1-sigma), FAULT (no heading, the code), ABORT and STATUS.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -171,6 +172,13 @@ class Workflow {
   unsigned long gyro_frames_ = 0;
   unsigned long refused_ = 0;  // accumulated since the dwell's start
   std::optional<TiltSample> tilt_;
+  // The compass's recent readings (unit vectors), for the solver's tie-break outside the
+  // two-position mode's coarse step.
+  static constexpr int kRecentCompass = 8;
+  std::array<double, kRecentCompass> compass_sin_{}, compass_cos_{};
+  int compass_count_ = 0;
+  double last_compass_s_ = -1;
+  std::optional<double> recent_compass_heading(double t_s) const;
   std::optional<double> latitude_, longitude_;
 
   // BIT.

@@ -192,6 +192,20 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 5.0 * 20000);
   EXPECT_GT(r.fake.wdog_kicks(), 100u);
   EXPECT_FALSE(r.fake.wdog_expired());
+  // No busy polling: about one poll per interrupt (FOG frames, PWM periods of the turns, the
+  // slower sensors and the output UART).
+  const FirmwareCounters& c = r.fw.counters();
+  EXPECT_LT(c.polls, 1.3 * static_cast<double>(c.fog_frames + c.loop_updates) + 2000.0);
+}
+
+TEST(Firmware, SeeksAcrossTheWrapOfTheFpgaTimeCounter) {
+  FakeScenario sc;
+  sc.time_origin_us = 0xFFFFFFFFull - 9'000'000;  // the 32-bit microsecond counter wraps 9 s in
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_GT(r.fw.result()->finished_s, r.fw.result()->positions[0].mid_time_s);
 }
 
 TEST(Firmware, TwoPositionNearNorthTurnsFortyFiveFirst) {
@@ -240,6 +254,17 @@ TEST(Firmware, FourPositionOnALevelBaseNeedsNoPosition) {
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
   EXPECT_TRUE(r.fw.result()->solution.latitude_estimated);
+}
+
+TEST(Firmware, FourPositionOnATiltedBaseWithoutPositionUsesTheCompassForTheMirror) {
+  // Latitude estimated on a tilted base: the mirror solution in the table plane fits as well; the
+  // compass's heading picks the truth (docs/solver.md section 5).
+  FakeScenario sc;
+  sc.gps = false;
+  sc.heading_rad = deg_to_rad(123.4);
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,4POS,5", 70.0);
+  expect_heading_found(r);
 }
 
 // ---- faults -----------------------------------------------------------------------------------

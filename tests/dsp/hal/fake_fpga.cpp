@@ -35,7 +35,7 @@ double FakeFpga::true_pitch() const {
 }
 
 std::uint32_t FakeFpga::value32(std::uint16_t lo) {
-  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_);
+  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
   if (lo == 0x30A) {
     const dsp::EncoderAngle a;
     return static_cast<std::uint32_t>(static_cast<std::int64_t>(sc_.encoder_offset) +
@@ -267,7 +267,7 @@ void FakeFpga::fog_frame() {
   v.counter = counter;
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
   const auto f = sim::encode_fog_frame(v);
-  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 206));
+  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
   raise(kIrqFog);
 }
 
@@ -277,7 +277,7 @@ void FakeFpga::incl_frame() {
   v.pitch_rad = true_pitch();
   v.roll_rad = sc_.roll_rad;
   const auto f = sim::encode_inclinometer_frame(v);
-  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 1042));
+  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
   raise(kIrqIncl);
 }
 

@@ -38,6 +38,7 @@ struct FakeScenario {
   std::uint16_t id = 0x4E53;
   bool scratch_ok = true;
   std::int32_t encoder_offset = 123456;  // the count at dial 0
+  std::uint64_t time_origin_us = 0;       // what the FPGA's time counter reads at the fake's time 0
   // Faults: times in seconds of FPGA time, negative = never.
   double fog_stop_s = -1;
   double fog_bad_status_s = -1;
