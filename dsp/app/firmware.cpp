@@ -78,6 +78,9 @@ void Firmware::engage(bool on) {
     fpga_.set_duty(0);  // refreshes the PWM watchdog before it is armed
     fpga_.set_pwm_watchdog(cfg_.pwm_watchdog_periods);
   } else {
+    // One more update takes a pending release (ABORT, a fault, a restarted seek) into the loop at
+    // once, so that its state is not a stale turn when the next one is commanded.
+    if (loop_) run_loop();
     fpga_.set_pwm_enable(false);
     pwm_enable_ = false;
     fpga_.set_duty(0);

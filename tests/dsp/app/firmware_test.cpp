@@ -444,15 +444,33 @@ TEST(Firmware, RecoversFromAnEncoderFault) {
   ASSERT_NE(r.fw.result(), nullptr);
 }
 
+TEST(Firmware, ANewSeekDuringATurnRestarts) {
+  Rig r;
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  // Into the 180 deg turn to the second position, then a four-position seek.
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fw.workflow().position_index() == 1 &&
+                                 r.fake.dial_rad() > 1.0; },
+                    30.0));
+  r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,SEEK,4POS,5"));
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60));
+  r.drain_tx();
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_EQ(r.fw.result()->positions.size(), 4u);
+}
+
 TEST(Firmware, AbortReleasesTheTurntable) {
   Rig r;
   r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning; }, 20.0));
-  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,ABORT"));
+  // In the middle of the 180 deg turn.
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fake.dial_rad() > 1.0; }, 20.0));
+  r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,ABORT"));
   ASSERT_TRUE(r.run_until_state(State::kReady, r.fake.time_s() + 2.0));
   r.drain_tx();
   EXPECT_FALSE(r.fake.pwm_enabled());
   EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);
+  ASSERT_TRUE(r.fw.loop());
+  EXPECT_EQ(r.fw.loop()->status().state, LoopState::kReleased);
   const auto hdg = r.sent("PNSKHDG");
   ASSERT_FALSE(hdg.empty());
   EXPECT_EQ(hdg.back()[0], "");
