@@ -56,9 +56,11 @@ void Firmware::update_time() {
 }
 
 double Firmware::frame_time_s(std::uint32_t frame_us) const {
-  // The frame is older than now: its age is the 32-bit difference.
-  const std::uint32_t age = static_cast<std::uint32_t>(last_us_ - frame_us);
-  return static_cast<double>(now_us_ - std::min<std::uint64_t>(age, now_us_)) * 1e-6;
+  // The frame's age against the time read at the start of this poll, as a signed 32-bit
+  // difference: a frame that began after that read (the FPGA runs on while the DSP drains) is a
+  // few microseconds in the future, not 71 minutes in the past.
+  const auto age = static_cast<std::int32_t>(static_cast<std::uint32_t>(last_us_ - frame_us));
+  return (static_cast<double>(now_us_) - static_cast<double>(age)) * 1e-6;
 }
 
 void Firmware::attach_loop() {
@@ -155,13 +157,15 @@ void Firmware::drain_lines(hal::Port port, LineBuffer& buffer, OnLine on_line) {
 
 void Firmware::take_counters() {
   const hal::PortCounters c = fpga_.counters(hal::Port::kFog);
-  const std::uint32_t refused = c.checksum + c.overrun + c.frame_drop_count;
-  if (last_refused_) {
-    const std::uint32_t d = refused - *last_refused_;
+  if (last_counters_) {
+    // Differences in each counter's own width (the 32-bit ones and the 16-bit FIFO drop count wrap).
+    const unsigned long d = static_cast<std::uint32_t>(c.checksum - last_counters_->checksum) +
+                            static_cast<std::uint32_t>(c.overrun - last_counters_->overrun) +
+                            static_cast<std::uint16_t>(c.frame_drop_count - last_counters_->frame_drop_count);
     counters_.fog_refused += d;
     workflow_.on_frames_refused(d);
   }
-  last_refused_ = refused;
+  last_counters_ = c;
 }
 
 void Firmware::clear_fpga_faults() {

@@ -92,7 +92,7 @@ class Firmware {
   std::uint32_t last_us_ = 0;
   double next_sweep_s_ = 0;
   double next_counters_s_ = 0;
-  std::optional<std::uint32_t> last_refused_;
+  std::optional<hal::PortCounters> last_counters_;
 
   protocol::FogCounterTracker fog_counter_;
   LineBuffer compass_, gps_, host_;

@@ -111,7 +111,7 @@ void Workflow::record(const GyroSample& s) {
   ++run_.frames;
   run_.lost += s.lost_before;
   const double allowed = L.frame_loss_limit * run_.dwell_s * L.gyro_rate_hz;
-  if (static_cast<double>(run_.lost + refused_) > allowed) return fail(s.t_s, FaultCode::kGyroFramesLost);
+  if (static_cast<double>(lost_in_dwell()) > allowed) return fail(s.t_s, FaultCode::kGyroFramesLost);
 
   if (!run_.dial_ref) run_.dial_ref = s.dial_rad;
   if (std::abs(s.dial_rad - *run_.dial_ref) > L.dial_tolerance_rad) return fail(s.t_s, FaultCode::kBaseDisturbed);
@@ -139,6 +139,10 @@ void Workflow::record(const GyroSample& s) {
 
   if (s.t_s - run_.record_start_s >= run_.dwell_s) finish_dwell(s.t_s);
 }
+
+// A frame the FPGA refused is also a gap in the FOG's counter: the larger of the two counts, not
+// their sum (the counter misses gaps beyond 127, the FPGA's counters losses on the line).
+unsigned long Workflow::lost_in_dwell() const { return std::max(run_.lost, refused_); }
 
 void Workflow::push_block() {
   Block& b = run_.block;
@@ -324,7 +328,7 @@ void Workflow::start_dwell(double t_s) {
 void Workflow::finish_dwell(double t_s) {
   push_block();
   run_.recording = false;
-  const unsigned long lost = run_.lost + refused_;
+  const unsigned long lost = lost_in_dwell();
   if (static_cast<double>(lost) > cfg_.limits.frame_loss_limit * static_cast<double>(run_.frames + lost))
     return fail(t_s, FaultCode::kGyroFramesLost);
   DwellOptions o;

@@ -155,6 +155,7 @@ class Workflow {
   double seconds_left(double t_s) const;
   void record(const GyroSample& s);
   void push_block();
+  unsigned long lost_in_dwell() const;
 
   FirmwareConfig cfg_;
   PositionLoop* loop_ = nullptr;

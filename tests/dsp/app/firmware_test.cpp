@@ -320,6 +320,16 @@ TEST(FirmwareFault, GyroFramesLost) {
   seek_into_fault(r, FaultCode::kGyroFramesLost, "DWELL");
 }
 
+TEST(FirmwareFault, GyroFramesRefusedByTheFpga) {
+  FakeScenario sc;
+  sc.fog_refuse_every = 20;  // 5 % refused by the checksum, seen only in the FPGA's counter
+  sc.fog_refuse_s = 4.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kGyroFramesLost, "DWELL");
+  EXPECT_EQ(r.fw.counters().fog_lost, 0u);
+  EXPECT_GT(r.fw.counters().fog_refused, 0u);
+}
+
 TEST(FirmwareFault, InclinometerMissing) {
   FakeScenario sc;
   sc.incl_stop_s = 6.0;

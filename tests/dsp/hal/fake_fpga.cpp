@@ -256,8 +256,13 @@ void FakeFpga::run_event(std::uint64_t t) {
 void FakeFpga::fog_frame() {
   const double t = time_s();
   if (sc_.fog_stop_s >= 0 && t >= sc_.fog_stop_s) return;
-  const std::uint8_t counter = fog_counter_++;
   ++fog_index_;
+  if (sc_.fog_refuse_every > 0 && t >= sc_.fog_refuse_s &&
+      fog_index_ % static_cast<unsigned long>(sc_.fog_refuse_every) == 0) {
+    ++ports_[kFog].checksum_count;
+    return;
+  }
+  const std::uint8_t counter = fog_counter_++;
   if (sc_.fog_skip_every > 0 && t >= sc_.fog_skip_s && fog_index_ % static_cast<unsigned long>(sc_.fog_skip_every) == 0)
     return;  // lost on the line: the counter shows the gap
   sim::FogFrameValues v;

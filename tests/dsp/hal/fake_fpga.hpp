@@ -44,6 +44,11 @@ struct FakeScenario {
   double fog_bad_status_s = -1;
   int fog_skip_every = 0;  // from fog_skip_s on, every n-th frame is not sent (a counter gap)
   double fog_skip_s = 0;
+  // From fog_refuse_s on, every n-th frame is refused by the FPGA's checksum check (counted in
+  // cnt_checksum, not delivered). Its counter is not consumed, so only the FPGA's count shows the
+  // loss: the firmware's use of the counters is tested on its own.
+  int fog_refuse_every = 0;
+  double fog_refuse_s = 0;
   double incl_stop_s = -1;
   double tilt_step_s = -1;
   double tilt_step_rad = 0;
