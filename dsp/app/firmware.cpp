@@ -16,7 +16,7 @@ namespace irq = hal::reg::sys::irq_status;
 constexpr std::uint16_t kSensorIrqs = irq::kFog | irq::kIncl | irq::kCompass | irq::kGps | irq::kHost | irq::kFault;
 constexpr double kSweepPeriodS = 0.1;     // every port drained at least this often
 constexpr double kCountersPeriodS = 1.0;  // FOG port counters read this often
-constexpr double kAttachAfterS = 0.001;   // the encoder has converted (20 kS/s) before its reference is taken
+constexpr double kAttachAfterS = 0.001;   // after start: the encoder has converted (20 kS/s) before its reference is taken
 
 bool encoder_faulted(std::uint16_t status) {
   return (status & (hal::reg::enc::status::kFaultAmplitude | hal::reg::enc::status::kFaultOverspeed)) != 0;
@@ -43,6 +43,7 @@ Firmware::Firmware(hal::Bus& bus, const FirmwareConfig& config)
   }
   last_us_ = fpga_.time_us();
   now_us_ = last_us_;
+  start_s_ = time_s();
   next_sweep_s_ = time_s() + kSweepPeriodS;
   next_counters_s_ = time_s() + kCountersPeriodS;
   workflow_.start(time_s(), bus_ok_);
@@ -191,7 +192,7 @@ void Firmware::poll() {
     return;
   }
 
-  if (!loop_ && now >= kAttachAfterS) attach_loop();
+  if (!loop_ && now >= start_s_ + kAttachAfterS) attach_loop();
   if ((pending & irq::kPwmPeriod) != 0 && engaged_ && loop_) run_loop();
 
   const bool sweep = now >= next_sweep_s_;
@@ -241,7 +242,7 @@ void Firmware::poll() {
 std::uint32_t Firmware::next_timeout_us() const {
   const double now = time_s();
   double d = std::min({workflow_.next_deadline_s(), next_sweep_s_, next_counters_s_, now + cfg_.limits.max_sleep_s});
-  if (!loop_) d = std::min(d, kAttachAfterS);
+  if (!loop_) d = std::min(d, start_s_ + kAttachAfterS);
   const double us = std::ceil((d - now) * 1e6);
   return static_cast<std::uint32_t>(std::clamp(us, 1.0, cfg_.limits.max_sleep_s * 1e6));
 }

@@ -90,6 +90,7 @@ class Firmware {
 
   std::uint64_t now_us_ = 0;  // FPGA time unwrapped
   std::uint32_t last_us_ = 0;
+  double start_s_ = 0;  // FPGA time of the constructor
   double next_sweep_s_ = 0;
   double next_counters_s_ = 0;
   std::optional<hal::PortCounters> last_counters_;
