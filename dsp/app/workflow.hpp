@@ -24,6 +24,7 @@
 // Output (take_output()): $PNSKPRG at each state change and every report_period_s; $PNSKHDG +
 // $HEHDT at DONE (heading and 1-sigma), FAULT (no heading, the code), ABORT and STATUS.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -114,8 +115,8 @@ class Workflow {
     protocol::SeekMode mode = protocol::SeekMode::TwoPosition;
     int positions = 2;
     double dwell_s = 60;
-    bool started = false;        // planned and turning (false while waiting for a position)
-    double seek_s = 0;           // when the SEEK came
+    bool started = false;  // planned and turning (false while waiting for a position)
+    double seek_s = 0;     // when the SEEK came
     std::optional<double> coarse_rad;
     double compass_s = 0, compass_c = 0;
     int compass_n = 0;
@@ -154,6 +155,7 @@ class Workflow {
   double seconds_left(double t_s) const;
   void record(const GyroSample& s);
   void push_block();
+  unsigned long lost_in_dwell() const;
 
   FirmwareConfig cfg_;
   PositionLoop* loop_ = nullptr;
@@ -163,7 +165,7 @@ class Workflow {
   bool loop_wanted_ = false;
   std::vector<std::string> out_;
   double now_s_ = 0;
-  double state_s_ = 0;       // when the current state was entered
+  double state_s_ = 0;  // when the current state was entered
   double next_report_s_ = 0;
 
   // Sensors.
@@ -171,6 +173,13 @@ class Workflow {
   unsigned long gyro_frames_ = 0;
   unsigned long refused_ = 0;  // accumulated since the dwell's start
   std::optional<TiltSample> tilt_;
+  // The compass's recent readings (unit vectors), for the solver's tie-break outside the
+  // two-position mode's coarse step.
+  static constexpr int kRecentCompass = 8;
+  std::array<double, kRecentCompass> compass_sin_{}, compass_cos_{};
+  int compass_count_ = 0;
+  double last_compass_s_ = -1;
+  std::optional<double> recent_compass_heading(double t_s) const;
   std::optional<double> latitude_, longitude_;
 
   // BIT.
