@@ -1,5 +1,6 @@
 # Google Benchmark programs and accuracy/performance campaigns.
 add_subdirectory(accuracy)
+add_subdirectory(firmware)
 add_subdirectory(motor)
 add_subdirectory(sim)
 add_subdirectory(solver)
