@@ -39,7 +39,7 @@ struct Limits {
 
   // Tilt and disturbance.
   double max_tilt_rad = deg_to_rad(15.0);              // the compensable range (the solver's limit)
-  double disturbance_tilt_rad = deg_to_rad(0.02);      // inclinometer change within a dwell
+  double disturbance_tilt_rad = deg_to_rad(0.02);      // inclinometer change within a dwell, and between positions
   double disturbance_rate_radps = dph_to_radps(30.0);  // 0.1 s mean gyro rate change within a dwell
   double dial_tolerance_rad = deg_to_rad(0.002);       // dial movement within a dwell (the dwell rule)
 

@@ -338,6 +338,15 @@ void Workflow::finish_dwell(double t_s) {
   span.end = run_.log.size();
   const Expected<PositionMeasurement> m = summarize_dwell(run_.log, span, o);
   if (!m) return fail(t_s, FaultCode::kSolver);
+  // The inclinometer sits on the base, not on the dial: every position must see the base's one
+  // tilt. A change between positions (the base knocked during a turn, when the dwell's own check
+  // is not watching) would bias the tilt compensation, eq. (15): refuse it like a disturbance.
+  if (!run_.measured.empty()) {
+    const PositionMeasurement& first = run_.measured.front();
+    if (std::abs(m->pitch_rad - first.pitch_rad) > cfg_.limits.disturbance_tilt_rad ||
+        std::abs(m->roll_rad - first.roll_rad) > cfg_.limits.disturbance_tilt_rad)
+      return fail(t_s, FaultCode::kBaseDisturbed);
+  }
   run_.measured.push_back(*m);
   run_.log = SampleLog{};
   ++run_.index;

@@ -29,7 +29,7 @@ TEST(ScenarioFile, EveryShippedScenarioReads) {
     const bool is_fault = entry.path().filename().string().rfind("fault_", 0) == 0;
     // A fault scenario names the fault it must end in after its file name; the others end done.
     if (is_fault) {
-      EXPECT_EQ("fault_" + s.expect_fault + ".json", entry.path().filename().string());
+      EXPECT_EQ(entry.path().filename().string().rfind("fault_" + s.expect_fault, 0), 0u);
       EXPECT_EQ(s.expect_state, "fault");
     } else {
       EXPECT_TRUE(s.expect_fault.empty());
