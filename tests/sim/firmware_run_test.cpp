@@ -76,5 +76,50 @@ TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
   EXPECT_NE(o.run.host_text.find("$PNSKHDG,"), std::string::npos);
 }
 
+TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
+  const Outcome o = seek(paper_plant(90, 2), "PNSKCMD,SEEK,4POS,60", 500.0);
+  print("4POS 60 s, heading 90", o);
+  ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
+  EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
+}
+
+// Each fault injection of the plant ends the seek in its named fault (20-s dwells; the first dwell
+// runs from about 8 s to 28 s).
+struct FaultCase {
+  const char* name;
+  FaultCode expected;
+  void (*inject)(PlantConfig&);
+};
+
+class FirmwareFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(FirmwareFault, EndsInItsNamedFault) {
+  PlantConfig pc = paper_plant(30, 3);
+  GetParam().inject(pc);
+  const Outcome o = seek(pc, "PNSKCMD,SEEK,2POS,20", 120.0);
+  print(GetParam().name, o);
+  EXPECT_EQ(o.state, State::kFault);
+  EXPECT_EQ(o.fault, GetParam().expected) << dsp::app::to_string(o.fault);
+  EXPECT_FALSE(o.has_result);
+  const std::string code = ",FAULT," + std::to_string(dsp::app::code(GetParam().expected)) + "*";
+  EXPECT_NE(o.run.host_text.find(code), std::string::npos) << o.run.host_text.substr(o.run.host_text.size() > 400 ? o.run.host_text.size() - 400 : 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Plant, FirmwareFault,
+    ::testing::Values(
+        FaultCase{"gyro_frames_stop", FaultCode::kNoGyroFrames, [](PlantConfig& c) { c.faults.gyro_frames_stop_s = 15.0; }},
+        FaultCase{"gyro_status_bad", FaultCode::kGyroStatus, [](PlantConfig& c) { c.faults.gyro_status_bad_s = 15.0; }},
+        FaultCase{"fog_frames_dropped", FaultCode::kGyroFramesLost, [](PlantConfig& c) { c.faults.fog_drop_probability = 0.05; }},
+        FaultCase{"inclinometer_silent", FaultCode::kInclinometerMissing,
+                  [](PlantConfig& c) { c.faults.inclinometer_silent_s = 15.0; }},
+        FaultCase{"encoder_open", FaultCode::kEncoderSignal, [](PlantConfig& c) { c.faults.encoder_open_s = 15.0; }},
+        FaultCase{"dial_jammed", FaultCode::kMotorStall, [](PlantConfig& c) { c.faults.dial_jammed_s = 5.0; }},
+        FaultCase{"gps_never_fixes", FaultCode::kPositionUnknown, [](PlantConfig& c) { c.faults.gps_never_fixes = true; }},
+        FaultCase{"base_bump", FaultCode::kBaseDisturbed,
+                  [](PlantConfig& c) { c.faults.bump = BaseBump{15.0, 0.0, 0.1 * kDeg, 0.0, 0.05, 0.0}; }},
+        FaultCase{"tilt_range", FaultCode::kTiltRange, [](PlantConfig& c) { c.base.pitch_rad = 20 * kDeg; }}),
+    [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
+
 }  // namespace
 }  // namespace nf::sim
