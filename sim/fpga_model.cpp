@@ -74,6 +74,7 @@ struct Port {
   // frame mode
   std::deque<ScanByte> scan;
   std::deque<FrameWord> frames;
+  std::size_t frames_waiting = 0;  // frames whose first word is still in `frames` (their times)
   std::uint32_t frame_time = 0;
   bool frame_overflow = false;
   std::uint16_t frame_drop_count = 0;
@@ -153,7 +154,8 @@ struct FpgaModel::Impl {
   std::size_t next_fault = 0;
 
   double seconds(std::uint64_t clk) const { return static_cast<double>(clk) / cfg.clock_hz; }
-  std::uint64_t clocks(double s) const { return static_cast<std::uint64_t>(std::llround(s * cfg.clock_hz)); }
+  // Times are >= 0: rounding half up without the libm call (llround showed in the profile).
+  std::uint64_t clocks(double s) const { return static_cast<std::uint64_t>(s * cfg.clock_hz + 0.5); }
   std::uint32_t us(std::uint64_t clk) const {
     return static_cast<std::uint32_t>(static_cast<std::uint64_t>(static_cast<double>(clk) * 1e6 / cfg.clock_hz));
   }
@@ -272,8 +274,8 @@ struct FpgaModel::Impl {
     b.bytes.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double s = static_cast<double>(start) + static_cast<double>(i) * 10.0 * bit_clocks;
-      b.bytes.push_back({data[i], flags, static_cast<std::uint64_t>(std::llround(s + 9.5 * bit_clocks)),
-                         us(static_cast<std::uint64_t>(std::llround(s)))});
+      b.bytes.push_back({data[i], flags, static_cast<std::uint64_t>(s + 9.5 * bit_clocks + 0.5),
+                         us(static_cast<std::uint64_t>(s + 0.5))});
     }
     pt.line.push_back(std::move(b));
   }
@@ -363,14 +365,13 @@ struct FpgaModel::Impl {
       ++pt.cnt_good;
       ++stats.frames;
       const std::uint32_t t = pt.scan.front().time_us;
-      std::size_t waiting = 0;
-      for (const FrameWord& w : pt.frames) waiting += (w.word & 0x100u) ? 1 : 0;
-      if (pt.frames.size() + len > cfg.frame_fifo_words || waiting >= cfg.frame_fifo_frames) {
+      if (pt.frames.size() + len > cfg.frame_fifo_words || pt.frames_waiting >= cfg.frame_fifo_frames) {
         pt.frame_overflow = true;
         ++pt.frame_drop_count;
       } else {
         for (std::size_t i = 0; i < len; ++i)
           pt.frames.push_back({static_cast<std::uint16_t>(f[i] | (i == 0 ? 0x100u : 0u) | (i + 1 == len ? 0x200u : 0u)), t});
+        ++pt.frames_waiting;
         raise(static_cast<std::uint16_t>(1u << port));
       }
       pt.scan.erase(pt.scan.begin(), pt.scan.begin() + static_cast<std::ptrdiff_t>(len));
@@ -635,7 +636,10 @@ std::uint16_t FpgaModel::Impl::read_port(int p, std::uint16_t off, std::uint16_t
       if (pt.frames.empty()) return 0;
       const FrameWord w = pt.frames.front();
       pt.frames.pop_front();
-      if (w.word & 0x100u) pt.frame_time = w.time_us;
+      if (w.word & 0x100u) {
+        pt.frame_time = w.time_us;
+        --pt.frames_waiting;
+      }
       return static_cast<std::uint16_t>(0x8000u | w.word);
     }
     case u::kFrameTimeLo: return lo_latch(addr, pt.frame_time);
