@@ -25,4 +25,5 @@ add_library(nf_sim STATIC
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::refmodel nf::regmap Boost::headers PRIVATE nf::options)
+target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::dsp_protocol nf::refmodel nf::regmap Boost::headers
+                      PRIVATE nf::options)
