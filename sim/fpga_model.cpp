@@ -143,8 +143,11 @@ struct FpgaModel::Impl {
   std::array<std::uint16_t, 4096> shadow{};
   // sys
   std::uint16_t scratch = 0, irq_status = 0, irq_enable = 0, wdog_timeout = 0;
-  bool wdog_expired = false;
+  // The watchdog's expired level (until a valid kick) and the w1c bit it sets (the gates are off
+  // while the bit is set), as rtl/top's nf_watchdog and nf_top.
+  bool wdog_level = false, wdog_expired = false;
   std::uint64_t wdog_restart = 0;
+  bool fault_was = false;
   std::array<Port, kPorts> ports;
   Tx tx;
   Enc enc;
@@ -186,9 +189,16 @@ struct FpgaModel::Impl {
     const int j = std::max(0, static_cast<int>(pwm.watchdog & 0xFF) - pwm.wd_count);
     return pwm.next + static_cast<std::uint64_t>(j) * pwm.len();
   }
-  void pwm_watchdog_trip() {
-    pwm.wd_tripped = true;
-    raise(r::sys::kIrqFault);
+  void pwm_watchdog_trip() { pwm.wd_tripped = true; }
+  // The fault interrupt is the rising edge of any fault source (rtl/top nf_irq: fault_any).
+  bool fault_any() const {
+    const ref::encoder::Output& o = enc.tracker.output();
+    return pwm.fault_latched || pwm.wd_tripped || o.fault_amplitude || o.fault_overspeed || wdog_level;
+  }
+  void fault_edge() {
+    const bool f = fault_any();
+    if (f && !fault_was) raise(r::sys::kIrqFault);
+    fault_was = f;
   }
 
   BridgeTiming timing() const { return BridgeTiming{cfg.clock_hz, cfg.bridge_substeps}; }
@@ -238,14 +248,11 @@ struct FpgaModel::Impl {
     const ref::encoder::Corrected c = ref::encoder::correct(in, enc.cfg);
     const ref::encoder::Polar pol = ref::encoder::cordic_vector(c.sin, c.cos);
     const std::uint16_t mag = ref::encoder::magnitude(pol.x);
-    const bool had_fault = enc.tracker.output().fault_amplitude || enc.tracker.output().fault_overspeed;
     enc.stats.update(true, c.sin_g, c.cos_g, false);
-    const ref::encoder::Output& o =
-        enc.tracker.update(true, pol.phase, mag, in.index, enc.cfg.amp_min, enc.cfg.amp_max, false);
+    enc.tracker.update(true, pol.phase, mag, in.index, enc.cfg.amp_min, enc.cfg.amp_max, false);
     enc.amplitude_now = mag < enc.cfg.amp_min || mag > enc.cfg.amp_max;
     ++enc.sample_count;
     ++stats.adc_samples;
-    if (!had_fault && (o.fault_amplitude || o.fault_overspeed)) raise(r::sys::kIrqFault);
   }
   // Lazy conversions: the latest instant sampled once, the others counted.
   void enc_catch_up() {
@@ -312,9 +319,10 @@ struct FpgaModel::Impl {
       ++pt.overrun_count;
       return;
     }
+    // rx_data's valid rising is the event (rtl/top/nf_rx_port): a byte into an empty FIFO.
+    if (pt.rx.empty()) raise(static_cast<std::uint16_t>(1u << port));
     pt.rx.push_back({lb.data, lb.flags, pt.gap_next, lb.time_us});
     pt.gap_next = false;
-    raise(static_cast<std::uint16_t>(1u << port));
   }
   // nf_frame_asm's rules on whole bytes: header hunt, checksum, re-scan after a failed candidate.
   void scan(int port) {
@@ -397,12 +405,12 @@ struct FpgaModel::Impl {
 
   // ---- watchdog
   std::uint64_t wdog_clock() const {
-    if (wdog_timeout == 0 || wdog_expired) return kNever;
+    if (wdog_timeout == 0 || wdog_level) return kNever;
     return wdog_restart + static_cast<std::uint64_t>(wdog_timeout) * clocks(1e-3);
   }
   void wdog_expire() {
+    wdog_level = true;
     wdog_expired = true;
-    raise(r::sys::kIrqFault);
     pwm_turn_off_at(now);
   }
 
@@ -437,6 +445,10 @@ struct FpgaModel::Impl {
     return best;
   }
   void process(Ev ev, int which) {
+    process_event(ev, which);
+    fault_edge();
+  }
+  void process_event(Ev ev, int which) {
     ++stats.events;
     switch (ev) {
       case Ev::kPwm: pwm_period_start(); break;
@@ -446,10 +458,7 @@ struct FpgaModel::Impl {
         break;
       case Ev::kTrip:
         pwm.trip = kNever;
-        if (!pwm.fault_latched) {
-          pwm.fault_latched = true;
-          raise(r::sys::kIrqFault);
-        }
+        pwm.fault_latched = true;
         break;
       case Ev::kAdc:
         enc_sample_at(enc.next);
@@ -503,7 +512,7 @@ struct FpgaModel::Impl {
     for (int p = 0; p < kPorts; ++p)
       if (ports[static_cast<std::size_t>(p)].readable()) v = static_cast<std::uint16_t>(v | (1u << p));
     const ref::encoder::Output& o = enc.tracker.output();
-    if (pwm.fault_latched || pwm.wd_tripped || o.fault_amplitude || o.fault_overspeed || wdog_expired) v |= r::sys::kIrqFault;
+    if (pwm.fault_latched || pwm.wd_tripped || o.fault_amplitude || o.fault_overspeed || wdog_level) v |= r::sys::kIrqFault;
     if (tx.fifo.empty()) v |= r::sys::kIrqTxEmpty;
     return v;
   }
@@ -573,17 +582,17 @@ void FpgaModel::Impl::write(std::uint16_t addr, std::uint16_t v) {
       irq_enable = static_cast<std::uint16_t>(v & 0x1FFu);
       break;
     case r::sys::kWdogTimeout:
+      if (wdog_timeout == 0) wdog_restart = now;  // the count was held at zero
       wdog_timeout = v;
-      wdog_restart = now;
       break;
     case r::sys::kWdogKick:
-      if (v == 0xA5C3) wdog_restart = now;
+      if (v == 0xA5C3) {
+        wdog_restart = now;
+        wdog_level = false;
+      }
       break;
     case r::sys::kWdogStatus:
-      if ((v & 1u) && wdog_expired) {
-        wdog_expired = false;
-        wdog_restart = now;
-      }
+      if ((v & 1u) && !wdog_level) wdog_expired = false;  // set again at once while expired
       break;
     case r::tx::kCtrl: tx.ctrl = static_cast<std::uint16_t>(v & 7u); break;
     case r::tx::kBaudLo:
@@ -732,10 +741,10 @@ void FpgaModel::Impl::write_enc(std::uint16_t off, std::uint16_t v) {
       enc.ctrl = static_cast<std::uint16_t>(v & 1u);
       break;
     case e::kCmd:
-      // clear: position restarts from the next phase (a fresh tracker); fault_clear: the sticky bits.
-      if (v & 1u) enc.tracker = ref::encoder::Tracker{};
+      // clear and fault_clear both drive nf_encoder_interp's clear_i (the sticky faults and
+      // index_seen; the position keeps counting), as rtl/top wires them; stat_clear the extremes.
       if (v & 2u) enc.stats.update(false, 0, 0, true);
-      if (v & 4u) enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
+      if (v & 5u) enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
       break;
     case e::kAdcPeriod:
       enc.adc_period = v;
@@ -798,8 +807,15 @@ void FpgaModel::Impl::write_pwm(std::uint16_t off, std::uint16_t v) {
 FpgaModel::FpgaModel(Plant& plant, const FpgaModelConfig& config) : impl_(std::make_unique<Impl>(plant, config)) {}
 FpgaModel::~FpgaModel() = default;
 
-std::uint16_t FpgaModel::read(std::uint16_t addr) { return impl_->read(addr); }
-void FpgaModel::write(std::uint16_t addr, std::uint16_t value) { impl_->write(addr, value); }
+std::uint16_t FpgaModel::read(std::uint16_t addr) {
+  const std::uint16_t v = impl_->read(addr);
+  impl_->fault_edge();  // a read of an enc register may take a (lazy) conversion
+  return v;
+}
+void FpgaModel::write(std::uint16_t addr, std::uint16_t value) {
+  impl_->write(addr, value);
+  impl_->fault_edge();
+}
 
 bool FpgaModel::wait_for_interrupt(std::uint32_t timeout_us) {
   return impl_->wait(impl_->now + impl_->clocks(static_cast<double>(timeout_us) * 1e-6));

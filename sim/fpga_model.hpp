@@ -37,10 +37,12 @@
 //     that clock (a rising enable acts from the next period start: at most one period late).
 //     Periods are stepped while ctrl.enable, or irq_enable.pwm_period, or the dial still moves or
 //     carries current; otherwise the period counter and grid advance arithmetically.
-//   Watchdog (sys.wdog_*): expires wdog_timeout ms after the last kick (0xA5C3), timeout write or
-//     status clear; while expired the PWM gates are off.
-//   Interrupts: irq_status bits set on events (a frame or byte became readable, a period start, a
-//     fault raised, the tx FIFO ran empty), cleared by writing 1; the line is status & enable.
+//   Watchdog (sys.wdog_*, as rtl/top's nf_watchdog): expires wdog_timeout ms after the last kick
+//     (0xA5C3) and stays expired until the next kick; wdog_status.expired is set while it is, and
+//     the PWM gates are off while that bit is set.
+//   Interrupts (as rtl/top's nf_irq): irq_status bits set on events (a kept frame; a byte into an
+//     empty receive FIFO; a period start; the rising edge of any fault; the tx FIFO running
+//     empty), cleared by writing 1; the line is status & enable.
 
 #include <array>
 #include <cstdint>

@@ -353,7 +353,15 @@ TEST(FpgaModel, WatchdogsTurnTheGatesOffAndRaiseTheFault) {
   EXPECT_TRUE(f.wait_for_interrupt(10000));
   EXPECT_EQ(f.clock(), 500000u);
   EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
+  // The bit is set again while the watchdog stays expired: only a kick ends that.
   f.write(r::sys::kWdogStatus, 1);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
+  f.write(r::sys::kWdogKick, 0x1234);  // not the key: ignored
+  f.write(r::sys::kWdogStatus, 1);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
+  f.write(r::sys::kWdogKick, 0xA5C3);
+  f.write(r::sys::kWdogStatus, 1);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), 0u);
   f.write(r::sys::kIrqStatus, r::sys::kIrqFault);
   for (int i = 0; i < 10; ++i) {
     EXPECT_FALSE(f.wait_for_interrupt(4000));
