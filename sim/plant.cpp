@@ -339,6 +339,7 @@ void Plant::restore(const MotorSnapshot& s) {
 double Plant::dial_at(double t_s) const { return impl_->dial_at(t_s); }
 double Plant::dial_rad() const { return impl_->motor.dial_rad(); }
 double Plant::dial_rate_radps() const { return impl_->motor.rate_radps(); }
+double Plant::current_a() const { return impl_->motor.current_a(); }
 
 EncoderSample Plant::encoder_sample(double t_s) {
   EncoderSample s = impl_->encoder.sample(impl_->dial_at(t_s));

@@ -131,6 +131,7 @@ class Plant {
   double dial_at(double t_s) const;
   double dial_rad() const;
   double dial_rate_radps() const;
+  double current_a() const;  // the motor current at motor_time_s()
 
   // ---- Encoder: one ADC conversion at t_s <= motor_time_s() (noise, quantization, the open wire).
   EncoderSample encoder_sample(double t_s);

@@ -305,6 +305,33 @@ TEST(FpgaModel, DutyTakesEffectAtThePeriodStartAndTurnsTheDial) {
   EXPECT_NEAR((pos2 - phase0_counts) / counts_per_rad, plant.dial_rad(), 0.01 * kDeg);
 }
 
+// Enable falling inside a period: the period is integrated again with the gates off from that
+// clock, so the current at the period's end is the smaller the earlier the write.
+TEST(FpgaModel, EnableFallingInsideAPeriodTurnsTheGatesOffFromThere) {
+  auto current_after = [](int write_us) {
+    Plant plant(quiet_plant());
+    FpgaModel f(plant);
+    start_drive(f);
+    f.wait_for_interrupt(100);
+    f.write(r::sys::kIrqStatus, r::sys::kIrqPwmPeriod);
+    f.write(r::pwm::kBase + r::pwm::kDuty, 2000);
+    f.wait_for_interrupt(100);  // the period with the duty starts
+    f.write(r::sys::kIrqStatus, r::sys::kIrqPwmPeriod);
+    const std::uint64_t p = f.clock();
+    if (write_us >= 0) {
+      f.wait_for_interrupt(static_cast<std::uint32_t>(write_us));
+      EXPECT_EQ(f.clock(), p + static_cast<std::uint64_t>(write_us) * 100u);
+      f.write(r::pwm::kBase + r::pwm::kCtrl, 0);
+    }
+    EXPECT_NEAR(plant.motor_time_s(), (p + 5000u) * 1e-8, 1e-12);  // integrated to the period's end
+    return plant.current_a();
+  };
+  const double none = current_after(-1), late = current_after(40), early = current_after(10);
+  EXPECT_GT(none, 0.1);
+  EXPECT_LT(late, none);
+  EXPECT_LT(early, late);
+}
+
 TEST(FpgaModel, TransmitterDrainsAtTheLineRate) {
   Plant plant(quiet_plant());
   FpgaModel f(plant);
