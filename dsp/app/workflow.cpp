@@ -64,8 +64,7 @@ void Workflow::enter(double t_s, State s) {
 }
 
 bool Workflow::seeking() const {
-  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell ||
-         state_ == State::kSolving;
+  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell || state_ == State::kSolving;
 }
 
 void Workflow::fail(double t_s, FaultCode f) {
@@ -112,7 +111,7 @@ void Workflow::record(const GyroSample& s) {
   ++run_.frames;
   run_.lost += s.lost_before;
   const double allowed = L.frame_loss_limit * run_.dwell_s * L.gyro_rate_hz;
-  if (static_cast<double>(run_.lost + refused_) > allowed) return fail(s.t_s, FaultCode::kGyroFramesLost);
+  if (static_cast<double>(lost_in_dwell()) > allowed) return fail(s.t_s, FaultCode::kGyroFramesLost);
 
   if (!run_.dial_ref) run_.dial_ref = s.dial_rad;
   if (std::abs(s.dial_rad - *run_.dial_ref) > L.dial_tolerance_rad) return fail(s.t_s, FaultCode::kBaseDisturbed);
@@ -123,8 +122,10 @@ void Workflow::record(const GyroSample& s) {
     const double mean = run_.rate_block_sum / run_.rate_block_n;
     run_.rate_block_sum = 0;
     run_.rate_block_n = 0;
-    if (!run_.rate_ref) run_.rate_ref = mean;
-    else if (std::abs(mean - *run_.rate_ref) > L.disturbance_rate_radps) return fail(s.t_s, FaultCode::kBaseDisturbed);
+    if (!run_.rate_ref)
+      run_.rate_ref = mean;
+    else if (std::abs(mean - *run_.rate_ref) > L.disturbance_rate_radps)
+      return fail(s.t_s, FaultCode::kBaseDisturbed);
   }
 
   Block& b = run_.block;
@@ -138,6 +139,10 @@ void Workflow::record(const GyroSample& s) {
 
   if (s.t_s - run_.record_start_s >= run_.dwell_s) finish_dwell(s.t_s);
 }
+
+// A frame the FPGA refused is also a gap in the FOG's counter: the larger of the two counts, not
+// their sum (the counter misses gaps beyond 127, the FPGA's counters losses on the line).
+unsigned long Workflow::lost_in_dwell() const { return std::max(run_.lost, refused_); }
 
 void Workflow::push_block() {
   Block& b = run_.block;
@@ -164,7 +169,8 @@ void Workflow::on_tilt(const TiltSample& s) {
   if (std::abs(s.pitch_rad) > L.max_tilt_rad || std::abs(s.roll_rad) > L.max_tilt_rad)
     return fail(s.t_s, FaultCode::kTiltRange);
   if (state_ == State::kDwell && run_.recording) {
-    if (!run_.tilt_ref) run_.tilt_ref = s;
+    if (!run_.tilt_ref)
+      run_.tilt_ref = s;
     else if (std::abs(s.pitch_rad - run_.tilt_ref->pitch_rad) > L.disturbance_tilt_rad ||
              std::abs(s.roll_rad - run_.tilt_ref->roll_rad) > L.disturbance_tilt_rad)
       return fail(s.t_s, FaultCode::kBaseDisturbed);
@@ -172,18 +178,35 @@ void Workflow::on_tilt(const TiltSample& s) {
 }
 
 void Workflow::on_compass(double t_s, double heading_rad) {
+  const int i = compass_count_++ % kRecentCompass;
+  compass_sin_[static_cast<std::size_t>(i)] = std::sin(heading_rad);
+  compass_cos_[static_cast<std::size_t>(i)] = std::cos(heading_rad);
+  last_compass_s_ = t_s;
   if (state_ != State::kCoarse || t_s < state_s_) return;
   run_.compass_s += std::sin(heading_rad);
   run_.compass_c += std::cos(heading_rad);
   ++run_.compass_n;
 }
 
+std::optional<double> Workflow::recent_compass_heading(double t_s) const {
+  if (compass_count_ == 0 || t_s - last_compass_s_ > cfg_.limits.compass_timeout_s) return std::nullopt;
+  const int n = std::min(compass_count_, kRecentCompass);
+  double sn = 0, cs = 0;
+  for (int i = 0; i < n; ++i) {
+    sn += compass_sin_[static_cast<std::size_t>(i)];
+    cs += compass_cos_[static_cast<std::size_t>(i)];
+  }
+  return wrap_two_pi(std::atan2(sn, cs) + cfg_.limits.compass_declination_rad);
+}
+
 void Workflow::on_position(double t_s, double latitude_rad, double longitude_rad) {
   latitude_ = latitude_rad;
   longitude_ = longitude_rad;
   if (state_ != State::kWaitPosition) return;
-  if (seek_waiting_) continue_seek(t_s);
-  else enter(t_s, State::kReady);
+  if (seek_waiting_)
+    continue_seek(t_s);
+  else
+    enter(t_s, State::kReady);
 }
 
 void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
@@ -193,9 +216,7 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       pending_seek_ = c;
       if (state_ != State::kPowerOn && state_ != State::kBuiltInTest) begin_seek(t_s);
       return;
-    case protocol::HostCommandKind::Position:
-      on_position(t_s, c.latitude_rad, c.longitude_rad);
-      return;
+    case protocol::HostCommandKind::Position: on_position(t_s, c.latitude_rad, c.longitude_rad); return;
     case protocol::HostCommandKind::Abort:
       pending_seek_.reset();
       if (seeking() || seek_waiting_) {
@@ -259,8 +280,10 @@ void Workflow::continue_seek(double t_s) {
     if (run_.mode == protocol::SeekMode::TwoPosition) return fail(t_s, FaultCode::kPositionUnknown);
   }
   seek_waiting_ = false;
-  if (run_.mode == protocol::SeekMode::TwoPosition) enter(t_s, State::kCoarse);
-  else plan(t_s);
+  if (run_.mode == protocol::SeekMode::TwoPosition)
+    enter(t_s, State::kCoarse);
+  else
+    plan(t_s);
 }
 
 void Workflow::plan(double t_s) {
@@ -305,7 +328,7 @@ void Workflow::start_dwell(double t_s) {
 void Workflow::finish_dwell(double t_s) {
   push_block();
   run_.recording = false;
-  const unsigned long lost = run_.lost + refused_;
+  const unsigned long lost = lost_in_dwell();
   if (static_cast<double>(lost) > cfg_.limits.frame_loss_limit * static_cast<double>(run_.frames + lost))
     return fail(t_s, FaultCode::kGyroFramesLost);
   DwellOptions o;
@@ -318,15 +341,19 @@ void Workflow::finish_dwell(double t_s) {
   run_.measured.push_back(*m);
   run_.log = SampleLog{};
   ++run_.index;
-  if (run_.index < run_.dials.size()) start_turn(t_s);
-  else solve(t_s);
+  if (run_.index < run_.dials.size())
+    start_turn(t_s);
+  else
+    solve(t_s);
 }
 
 void Workflow::solve(double t_s) {
   enter(t_s, State::kSolving);
   SolverOptions o;
   o.latitude_rad = latitude_;
-  o.coarse_heading_rad = run_.coarse_rad;
+  // Two positions have their coarse step; other modes take the compass when it is there: the
+  // tie-break between the truth and its mirror when the latitude is estimated on a tilted base.
+  o.coarse_heading_rad = run_.coarse_rad ? run_.coarse_rad : recent_compass_heading(t_s);
   o.use_axes = {false, false, false};
   o.use_axes[static_cast<std::size_t>(axis_index(cfg_.fog_axis))] = true;
   o.max_tilt_rad = cfg_.limits.max_tilt_rad;
@@ -366,8 +393,10 @@ void Workflow::tick(double t_s) {
     default: break;
   }
   if (seeking()) {
-    if (t_s - last_gyro_s_ > L.gyro_timeout_s) fail(t_s, FaultCode::kNoGyroFrames);
-    else if (t_s - last_tilt_s_ > L.inclinometer_timeout_s) fail(t_s, FaultCode::kInclinometerMissing);
+    if (t_s - last_gyro_s_ > L.gyro_timeout_s)
+      fail(t_s, FaultCode::kNoGyroFrames);
+    else if (t_s - last_tilt_s_ > L.inclinometer_timeout_s)
+      fail(t_s, FaultCode::kInclinometerMissing);
   }
   if (t_s >= next_report_s_) report_progress(t_s);
 }
@@ -421,18 +450,28 @@ void Workflow::tick_turn(double t_s) {
 double Workflow::next_deadline_s() const {
   const Limits& L = cfg_.limits;
   double d = next_report_s_;
+  // Only deadlines still ahead: one that passed has done its work (or waits for an event).
+  auto consider = [&](double t) {
+    if (t > now_s_) d = std::min(d, t);
+  };
   switch (state_) {
     case State::kBuiltInTest:
-      d = std::min(d, bit_step_ == BitStep::kSensors ? state_s_ + L.bit_timeout_s : turn_start_s_ + L.turn_timeout_s);
+      consider(bit_step_ == BitStep::kSensors ? state_s_ + L.bit_timeout_s : turn_start_s_ + L.turn_timeout_s);
       break;
     case State::kWaitPosition:
-      if (seek_waiting_) d = std::min(d, run_.seek_s + L.position_wait_s);
+      if (seek_waiting_) consider(run_.seek_s + L.position_wait_s);
       break;
-    case State::kCoarse: d = std::min(d, state_s_ + L.coarse_s); break;
-    case State::kTurning: d = std::min(d, turn_start_s_ + L.turn_timeout_s); break;
+    case State::kCoarse:
+      consider(state_s_ + L.coarse_s);
+      consider(state_s_ + L.compass_timeout_s);
+      break;
+    case State::kTurning: consider(turn_start_s_ + L.turn_timeout_s); break;
     default: break;
   }
-  if (seeking()) d = std::min({d, last_gyro_s_ + L.gyro_timeout_s, last_tilt_s_ + L.inclinometer_timeout_s});
+  if (seeking()) {
+    consider(last_gyro_s_ + L.gyro_timeout_s);
+    consider(last_tilt_s_ + L.inclinometer_timeout_s);
+  }
   return d;
 }
 
@@ -446,7 +485,7 @@ double Workflow::seconds_left(double t_s) const {
     case State::kTurning: return (n - static_cast<double>(run_.index)) * per_position;
     case State::kDwell: {
       const double here = run_.recording ? run_.dwell_s - (t_s - run_.record_start_s)
-                                          : run_.dwell_s + cfg_.limits.settle_s - (t_s - state_s_);
+                                         : run_.dwell_s + cfg_.limits.settle_s - (t_s - state_s_);
       return here + (n - static_cast<double>(run_.index) - 1.0) * per_position;
     }
     default: return 0.0;
@@ -457,8 +496,10 @@ void Workflow::report_progress(double t_s) {
   protocol::ProgressReport p;
   p.state = to_string(state_);
   p.positions = static_cast<int>(run_.dials.size());
-  if (state_ == State::kTurning || state_ == State::kDwell) p.position = static_cast<int>(run_.index) + 1;
-  else if (state_ == State::kSolving || state_ == State::kDone) p.position = p.positions;
+  if (state_ == State::kTurning || state_ == State::kDwell)
+    p.position = static_cast<int>(run_.index) + 1;
+  else if (state_ == State::kSolving || state_ == State::kDone)
+    p.position = p.positions;
   p.seconds_left = seconds_left(t_s);
   out_.push_back(protocol::format_progress(p));
   next_report_s_ = t_s + cfg_.report_period_s;

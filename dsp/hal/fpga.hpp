@@ -18,7 +18,7 @@
 #include <string_view>
 
 #include "dsp/hal/bus.hpp"
-#include "dsp/hal/registers_include.hpp"
+#include "dsp/hal/registers.hpp"
 #include "refmodel/serial/frame_profile.hpp"
 
 namespace nf::dsp::hal {
@@ -53,11 +53,11 @@ struct RxByte {
 
 // A port's counters (32-bit ones wrap: take differences).
 struct PortCounters {
-  std::uint32_t good = 0;      // frames with a good checksum
-  std::uint32_t checksum = 0;  // frames refused by their checksum
-  std::uint32_t skipped = 0;   // bytes skipped while hunting for a header
-  std::uint32_t overrun = 0;   // frames lost to a full assembler buffer
-  std::uint32_t line_err = 0;  // bytes with a line error
+  std::uint32_t good = 0;              // frames with a good checksum
+  std::uint32_t checksum = 0;          // frames refused by their checksum
+  std::uint32_t skipped = 0;           // bytes skipped while hunting for a header
+  std::uint32_t overrun = 0;           // frames lost to a full assembler buffer
+  std::uint32_t line_err = 0;          // bytes with a line error
   std::uint16_t overrun_count = 0;     // bytes dropped on a full receive FIFO (16 bits, wraps)
   std::uint16_t frame_drop_count = 0;  // frames dropped on a full frame FIFO (16 bits, wraps)
 };
@@ -75,16 +75,14 @@ struct EncoderReading {
   std::int32_t position = 0;  // 2^16 per signal period
   std::uint16_t phase = 0;
   std::uint16_t magnitude = 0;
-  std::uint16_t status = 0;   // reg::enc::status bits
-  bool fault() const {
-    return (status & (reg::enc::status::kFaultAmplitude | reg::enc::status::kFaultOverspeed)) != 0;
-  }
+  std::uint16_t status = 0;  // reg::enc::status bits
+  bool fault() const { return (status & (reg::enc::status::kFaultAmplitude | reg::enc::status::kFaultOverspeed)) != 0; }
 };
 
 struct PwmConfig {
-  std::uint16_t top = 2500;     // f_pwm = f_clk / (2 top)
-  std::uint8_t deadtime = 50;   // clocks
-  std::uint8_t watchdog = 4;    // periods without a duty write before the gates go off (0 off)
+  std::uint16_t top = 2500;    // f_pwm = f_clk / (2 top)
+  std::uint8_t deadtime = 50;  // clocks
+  std::uint8_t watchdog = 4;   // periods without a duty write before the gates go off (0 off)
 };
 
 class Fpga {

@@ -29,9 +29,6 @@ nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/enc
              control/motion_profile_test.cpp control/position_loop_test.cpp
              LIBS nf::dsp_control nf::sim nf::refmodel)
 
-# The generated register-map header (rtl/top/regmap.json -> dsp/hal/registers.hpp).
-nf_add_gtest(test_dsp_hal_registers SOURCES hal/registers_test.cpp LIBS nf::regmap)
-
 # The FPGA driver on a fake register file (tests/dsp/hal/fake_fpga: the map's semantics, scripted
 # sensors, an ideal motor), and the board's MmioBus over an array.
 add_library(nf_test_fake_fpga STATIC hal/fake_fpga.cpp)
@@ -42,3 +39,6 @@ nf_add_gtest(test_dsp_hal SOURCES hal/fpga_test.cpp LIBS nf::dsp_hal nf_test_fak
 
 # The firmware (workflow, faults, recovery) end to end over the fake FPGA.
 nf_add_gtest(test_dsp_app SOURCES app/firmware_test.cpp LIBS nf::dsp_app nf_test_fake_fpga)
+
+# The generated register-map header (rtl/top/regmap.json -> dsp/hal/registers.hpp).
+nf_add_gtest(test_dsp_hal_registers SOURCES hal/registers_test.cpp LIBS nf::regmap)

@@ -4,6 +4,8 @@
 // second, the PWM interrupt only while turning), every fault path ending in its named fault with
 // the code in $PNSKHDG, recovery on a new SEEK, ABORT and STATUS.
 
+#include "dsp/app/firmware.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/nmea.hpp"
 #include "tests/dsp/hal/fake_fpga.hpp"
@@ -100,9 +101,10 @@ TEST(Firmware, BuiltInTestPassesAndTheMotorReturns) {
   Rig r;
   EXPECT_EQ(r.fw.state(), State::kBuiltInTest);
   double max_dial = 0;
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 5.0, [&] { max_dial = std::max(max_dial, r.fake.dial_rad()); }));
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 5.0,
+                    [&] { max_dial = std::max(max_dial, r.fake.dial_rad()); }));
   EXPECT_NEAR(max_dial, deg_to_rad(5.0), deg_to_rad(0.1));  // out by the BIT turn ...
-  EXPECT_NEAR(r.fake.dial_rad(), 0.0, arcsec_to_rad(5.0));   // ... and back
+  EXPECT_NEAR(r.fake.dial_rad(), 0.0, arcsec_to_rad(5.0));  // ... and back
   EXPECT_FALSE(r.fake.pwm_enabled());
   EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);  // no PWM interrupt while nothing turns
   ASSERT_TRUE(r.fw.workflow().latitude_rad());
@@ -130,11 +132,12 @@ struct SeekOutcome {
 SeekOutcome seek_to_done(Rig& r, const std::string& seek, double max_s) {
   SeekOutcome o;
   r.fake.host_line_at(0.2, cmd(seek));  // arrives during the BIT: it waits for it
-  const bool finished = r.run(
-      [&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, max_s, [&] {
-        if (r.fw.state() == State::kDwell && ((r.fake.reg(0x006) & (1u << 6)) != 0 || r.fake.pwm_enabled()))
-          o.pwm_irq_in_dwell = true;
-      });
+  const bool finished =
+      r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, max_s,
+            [&] {
+              if (r.fw.state() == State::kDwell && ((r.fake.reg(0x006) & (1u << 6)) != 0 || r.fake.pwm_enabled()))
+                o.pwm_irq_in_dwell = true;
+            });
   EXPECT_TRUE(finished);
   r.drain_tx();
   double last = -1;
@@ -156,8 +159,8 @@ void expect_heading_found(Rig& r) {
   const double err = wrap_pi(res.heading_rad - r.fake.scenario().heading_rad);
   EXPECT_GT(res.sigma_rad, 0.0);
   EXPECT_LT(res.sigma_rad, deg_to_rad(0.5));
-  EXPECT_LT(std::abs(err), 5.0 * res.sigma_rad) << "error " << rad_to_deg(err) << " deg, sigma "
-                                                << rad_to_deg(res.sigma_rad);
+  EXPECT_LT(std::abs(err), 5.0 * res.sigma_rad)
+      << "error " << rad_to_deg(err) << " deg, sigma " << rad_to_deg(res.sigma_rad);
   const auto hdg = r.sent("PNSKHDG");
   ASSERT_FALSE(hdg.empty());
   EXPECT_EQ(hdg.back()[2], "DONE");
@@ -175,7 +178,8 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
-  const std::vector<std::string> want{"BIT", "READY", "COARSE", "TURNING", "DWELL", "TURNING", "DWELL", "SOLVING", "DONE"};
+  const std::vector<std::string> want{"BIT",     "READY", "COARSE",  "TURNING", "DWELL",
+                                      "TURNING", "DWELL", "SOLVING", "DONE"};
   EXPECT_EQ(o.states, want);
   EXPECT_LE(o.max_progress_gap_s, 1.05);
   EXPECT_FALSE(o.pwm_irq_in_dwell);
@@ -188,6 +192,20 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 5.0 * 20000);
   EXPECT_GT(r.fake.wdog_kicks(), 100u);
   EXPECT_FALSE(r.fake.wdog_expired());
+  // No busy polling: about one poll per interrupt (FOG frames, PWM periods of the turns, the
+  // slower sensors and the output UART).
+  const FirmwareCounters& c = r.fw.counters();
+  EXPECT_LT(c.polls, 1.3 * static_cast<double>(c.fog_frames + c.loop_updates) + 2000.0);
+}
+
+TEST(Firmware, SeeksAcrossTheWrapOfTheFpgaTimeCounter) {
+  FakeScenario sc;
+  sc.time_origin_us = 0xFFFFFFFFull - 9'000'000;  // the 32-bit microsecond counter wraps 9 s in
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_GT(r.fw.result()->finished_s, r.fw.result()->positions[0].mid_time_s);
 }
 
 TEST(Firmware, TwoPositionNearNorthTurnsFortyFiveFirst) {
@@ -236,6 +254,17 @@ TEST(Firmware, FourPositionOnALevelBaseNeedsNoPosition) {
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
   EXPECT_TRUE(r.fw.result()->solution.latitude_estimated);
+}
+
+TEST(Firmware, FourPositionOnATiltedBaseWithoutPositionUsesTheCompassForTheMirror) {
+  // Latitude estimated on a tilted base: the mirror solution in the table plane fits as well; the
+  // compass's heading picks the truth (docs/solver.md section 5).
+  FakeScenario sc;
+  sc.gps = false;
+  sc.heading_rad = deg_to_rad(123.4);
+  Rig r(sc);
+  seek_to_done(r, "PNSKCMD,SEEK,4POS,5", 70.0);
+  expect_heading_found(r);
 }
 
 // ---- faults -----------------------------------------------------------------------------------
@@ -289,6 +318,16 @@ TEST(FirmwareFault, GyroFramesLost) {
   sc.fog_skip_s = 4.0;
   Rig r(sc);
   seek_into_fault(r, FaultCode::kGyroFramesLost, "DWELL");
+}
+
+TEST(FirmwareFault, GyroFramesRefusedByTheFpga) {
+  FakeScenario sc;
+  sc.fog_refuse_every = 20;  // 5 % refused by the checksum, seen only in the FPGA's counter
+  sc.fog_refuse_s = 4.0;
+  Rig r(sc);
+  seek_into_fault(r, FaultCode::kGyroFramesLost, "DWELL");
+  EXPECT_EQ(r.fw.counters().fog_lost, 0u);
+  EXPECT_GT(r.fw.counters().fog_refused, 0u);
 }
 
 TEST(FirmwareFault, InclinometerMissing) {
@@ -407,22 +446,41 @@ TEST(Firmware, RecoversFromAnEncoderFault) {
   r.run_until_finished(40.0);
   ASSERT_EQ(r.fw.fault(), FaultCode::kEncoderSignal);
   r.fake.host_line_at(r.fake.time_s() + 0.5, cmd("PNSKCMD,SEEK,2POS,5"));  // the SEEK clears the sticky flags
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || (r.fw.state() == State::kFault && r.fake.time_s() > 30); },
-                    r.fake.time_s() + 40.0));
+  ASSERT_TRUE(
+      r.run([&] { return r.fw.state() == State::kDone || (r.fw.state() == State::kFault && r.fake.time_s() > 30); },
+            r.fake.time_s() + 40.0));
   r.drain_tx();
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
 }
 
+TEST(Firmware, ANewSeekDuringATurnRestarts) {
+  Rig r;
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  // Into the 180 deg turn to the second position, then a four-position seek.
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fw.workflow().position_index() == 1 &&
+                                 r.fake.dial_rad() > 1.0; },
+                    30.0));
+  r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,SEEK,4POS,5"));
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60));
+  r.drain_tx();
+  expect_heading_found(r);
+  ASSERT_NE(r.fw.result(), nullptr);
+  EXPECT_EQ(r.fw.result()->positions.size(), 4u);
+}
+
 TEST(Firmware, AbortReleasesTheTurntable) {
   Rig r;
   r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning; }, 20.0));
-  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,ABORT"));
+  // In the middle of the 180 deg turn.
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fake.dial_rad() > 1.0; }, 20.0));
+  r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,ABORT"));
   ASSERT_TRUE(r.run_until_state(State::kReady, r.fake.time_s() + 2.0));
   r.drain_tx();
   EXPECT_FALSE(r.fake.pwm_enabled());
   EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);
+  ASSERT_TRUE(r.fw.loop());
+  EXPECT_EQ(r.fw.loop()->status().state, LoopState::kReleased);
   const auto hdg = r.sent("PNSKHDG");
   ASSERT_FALSE(hdg.empty());
   EXPECT_EQ(hdg.back()[0], "");

@@ -35,7 +35,7 @@ double FakeFpga::true_pitch() const {
 }
 
 std::uint32_t FakeFpga::value32(std::uint16_t lo) {
-  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_);
+  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
   if (lo == 0x30A) {
     const dsp::EncoderAngle a;
     return static_cast<std::uint32_t>(static_cast<std::int64_t>(sc_.encoder_offset) +
@@ -170,7 +170,8 @@ void FakeFpga::push_frame_words(int port, const std::vector<std::uint16_t>& word
 
 void FakeFpga::push_rx_bytes(int port, const std::string& bytes) {
   for (char c : bytes)
-    ports_[static_cast<std::size_t>(port)].rx.push_back(static_cast<std::uint16_t>(0x8000u | static_cast<std::uint8_t>(c)));
+    ports_[static_cast<std::size_t>(port)].rx.push_back(
+        static_cast<std::uint16_t>(0x8000u | static_cast<std::uint8_t>(c)));
 }
 
 std::uint64_t FakeFpga::next_event_us() const {
@@ -229,8 +230,10 @@ void FakeFpga::run_event(std::uint64_t t) {
       tx_lines_.push_back({time_s(), tx_partial_});
       tx_partial_.clear();
     }
-    if (tx_fifo_.empty()) raise(kIrqTxEmpty);
-    else next_tx_ = t + kTxByteUs;
+    if (tx_fifo_.empty())
+      raise(kIrqTxEmpty);
+    else
+      next_tx_ = t + kTxByteUs;
   }
   if (pwm_active && t == pwm_at) {
     pwm_period();
@@ -253,17 +256,23 @@ void FakeFpga::run_event(std::uint64_t t) {
 void FakeFpga::fog_frame() {
   const double t = time_s();
   if (sc_.fog_stop_s >= 0 && t >= sc_.fog_stop_s) return;
-  const std::uint8_t counter = fog_counter_++;
   ++fog_index_;
+  if (sc_.fog_refuse_every > 0 && t >= sc_.fog_refuse_s &&
+      fog_index_ % static_cast<unsigned long>(sc_.fog_refuse_every) == 0) {
+    ++ports_[kFog].checksum_count;
+    return;
+  }
+  const std::uint8_t counter = fog_counter_++;
   if (sc_.fog_skip_every > 0 && t >= sc_.fog_skip_s && fog_index_ % static_cast<unsigned long>(sc_.fog_skip_every) == 0)
     return;  // lost on the line: the counter shows the gap
   sim::FogFrameValues v;
-  v.rate_radps = dsp::model_rate(dsp::GyroAxis::Y, sc_.heading_rad, sc_.latitude_rad, dial_, true_pitch(), sc_.roll_rad) +
-                 sc_.gyro_bias_radps + sc_.gyro_noise_radps * normal_(rng_);
+  v.rate_radps =
+      dsp::model_rate(dsp::GyroAxis::Y, sc_.heading_rad, sc_.latitude_rad, dial_, true_pitch(), sc_.roll_rad) +
+      sc_.gyro_bias_radps + sc_.gyro_noise_radps * normal_(rng_);
   v.counter = counter;
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
   const auto f = sim::encode_fog_frame(v);
-  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 206));
+  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
   raise(kIrqFog);
 }
 
@@ -273,7 +282,7 @@ void FakeFpga::incl_frame() {
   v.pitch_rad = true_pitch();
   v.roll_rad = sc_.roll_rad;
   const auto f = sim::encode_inclinometer_frame(v);
-  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 1042));
+  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
   raise(kIrqIncl);
 }
 
@@ -296,8 +305,9 @@ void FakeFpga::pwm_period() {
   const double eff = std::max(0.0, std::abs(duty) - 0.5 * motor_.deadtime_clocks) * (duty > 0 ? 1 : -1);
   const double volts = motor_.supply_v * eff / motor_.pwm_top;
   const double dt = static_cast<double>(kPwmPeriodUs) * 1e-6;
-  const double torque = motor_.torque_constant_nm_per_a / motor_.resistance_ohm * (volts - motor_.back_emf_v_per_radps * rate_) -
-                        motor_.viscous_nm_per_radps * rate_;
+  const double torque =
+      motor_.torque_constant_nm_per_a / motor_.resistance_ohm * (volts - motor_.back_emf_v_per_radps * rate_) -
+      motor_.viscous_nm_per_radps * rate_;
   rate_ += dt * torque / motor_.inertia_kgm2;
   dial_ += dt * rate_;
 }

@@ -27,8 +27,8 @@ struct FakeScenario {
   double heading_rad = 0.7;
   double latitude_rad = 0.6824;  // 39.1 N
   double longitude_rad = 2.03;
-  double pitch_rad = 0.0698;     // 4 deg
-  double roll_rad = -0.0524;     // -3 deg
+  double pitch_rad = 0.0698;         // 4 deg
+  double roll_rad = -0.0524;         // -3 deg
   double gyro_bias_radps = 2.4e-6;   // 0.5 deg/h
   double gyro_noise_radps = 2.4e-6;  // per frame
   std::uint64_t seed = 1;
@@ -38,11 +38,17 @@ struct FakeScenario {
   std::uint16_t id = 0x4E53;
   bool scratch_ok = true;
   std::int32_t encoder_offset = 123456;  // the count at dial 0
+  std::uint64_t time_origin_us = 0;       // what the FPGA's time counter reads at the fake's time 0
   // Faults: times in seconds of FPGA time, negative = never.
   double fog_stop_s = -1;
   double fog_bad_status_s = -1;
   int fog_skip_every = 0;  // from fog_skip_s on, every n-th frame is not sent (a counter gap)
   double fog_skip_s = 0;
+  // From fog_refuse_s on, every n-th frame is refused by the FPGA's checksum check (counted in
+  // cnt_checksum, not delivered). Its counter is not consumed, so only the FPGA's count shows the
+  // loss: the firmware's use of the counters is tested on its own.
+  int fog_refuse_every = 0;
+  double fog_refuse_s = 0;
   double incl_stop_s = -1;
   double tilt_step_s = -1;
   double tilt_step_rad = 0;
