@@ -59,6 +59,11 @@ Outcome seek(const PlantConfig& pc, const std::string& body, double max_s, Firmw
 double error_rad(const Outcome& o) { return dsp::wrap_pi(o.heading_rad - o.run.truth_heading_rad); }
 
 void print(const char* what, const Outcome& o) {
+  if (!o.has_result) {
+    std::printf("%s: state %s fault %s, sim %.1f s wall %.3f s\n", what, dsp::app::to_string(o.state),
+                dsp::app::to_string(o.fault), o.run.run.sim_s, o.run.run.wall_s);
+    return;
+  }
   std::printf("%s: state %s fault %s heading %.5f deg truth %.5f error %.1f\" sigma %.1f\" sim %.1f s wall %.3f s "
               "polls %llu events %llu periods %llu\n",
               what, dsp::app::to_string(o.state), dsp::app::to_string(o.fault), o.heading_rad / kDeg,
@@ -83,8 +88,9 @@ TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
   EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
 }
 
-// Each fault injection of the plant ends the seek in its named fault (20-s dwells; the first dwell
-// runs from about 8 s to 28 s).
+// Each fault injection of the plant ends the seek in its named fault (20-s dwells at heading 30:
+// no 45-deg step, so the first dwell begins a few seconds after power-on (BIT, the coarse step)
+// and the jammed dial is found in the half turn after it, at 24.4 s).
 struct FaultCase {
   const char* name;
   FaultCode expected;
