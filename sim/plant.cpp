@@ -363,7 +363,8 @@ double Plant::next_start_s(SensorPort port) const {
 }
 
 Transmission Plant::take(SensorPort port) {
-  assert(next_start_s(port) <= impl_->motor_time + 1e-12);
+  // The FPGA model takes it at its start rounded to the clock: up to half a clock early.
+  assert(next_start_s(port) <= impl_->motor_time + 1e-8);
   switch (port) {
     case SensorPort::kFog: return impl_->take_fog();
     case SensorPort::kInclinometer: return impl_->take_inclinometer();
