@@ -346,6 +346,7 @@ void Plant::restore(const MotorSnapshot& s) {
 double Plant::dial_at(double t_s) const { return impl_->dial_at(t_s); }
 double Plant::dial_rad() const { return impl_->motor.dial_rad(); }
 double Plant::dial_rate_radps() const { return impl_->motor.rate_radps(); }
+double Plant::current_a() const { return impl_->motor.current_a(); }
 
 EncoderSample Plant::encoder_sample(double t_s) {
   EncoderSample s = impl_->encoder.sample(impl_->dial_at(t_s));
@@ -369,7 +370,8 @@ double Plant::next_start_s(SensorPort port) const {
 }
 
 Transmission Plant::take(SensorPort port) {
-  assert(next_start_s(port) <= impl_->motor_time + 1e-12);
+  // The FPGA model takes it at its start rounded to the clock: up to half a clock early.
+  assert(next_start_s(port) <= impl_->motor_time + 1e-8);
   switch (port) {
     case SensorPort::kFog: return impl_->take_fog();
     case SensorPort::kInclinometer: return impl_->take_inclinometer();
