@@ -1,8 +1,8 @@
 # The FPGA flow: one registration per RTL block gives it everything CI and the FPGA team need.
 # See docs/fpga-flow.md for the whole recipe (refmodel, hls, rtl, testbench).
 #
-#   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [VERILATOR_ARGS <arg>...] [NO_RESOURCES]
-#                [CHECKS_ONLY])
+#   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [PACKAGES <pkg.sv>...]
+#                [VERILATOR_ARGS <arg>...] [NO_RESOURCES] [CHECKS_ONLY] [SYSTEMC])
 #     SOURCES are every file of the block, shared submodules (rtl/common/...) included; one module
 #     per file, the file named after the module. It creates:
 #       - nf_rtl_<name> (alias nf::rtl_<name>): static library with the Verilated model V<TOP>
@@ -17,6 +17,13 @@
 #         unless NO_RESOURCES.
 #     A file shared by several blocks is linted and compiled once. CHECKS_ONLY: only the lint, Icarus
 #     and Yosys tests (a shared module with no testbench of its own yet), no Verilated library.
+#     PACKAGES: SystemVerilog packages the sources import (e.g. the generated nf_regmap_pkg.sv): read
+#     first by every tool, and put before each file of the block in its lint and Icarus tests (the
+#     tools do not find a package through -y); they get no per-file test of their own here.
+#     SYSTEMC: also nf_rtl_<name>_sc (alias nf::rtl_<name>_sc), the same model Verilated for SystemC
+#     (verilate(... SYSTEMC ...), PREFIX V<TOP>_sc, sc_in/sc_out ports, linked with libsystemc),
+#     for the virtual platform. Each Verilated library carries its own Verilator run-time: link one
+#     of them into a program, not both.
 #
 #   nf_rtl_resources(<name> TOP <module> SOURCES <file.sv>...)
 #     Only an entry in the `resources` report (e.g. a block's core on its own, for comparison);
@@ -53,7 +60,7 @@ endif()
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
 
 function(nf_rtl_block name)
-  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY" "TOP" "SOURCES;VERILATOR_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS" ${ARGN})
   if(NOT ARG_TOP OR NOT ARG_SOURCES)
     message(FATAL_ERROR "nf_rtl_block(${name}): TOP and SOURCES are required")
   endif()
@@ -69,6 +76,11 @@ function(nf_rtl_block name)
     list(APPEND dirs "${dir}")
   endforeach()
   list(REMOVE_DUPLICATES dirs)
+  set(pkgs "")
+  foreach(src IN LISTS ARG_PACKAGES)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND pkgs "${abs}")
+  endforeach()
   set(ydirs "")
   foreach(dir IN LISTS dirs)
     list(APPEND ydirs -y "${dir}")
@@ -79,11 +91,22 @@ function(nf_rtl_block name)
     set(lib nf_rtl_${name})
     add_library(${lib} STATIC)
     add_library(nf::rtl_${name} ALIAS ${lib})
-    verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${sources}
+    verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
              VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
     target_link_libraries(${lib} PUBLIC Threads::Threads)
     get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
     target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
+  endif()
+  if(ARG_SYSTEMC AND NOT ARG_CHECKS_ONLY)
+    set(sclib nf_rtl_${name}_sc)
+    add_library(${sclib} STATIC)
+    add_library(nf::rtl_${name}_sc ALIAS ${sclib})
+    verilate(${sclib} SYSTEMC TRACE_FST PREFIX V${ARG_TOP}_sc TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
+             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+    verilator_link_systemc(${sclib})
+    target_link_libraries(${sclib} PUBLIC Threads::Threads)
+    get_target_property(vinc ${sclib} INCLUDE_DIRECTORIES)
+    target_include_directories(${sclib} SYSTEM INTERFACE ${vinc})
   endif()
 
   # Lint and Icarus, once per file.
@@ -95,24 +118,26 @@ function(nf_rtl_block name)
     set_property(GLOBAL APPEND PROPERTY NF_RTL_CHECKED_FILES "${abs}")
     get_filename_component(module "${abs}" NAME_WE)
     add_test(NAME rtl.lint.${module}
-             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${module} ${ydirs} "${abs}")
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${module} ${ydirs} ${pkgs} "${abs}")
     add_test(NAME rtl.icarus.${module}
              COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${ydirs} -s ${module}
-                     -o ${CMAKE_CURRENT_BINARY_DIR}/${module}.vvp "${abs}")
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/${module}.vvp ${pkgs} "${abs}")
     # Icarus prints what it does not support as "sorry: ..." and carries on: that fails too.
     set_tests_properties(rtl.lint.${module} rtl.icarus.${module} PROPERTIES
                          LABELS "rtl;lint" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
   endforeach()
 
   # Yosys: the subset it reads, and a clean synth_xilinx (no multiple drivers, no loops, no warnings).
-  list(JOIN sources " " files)
+  list(JOIN pkgs " " pkg_files)
+  list(JOIN sources " " src_files)
+  string(STRIP "${pkg_files} ${src_files}" files)
   add_test(NAME rtl.yosys.${name}
            COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${files}; synth_xilinx -family xc7 -flatten -noiopad -top ${ARG_TOP}; check -assert")
   set_tests_properties(rtl.yosys.${name} PROPERTIES LABELS "rtl;lint" TIMEOUT 300
                        FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 
   if(NOT ARG_NO_RESOURCES)
-    nf_rtl_resources(${name} TOP ${ARG_TOP} SOURCES ${sources})
+    nf_rtl_resources(${name} TOP ${ARG_TOP} SOURCES ${pkgs} ${sources})
   endif()
 endfunction()
 

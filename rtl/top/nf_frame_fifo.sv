@@ -1,0 +1,148 @@
+`default_nettype none
+// The frame FIFO of one serial port (uart.frame_data): good frames from nf_frame_asm (one word
+// per clock for frame_len clocks, no back-pressure) wait here for the DSP, which pops one word
+// {first, last, data} per read of frame_data. Frames are kept whole: at a frame's first word the
+// FIFO decides whether all cfg_frame_len_i words fit (and its time has a place); if not, the whole
+// frame is dropped, frame_drop_count counts it and overflow_o is set (sticky until
+// clear_overflow_i). Nothing is lost silently: a word that finds the data FIFO full anyway (the
+// profile changed while a frame came in) is counted by nf_fifo and sets overflow_o too.
+// The start-bit time of each frame's first byte goes into a second FIFO (one entry per frame);
+// when the DSP pops a first word, that time moves to frame_time_o (uart.frame_time).
+// rd_word_o is what a read of frame_data returns: {valid, 5'b0, last, first, data}; valid = 0
+// means the FIFO was empty and rd_i pops nothing.
+// frame_done_o is high for one clock after a kept frame's last word was written (the interrupt).
+// Both FIFOs are nf_fifo (a word is readable from the second clock after it was written).
+module nf_frame_fifo #(
+  parameter int Depth     = 64,
+  parameter int TimeDepth = 8
+) (
+  input  logic                   clk_i,
+  input  logic                   rst_ni,
+  // Frames in (nf_serial_port m_frame_*).
+  input  logic                   s_valid_i,
+  input  logic [7:0]             s_data_i,
+  input  logic                   s_first_i,
+  input  logic                   s_last_i,
+  input  logic [31:0]            s_time_i,
+  input  logic [6:0]             cfg_frame_len_i,
+  // The DSP's side.
+  input  logic                   rd_i,
+  input  logic                   clear_overflow_i,
+  output logic [15:0]            rd_word_o,
+  output logic [31:0]            frame_time_o,
+  output logic [$clog2(Depth):0] count_o,
+  output logic                   overflow_o,
+  output logic [15:0]            drop_count_o,
+  output logic                   frame_done_o
+);
+
+  localparam int CountW = $clog2(Depth) + 1;
+  localparam int TimeCountW = $clog2(TimeDepth) + 1;
+  localparam logic [CountW-1:0] DepthW = CountW'(Depth);
+  localparam logic [TimeCountW-1:0] TimeDepthW = TimeCountW'(TimeDepth);
+
+  logic                  keep_q, keep_d, overflow_q, overflow_d, done_q, done_d;
+  logic [15:0]           drops_q, drops_d;
+  logic [31:0]           ftime_q, ftime_d;
+  logic                  fits, keep_word, push_time;
+  logic [CountW-1:0]     count, free;
+  logic [TimeCountW-1:0] time_count;
+
+  // Data FIFO: {first, last, data}.
+  logic       d_valid, d_gap, d_full, d_overrun, d_pop;
+  logic [9:0] d_word;
+  logic [15:0] d_overrun_count;
+
+  // Time FIFO.
+  logic        t_valid, t_gap, t_full, t_overrun, t_pop;
+  logic [31:0] t_word;
+  logic [15:0] t_overrun_count;
+
+  assign free      = DepthW - count;
+  assign fits      = (free >= {{(CountW > 7 ? CountW - 7 : 0){1'b0}}, cfg_frame_len_i})
+                     && (time_count != TimeDepthW);
+  // The first word decides for the whole frame; the others follow the decision.
+  assign keep_word = s_valid_i && (s_first_i ? fits : keep_q);
+  assign push_time = s_valid_i && s_first_i && fits;
+  assign d_pop     = rd_i && d_valid;
+  assign t_pop     = d_pop && d_word[9];
+
+  nf_fifo #(.Width(10), .Depth(Depth), .CountWidth(16)) u_data (
+    .clk_i,
+    .rst_ni,
+    .wr_valid_i      (keep_word),
+    .wr_data_i       ({s_first_i, s_last_i, s_data_i}),
+    .rd_ready_i      (d_pop),
+    .clear_overrun_i (clear_overflow_i),
+    .rd_valid_o      (d_valid),
+    .rd_data_o       (d_word),
+    .rd_gap_o        (d_gap),
+    .full_o          (d_full),
+    .count_o         (count),
+    .overrun_o       (d_overrun),
+    .overrun_count_o (d_overrun_count)
+  );
+
+  nf_fifo #(.Width(32), .Depth(TimeDepth), .CountWidth(16)) u_time (
+    .clk_i,
+    .rst_ni,
+    .wr_valid_i      (push_time),
+    .wr_data_i       (s_time_i),
+    .rd_ready_i      (t_pop),
+    .clear_overrun_i (1'b0),
+    .rd_valid_o      (t_valid),
+    .rd_data_o       (t_word),
+    .rd_gap_o        (t_gap),
+    .full_o          (t_full),
+    .count_o         (time_count),
+    .overrun_o       (t_overrun),
+    .overrun_count_o (t_overrun_count)
+  );
+
+  always_comb begin
+    keep_d     = keep_q;
+    drops_d    = drops_q;
+    overflow_d = (overflow_q && !clear_overflow_i) || d_overrun;
+    ftime_d    = t_pop ? t_word : ftime_q;
+    done_d     = keep_word && s_last_i;
+    if (s_valid_i && s_first_i) begin
+      keep_d = fits;
+      if (!fits) begin
+        drops_d    = drops_q + 16'd1;
+        overflow_d = 1'b1;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      keep_q     <= 1'b0;
+      drops_q    <= '0;
+      overflow_q <= 1'b0;
+      done_q     <= 1'b0;
+      ftime_q    <= '0;
+    end else begin
+      keep_q     <= keep_d;
+      drops_q    <= drops_d;
+      overflow_q <= overflow_d;
+      done_q     <= done_d;
+      ftime_q    <= ftime_d;
+    end
+  end
+
+  assign rd_word_o    = {d_valid, 5'b0, d_valid ? d_word : 10'd0};
+  assign frame_time_o = ftime_q;
+  assign count_o      = count;
+  assign overflow_o   = overflow_q;
+  assign drop_count_o = drops_q;
+  assign frame_done_o = done_q;
+
+  // Not needed: the gap bits (a whole-frame drop is counted here, a word lost in nf_fifo sets
+  // overflow_o), full flags (count_o says it), the time FIFO's overrun (it cannot overrun: a frame
+  // is kept only with a free time entry), the valid of the time FIFO (a first word has its time)
+  // and nf_fifo's own overrun counts (drop_count_o counts frames).
+  logic unused;
+  assign unused = ^{d_gap, d_full, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
+
+endmodule
+`default_nettype wire

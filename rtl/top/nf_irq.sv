@@ -1,0 +1,44 @@
+`default_nettype none
+// Interrupts (sys.irq_*): each source gives an event (one clock: what sets its sticky bit of
+// sys.irq_status, a w1c register in nf_regs) and a level (sys.irq_raw, the source now). irq_o,
+// to the DSP's external interrupt pin, is registered: high while (irq_status & irq_enable) != 0.
+// Sources that are levels only (faults, the FIFO empty) give their event at the rising edge, so
+// a clear by the firmware is not undone while the level stays (it is raised again by the next
+// rising edge).
+module nf_irq #(
+  parameter int N = 9
+) (
+  input  logic         clk_i,
+  input  logic         rst_ni,
+  input  logic [N-1:0] event_i,      // one-clock events
+  input  logic [N-1:0] edge_i,       // levels whose rising edge is an event
+  input  logic [N-1:0] level_i,      // for irq_raw
+  input  logic [15:0]  status_q_i,   // nf_regs sys_irq_status_q_o
+  input  logic [15:0]  enable_q_i,   // nf_regs sys_irq_enable_q_o
+  output logic [15:0]  status_set_o, // nf_regs sys_irq_status_set_i
+  output logic [15:0]  raw_o,        // nf_regs sys_irq_raw_i
+  output logic         irq_o
+);
+
+  logic [N-1:0] edge_q, edge_d;
+  logic         irq_q, irq_d;
+
+  assign edge_d = edge_i;
+  assign irq_d  = |(status_q_i & enable_q_i);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      edge_q <= '0;
+      irq_q  <= 1'b0;
+    end else begin
+      edge_q <= edge_d;
+      irq_q  <= irq_d;
+    end
+  end
+
+  assign status_set_o = {{(16 - N){1'b0}}, event_i | (edge_i & ~edge_q)};
+  assign raw_o        = {{(16 - N){1'b0}}, level_i};
+  assign irq_o        = irq_q;
+
+endmodule
+`default_nettype wire
