@@ -4,3 +4,4 @@
 add_subdirectory(encoder)
 add_subdirectory(motor)
 add_subdirectory(serial)
+add_subdirectory(top)

@@ -42,10 +42,32 @@ endif()
 # the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
 nf_rtl_block(top TOP nf_top SYSTEMC PACKAGES ${NF_REGMAP_PKG_SV}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
-# The board wrapper (EMIF data as inout): lint, Icarus, Yosys only.
-nf_rtl_block(board TOP nf_board PACKAGES ${NF_REGMAP_PKG_SV}
-             SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv nf_board.sv
-             CHECKS_ONLY NO_RESOURCES)
+# The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
+# -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map). Yosys 0.23 warns
+# that its tri-state support is limited at the one `assign ... 'z`: that line is filtered out, any
+# other warning or error fails the test.
+set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../common
+               -y ${CMAKE_CURRENT_SOURCE_DIR}/../serial -y ${CMAKE_CURRENT_SOURCE_DIR}/../encoder
+               -y ${CMAKE_CURRENT_SOURCE_DIR}/../motor)
+get_filename_component(regs_dir ${NF_REGS_SV} DIRECTORY)
+add_test(NAME rtl.lint.nf_board
+         COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir}
+                 ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
+add_test(NAME rtl.icarus.nf_board
+         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -s nf_board
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
+set(board_files ${NF_REGMAP_PKG_SV})
+foreach(src IN LISTS common serial encoder motor own)
+  get_filename_component(abs ${src} ABSOLUTE)
+  list(APPEND board_files ${abs})
+endforeach()
+list(APPEND board_files ${NF_REGS_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
+list(JOIN board_files " " board_files)
+add_test(NAME rtl.yosys.board
+         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv ${board_files}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
+set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60
+                     FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
+set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 300 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 if(TARGET nf_regmap_gen)
   add_dependencies(nf_rtl_top nf_regmap_gen)
   add_dependencies(nf_rtl_top_sc nf_regmap_gen)

@@ -1,7 +1,7 @@
 `default_nettype none
 // The frame FIFO of one serial port (uart.frame_data): good frames from nf_frame_asm (one word
 // per clock for frame_len clocks, no back-pressure) wait here for the DSP, which pops one word
-// {first, last, data} per read of frame_data. Frames are kept whole: at a frame's first word the
+// {last, first, data} per read of frame_data. Frames are kept whole: at a frame's first word the
 // FIFO decides whether all cfg_frame_len_i words fit (and its time has a place); if not, the whole
 // frame is dropped, frame_drop_count counts it and overflow_o is set (sticky until
 // clear_overflow_i). Nothing is lost silently: a word that finds the data FIFO full anyway (the
@@ -48,7 +48,7 @@ module nf_frame_fifo #(
   logic [CountW-1:0]     count, free;
   logic [TimeCountW-1:0] time_count;
 
-  // Data FIFO: {first, last, data}.
+  // Data FIFO: {last, first, data}, as frame_data's bits 9, 8 and 7:0.
   logic       d_valid, d_gap, d_full, d_overrun, d_pop;
   logic [9:0] d_word;
   logic [15:0] d_overrun_count;
@@ -65,13 +65,13 @@ module nf_frame_fifo #(
   assign keep_word = s_valid_i && (s_first_i ? fits : keep_q);
   assign push_time = s_valid_i && s_first_i && fits;
   assign d_pop     = rd_i && d_valid;
-  assign t_pop     = d_pop && d_word[9];
+  assign t_pop     = d_pop && d_word[8];
 
   nf_fifo #(.Width(10), .Depth(Depth), .CountWidth(16)) u_data (
     .clk_i,
     .rst_ni,
     .wr_valid_i      (keep_word),
-    .wr_data_i       ({s_first_i, s_last_i, s_data_i}),
+    .wr_data_i       ({s_last_i, s_first_i, s_data_i}),
     .rd_ready_i      (d_pop),
     .clear_overrun_i (clear_overflow_i),
     .rd_valid_o      (d_valid),

@@ -4,7 +4,8 @@
 // to the DSP's external interrupt pin, is registered: high while (irq_status & irq_enable) != 0.
 // Sources that are levels only (faults, the FIFO empty) give their event at the rising edge, so
 // a clear by the firmware is not undone while the level stays (it is raised again by the next
-// rising edge).
+// rising edge). A level already high when reset ends is no event (the edge register resets to
+// ones): the firmware reads irq_raw when it starts.
 module nf_irq #(
   parameter int N = 9
 ) (
@@ -28,7 +29,7 @@ module nf_irq #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      edge_q <= '0;
+      edge_q <= '1;
       irq_q  <= 1'b0;
     end else begin
       edge_q <= edge_d;

@@ -1,0 +1,7 @@
+# The FPGA top through its pins: the EMIF bus master of the pin contract, sensor lines, the ADC
+# model, gates and watchdog (tb_top.cpp says what is checked). About 0.4 M cycles.
+if(NOT TARGET nf_rtl_top)
+  return()
+endif()
+nf_rtl_testbench(tb_top BLOCK top SOURCES tb_top.cpp LIBS nf::refmodel nf::sim nlohmann_json::nlohmann_json TIMEOUT 120)
+target_compile_definitions(tb_top PRIVATE NF_REGMAP_JSON="${PROJECT_SOURCE_DIR}/rtl/top/regmap.json")
