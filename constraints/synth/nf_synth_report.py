@@ -23,12 +23,28 @@ import sys
 CLOCK, RESET = "clk_i", "rst_ni"
 
 
-def run(cmd, log_path):
+def run(cmd, log_path, allow_fail=False):
     with open(log_path, "w") as log:
         res = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, text=True)
-    if res.returncode != 0:
+    if res.returncode != 0 and not allow_fail:
         sys.stderr.write(f"nf_synth_report: {' '.join(cmd[:2])} failed, see {log_path}\n")
         sys.exit(1)
+    return res.returncode
+
+
+# nextpnr's message when the design needs more logic cells (or other BELs) than the part has.
+NO_FIT = re.compile(r"Unable to place cell|no BELs remaining|Design uses more|not enough", re.IGNORECASE)
+
+
+def source_name(path, root):
+    """A source's path relative to the tree; a generated file (in the build tree or elsewhere) by
+    its name only."""
+    p, r = pathlib.Path(path).resolve(), pathlib.Path(root).resolve()
+    try:
+        rel = p.relative_to(r)
+    except ValueError:
+        return f"{p.name} (generated)"
+    return f"{p.name} (generated)" if rel.parts[0].startswith("build") else str(rel)
 
 
 def yosys(script, log_path):
@@ -115,19 +131,28 @@ def block(args):
     (work / "nf_fmax_shell.v").write_text(shell_source(args.top, ports))
     yosys(f"read_verilog -sv {files} {work}/nf_fmax_shell.v; synth_ice40 -top nf_fmax_shell "
           f"-json {work}/ice40.json", work / "ice40_shell.log")
-    run(["nextpnr-ice40", "--hx8k", "--package", "ct256", "--json", str(work / "ice40.json"),
-         "--freq", "100", "--pcf-allow-unconstrained", "--seed", "1", "--timing-allow-fail",
-         "--report", str(work / "nextpnr_report.json")], work / "nextpnr.log")
-    with open(work / "nextpnr_report.json") as f:
-        rep = json.load(f)
-    fmax = min(v["achieved"] for v in rep["fmax"].values()) if rep["fmax"] else None
-    critical = critical_endpoint(rep)
+    rc = run(["nextpnr-ice40", "--hx8k", "--package", "ct256", "--json", str(work / "ice40.json"),
+              "--freq", "100", "--pcf-allow-unconstrained", "--seed", "1", "--timing-allow-fail",
+              "--report", str(work / "nextpnr_report.json")], work / "nextpnr.log", allow_fail=True)
+    fits = True
+    if rc != 0:
+        # A block larger than the HX8K gets no Fmax figure (the report says so); any other
+        # failure of nextpnr is an error.
+        log = (work / "nextpnr.log").read_text()
+        if not NO_FIT.search(log):
+            sys.stderr.write(f"nf_synth_report: nextpnr-ice40 failed, see {work / 'nextpnr.log'}\n")
+            sys.exit(1)
+        fits, fmax, critical = False, None, None
+    else:
+        with open(work / "nextpnr_report.json") as f:
+            rep = json.load(f)
+        fmax = min(v["achieved"] for v in rep["fmax"].values()) if rep["fmax"] else None
+        critical = critical_endpoint(rep)
 
     result = {
         "name": args.name,
         "top": args.top,
-        "sources": [str(pathlib.Path(s).resolve().relative_to(pathlib.Path(args.root).resolve()))
-                    for s in args.sources],
+        "sources": [source_name(s, args.root) for s in args.sources],
         "xc7": {
             "LUT": sum_cells(xc7, r"LUT[1-6]"),
             "FF": sum_cells(xc7, r"FD[RSCP]E"),
@@ -144,6 +169,7 @@ def block(args):
             "DFF": sum_cells(ice, r"SB_DFF\w*"),
             "CARRY": sum_cells(ice, r"SB_CARRY"),
             "fmax_mhz": round(fmax, 1) if fmax is not None else None,
+            "fits_hx8k": fits,
             "critical_path_to": critical,
         },
     }
@@ -187,7 +213,10 @@ def doc(args):
             "|---|---:|---:|---:|---:|---|"]
     for b in blocks:
         i = b["ice40"]
-        fmax = f"{i['fmax_mhz']:.1f}" if i["fmax_mhz"] is not None else "n/a (no clocked path)"
+        if not i.get("fits_hx8k", True):
+            fmax = "n/a: does not fit HX8K (7680 logic cells)"
+        else:
+            fmax = f"{i['fmax_mhz']:.1f}" if i["fmax_mhz"] is not None else "n/a (no clocked path)"
         end = f"`{i['critical_path_to']}`" if i.get("critical_path_to") else ""
         out.append(f"| {b['name']} | {i['LUT4']} | {i['DFF']} | {i['CARRY']} | {fmax} | {end} |")
     out += ["",
