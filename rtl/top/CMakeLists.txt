@@ -22,30 +22,18 @@ nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_ba
              nf_tx_port.sv CHECKS_ONLY NO_RESOURCES)
 nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
 
-if(NOT DEFINED NF_REGS_SV OR NOT DEFINED NF_REGMAP_PKG_SV)
-  message(STATUS "rtl/top: no register map generator (NF_REGS_SV), nf_top not registered")
-  return()
-endif()
-
-# verilate() runs Verilator when CMake configures, so the generated files must exist by then; the
-# build regenerates them when regmap.json changes (nf_regmap_gen) and Verilator runs again.
-if(NOT EXISTS ${NF_REGS_SV} OR NOT EXISTS ${NF_REGMAP_PKG_SV})
-  execute_process(COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
-                          --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
-                  RESULT_VARIABLE rc)
-  if(rc)
-    message(FATAL_ERROR "rtl/top: generating the register map failed (${rc})")
-  endif()
-endif()
+# NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since
+# verilate() runs Verilator then, and again by nf_regmap_gen when regmap.json changes).
 
 # The whole top: Verilated (nf::rtl_top for C++ testbenches, nf::rtl_top_sc with SystemC ports for
 # the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
 nf_rtl_block(top TOP nf_top SYSTEMC PACKAGES ${NF_REGMAP_PKG_SV}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
 # The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
-# -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map). Yosys 0.23 warns
-# that its tri-state support is limited at the one `assign ... 'z`: that line is filtered out, any
-# other warning or error fails the test.
+# -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map) and nf_top read
+# with -lib, as a black box: rtl.yosys.top synthesizes the top itself, and twice would double the
+# CI time. Yosys 0.23 warns that its tri-state support is limited at the one `assign ... 'z`: that
+# line is filtered out, any other warning or error fails the test.
 set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../common
                -y ${CMAKE_CURRENT_SOURCE_DIR}/../serial -y ${CMAKE_CURRENT_SOURCE_DIR}/../encoder
                -y ${CMAKE_CURRENT_SOURCE_DIR}/../motor)
@@ -56,18 +44,11 @@ add_test(NAME rtl.lint.nf_board
 add_test(NAME rtl.icarus.nf_board
          COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -s nf_board
                  -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
-set(board_files ${NF_REGMAP_PKG_SV})
-foreach(src IN LISTS common serial encoder motor own)
-  get_filename_component(abs ${src} ABSOLUTE)
-  list(APPEND board_files ${abs})
-endforeach()
-list(APPEND board_files ${NF_REGS_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
-list(JOIN board_files " " board_files)
 add_test(NAME rtl.yosys.board
-         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv ${board_files}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
+         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
 set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60
                      FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
-set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 300 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
+set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 if(TARGET nf_regmap_gen)
   add_dependencies(nf_rtl_top nf_regmap_gen)
   add_dependencies(nf_rtl_top_sc nf_regmap_gen)
