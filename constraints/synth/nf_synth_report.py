@@ -33,6 +33,7 @@ def run(cmd, log_path, allow_fail=False):
 
 
 # nextpnr's message when the design needs more logic cells (or other BELs) than the part has.
+HX8K_CELLS = 7680
 NO_FIT = re.compile(r"Unable to place cell|no BELs remaining|Design uses more|not enough", re.IGNORECASE)
 
 
@@ -124,6 +125,11 @@ def block(args):
           f"tee -q -o {work}/ice40_stat.json stat -json", work / "ice40_block.log")
     ice = cell_counts(work / "ice40_stat.json")
 
+    # HX8K: 7680 logic cells, each one LUT4 and one DFF. A block with more of either cannot be
+    # placed: no Fmax figure (the report says so), and the shell run is skipped.
+    if sum_cells(ice, r"SB_LUT4") > HX8K_CELLS or sum_cells(ice, r"SB_DFF\w*") > HX8K_CELLS:
+        return write_result(args, xc7, ice, False, None, None)
+
     yosys(f"read_verilog -sv {files}; hierarchy -top {args.top}; proc; write_json {work}/ports.json",
           work / "ports.log")
     with open(work / "ports.json") as f:
@@ -149,6 +155,10 @@ def block(args):
         fmax = min(v["achieved"] for v in rep["fmax"].values()) if rep["fmax"] else None
         critical = critical_endpoint(rep)
 
+    write_result(args, xc7, ice, fits, fmax, critical)
+
+
+def write_result(args, xc7, ice, fits, fmax, critical):
     result = {
         "name": args.name,
         "top": args.top,
@@ -236,6 +246,11 @@ def doc(args):
             "  ends. The block is placed inside a measurement shell (every input from a shift",
             "  register, every output captured into a shift register) because its ports outnumber the",
             "  package pins; the LUT4/DFF columns are for the block alone, without the shell.",
+            "- \"does not fit HX8K\": the block needs more SB_LUT4 or SB_DFF than the HX8K's 7680 logic",
+            "  cells (no iCE40 part is larger), so it has no Fmax figure of its own; its timing estimate",
+            "  is that of the blocks it is made of, each in its own row (the FPGA top: rx_port /",
+            "  serial_port, encoder, pwm, uart_tx, emif_bridge, adc_dual, frame_fifo). The xc7 columns",
+            "  say whether it fits the xc7a35t (20800 LUT, 41600 FF, 50 BRAM36, 90 DSP48E1).",
             "",
             "## Tools",
             "",
