@@ -8,6 +8,7 @@
 //   - a FOG frame on fog_rxd_i read back through uart_fog.frame_data with first / last bits and
 //     frame_time (the start bit's microsecond, within the receiver's sampling delay), one pop per
 //     read however long the strobe, and the fog interrupt (status, enable, irq_o, w1c clear);
+//     four frames with nobody reading: three kept intact, the fourth dropped whole and counted;
 //   - a byte on host_rxd_i through uart_host.rx_data and byte_time;
 //   - bytes written to tx.data come out of host_txd_o (decoded by the refmodel's UartRx);
 //   - ADC: a known sin/cos sequence (with an index mark) through the SPI model; enc.position,
@@ -23,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -123,7 +125,7 @@ class TopBench {
         fog_line_(line_config(nf::ref::kFogProfile.baud), opt.seed + 1),
         host_line_(line_config(115200), opt.seed + 2) {
     for (const char* p : {"id", "reset_values", "scratch", "time", "wait_seen", "long_strobe_one_pop", "fog_frame",
-                          "frame_time", "irq_fog", "irq_pwm_period", "host_byte", "tx_bytes", "adc_position",
+                          "frame_time", "frame_dropped_whole", "irq_fog", "irq_pwm_period", "host_byte", "tx_bytes", "adc_position",
                           "index", "pwm_positive", "pwm_negative", "wdog_wrong_kick", "wdog_expired",
                           "wdog_clear_needs_kick", "wdog_recover"}) {
       sb_.declare(p);
@@ -368,6 +370,39 @@ class TopBench {
     write(reg::kIrqEnable, 0);
   }
 
+  // Four frames in a row with nobody reading: the FIFO (64 words) holds three, the fourth is
+  // dropped whole and counted; the three read back intact, in order.
+  void frame_overflow() {
+    const auto& p = nf::ref::kFogProfile;
+    const int inst = reg::kFog;
+    std::vector<std::array<std::uint8_t, nf::ref::kFogProfile.frame_len>> frames;
+    for (int k = 0; k < 4; ++k) {
+      nf::sim::FogFrameValues fv;
+      fv.rate_radps = 1e-5 * k;
+      fv.counter = static_cast<std::uint8_t>(100 + k);
+      frames.push_back(nf::sim::encode_fog_frame(fv));
+      fog_line_.idle(2.0);
+      for (auto b : frames.back()) fog_line_.send(b);
+    }
+    while (static_cast<double>(tb_.cycle()) < fog_line_.queued_until() + 2000) step();
+    expect("frame_drop_count", read(reg::uart(inst, 0x1B)), 1);
+    expect("status.frame_overflow", (read(reg::uart(inst, reg::kStatus)) >> 11) & 1, 1);
+    expect("frame_fifo_count full", read(reg::uart(inst, reg::kFrameFifoCount)), 3 * p.frame_len);
+    for (int k = 0; k < 3; ++k) {
+      for (std::size_t i = 0; i < p.frame_len; ++i) {
+        const std::uint16_t w = read(reg::uart(inst, reg::kFrameData));
+        const std::int64_t predicted =
+            0x8000 | (i + 1 == p.frame_len ? 0x200 : 0) | (i == 0 ? 0x100 : 0) | frames[k][i];
+        sb_.check(tb_.cycle(), i, [k, i] { return "kept frame " + std::to_string(k) + " word " + std::to_string(i); },
+                  {{"frame_word", w, predicted}});
+      }
+    }
+    expect("frame_data empty after the kept frames", read(reg::uart(inst, reg::kFrameData)), 0);
+    write(reg::uart(inst, 0x08), 2);  // cmd.clear_frame_overflow
+    expect("status.frame_overflow cleared", (read(reg::uart(inst, reg::kStatus)) >> 11) & 1, 0);
+    sb_.cover("frame_dropped_whole");
+  }
+
   void pwm_period_irq() {
     write(reg::kIrqStatus, kIrqPwmPeriod);
     write(reg::kIrqEnable, kIrqPwmPeriod);
@@ -566,6 +601,7 @@ int main(int argc, char** argv) {
   b.scratch(opt.samples ? opt.samples : 256);
   b.time();
   b.fog_frame();
+  b.frame_overflow();
   b.pwm_period_irq();
   b.host_byte();
   b.tx_bytes();
