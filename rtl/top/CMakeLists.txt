@@ -29,9 +29,6 @@ nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv
 # the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
 nf_rtl_block(top TOP nf_top SYSTEMC PACKAGES ${NF_REGMAP_PKG_SV}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
-# The register decode on its own in the report (the top's Fmax on iCE40 is its blocks': the top
-# does not fit an HX8K).
-nf_rtl_resources(regs TOP nf_regs SOURCES ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
 # The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
 # -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map) and nf_top read
 # with -lib, as a black box: rtl.yosys.top synthesizes the top itself, and twice would double the
