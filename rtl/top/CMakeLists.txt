@@ -1,0 +1,55 @@
+# The FPGA top (docs/fpga-flow.md "The top"): nf_top and its own blocks, with the register decode
+# nf_regs and its package generated from rtl/top/regmap.json (cmake/NfRegmap.cmake).
+
+set(common ../common/nf_sync2.sv ../common/nf_reset_sync.sv)
+set(serial ../serial/nf_baud_gen.sv ../serial/nf_uart_rx.sv ../serial/nf_fifo.sv ../serial/nf_frame_asm.sv
+           ../serial/nf_serial_port.sv ../serial/nf_uart_tx.sv)
+set(encoder ../encoder/nf_cordic_stage.sv ../encoder/nf_cordic_vector.sv ../encoder/nf_encoder_correct.sv
+            ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
+set(motor ../motor/nf_pwm_leg.sv ../motor/nf_pwm.sv)
+set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_fifo.sv nf_rx_port.sv
+        nf_tx_port.sv nf_irq.sv)
+
+# The top's own blocks, checked on their own (lint, Icarus, Yosys); tb_top exercises them in place.
+nf_rtl_block(reset_sync TOP nf_reset_sync SOURCES ../common/nf_reset_sync.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv CHECKS_ONLY)
+nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv CHECKS_ONLY)
+nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv CHECKS_ONLY)
+nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
+             nf_tx_port.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
+
+# NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since
+# verilate() runs Verilator then, and again by nf_regmap_gen when regmap.json changes).
+
+# The whole top: Verilated (nf::rtl_top for C++ testbenches, nf::rtl_top_sc with SystemC ports for
+# the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
+nf_rtl_block(top TOP nf_top SYSTEMC PACKAGES ${NF_REGMAP_PKG_SV}
+             SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
+# The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
+# -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map) and nf_top read
+# with -lib, as a black box: rtl.yosys.top synthesizes the top itself, and twice would double the
+# CI time. Yosys 0.23 warns that its tri-state support is limited at the one `assign ... 'z`: that
+# line is filtered out, any other warning or error fails the test.
+set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../common
+               -y ${CMAKE_CURRENT_SOURCE_DIR}/../serial -y ${CMAKE_CURRENT_SOURCE_DIR}/../encoder
+               -y ${CMAKE_CURRENT_SOURCE_DIR}/../motor)
+get_filename_component(regs_dir ${NF_REGS_SV} DIRECTORY)
+add_test(NAME rtl.lint.nf_board
+         COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir}
+                 ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
+add_test(NAME rtl.icarus.nf_board
+         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -s nf_board
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
+add_test(NAME rtl.yosys.board
+         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
+set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60
+                     FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
+set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
+if(TARGET nf_regmap_gen)
+  add_dependencies(nf_rtl_top nf_regmap_gen)
+  add_dependencies(nf_rtl_top_sc nf_regmap_gen)
+endif()
