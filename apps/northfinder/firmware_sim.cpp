@@ -1,5 +1,6 @@
 #include "apps/northfinder/firmware_sim.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -7,6 +8,7 @@
 #include "apps/northfinder/gyro_spec_file.hpp"
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/protocol/host_command.hpp"
 #include "sim/firmware_run.hpp"
 #include "sim/fpga_model.hpp"
 
@@ -90,10 +92,16 @@ sim::PlantConfig plant_config(const ScenarioFile& s) {
   return c;
 }
 
-dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s) {
+dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s, Fidelity timing) {
   dsp::app::FirmwareConfig c;
-  c.dwell_s = s.flags.dwell_s;
+  c.dwell_s = dwell_s(s, timing);
   c.limits.settle_s = s.flags.settle_s;
+  if (timing == Fidelity::kRtl) {
+    c.limits.settle_s = std::min(s.flags.settle_s, 0.1);
+    c.limits.coarse_s = 0.4;
+    c.loop.limits.max_rate_radps = dsp::deg_to_rad(240.0);
+    c.loop.limits.accel_radps2 = dsp::deg_to_rad(720.0);
+  }
   c.limits.gyro_rate_hz = s.flags.rate_hz;
   c.first_position =
       s.flags.first_position == "optimal" ? dsp::FirstPositionRule::Optimal : dsp::FirstPositionRule::Paper;
@@ -102,13 +110,16 @@ dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s) {
 
 sim::HostSessionConfig host_config(const ScenarioFile& s, Fidelity fidelity) {
   sim::HostSessionConfig h;
-  const std::string dwell = fmt::format("{:g}", dwell_s(s, fidelity));
+  // The dwell goes in the command; one shorter than the protocol's minimum (rtl fidelity's short
+  // runs) is the firmware's configured default instead (firmware_config()).
+  const double d = dwell_s(s, fidelity);
+  const std::string dwell = d >= dsp::protocol::kMinDwellS ? fmt::format(",{:g}", d) : "";
   if (s.flags.mode == "2pos")
-    h.seek_command = "SEEK,2POS," + dwell;
+    h.seek_command = "SEEK,2POS" + dwell;
   else if (s.flags.mode == "4pos")
-    h.seek_command = "SEEK,4POS," + dwell;
+    h.seek_command = "SEEK,4POS" + dwell;
   else
-    h.seek_command = fmt::format("SEEK,NPOS,{},{}", positions(s), dwell);
+    h.seek_command = fmt::format("SEEK,NPOS,{}{}", positions(s), dwell);
   const bool gps_dead = [&] {
     for (const FaultInjection& fi : s.faults)
       if (fi.kind == FaultKind::kGpsNoFix) return true;
@@ -124,7 +135,7 @@ sim::HostSessionConfig host_config(const ScenarioFile& s, Fidelity fidelity) {
 double time_limit_s(const ScenarioFile& s, Fidelity fidelity) {
   // Power-on and BIT, the position wait, the coarse step, and per position a turn (at most the
   // firmware's turn timeout), the settling and the dwell; then a margin.
-  const dsp::app::FirmwareConfig fw = firmware_config(s);
+  const dsp::app::FirmwareConfig fw = firmware_config(s, fidelity);
   return 30.0 + positions(s) * (fw.limits.turn_timeout_s + fw.limits.settle_s + dwell_s(s, fidelity)) * 1.5;
 }
 
@@ -151,11 +162,11 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
                             : fmt::format("ended in {} (fault {}) but the scenario expects {}", r.state, r.fault, upper);
 }
 
-FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress) {
+FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
   sim::Plant plant(plant_config(s));
   sim::FpgaModel fpga(plant);
-  dsp::app::Firmware fw(fpga, firmware_config(s));
-  sim::HostSession host(host_config(s, Fidelity::kModel));
+  dsp::app::Firmware fw(fpga, firmware_config(s, timing));
+  sim::HostSession host(host_config(s, timing));
 
   FirmwareRun r;
   r.fidelity = Fidelity::kModel;
@@ -175,7 +186,7 @@ FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progre
     }
   };
   const sim::RunResult loop =
-      sim::run_firmware(fpga, fw, [&] { return host.finished(); }, on_host, time_limit_s(s, Fidelity::kModel));
+      sim::run_firmware(fpga, fw, [&] { return host.finished(); }, on_host, time_limit_s(s, timing));
   r.sim_s = loop.sim_s;
   r.wall_s = loop.wall_s;
   r.cycles_per_s = loop.wall_s > 0 ? loop.sim_s * 100e6 / loop.wall_s : 0.0;

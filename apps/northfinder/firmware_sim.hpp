@@ -30,7 +30,10 @@ class ScenarioMismatch : public std::runtime_error {
 
 // What the scenario asks of each part (throws InputError for what the firmware cannot run).
 sim::PlantConfig plant_config(const ScenarioFile& scenario);
-dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario);
+// At rtl fidelity (cycle-accurate time is slow) the firmware runs with short-run timing: the
+// scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns at 240 deg/s and
+// 720 deg/s^2 (docs/vp.md).
+dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
 double dwell_s(const ScenarioFile& scenario, Fidelity fidelity);
 // Instrument time after which a run that has not answered is stopped (a firmware hang is a failure).
@@ -59,7 +62,10 @@ struct FirmwareRun {
 // Progress while the run goes: each state change and once per instrument second while dwelling.
 using ProgressLine = std::function<void(const std::string& line)>;
 
-FirmwareRun run_model_fidelity(const ScenarioFile& scenario, const ProgressLine& progress = {});
+// `timing` kRtl: the FPGA model with the rtl fidelity's short-run timing and dwells, the model-side
+// twin of an rtl-fidelity run (for the comparison of the two fidelities).
+FirmwareRun run_model_fidelity(const ScenarioFile& scenario, const ProgressLine& progress = {},
+                               Fidelity timing = Fidelity::kModel);
 
 // Fills fault, error and the verdict of a run from what the host received.
 void judge(const ScenarioFile& scenario, FirmwareRun& run);
