@@ -52,16 +52,22 @@ add_library(nf::regmap ALIAS nf_regmap)
 target_include_directories(nf_regmap INTERFACE ${NF_REGMAP_GEN_DIR})
 add_dependencies(nf_regmap nf_regmap_gen)
 
+# The committed copies: docs/registers.md, and the generated RTL in rtl/top/generated/ for the FPGA
+# team's vendor flow (which reads rtl/ without running CMake; the build itself uses its own copies).
+set(NF_REGMAP_COMMITTED_PKG ${PROJECT_SOURCE_DIR}/rtl/top/generated/nf_regmap_pkg.sv)
+set(NF_REGMAP_COMMITTED_REGS ${PROJECT_SOURCE_DIR}/rtl/top/generated/nf_regs.sv)
 add_custom_target(registers_doc
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON} --doc ${NF_REGMAP_DOC}
+          --pkg ${NF_REGMAP_COMMITTED_PKG} --regs ${NF_REGMAP_COMMITTED_REGS}
   DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
-  COMMENT "Writing docs/registers.md from rtl/top/regmap.json" VERBATIM)
+  COMMENT "Writing docs/registers.md and rtl/top/generated/ from rtl/top/regmap.json" VERBATIM)
 
 if(NF_BUILD_TESTS)
   add_test(NAME regmap.docs_current
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${NF_REGMAP_SCRIPT}
                    -DJSON=${NF_REGMAP_JSON} -DDOC=${NF_REGMAP_DOC}
-                   -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regmap_docs_check.md
+                   -DPKG=${NF_REGMAP_COMMITTED_PKG} -DREGS=${NF_REGMAP_COMMITTED_REGS}
+                   -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regmap_docs_check
                    -P ${PROJECT_SOURCE_DIR}/tests/regmap/docs_current.cmake)
   set_tests_properties(regmap.docs_current PROPERTIES LABELS unit TIMEOUT 30)
 

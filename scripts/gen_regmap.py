@@ -187,8 +187,19 @@ def validate(doc):
                     if reset & ~mask:
                         raise MapError(f"{rw}: reset 0x{reset:X} sets bits outside the fields "
                                        f"(expected reset & 0x{mask:04X} == reset)")
+                # "constant": an ro register nf_regs answers itself with its reset value (no port);
+                # "read_strobe": an ro register whose (low-word) read the hardware sees (a capture).
+                constant = r.get("constant", False)
+                read_strobe = r.get("read_strobe", False)
+                if not isinstance(constant, bool) or not isinstance(read_strobe, bool):
+                    raise MapError(f"{rw}: 'constant' and 'read_strobe' take true or false")
+                if (constant or read_strobe) and acc != "ro":
+                    raise MapError(f"{rw}: 'constant' or 'read_strobe' with access '{acc}' (expected ro)")
+                if constant and (reset is None or width != 16 or read_strobe):
+                    raise MapError(f"{rw}: 'constant' needs a 16-bit register with a reset value and no read_strobe")
                 regs.append({"name": rname, "offset": off, "access": acc, "width": width,
                              "words": words, "fields": fields, "mask": mask, "reset": reset,
+                             "constant": constant, "read_strobe": read_strobe,
                              "description": r.get("description", "")})
             except MapError as e:
                 errors.append(str(e))
@@ -393,8 +404,13 @@ def gen_regs(m):
                         comb_def.append(f"    {n}_we_d = 1'b0;")
                         comb_wr.append(f"    if {we} {n}_we_d = 1'b1;")
                         assigns.append(f"  assign {n}_we_o = {n}_we_q;")
+                elif acc == "ro" and r["constant"]:
+                    read_items.append((A_ADDR, rst))
                 elif acc == "ro":
                     ports.append(("input", w, f"{n}_i", "ro"))
+                    if r["read_strobe"]:
+                        ports.append(("output", 1, f"{n}_re_o", "the (low-word) read, in the clock of the bus read"))
+                        assigns.append(f"  assign {n}_re_o = reg_re_i && reg_addr_i == {A_LO_ADDR};")
                     if w == 32:
                         flop(f"{n}_hi", 16, "16'h0")
                         decls.append(f"  logic [15:0] {n}_lo_w, {n}_hi_w;")

@@ -150,6 +150,7 @@ module nf_top #(
   logic [15:0] enc_ctrl_q, enc_cmd_pulse, enc_adc_period_q, enc_sin_offset_q, enc_cos_offset_q;
   logic [15:0] enc_sin_gain_q, enc_cos_gain_q, enc_quad_q, enc_amp_min_q, enc_amp_max_q;
   logic [31:0] enc_position, enc_index_position;
+  logic        enc_capture;  // a read of enc.position: phase and magnitude are captured with it
   logic [15:0] enc_phase, enc_magnitude, enc_status;
   logic [15:0] enc_stat_sin_min, enc_stat_sin_max, enc_stat_cos_min, enc_stat_cos_max;
   logic [15:0] enc_stat_sum_min, enc_stat_sum_max, enc_stat_diff_min, enc_stat_diff_max;
@@ -165,8 +166,6 @@ module nf_top #(
     .reg_addr_i            (reg_addr),
     .reg_wdata_i           (reg_wdata),
     .reg_rdata_o           (reg_rdata),
-    .sys_id_i              (nf_regmap_pkg::SYS_ID_RESET),
-    .sys_version_i         (nf_regmap_pkg::SYS_VERSION_RESET),
     .sys_scratch_q_o       (sys_scratch_q),
     .sys_time_i            (time_us),
     .sys_irq_status_set_i  (sys_irq_status_set),
@@ -321,6 +320,7 @@ module nf_top #(
     .enc_amp_min_q_o                 (enc_amp_min_q),
     .enc_amp_max_q_o                 (enc_amp_max_q),
     .enc_position_i                  (enc_position),
+    .enc_position_re_o               (enc_capture),
     .enc_phase_i                     (enc_phase),
     .enc_magnitude_i                 (enc_magnitude),
     .enc_index_position_i            (enc_index_position),
@@ -613,11 +613,11 @@ module nf_top #(
 
   // A read of enc.position's low word captures phase and magnitude with it (nf_regs captures the
   // position's high word in the same clock), so the three belong to one sample.
-  logic        enc_capture, amp_now_q, amp_now_d;
+  logic        amp_now_q, amp_now_d;
   logic [15:0] cap_phase_q, cap_phase_d, cap_mag_q, cap_mag_d;
   logic [7:0]  samples_q, samples_d;
 
-  assign enc_capture = reg_re && (reg_addr == nf_regmap_pkg::ENC_POSITION_LO_ADDR);
+  // enc_capture: nf_regs' enc_position_re_o (the map's read_strobe on enc.position).
   assign cap_phase_d = enc_capture ? enc_phase_now : cap_phase_q;
   assign cap_mag_d   = enc_capture ? enc_mag_now : cap_mag_q;
   assign samples_d   = enc_valid ? samples_q + 8'd1 : samples_q;
