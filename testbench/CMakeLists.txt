@@ -4,3 +4,5 @@
 add_subdirectory(encoder)
 add_subdirectory(motor)
 add_subdirectory(serial)
+# The SystemC virtual platform (RTL fidelity).
+add_subdirectory(vp)

@@ -1,0 +1,34 @@
+#include "testbench/vp/dual_adc.hpp"
+
+namespace nf::vp {
+
+DualAdc::DualAdc(sc_core::sc_module_name name, PlantPort& plant) : sc_module(name), plant_(plant) {
+  SC_METHOD(on_cs);
+  sensitive << cs_n.neg();
+  dont_initialize();
+  SC_METHOD(on_sclk_fall);
+  sensitive << sclk.neg();
+  dont_initialize();
+}
+
+void DualAdc::put() {
+  sdo_a.write(bit_ >= 0 && ((sin_ >> bit_) & 1) != 0);
+  sdo_b.write(bit_ >= 0 && ((cos_ >> bit_) & 1) != 0);
+}
+
+void DualAdc::on_cs() {
+  last_ = plant_.encoder(sc_core::sc_time_stamp().to_seconds());
+  sin_ = static_cast<std::uint16_t>(last_.sin);
+  cos_ = static_cast<std::uint16_t>(last_.cos);
+  bit_ = 15;
+  ++conversions_;
+  put();
+}
+
+void DualAdc::on_sclk_fall() {
+  if (cs_n.read()) return;
+  --bit_;  // after the 16th bit the line reads 0 (the FPGA no longer samples it)
+  put();
+}
+
+}  // namespace nf::vp

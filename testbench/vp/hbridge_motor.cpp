@@ -1,0 +1,60 @@
+#include "testbench/vp/hbridge_motor.hpp"
+
+#include <cmath>
+
+#include "testbench/vp/top_pins.hpp"
+
+namespace nf::vp {
+
+HBridgeMotor::HBridgeMotor(sc_core::sc_module_name name, PlantPort& plant, double step_s)
+    : sc_module(name), plant_(plant), step_s_(step_s) {
+  SC_METHOD(on_gates);
+  sensitive << ah << al << bh << bl;
+  dont_initialize();
+  SC_THREAD(step);
+}
+
+void HBridgeMotor::account(double until_s) {
+  const auto clocks = static_cast<std::uint32_t>(std::llround((until_s - last_s_) * kClockHz));
+  auto leg = [&](nf::ref::pwm::LegCounts& c, bool h, bool l) {
+    if (h && l) {
+      shoot_through_ += clocks;  // never allowed (nf_pwm's contract); counted, taken as off
+      c.off += clocks;
+    } else if (h) {
+      c.high += clocks;
+    } else if (l) {
+      c.low += clocks;
+    } else {
+      c.off += clocks;
+    }
+  };
+  leg(window_.a, a_h_, a_l_);
+  leg(window_.b, b_h_, b_l_);
+  window_.clocks += clocks;
+  last_s_ = until_s;
+}
+
+void HBridgeMotor::on_gates() {
+  account(sc_core::sc_time_stamp().to_seconds());
+  a_h_ = ah.read();
+  a_l_ = al.read();
+  b_h_ = bh.read();
+  b_l_ = bl.read();
+  ++gate_edges_;
+}
+
+void HBridgeMotor::step() {
+  fault_n.write(true);
+  index.write(plant_.encoder_index());
+  for (std::uint64_t k = 1;; ++k) {
+    const double at = static_cast<double>(k) * step_s_;
+    sc_core::wait(sc_core::sc_time(at - sc_core::sc_time_stamp().to_seconds(), sc_core::SC_SEC));
+    account(at);
+    if (window_.clocks > 0) plant_.drive(window_, window_.clocks / kClockHz);
+    window_ = {};
+    fault_n.write(!(forced_ || plant_.over_current()));
+    index.write(plant_.encoder_index());
+  }
+}
+
+}  // namespace nf::vp

@@ -1,0 +1,56 @@
+#include "testbench/vp/host_port.hpp"
+
+#include "dsp/protocol/nmea.hpp"
+#include "testbench/vp/uart_wave.hpp"
+
+namespace nf::vp {
+
+HostPort::HostPort(sc_core::sc_module_name name, double baud) : sc_module(name), baud_(baud) {
+  SC_THREAD(sender);
+  SC_THREAD(receiver);
+}
+
+void HostPort::send_command(const std::string& body) {
+  queue_.push_back(dsp::protocol::finish_nmea(body));
+  queued_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void HostPort::sender() {
+  rxd.write(true);
+  for (;;) {
+    while (queue_.empty()) sc_core::wait(queued_);
+    const std::string s = queue_.front();
+    queue_.pop_front();
+    send_uart_bytes(rxd, reinterpret_cast<const std::uint8_t*>(s.data()), s.size(), baud_);
+  }
+}
+
+void HostPort::receiver() {
+  const sc_core::sc_time bit(1.0 / baud_, sc_core::SC_SEC);
+  for (;;) {
+    if (txd.read()) sc_core::wait(txd.negedge_event());
+    sc_core::wait(bit / 2);
+    if (txd.read()) continue;  // a glitch, not a start bit
+    unsigned byte = 0;
+    for (int b = 0; b < 8; ++b) {
+      sc_core::wait(bit);
+      byte |= (txd.read() ? 1u : 0u) << b;
+    }
+    sc_core::wait(bit);
+    if (!txd.read()) {
+      ++framing_errors_;
+      continue;
+    }
+    const char c = static_cast<char>(byte);
+    if (c == '\n') {
+      if (!partial_.empty() && partial_.back() == '\r') partial_.pop_back();
+      lines_.push_back(partial_);
+      partial_.clear();
+      if (on_line_) on_line_(lines_.back());
+    } else {
+      partial_ += c;
+    }
+  }
+}
+
+}  // namespace nf::vp

@@ -1,0 +1,44 @@
+#pragma once
+// The host (display or PC) on the output port, 115200 8N1: it sends commands on the FPGA's
+// host_rxd_i and decodes host_txd_o bit by bit (start-bit edge, samples at the bit centres, stop
+// bit checked) into lines. Every complete line ($...*hh) goes to the callback.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+namespace nf::vp {
+
+class HostPort : public sc_core::sc_module {
+ public:
+  sc_core::sc_out<bool> rxd{"rxd"};  // to the FPGA's host_rxd_i
+  sc_core::sc_in<bool> txd{"txd"};   // from the FPGA's host_txd_o
+
+  explicit HostPort(sc_core::sc_module_name name, double baud = 115200);
+  SC_HAS_PROCESS(HostPort);
+
+  // Queues a command body ("PNSKCMD,SEEK,2POS"): sent as $body*hh\r\n as soon as the line is free.
+  void send_command(const std::string& body);
+  void on_line(std::function<void(const std::string&)> f) { on_line_ = std::move(f); }
+
+  const std::vector<std::string>& lines() const { return lines_; }
+  std::uint64_t framing_errors() const { return framing_errors_; }
+
+ private:
+  void sender();
+  void receiver();
+
+  double baud_;
+  std::deque<std::string> queue_;
+  sc_core::sc_event queued_;
+  std::string partial_;
+  std::vector<std::string> lines_;
+  std::function<void(const std::string&)> on_line_;
+  std::uint64_t framing_errors_ = 0;
+};
+
+}  // namespace nf::vp
