@@ -36,3 +36,54 @@ add_executable(vp_serial_port_sc_test serial_port_sc_test.cpp)
 target_link_libraries(vp_serial_port_sc_test PRIVATE nf_vp_serial_port_sc nf::vp nf::refmodel nf::options)
 add_test(NAME systemc.serial_port_sc COMMAND vp_serial_port_sc_test)
 set_tests_properties(systemc.serial_port_sc PROPERTIES LABELS "systemc" TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
+
+# ---- The platform on the FPGA top (rtl/top: branch `top`).
+add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp)
+target_link_libraries(nf_vp_platform PUBLIC nf::vp nf::regmap fmt::fmt PRIVATE nf::options)
+
+# The fast engine: nf_top Verilated in C++ mode for speed (-O3, X values fast, no X randomization;
+# FST tracing compiled in, opened only with --fst), sources as the top's nf_rtl_block registered them.
+get_property(_nf_top_sources GLOBAL PROPERTY NF_RTL_BLOCK_top_SOURCES)
+if(_nf_top_sources)
+  set(_dirs "")
+  foreach(_src IN LISTS _nf_top_sources)
+    get_filename_component(_dir "${_src}" DIRECTORY)
+    list(APPEND _dirs "${_dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES _dirs)
+  set(_ydirs "")
+  foreach(_dir IN LISTS _dirs)
+    list(APPEND _ydirs -y "${_dir}")
+  endforeach()
+  add_library(nf_vp_top_fast STATIC fast_top.cpp)
+  verilate(nf_vp_top_fast TRACE_FST PREFIX Vnf_top TOP_MODULE nf_top SOURCES ${_nf_top_sources}
+           VERILATOR_ARGS ${_ydirs} -Wno-fatal --x-assign fast --x-initial fast -O3
+           OPT_FAST -O3)
+  target_link_libraries(nf_vp_top_fast PUBLIC nf::vp Threads::Threads)
+  if(TARGET nf_regmap_gen)
+    add_dependencies(nf_vp_top_fast nf_regmap_gen)
+  endif()
+  get_target_property(_vinc nf_vp_top_fast INCLUDE_DIRECTORIES)
+  target_include_directories(nf_vp_top_fast SYSTEM PRIVATE ${_vinc})
+  # What a program links for run_rtl_scenario(): the platform, then the engine it calls.
+  add_library(nf_vp_rtl INTERFACE)
+  target_link_libraries(nf_vp_rtl INTERFACE nf_vp_platform nf_vp_top_fast)
+  add_library(nf::vp_rtl ALIAS nf_vp_rtl)
+
+  add_executable(vp_bus_test vp_bus_test.cpp)
+  target_link_libraries(vp_bus_test PRIVATE nf::vp_rtl nf::options)
+  add_test(NAME systemc.vp_bus COMMAND vp_bus_test)
+  set_tests_properties(systemc.vp_bus PROPERTIES LABELS "systemc" TIMEOUT 120)
+else()
+  message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
+endif()
+
+# The SystemC engine: the top helper's SystemC-mode model (nf_rtl_top_sc, PREFIX Vnf_top_sc).
+if(TARGET nf_rtl_top_sc)
+  add_library(nf_vp_top_sc STATIC sc_top.cpp)
+  target_link_libraries(nf_vp_top_sc PUBLIC nf::vp nf_rtl_top_sc PRIVATE nf::options)
+  add_executable(vp_bus_test_sc vp_bus_test.cpp)
+  target_link_libraries(vp_bus_test_sc PRIVATE nf_vp_platform nf_vp_top_sc nf::options)
+  add_test(NAME systemc.vp_bus_sc COMMAND vp_bus_test_sc)
+  set_tests_properties(systemc.vp_bus_sc PROPERTIES LABELS "systemc" TIMEOUT 300)
+endif()

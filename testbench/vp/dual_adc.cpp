@@ -3,12 +3,18 @@
 namespace nf::vp {
 
 DualAdc::DualAdc(sc_core::sc_module_name name, PlantPort& plant) : sc_module(name), plant_(plant) {
-  SC_METHOD(on_cs);
-  sensitive << cs_n.neg();
+  // One process for both edges: a signal has one writer.
+  SC_METHOD(on_edge);
+  sensitive << cs_n.neg() << sclk.neg();
   dont_initialize();
-  SC_METHOD(on_sclk_fall);
-  sensitive << sclk.neg();
-  dont_initialize();
+}
+
+void DualAdc::on_edge() {
+  if (cs_n.negedge()) {
+    on_cs();
+  } else if (sclk.negedge()) {
+    on_sclk_fall();
+  }
 }
 
 void DualAdc::put() {

@@ -24,6 +24,7 @@ class DualAdc : public sc_core::sc_module {
   sim::EncoderSample last() const { return last_; }
 
  private:
+  void on_edge();
   void on_cs();
   void on_sclk_fall();
   void put();

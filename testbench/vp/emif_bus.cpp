@@ -11,7 +11,7 @@ void VerilatedBus::cycle(std::uint16_t addr, bool write, std::uint16_t value, st
   p_.ce_n.write(false);
   (write ? p_.we_n : p_.oe_n).write(false);
   sc_core::wait(6 * kClockPeriod);
-  if (!p_.wait_o.read()) ++stats_.bus_errors;  // the FPGA must hold the strobe by now
+  // By now the FPGA has raised wait_o if the access is not done (a write may be done already).
   while (p_.wait_o.read()) sc_core::wait(p_.wait_o.negedge_event());
   if (out) {
     if (!p_.d_oe.read()) ++stats_.bus_errors;

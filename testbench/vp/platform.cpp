@@ -1,0 +1,177 @@
+#include "testbench/vp/platform.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <memory>
+
+#include <fmt/core.h>
+#include <systemc>
+
+#include "dsp/protocol/nmea.hpp"
+#include "testbench/vp/dual_adc.hpp"
+#include "testbench/vp/emif_bus.hpp"
+#include "testbench/vp/hbridge_motor.hpp"
+#include "testbench/vp/host_port.hpp"
+#include "testbench/vp/serial_sensor.hpp"
+#include "testbench/vp/top_engine.hpp"
+
+namespace nf::vp {
+namespace {
+
+using namespace sc_core;
+constexpr double kPi = 3.14159265358979323846;
+
+// Board reset: low for the first 20 clocks, then released once.
+struct ResetGen : sc_module {
+  sc_out<bool> rst_n{"rst_n"};
+  SC_HAS_PROCESS(ResetGen);
+  explicit ResetGen(sc_module_name n) : sc_module(n) { SC_THREAD(run); }
+  void run() {
+    rst_n.write(false);
+    wait(20 * kClockPeriod);
+    rst_n.write(true);
+  }
+};
+
+struct FirmwareCpu : sc_module {
+  SC_HAS_PROCESS(FirmwareCpu);
+  FirmwareCpu(sc_module_name n, VerilatedBus& bus, FirmwareMain main) : sc_module(n), bus_(bus), main_(std::move(main)) {
+    SC_THREAD(run);
+  }
+  void run() {
+    wait(1, SC_US);  // out of the FPGA's reset
+    main_(bus_);
+  }
+  VerilatedBus& bus_;
+  FirmwareMain main_;
+};
+
+struct Commander : sc_module {
+  SC_HAS_PROCESS(Commander);
+  Commander(sc_module_name n, HostPort& host, std::vector<RtlScenario::Command> cmds)
+      : sc_module(n), host_(host), cmds_(std::move(cmds)) {
+    SC_THREAD(run);
+  }
+  void run() {
+    for (const auto& c : cmds_) {
+      const double now = sc_time_stamp().to_seconds();
+      if (c.at_s > now) wait(sc_time(c.at_s - now, SC_SEC));
+      host_.send_command(c.body);
+    }
+  }
+  HostPort& host_;
+  std::vector<RtlScenario::Command> cmds_;
+};
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// $PNSKHDG,<heading deg>,<sigma deg>,<state>,<fault>: the final report once state is DONE or FAULT.
+bool take_heading_report(const std::string& line, RtlResult& r) {
+  const auto s = dsp::protocol::split_nmea(line);
+  if (!s || s->address != "PNSKHDG" || s->fields.size() < 4) return false;
+  const std::string state(s->fields[2]);
+  if (state != "DONE" && state != "FAULT") return false;
+  r.state = state;
+  r.fault_code = std::stoi(std::string(s->fields[3]));
+  if (!s->fields[0].empty() && !s->fields[1].empty()) {
+    r.heading_deg = std::stod(std::string(s->fields[0]));
+    r.sigma_deg = std::stod(std::string(s->fields[1]));
+  }
+  return true;
+}
+
+}  // namespace
+
+RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) {
+  RtlResult r;
+  SimPlant plant(sc.plant);
+  TopPins pins;
+  std::unique_ptr<TopEngine> fpga = make_top_engine(pins, sc.fst_path);
+
+  ResetGen reset("reset");
+  reset.rst_n(pins.rst_n);
+  SerialSensor fog("fog", kFogTiming.baud, kFogTiming.period_s, kFogTiming.first_s, fog_source(plant));
+  fog.txd(pins.fog_rxd);
+  SerialSensor incl("inclinometer", kInclinometerTiming.baud, kInclinometerTiming.period_s, kInclinometerTiming.first_s,
+                    inclinometer_source(plant));
+  incl.txd(pins.incl_rxd);
+  SerialSensor compass("compass", kCompassTiming.baud, kCompassTiming.period_s, kCompassTiming.first_s,
+                       compass_source(plant));
+  compass.txd(pins.compass_rxd);
+  SerialSensor gps("gps", kGpsTiming.baud, kGpsTiming.period_s, kGpsTiming.first_s, gps_source(plant));
+  gps.txd(pins.gps_rxd);
+  HostPort host("host");
+  host.rxd(pins.host_rxd);
+  host.txd(pins.host_txd);
+  DualAdc adc("adc", plant);
+  adc.cs_n(pins.adc_cs_n);
+  adc.sclk(pins.adc_sclk);
+  adc.sdo_a(pins.adc_sdo_a);
+  adc.sdo_b(pins.adc_sdo_b);
+  HBridgeMotor motor("motor", plant);
+  motor.ah(pins.pwm_ah);
+  motor.al(pins.pwm_al);
+  motor.bh(pins.pwm_bh);
+  motor.bl(pins.pwm_bl);
+  motor.fault_n(pins.motor_fault_n);
+  motor.index(pins.enc_index);
+  EmifMaster emif("emif");
+  emif.ce_n(pins.emif_ce_n);
+  emif.oe_n(pins.emif_oe_n);
+  emif.we_n(pins.emif_we_n);
+  emif.a(pins.emif_a);
+  emif.d(pins.emif_d_i);
+  emif.d_o(pins.emif_d_o);
+  emif.d_oe(pins.emif_d_oe);
+  emif.wait_o(pins.emif_wait);
+  emif.irq(pins.irq);
+  VerilatedBus bus(emif);
+  FirmwareCpu cpu("dsp", bus, firmware);
+  Commander commander("commander", host, sc.commands);
+
+  host.on_line([&](const std::string& line) {
+    if (sc.verbose) fmt::print("[{:10.6f} s] {}\n", sc_time_stamp().to_seconds(), line);
+    if (!r.finished && take_heading_report(line, r)) {
+      r.finished = true;
+      sc_stop();
+    }
+  });
+
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
+  sc_start(sc_time(sc.max_time_s, SC_SEC));
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  r.cpu_s = cpu_seconds() - c0;
+
+  r.sim_time_s = sc_time_stamp().to_seconds();
+  const EngineStats es = fpga->stats();
+  r.engine = fpga->name();
+  r.cycles = es.cycles;
+  r.sync_points = es.sync_points;
+  r.cycles_per_s = r.wall_s > 0 ? static_cast<double>(r.cycles) / r.wall_s : 0.0;
+  r.host_lines = host.lines();
+  r.truth_deg = plant.true_heading_rad() * 180.0 / kPi;
+  if (r.heading_deg) {
+    const double e = std::remainder(*r.heading_deg - r.truth_deg, 360.0);
+    r.error_arcsec = e * 3600.0;
+  }
+  const auto& bs = bus.stats();
+  r.bus_reads = bs.reads;
+  r.bus_writes = bs.writes;
+  r.bus_errors = bs.bus_errors;
+  r.irq_wakeups = bs.irq_wakeups;
+  r.waits = bs.waits;
+  r.adc_conversions = adc.conversions();
+  r.gate_edges = motor.gate_edges();
+  r.shoot_through_clocks = motor.shoot_through_clocks();
+  r.host_framing_errors = host.framing_errors();
+  r.fog_frames = fog.messages();
+  return r;
+}
+
+}  // namespace nf::vp
+
+// libsystemc's main() calls sc_main; a program with its own main() (the northfinder app) that
+// only calls run_rtl_scenario() still needs the symbol to link. vp_main.cpp's definition wins.
+int __attribute__((weak)) sc_main(int /*argc*/, char** /*argv*/) { return 1; }

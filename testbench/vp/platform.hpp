@@ -1,0 +1,63 @@
+#pragma once
+// The virtual platform assembled (docs/vp.md): the FPGA engine (the Verilated nf_top) on its pins,
+// the reset, the four sensors on their serial lines, the host on the output port, the encoder's
+// dual ADC, the H-bridge and motor with the over-current line, and the firmware as an SC_THREAD
+// on VerilatedBus running exactly
+//     for (;;) { fw.poll(); bus.wait_for_interrupt(fw.next_timeout_us()); }
+// run_rtl_scenario() builds it, sends the host's seek command, and runs until the host has the
+// final heading sentence ($PNSKHDG with state DONE or FAULT) or the time limit.
+// SystemC elaborates once per process: call run_rtl_scenario() at most once per process.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsp/hal/bus.hpp"
+#include "testbench/vp/sim_plant.hpp"
+
+namespace nf::vp {
+
+struct RtlScenario {
+  SimPlantConfig plant;
+  // Host command bodies and when to send them (seconds after power-on).
+  struct Command {
+    double at_s = 0.0;
+    std::string body;  // e.g. "PNSKCMD,SEEK,2POS"
+  };
+  std::vector<Command> commands{{0.05, "PNSKCMD,SEEK,2POS"}};
+  double dwell_s = 2.0;       // the firmware's dwell per position (short: the RTL runs ~1e7 clocks/s)
+  double max_time_s = 30.0;   // simulated-time limit
+  std::string fst_path;       // non-empty: FST waveform of the top (large: use on short runs)
+  bool verbose = false;       // print every host line with its time
+};
+
+struct RtlResult {
+  bool finished = false;  // the final heading sentence arrived
+  std::optional<double> heading_deg, sigma_deg;
+  std::string state;
+  int fault_code = -1;
+  double truth_deg = 0.0;
+  double error_arcsec = 0.0;  // heading - truth, wrapped to +-180 deg
+  std::vector<std::string> host_lines;
+  // Figures
+  double sim_time_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
+  std::uint64_t cycles = 0, sync_points = 0;
+  double cycles_per_s = 0.0;  // simulated FPGA clocks per wall-clock second
+  std::string engine;
+  std::uint64_t bus_reads = 0, bus_writes = 0, bus_errors = 0, irq_wakeups = 0, waits = 0;
+  std::uint64_t adc_conversions = 0, gate_edges = 0, shoot_through_clocks = 0, host_framing_errors = 0;
+  std::uint64_t fog_frames = 0;
+};
+
+// The firmware's main program: never returns (it runs in an SC_THREAD until the simulation stops).
+using FirmwareMain = std::function<void(dsp::hal::Bus&)>;
+
+RtlResult run_rtl_scenario(const RtlScenario& scenario, const FirmwareMain& firmware);
+
+// The project's firmware (nf::dsp::app::Firmware with its default configuration and the dwell of
+// the scenario): defined in rtl_firmware.cpp.
+RtlResult run_rtl_scenario(const RtlScenario& scenario);
+
+}  // namespace nf::vp
