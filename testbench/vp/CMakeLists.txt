@@ -38,8 +38,8 @@ add_test(NAME systemc.serial_port_sc COMMAND vp_serial_port_sc_test)
 set_tests_properties(systemc.serial_port_sc PROPERTIES LABELS "systemc" TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
 
 # ---- The platform on the FPGA top (rtl/top: branch `top`).
-add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp)
-target_link_libraries(nf_vp_platform PUBLIC nf::vp nf::regmap fmt::fmt PRIVATE nf::options)
+add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp rtl_firmware.cpp)
+target_link_libraries(nf_vp_platform PUBLIC nf::vp nf::regmap nf::dsp_app fmt::fmt PRIVATE nf::options)
 
 # The fast engine: nf_top Verilated in C++ mode for speed (-O3, X values fast, no X randomization;
 # FST tracing compiled in, opened only with --fst), sources as the top's nf_rtl_block registered them.
@@ -74,6 +74,13 @@ if(_nf_top_sources)
   target_link_libraries(vp_bus_test PRIVATE nf::vp_rtl nf::options)
   add_test(NAME systemc.vp_bus COMMAND vp_bus_test)
   set_tests_properties(systemc.vp_bus PROPERTIES LABELS "systemc" TIMEOUT 120)
+
+  # vp_run: one scenario, the verdict as exit code (docs/vp.md).
+  add_executable(vp_run vp_main.cpp)
+  target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
+  # The whole 2-position workflow on the RTL with short dwells: north within 3 sigma of the truth.
+  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 1 --heading-deg 30 --max-time-s 12)
+  set_tests_properties(systemc.vp_2pos PROPERTIES LABELS "systemc;slow" TIMEOUT 900)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
 endif()

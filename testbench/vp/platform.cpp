@@ -1,6 +1,7 @@
 #include "testbench/vp/platform.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <ctime>
 #include <memory>
@@ -38,6 +39,8 @@ struct FirmwareCpu : sc_module {
   SC_HAS_PROCESS(FirmwareCpu);
   FirmwareCpu(sc_module_name n, VerilatedBus& bus, FirmwareMain main) : sc_module(n), bus_(bus), main_(std::move(main)) {
     SC_THREAD(run);
+    // The firmware and its solver run on this coroutine's stack (SystemC's default is 64 KiB).
+    set_stack_size(std::size_t{32} << 20);
   }
   void run() {
     wait(1, SC_US);  // out of the FPGA's reset
@@ -131,7 +134,10 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   Commander commander("commander", host, sc.commands);
 
   host.on_line([&](const std::string& line) {
-    if (sc.verbose) fmt::print("[{:10.6f} s] {}\n", sc_time_stamp().to_seconds(), line);
+    if (sc.verbose) {
+      fmt::print("[{:10.6f} s] {}\n", sc_time_stamp().to_seconds(), line);
+      std::fflush(stdout);
+    }
     if (!r.finished && take_heading_report(line, r)) {
       r.finished = true;
       sc_stop();
@@ -150,6 +156,7 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   r.cycles = es.cycles;
   r.sync_points = es.sync_points;
   r.cycles_per_s = r.wall_s > 0 ? static_cast<double>(r.cycles) / r.wall_s : 0.0;
+  r.cycles_per_cpu_s = r.cpu_s > 0 ? static_cast<double>(r.cycles) / r.cpu_s : 0.0;
   r.host_lines = host.lines();
   r.truth_deg = plant.true_heading_rad() * 180.0 / kPi;
   if (r.heading_deg) {

@@ -27,7 +27,12 @@ struct RtlScenario {
     std::string body;  // e.g. "PNSKCMD,SEEK,2POS"
   };
   std::vector<Command> commands{{0.05, "PNSKCMD,SEEK,2POS"}};
-  double dwell_s = 2.0;       // the firmware's dwell per position (short: the RTL runs ~1e7 clocks/s)
+  // Firmware settings shortened for RTL speed (FirmwareConfig / Limits of dsp/app/config.hpp).
+  double dwell_s = 2.0;       // dwell per position
+  double settle_s = 0.3;      // discarded after a turn settles
+  double coarse_s = 0.5;      // compass averaging of the coarse step (>= 3 readings at 8 /s)
+  double turn_rate_dps = 0.0;    // > 0: the position loop's rate limit (default 120 deg/s)
+  double turn_accel_dps2 = 0.0;  // > 0: its acceleration limit (default 360 deg/s^2)
   double max_time_s = 30.0;   // simulated-time limit
   std::string fst_path;       // non-empty: FST waveform of the top (large: use on short runs)
   bool verbose = false;       // print every host line with its time
@@ -44,7 +49,8 @@ struct RtlResult {
   // Figures
   double sim_time_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
   std::uint64_t cycles = 0, sync_points = 0;
-  double cycles_per_s = 0.0;  // simulated FPGA clocks per wall-clock second
+  double cycles_per_s = 0.0;      // simulated FPGA clocks per wall-clock second
+  double cycles_per_cpu_s = 0.0;  // per CPU second of this process (the figure on a shared machine)
   std::string engine;
   std::uint64_t bus_reads = 0, bus_writes = 0, bus_errors = 0, irq_wakeups = 0, waits = 0;
   std::uint64_t adc_conversions = 0, gate_edges = 0, shoot_through_clocks = 0, host_framing_errors = 0;

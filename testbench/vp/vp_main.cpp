@@ -1,4 +1,4 @@
-// nf_vp: one scenario on the virtual platform (the Verilated top, the firmware, the plant), with
+// vp_run: one scenario on the virtual platform (the Verilated top, the firmware, the plant), with
 // its verdict as the exit code: 0 when the workflow ended DONE with a heading within 3 sigma of the
 // truth. Figures (simulated FPGA clocks per second, bus traffic) on stdout; --json for one object.
 #include <cmath>
@@ -28,6 +28,10 @@ int sc_main(int argc, char** argv) {
   app.add_option("--seed", sc.plant.seed);
   app.add_option("--dwell-s", dwell_s, "dwell per position");
   app.add_option("--mode", mode, "2POS or 4POS");
+  app.add_option("--settle-s", sc.settle_s, "firmware: discarded after a turn settles");
+  app.add_option("--coarse-s", sc.coarse_s, "firmware: compass averaging of the coarse step");
+  app.add_option("--turn-rate-dps", sc.turn_rate_dps, "firmware: the position loop's rate limit (0: default)");
+  app.add_option("--turn-accel-dps2", sc.turn_accel_dps2, "firmware: its acceleration limit (0: default)");
   app.add_option("--max-time-s", sc.max_time_s, "simulated-time limit");
   app.add_option("--fst", sc.fst_path, "write an FST waveform of the top (GTKWave)");
   app.add_flag("--verbose", sc.verbose, "print every host line");
@@ -48,14 +52,15 @@ int sc_main(int argc, char** argv) {
     fmt::print(
         "{{\"heading_deg\": {}, \"sigma_deg\": {}, \"truth_deg\": {}, \"error_arcsec\": {:.2f}, \"state\": \"{}\", "
         "\"fault_code\": {}, \"sim_time_s\": {:.6f}, \"wall_s\": {:.3f}, \"cpu_s\": {:.3f}, \"cycles\": {}, "
-        "\"cycles_per_s\": {:.4g}, \"sync_points\": {}, \"bus_reads\": {}, \"bus_writes\": {}, \"engine\": \"{}\"}}\n",
+        "\"cycles_per_s\": {:.4g}, \"cycles_per_cpu_s\": {:.4g}, \"sync_points\": {}, \"bus_reads\": {}, \"bus_writes\": {}, \"engine\": \"{}\"}}\n",
         r.heading_deg ? fmt::format("{:.6f}", *r.heading_deg) : "null",
         r.sigma_deg ? fmt::format("{:.6f}", *r.sigma_deg) : "null", r.truth_deg, r.error_arcsec, r.state, r.fault_code,
-        r.sim_time_s, r.wall_s, r.cpu_s, r.cycles, r.cycles_per_s, r.sync_points, r.bus_reads, r.bus_writes, r.engine);
+        r.sim_time_s, r.wall_s, r.cpu_s, r.cycles, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points, r.bus_reads, r.bus_writes, r.engine);
   } else {
     fmt::print("engine: {}\n", r.engine);
-    fmt::print("simulated {:.4f} s = {} FPGA clocks in {:.2f} s wall ({:.2f} s CPU): {:.3g} clocks/s; {} sync points\n",
-               r.sim_time_s, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_s, r.sync_points);
+    fmt::print("simulated {:.4f} s = {} FPGA clocks in {:.2f} s wall, {:.2f} s CPU: {:.3g} clocks per wall s, {:.3g} per CPU s; "
+               "{} sync points\n",
+               r.sim_time_s, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points);
     fmt::print("bus: {} reads, {} writes, {} waits ({} woken by irq), {} bus errors\n", r.bus_reads, r.bus_writes,
                r.waits, r.irq_wakeups, r.bus_errors);
     fmt::print("devices: {} FOG frames, {} ADC conversions, {} gate edges, {} shoot-through clocks, {} host framing errors\n",
