@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <systemc>
 
+#include "dsp/hal/fpga.hpp"
 #include "dsp/hal/registers.hpp"
 
 namespace nf::vp {
@@ -63,6 +64,26 @@ void bus_check_main(dsp::hal::Bus& bus, BusCheckReport& r) {
   bus.write(reg::sys::addr(reg::sys::kIrqStatus), 0xFFFF);
   const std::uint16_t after = bus.read(reg::sys::addr(reg::sys::kIrqStatus));
   check((after & reg::sys::irq_status::kPwmPeriod) == 0, fmt::format("irq_status cleared (w1c): {:#06x}", after));
+  // The FOG's frames through the frame assembler and frame FIFO, as the firmware's driver sets
+  // the port up (hal::Fpga, the FOG profile): raw words first, then the driver's pop_frame().
+  {
+    dsp::hal::Fpga fpga(bus);
+    fpga.configure_instrument_ports();
+    bus.wait_for_interrupt(3000);  // nothing enabled: 3 ms, two or three frames
+    namespace u = reg::uart;
+    const auto fog = u::Port::kFog;
+    const std::uint16_t count = bus.read(u::addr(fog, u::kFrameFifoCount));
+    const auto pc = fpga.counters(fog);
+    check(pc.good >= 2, fmt::format("FOG port: {} good frames, {} checksum, {} skipped; frame FIFO count {}, status {:#06x}",
+                                    pc.good, pc.checksum, pc.skipped, count, fpga.port_status(fog)));
+    std::string words;
+    for (int i = 0; i < 21; ++i) words += fmt::format(" {:04x}", bus.read(u::addr(fog, u::kFrameData)));
+    r.log.push_back("    frame_data words:" + words);
+    bus.wait_for_interrupt(2000);
+    const auto f = fpga.pop_frame(fog);
+    check(f && f->size == 19 && f->bytes[0] == 0xEB && f->bytes[1] == 0x90,
+          fmt::format("pop_frame: {} ({} bytes)", f ? "a frame" : "none", f ? f->size : 0));
+  }
   r.done = true;
   for (;;) bus.wait_for_interrupt(1000000);
 }
