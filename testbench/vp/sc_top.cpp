@@ -2,11 +2,15 @@
 // bound to the pins, clocked by an sc_clock.
 #include <memory>
 
-#include <systemc>
+// The model's header first: it brings SystemC in the way the SystemC-mode run-time expects
+// (systemc.h, names global), which <verilated.h> then relies on.
+#include "Vnf_top_sc.h"
+
 #include <verilated.h>
 #include <verilated_fst_sc.h>
 
-#include "Vnf_top_sc.h"
+#include <systemc>
+
 #include "testbench/vp/top_engine.hpp"
 
 namespace nf::vp {
