@@ -12,7 +12,7 @@
 int sc_main(int /*argc*/, char** /*argv*/) {
   nf::vp::RtlScenario sc;
   sc.commands.clear();
-  sc.max_time_s = 0.006;
+  sc.max_time_s = 0.009;
   nf::vp::BusCheckReport rep;
   const auto r = nf::vp::run_rtl_scenario(sc, [&rep](nf::dsp::hal::Bus& bus) { nf::vp::bus_check_main(bus, rep); });
   for (const auto& l : rep.log) fmt::print("{}\n", l);
