@@ -78,9 +78,12 @@ if(_nf_top_sources)
   # vp_run: one scenario, the verdict as exit code (docs/vp.md).
   add_executable(vp_run vp_main.cpp)
   target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
-  # The whole 2-position workflow on the RTL with short dwells: north within 3 sigma of the truth.
-  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 1 --heading-deg 30 --max-time-s 12)
-  set_tests_properties(systemc.vp_2pos PROPERTIES LABELS "systemc;slow" TIMEOUT 900)
+  # The whole 2-position workflow on the RTL (BIT, GPS position, host SEEK, coarse heading, two
+  # dwells of 1 s with a 180 deg turn between at 240 deg/s): north within 3 sigma of the truth.
+  # About 4-5 s of instrument time: several minutes of CPU at ~1e6 clocks per CPU second.
+  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 1 --heading-deg 30 --turn-rate-dps 240 --turn-accel-dps2 720
+                                        --max-time-s 12)
+  set_tests_properties(systemc.vp_2pos PROPERTIES LABELS "systemc;slow" TIMEOUT 3600)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
 endif()

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <ctime>
 #include <memory>
@@ -87,6 +88,8 @@ bool take_heading_report(const std::string& line, RtlResult& r) {
 }  // namespace
 
 RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) {
+  // No SystemC banner on stdout (a caller's --json output), unless the caller asked for it.
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
   RtlResult r;
   SimPlant plant(sc.plant);
   TopPins pins;
