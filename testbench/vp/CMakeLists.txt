@@ -79,10 +79,10 @@ if(_nf_top_sources)
   add_executable(vp_run vp_main.cpp)
   target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
   # The whole 2-position workflow on the RTL (BIT, GPS position, host SEEK, coarse heading, two
-  # dwells of 1 s with a 180 deg turn between at 240 deg/s): north within 3 sigma of the truth.
-  # About 4-5 s of instrument time: several minutes of CPU at ~1e6 clocks per CPU second.
-  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 1 --heading-deg 30 --turn-rate-dps 240 --turn-accel-dps2 720
-                                        --max-time-s 12)
+  # dwells of 0.5 s after 0.1 s of settling, a 180 deg turn at 240 deg/s between): north within 3
+  # sigma of the truth. 3.3 s of instrument time, 3.3e8 clocks: about 5.5 min of CPU (docs/vp.md).
+  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 0.5 --settle-s 0.1 --coarse-s 0.4 --heading-deg 30
+                                        --turn-rate-dps 240 --turn-accel-dps2 720 --max-time-s 8)
   set_tests_properties(systemc.vp_2pos PROPERTIES LABELS "systemc;slow" TIMEOUT 3600)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")

@@ -12,7 +12,8 @@ namespace reg = dsp::hal::reg;
 
 void bus_check_main(dsp::hal::Bus& bus, BusCheckReport& r) {
   auto check = [&](bool ok, const std::string& what) {
-    r.log.push_back(fmt::format("[{:9.6f} s] {} {}", sc_core::sc_time_stamp().to_seconds(), ok ? "ok  " : "FAIL", what));
+    r.log.push_back(
+        fmt::format("[{:9.6f} s] {} {}", sc_core::sc_time_stamp().to_seconds(), ok ? "ok  " : "FAIL", what));
     if (!ok) ++r.failures;
   };
   auto read32 = [&](std::uint16_t lo) {
@@ -74,8 +75,9 @@ void bus_check_main(dsp::hal::Bus& bus, BusCheckReport& r) {
     const auto fog = u::Port::kFog;
     const std::uint16_t count = bus.read(u::addr(fog, u::kFrameFifoCount));
     const auto pc = fpga.counters(fog);
-    check(pc.good >= 2, fmt::format("FOG port: {} good frames, {} checksum, {} skipped; frame FIFO count {}, status {:#06x}",
-                                    pc.good, pc.checksum, pc.skipped, count, fpga.port_status(fog)));
+    check(pc.good >= 2,
+          fmt::format("FOG port: {} good frames, {} checksum, {} skipped; frame FIFO count {}, status {:#06x}", pc.good,
+                      pc.checksum, pc.skipped, count, fpga.port_status(fog)));
     std::string words;
     for (int i = 0; i < 21; ++i) words += fmt::format(" {:04x}", bus.read(u::addr(fog, u::kFrameData)));
     r.log.push_back("    frame_data words:" + words);

@@ -35,7 +35,7 @@ class VerilatedBus final : public dsp::hal::Bus {
 
   struct Stats {
     std::uint64_t reads = 0, writes = 0, waits = 0, irq_wakeups = 0;
-    std::uint64_t bus_errors = 0;  // a read sampled without d_oe_o
+    std::uint64_t bus_errors = 0;   // a read sampled without d_oe_o
     std::uint64_t wait_clocks = 0;  // clocks spent in accesses
   };
   const Stats& stats() const { return stats_; }

@@ -109,7 +109,8 @@ class FastTop final : public sc_module, public TopEngine {
       inputs();
       const sc_time horizon = sc_time_to_pending_activity();
       const double h = std::ceil(horizon / kClockPeriod);
-      const std::uint64_t n_max = h >= static_cast<double>(kMaxChunk) ? kMaxChunk : std::max<std::uint64_t>(1, static_cast<std::uint64_t>(h));
+      const std::uint64_t n_max =
+          h >= static_cast<double>(kMaxChunk) ? kMaxChunk : std::max<std::uint64_t>(1, static_cast<std::uint64_t>(h));
       std::uint64_t n = 0;
       bool changed = false;
       while (n < n_max) {

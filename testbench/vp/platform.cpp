@@ -1,9 +1,9 @@
 #include "testbench/vp/platform.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <ctime>
 #include <memory>
 
@@ -38,7 +38,8 @@ struct ResetGen : sc_module {
 
 struct FirmwareCpu : sc_module {
   SC_HAS_PROCESS(FirmwareCpu);
-  FirmwareCpu(sc_module_name n, VerilatedBus& bus, FirmwareMain main) : sc_module(n), bus_(bus), main_(std::move(main)) {
+  FirmwareCpu(sc_module_name n, VerilatedBus& bus, FirmwareMain main)
+      : sc_module(n), bus_(bus), main_(std::move(main)) {
     SC_THREAD(run);
     // The firmware and its solver run on this coroutine's stack (SystemC's default is 64 KiB).
     set_stack_size(std::size_t{32} << 20);

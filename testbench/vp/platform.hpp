@@ -28,14 +28,14 @@ struct RtlScenario {
   };
   std::vector<Command> commands{{0.05, "PNSKCMD,SEEK,2POS"}};
   // Firmware settings shortened for RTL speed (FirmwareConfig / Limits of dsp/app/config.hpp).
-  double dwell_s = 2.0;       // dwell per position
-  double settle_s = 0.3;      // discarded after a turn settles
-  double coarse_s = 0.5;      // compass averaging of the coarse step (>= 3 readings at 8 /s)
+  double dwell_s = 2.0;          // dwell per position
+  double settle_s = 0.3;         // discarded after a turn settles
+  double coarse_s = 0.5;         // compass averaging of the coarse step (>= 3 readings at 8 /s)
   double turn_rate_dps = 0.0;    // > 0: the position loop's rate limit (default 120 deg/s)
   double turn_accel_dps2 = 0.0;  // > 0: its acceleration limit (default 360 deg/s^2)
-  double max_time_s = 30.0;   // simulated-time limit
-  std::string fst_path;       // non-empty: FST waveform of the top (large: use on short runs)
-  bool verbose = false;       // print every host line with its time
+  double max_time_s = 30.0;      // simulated-time limit
+  std::string fst_path;          // non-empty: FST waveform of the top (large: use on short runs)
+  bool verbose = false;          // print every host line with its time
 };
 
 struct RtlResult {

@@ -22,16 +22,18 @@ void trace_state(dsp::app::Firmware& fw) {
   if (now >= next_counters_s) {
     next_counters_s += 0.1;
     const auto& c = fw.counters();
-    fmt::print("[{:10.6f} s] counters: polls {} loop {} fog {} lost {} bad {} refused {} incl {} bad {} compass {} gps {} "
-               "host {} bad lines {}\n",
-               now, c.polls, c.loop_updates, c.fog_frames, c.fog_lost, c.fog_decode_errors, c.fog_refused, c.incl_frames,
-               c.incl_decode_errors, c.compass_lines, c.gps_lines, c.host_lines, c.bad_lines);
+    fmt::print(
+        "[{:10.6f} s] counters: polls {} loop {} fog {} lost {} bad {} refused {} incl {} bad {} compass {} gps {} "
+        "host {} bad lines {}\n",
+        now, c.polls, c.loop_updates, c.fog_frames, c.fog_lost, c.fog_decode_errors, c.fog_refused, c.incl_frames,
+        c.incl_decode_errors, c.compass_lines, c.gps_lines, c.host_lines, c.bad_lines);
     for (auto port : {dsp::hal::Port::kFog, dsp::hal::Port::kIncl}) {
       const auto pc = fw.fpga().counters(port);
-      fmt::print("    FPGA port {}: good {} checksum {} skipped {} overrun {} line_err {} rx overrun {} frame drops {} "
-                 "status {:#06x}\n",
-                 static_cast<int>(port), pc.good, pc.checksum, pc.skipped, pc.overrun, pc.line_err, pc.overrun_count,
-                 pc.frame_drop_count, fw.fpga().port_status(port));
+      fmt::print(
+          "    FPGA port {}: good {} checksum {} skipped {} overrun {} line_err {} rx overrun {} frame drops {} "
+          "status {:#06x}\n",
+          static_cast<int>(port), pc.good, pc.checksum, pc.skipped, pc.overrun, pc.line_err, pc.overrun_count,
+          pc.frame_drop_count, fw.fpga().port_status(port));
     }
     std::fflush(stdout);
   }

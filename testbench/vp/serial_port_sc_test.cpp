@@ -43,12 +43,11 @@ int sc_main(int /*argc*/, char** /*argv*/) {
   nf::vp::SimPlant plant(nf::vp::SimPlantConfig{});
   std::vector<std::uint8_t> sent;
   auto fog = nf::vp::fog_source(plant);
-  nf::vp::SerialSensor sensor("fog", nf::vp::kFogTiming.baud, nf::vp::kFogTiming.period_s, 20e-6,
-                              [&](double t) {
-                                auto b = fog(t);
-                                sent.insert(sent.end(), b.begin(), b.end());
-                                return b;
-                              });
+  nf::vp::SerialSensor sensor("fog", nf::vp::kFogTiming.baud, nf::vp::kFogTiming.period_s, 20e-6, [&](double t) {
+    auto b = fog(t);
+    sent.insert(sent.end(), b.begin(), b.end());
+    return b;
+  });
   sc_clock clk("clk", nf::vp::kClockPeriod);
   sc_signal<bool> rst_n{"rst_n", false}, rxd{"rxd", true}, lo{"lo", false}, hi{"hi", true};
   sc_signal<std::uint32_t> zero{"zero", 0}, baud{"baud", nf::ref::serial::baud_increment(921600, nf::vp::kClockHz)};
@@ -111,9 +110,11 @@ int sc_main(int /*argc*/, char** /*argv*/) {
   // The last frame may still be on the line: compare what has come out.
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < col.bytes.size() && i < sent.size(); ++i) mismatches += col.bytes[i] != sent[i];
-  std::printf("sent %zu bytes, received %zu, %zu mismatches, %u with line flags; %.3g cycles in %.2f s: %.3g cycles/s\n",
-              sent.size(), col.bytes.size(), mismatches, col.bad_flags, cycles, wall, cycles / wall);
-  const bool ok = mismatches == 0 && col.bad_flags == 0 && col.bytes.size() + 19 >= sent.size() && col.bytes.size() >= 4 * 19;
+  std::printf(
+      "sent %zu bytes, received %zu, %zu mismatches, %u with line flags; %.3g cycles in %.2f s: %.3g cycles/s\n",
+      sent.size(), col.bytes.size(), mismatches, col.bad_flags, cycles, wall, cycles / wall);
+  const bool ok =
+      mismatches == 0 && col.bad_flags == 0 && col.bytes.size() + 19 >= sent.size() && col.bytes.size() >= 4 * 19;
   std::printf("%s\n", ok ? "PASS" : "FAIL");
   return ok ? 0 : 1;
 }

@@ -3,8 +3,8 @@
 namespace nf::vp {
 
 void send_uart_bytes(sc_core::sc_out<bool>& line, const std::uint8_t* data, std::size_t n, double baud) {
-  using sc_core::sc_time;
   using sc_core::SC_SEC;
+  using sc_core::sc_time;
   const double t0 = sc_core::sc_time_stamp().to_seconds();
   const double bit = 1.0 / baud;
   std::size_t k = 0;  // bit index since t0

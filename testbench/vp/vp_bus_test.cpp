@@ -16,10 +16,12 @@ int sc_main(int /*argc*/, char** /*argv*/) {
   nf::vp::BusCheckReport rep;
   const auto r = nf::vp::run_rtl_scenario(sc, [&rep](nf::dsp::hal::Bus& bus) { nf::vp::bus_check_main(bus, rep); });
   for (const auto& l : rep.log) fmt::print("{}\n", l);
-  fmt::print("engine {}: {} clocks in {:.2f} s wall, {:.2f} s CPU: {:.3g} clocks per CPU s, {} sync points; {} reads, {} writes, {} bus errors, "
-             "{} ADC conversions, {} gate edges, {} shoot-through clocks\n",
-             r.engine, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_cpu_s, r.sync_points, r.bus_reads, r.bus_writes, r.bus_errors,
-             r.adc_conversions, r.gate_edges, r.shoot_through_clocks);
+  fmt::print(
+      "engine {}: {} clocks in {:.2f} s wall, {:.2f} s CPU: {:.3g} clocks per CPU s, {} sync points; {} reads, {} "
+      "writes, {} bus errors, "
+      "{} ADC conversions, {} gate edges, {} shoot-through clocks\n",
+      r.engine, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_cpu_s, r.sync_points, r.bus_reads, r.bus_writes, r.bus_errors,
+      r.adc_conversions, r.gate_edges, r.shoot_through_clocks);
   const bool pass = rep.done && rep.failures == 0 && r.bus_errors == 0 && r.shoot_through_clocks == 0 &&
                     r.adc_conversions > 0 && r.gate_edges > 0;
   fmt::print("{}\n", pass ? "PASS" : "FAIL");

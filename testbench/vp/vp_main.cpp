@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 #include <systemc>  // declares sc_main extern "C"
 
 #include "testbench/vp/platform.hpp"
@@ -52,19 +52,24 @@ int sc_main(int argc, char** argv) {
     fmt::print(
         "{{\"heading_deg\": {}, \"sigma_deg\": {}, \"truth_deg\": {}, \"error_arcsec\": {:.2f}, \"state\": \"{}\", "
         "\"fault_code\": {}, \"sim_time_s\": {:.6f}, \"wall_s\": {:.3f}, \"cpu_s\": {:.3f}, \"cycles\": {}, "
-        "\"cycles_per_s\": {:.4g}, \"cycles_per_cpu_s\": {:.4g}, \"sync_points\": {}, \"bus_reads\": {}, \"bus_writes\": {}, \"engine\": \"{}\"}}\n",
+        "\"cycles_per_s\": {:.4g}, \"cycles_per_cpu_s\": {:.4g}, \"sync_points\": {}, \"bus_reads\": {}, "
+        "\"bus_writes\": {}, \"engine\": \"{}\"}}\n",
         r.heading_deg ? fmt::format("{:.6f}", *r.heading_deg) : "null",
         r.sigma_deg ? fmt::format("{:.6f}", *r.sigma_deg) : "null", r.truth_deg, r.error_arcsec, r.state, r.fault_code,
-        r.sim_time_s, r.wall_s, r.cpu_s, r.cycles, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points, r.bus_reads, r.bus_writes, r.engine);
+        r.sim_time_s, r.wall_s, r.cpu_s, r.cycles, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points, r.bus_reads,
+        r.bus_writes, r.engine);
   } else {
     fmt::print("engine: {}\n", r.engine);
-    fmt::print("simulated {:.4f} s = {} FPGA clocks in {:.2f} s wall, {:.2f} s CPU: {:.3g} clocks per wall s, {:.3g} per CPU s; "
-               "{} sync points\n",
-               r.sim_time_s, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points);
+    fmt::print(
+        "simulated {:.4f} s = {} FPGA clocks in {:.2f} s wall, {:.2f} s CPU: {:.3g} clocks per wall s, {:.3g} per CPU "
+        "s; "
+        "{} sync points\n",
+        r.sim_time_s, r.cycles, r.wall_s, r.cpu_s, r.cycles_per_s, r.cycles_per_cpu_s, r.sync_points);
     fmt::print("bus: {} reads, {} writes, {} waits ({} woken by irq), {} bus errors\n", r.bus_reads, r.bus_writes,
                r.waits, r.irq_wakeups, r.bus_errors);
-    fmt::print("devices: {} FOG frames, {} ADC conversions, {} gate edges, {} shoot-through clocks, {} host framing errors\n",
-               r.fog_frames, r.adc_conversions, r.gate_edges, r.shoot_through_clocks, r.host_framing_errors);
+    fmt::print(
+        "devices: {} FOG frames, {} ADC conversions, {} gate edges, {} shoot-through clocks, {} host framing errors\n",
+        r.fog_frames, r.adc_conversions, r.gate_edges, r.shoot_through_clocks, r.host_framing_errors);
     if (r.finished) {
       fmt::print("result: state {} fault {} heading {} sigma {} truth {:.4f} deg error {:.1f} arcsec (3 sigma {})\n",
                  r.state, r.fault_code, r.heading_deg ? fmt::format("{:.4f}", *r.heading_deg) : "-",
