@@ -8,13 +8,17 @@ add_library(nf_sim STATIC
   base_motion.cpp
   encoder_signal.cpp
   flicker.cpp
+  fpga_model.cpp
   gyro_model.cpp
   gyro_presets.cpp
+  host_session.cpp
   inclinometer.cpp
   instrument.cpp
   motor_drive.cpp
   motor_plant.cpp
   noise_theory.cpp
+  plant.cpp
+  pwm_bridge.cpp
   sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp
@@ -22,4 +26,5 @@ add_library(nf_sim STATIC
 )
 add_library(nf::sim ALIAS nf_sim)
 target_include_directories(nf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::refmodel Boost::headers PRIVATE nf::options)
+target_link_libraries(nf_sim PUBLIC nf::dsp_math nf::dsp_control nf::dsp_protocol nf::refmodel nf::regmap Boost::headers
+                      PRIVATE nf::options fmt::fmt)

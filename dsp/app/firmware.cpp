@@ -16,7 +16,7 @@ namespace irq = hal::reg::sys::irq_status;
 constexpr std::uint16_t kSensorIrqs = irq::kFog | irq::kIncl | irq::kCompass | irq::kGps | irq::kHost | irq::kFault;
 constexpr double kSweepPeriodS = 0.1;     // every port drained at least this often
 constexpr double kCountersPeriodS = 1.0;  // FOG port counters read this often
-constexpr double kAttachAfterS = 0.001;   // the encoder has converted (20 kS/s) before its reference is taken
+constexpr double kAttachAfterS = 0.001;   // after start: the encoder has converted (20 kS/s) before its reference is taken
 
 bool encoder_faulted(std::uint16_t status) {
   return (status & (hal::reg::enc::status::kFaultAmplitude | hal::reg::enc::status::kFaultOverspeed)) != 0;
@@ -43,6 +43,7 @@ Firmware::Firmware(hal::Bus& bus, const FirmwareConfig& config)
   }
   last_us_ = fpga_.time_us();
   now_us_ = last_us_;
+  start_s_ = time_s();
   next_sweep_s_ = time_s() + kSweepPeriodS;
   next_counters_s_ = time_s() + kCountersPeriodS;
   workflow_.start(time_s(), bus_ok_);
@@ -56,9 +57,11 @@ void Firmware::update_time() {
 }
 
 double Firmware::frame_time_s(std::uint32_t frame_us) const {
-  // The frame is older than now: its age is the 32-bit difference.
-  const std::uint32_t age = static_cast<std::uint32_t>(last_us_ - frame_us);
-  return static_cast<double>(now_us_ - std::min<std::uint64_t>(age, now_us_)) * 1e-6;
+  // The frame's age against the time read at the start of this poll, as a signed 32-bit
+  // difference: a frame that began after that read (the FPGA runs on while the DSP drains) is a
+  // few microseconds in the future, not 71 minutes in the past.
+  const auto age = static_cast<std::int32_t>(static_cast<std::uint32_t>(last_us_ - frame_us));
+  return (static_cast<double>(now_us_) - static_cast<double>(age)) * 1e-6;
 }
 
 void Firmware::attach_loop() {
@@ -78,6 +81,9 @@ void Firmware::engage(bool on) {
     fpga_.set_duty(0);  // refreshes the PWM watchdog before it is armed
     fpga_.set_pwm_watchdog(cfg_.pwm_watchdog_periods);
   } else {
+    // One more update takes a pending release (ABORT, a fault, a restarted seek) into the loop at
+    // once, so that its state is not a stale turn when the next one is commanded.
+    if (loop_) run_loop();
     fpga_.set_pwm_enable(false);
     pwm_enable_ = false;
     fpga_.set_duty(0);
@@ -152,13 +158,15 @@ void Firmware::drain_lines(hal::Port port, LineBuffer& buffer, OnLine on_line) {
 
 void Firmware::take_counters() {
   const hal::PortCounters c = fpga_.counters(hal::Port::kFog);
-  const std::uint32_t refused = c.checksum + c.overrun + c.frame_drop_count;
-  if (last_refused_) {
-    const std::uint32_t d = refused - *last_refused_;
+  if (last_counters_) {
+    // Differences in each counter's own width (the 32-bit ones and the 16-bit FIFO drop count wrap).
+    const unsigned long d = static_cast<std::uint32_t>(c.checksum - last_counters_->checksum) +
+                            static_cast<std::uint32_t>(c.overrun - last_counters_->overrun) +
+                            static_cast<std::uint16_t>(c.frame_drop_count - last_counters_->frame_drop_count);
     counters_.fog_refused += d;
     workflow_.on_frames_refused(d);
   }
-  last_refused_ = refused;
+  last_counters_ = c;
 }
 
 void Firmware::clear_fpga_faults() {
@@ -184,7 +192,7 @@ void Firmware::poll() {
     return;
   }
 
-  if (!loop_ && now >= kAttachAfterS) attach_loop();
+  if (!loop_ && now >= start_s_ + kAttachAfterS) attach_loop();
   if ((pending & irq::kPwmPeriod) != 0 && engaged_ && loop_) run_loop();
 
   const bool sweep = now >= next_sweep_s_;
@@ -234,7 +242,7 @@ void Firmware::poll() {
 std::uint32_t Firmware::next_timeout_us() const {
   const double now = time_s();
   double d = std::min({workflow_.next_deadline_s(), next_sweep_s_, next_counters_s_, now + cfg_.limits.max_sleep_s});
-  if (!loop_) d = std::min(d, kAttachAfterS);
+  if (!loop_) d = std::min(d, start_s_ + kAttachAfterS);
   const double us = std::ceil((d - now) * 1e6);
   return static_cast<std::uint32_t>(std::clamp(us, 1.0, cfg_.limits.max_sleep_s * 1e6));
 }

@@ -35,7 +35,7 @@ double FakeFpga::true_pitch() const {
 }
 
 std::uint32_t FakeFpga::value32(std::uint16_t lo) {
-  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_);
+  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
   if (lo == 0x30A) {
     const dsp::EncoderAngle a;
     return static_cast<std::uint32_t>(static_cast<std::int64_t>(sc_.encoder_offset) +
@@ -256,8 +256,13 @@ void FakeFpga::run_event(std::uint64_t t) {
 void FakeFpga::fog_frame() {
   const double t = time_s();
   if (sc_.fog_stop_s >= 0 && t >= sc_.fog_stop_s) return;
-  const std::uint8_t counter = fog_counter_++;
   ++fog_index_;
+  if (sc_.fog_refuse_every > 0 && t >= sc_.fog_refuse_s &&
+      fog_index_ % static_cast<unsigned long>(sc_.fog_refuse_every) == 0) {
+    ++ports_[kFog].checksum_count;
+    return;
+  }
+  const std::uint8_t counter = fog_counter_++;
   if (sc_.fog_skip_every > 0 && t >= sc_.fog_skip_s && fog_index_ % static_cast<unsigned long>(sc_.fog_skip_every) == 0)
     return;  // lost on the line: the counter shows the gap
   sim::FogFrameValues v;
@@ -267,7 +272,7 @@ void FakeFpga::fog_frame() {
   v.counter = counter;
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
   const auto f = sim::encode_fog_frame(v);
-  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 206));
+  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
   raise(kIrqFog);
 }
 
@@ -277,7 +282,7 @@ void FakeFpga::incl_frame() {
   v.pitch_rad = true_pitch();
   v.roll_rad = sc_.roll_rad;
   const auto f = sim::encode_inclinometer_frame(v);
-  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ - 1042));
+  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
   raise(kIrqIncl);
 }
 

@@ -1,0 +1,131 @@
+// The real firmware (dsp/app) end to end against the plant through the FPGA model: the workflow
+// of DESIGN.md at the paper's set-up, and the fault injections ending in their named faults.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "dsp/app/firmware.hpp"
+#include "dsp/math/units.hpp"
+#include "sim/firmware_scenario.hpp"
+
+namespace nf::sim {
+namespace {
+
+using dsp::app::FaultCode;
+using dsp::app::Firmware;
+using dsp::app::FirmwareConfig;
+using dsp::app::State;
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+PlantConfig paper_plant(double heading_deg, std::uint64_t seed) {
+  PlantConfig c;
+  c.latitude_rad = 39.1 * kDeg;
+  c.longitude_rad = 116.3 * kDeg;
+  c.base.heading_rad = heading_deg * kDeg;
+  c.base.pitch_rad = 4 * kDeg;
+  c.base.roll_rad = -3 * kDeg;
+  c.gyro = *gyro_preset("f120h-m");
+  c.seed = seed;
+  return c;
+}
+
+struct Outcome {
+  State state = State::kPowerOn;
+  FaultCode fault = FaultCode::kNone;
+  double heading_rad = 0, sigma_rad = 0;
+  bool has_result = false;
+  SeekRun run;
+};
+
+Outcome seek(const PlantConfig& pc, const std::string& body, double max_s, FirmwareConfig fc = {}) {
+  Outcome o;
+  auto finished = [](const Firmware& fw) { return fw.state() == State::kDone || fw.state() == State::kFault; };
+  o.run = run_seek<Firmware>(pc, fc, body, 0.5, max_s, finished, [&](const Firmware& fw, FpgaModel&, Plant&) {
+    o.state = fw.state();
+    o.fault = fw.fault();
+    if (fw.result() != nullptr) {
+      o.has_result = true;
+      o.heading_rad = fw.result()->heading_rad;
+      o.sigma_rad = fw.result()->sigma_rad;
+    }
+  });
+  return o;
+}
+
+double error_rad(const Outcome& o) { return dsp::wrap_pi(o.heading_rad - o.run.truth_heading_rad); }
+
+void print(const char* what, const Outcome& o) {
+  if (!o.has_result) {
+    std::printf("%s: state %s fault %s, sim %.1f s wall %.3f s\n", what, dsp::app::to_string(o.state),
+                dsp::app::to_string(o.fault), o.run.run.sim_s, o.run.run.wall_s);
+    return;
+  }
+  std::printf("%s: state %s fault %s heading %.5f deg truth %.5f error %.1f\" sigma %.1f\" sim %.1f s wall %.3f s "
+              "polls %llu events %llu periods %llu\n",
+              what, dsp::app::to_string(o.state), dsp::app::to_string(o.fault), o.heading_rad / kDeg,
+              o.run.truth_heading_rad / kDeg, error_rad(o) / kDeg * 3600, o.sigma_rad / kDeg * 3600, o.run.run.sim_s,
+              o.run.run.wall_s, static_cast<unsigned long long>(o.run.run.polls),
+              static_cast<unsigned long long>(o.run.fpga.events), static_cast<unsigned long long>(o.run.fpga.pwm_periods));
+}
+
+TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
+  const Outcome o = seek(paper_plant(45, 1), "PNSKCMD,SEEK,2POS,60", 400.0);
+  print("2POS 60 s, heading 45", o);
+  ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
+  ASSERT_TRUE(o.has_result);
+  EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
+  EXPECT_NE(o.run.host_text.find("$PNSKHDG,"), std::string::npos);
+}
+
+TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
+  const Outcome o = seek(paper_plant(90, 2), "PNSKCMD,SEEK,4POS,60", 500.0);
+  print("4POS 60 s, heading 90", o);
+  ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
+  EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
+}
+
+// Each fault injection of the plant ends the seek in its named fault (20-s dwells at heading 30:
+// no 45-deg step, so the first dwell begins a few seconds after power-on (BIT, the coarse step)
+// and the jammed dial is found in the half turn after it, at 24.4 s).
+struct FaultCase {
+  const char* name;
+  FaultCode expected;
+  void (*inject)(PlantConfig&);
+};
+
+class FirmwareFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(FirmwareFault, EndsInItsNamedFault) {
+  PlantConfig pc = paper_plant(30, 3);
+  GetParam().inject(pc);
+  const Outcome o = seek(pc, "PNSKCMD,SEEK,2POS,20", 120.0);
+  print(GetParam().name, o);
+  EXPECT_EQ(o.state, State::kFault);
+  EXPECT_EQ(o.fault, GetParam().expected) << dsp::app::to_string(o.fault);
+  EXPECT_FALSE(o.has_result);
+  const std::string code = ",FAULT," + std::to_string(dsp::app::code(GetParam().expected)) + "*";
+  EXPECT_NE(o.run.host_text.find(code), std::string::npos) << o.run.host_text.substr(o.run.host_text.size() > 400 ? o.run.host_text.size() - 400 : 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Plant, FirmwareFault,
+    ::testing::Values(
+        FaultCase{"gyro_frames_stop", FaultCode::kNoGyroFrames, [](PlantConfig& c) { c.faults.gyro_frames_stop_s = 15.0; }},
+        FaultCase{"gyro_status_bad", FaultCode::kGyroStatus, [](PlantConfig& c) { c.faults.gyro_status_bad_s = 15.0; }},
+        FaultCase{"fog_frames_dropped", FaultCode::kGyroFramesLost, [](PlantConfig& c) { c.faults.fog_drop_probability = 0.05; }},
+        FaultCase{"inclinometer_silent", FaultCode::kInclinometerMissing,
+                  [](PlantConfig& c) { c.faults.inclinometer_silent_s = 15.0; }},
+        FaultCase{"encoder_open", FaultCode::kEncoderSignal, [](PlantConfig& c) { c.faults.encoder_open_s = 15.0; }},
+        FaultCase{"dial_jammed", FaultCode::kMotorStall, [](PlantConfig& c) { c.faults.dial_jammed_s = 5.0; }},
+        FaultCase{"gps_never_fixes", FaultCode::kPositionUnknown, [](PlantConfig& c) { c.faults.gps_never_fixes = true; }},
+        FaultCase{"base_bump", FaultCode::kBaseDisturbed,
+                  [](PlantConfig& c) { c.faults.bump = BaseBump{15.0, 0.0, 0.1 * kDeg, 0.0, 0.05, 0.0}; }},
+        FaultCase{"tilt_range", FaultCode::kTiltRange, [](PlantConfig& c) { c.base.pitch_rad = 20 * kDeg; }}),
+    [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
+
+}  // namespace
+}  // namespace nf::sim
