@@ -5,3 +5,5 @@ add_subdirectory(encoder)
 add_subdirectory(motor)
 add_subdirectory(serial)
 add_subdirectory(top)
+# The SystemC virtual platform (RTL fidelity).
+add_subdirectory(vp)
