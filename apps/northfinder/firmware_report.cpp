@@ -29,7 +29,10 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
   j["error_arcsec"] = r.error_rad ? nlohmann::json(rad_to_arcsec(*r.error_rad)) : nlohmann::json();
   j["instrument_s"] = r.sim_s;
   j["wall_s"] = r.wall_s;
-  if (r.fidelity == Fidelity::kRtl) j["fpga_cycles_per_s"] = r.cycles_per_s;
+  if (r.fidelity == Fidelity::kRtl) {
+    j["fpga_cycles_per_s"] = r.cycles_per_s;
+    j["fpga_cycles_per_cpu_s"] = r.cycles_per_cpu_s;
+  }
   j["answered"] = r.answered;
   j["as_expected"] = r.as_expected;
   j["verdict"] = r.verdict;
@@ -54,7 +57,9 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
   else
     t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
   if (r.result && !r.result->positions.empty()) t += positions_text(r.result->positions);
-  if (r.fidelity == Fidelity::kRtl) t += fmt::format("{:.2f} M FPGA cycles per second\n", r.cycles_per_s * 1e-6);
+  if (r.fidelity == Fidelity::kRtl)
+    t += fmt::format("{:.2f} M FPGA clocks per wall second, {:.2f} M per CPU second\n", r.cycles_per_s * 1e-6,
+                     r.cycles_per_cpu_s * 1e-6);
   t += r.verdict + "\n";
   return t;
 }

@@ -52,6 +52,7 @@ struct FirmwareRun {
   double sim_s = 0.0;                // instrument time at the end
   double wall_s = 0.0;
   double cycles_per_s = 0.0;         // simulated FPGA clocks per wall second (rtl fidelity)
+  double cycles_per_cpu_s = 0.0;     // per CPU second of the process (the figure on a shared machine)
   std::vector<std::string> sentences;           // everything the host received
   std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
   // The scenario's "expect": met or not, and a sentence saying what happened against it.

@@ -75,17 +75,26 @@ if(_nf_top_sources)
   add_test(NAME systemc.vp_bus COMMAND vp_bus_test)
   set_tests_properties(systemc.vp_bus PROPERTIES LABELS "systemc" TIMEOUT 120)
 
+  # northfinder simulate --fidelity rtl (apps/northfinder/rtl_fidelity.cpp).
+  target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity.cpp)
+  target_link_libraries(nf_northfinder_core PRIVATE nf::vp_rtl)
+
   # vp_run: one scenario, the verdict as exit code (docs/vp.md).
   add_executable(vp_run vp_main.cpp)
   target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
-  # The whole 2-position workflow on the RTL (BIT, GPS position, host SEEK, coarse heading, two
-  # dwells of 0.5 s after 0.1 s of settling, a 180 deg turn at 240 deg/s between): north within 3
-  # sigma of the truth. 3.3 s of instrument time, 3.3e8 clocks: about 5.5 min of CPU (docs/vp.md).
-  add_test(NAME systemc.vp_2pos COMMAND vp_run --dwell-s 0.5 --settle-s 0.1 --coarse-s 0.4 --heading-deg 30
-                                        --turn-rate-dps 240 --turn-accel-dps2 720 --max-time-s 8)
-  set_tests_properties(systemc.vp_2pos PROPERTIES LABELS "systemc;slow" TIMEOUT 3600)
+  # The whole 2-position workflow on the RTL through the app, one shipped scenario at rtl fidelity
+  # (BIT, GPS position, host SEEK, coarse heading, two dwells of 0.5 s after 0.1 s of settling, a
+  # 180 deg turn at 240 deg/s between): the exit status says north was found as the scenario
+  # expects, the heading with its sigma. About 3 s of instrument time, 3e8 clocks: about 5 min of
+  # CPU (docs/vp.md). vp_run runs the same platform from its own flags.
+  add_test(NAME systemc.scenario.rtl.paper_table2_heading45_1min
+           COMMAND northfinder simulate --fidelity rtl --quiet --json
+                   --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/paper_table2_heading45_1min.json)
+  set_tests_properties(systemc.scenario.rtl.paper_table2_heading45_1min PROPERTIES LABELS "systemc;slow;scenario"
+                       TIMEOUT 3600)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
+  target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity_off.cpp)
 endif()
 
 # The SystemC engine: the top helper's SystemC-mode model (nf_rtl_top_sc, PREFIX Vnf_top_sc).
