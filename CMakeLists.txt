@@ -17,6 +17,10 @@ option(NF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(NF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(NF_FUZZ "Build the libFuzzer targets (clang; the fuzz preset, scripts/fuzz)" OFF)
 option(NF_BUILD_RTL "Verilate the RTL blocks, register their lint/Icarus/Yosys checks and testbenches" ON)
+# The virtual platform runs the Verilated top in C++ mode inside SystemC (its "fast" engine); the top
+# Verilated with SystemC ports (its "sc" engine, vp_bus_test_sc) is a second, slower proof that costs
+# another full compile of the top: off by default, so CI stays well under 20 minutes.
+option(NF_VP_SC_ENGINE "Also Verilate the FPGA top with SystemC ports (nf::rtl_top_sc) and test the VP's sc engine" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(NfCompilerOptions)

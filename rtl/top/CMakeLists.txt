@@ -27,7 +27,10 @@ nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv
 
 # The whole top: Verilated (nf::rtl_top for C++ testbenches, nf::rtl_top_sc with SystemC ports for
 # the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
-nf_rtl_block(top TOP nf_top SYSTEMC PACKAGES ${NF_REGMAP_PKG_SV}
+if(NF_VP_SC_ENGINE)
+  set(nf_top_systemc SYSTEMC)
+endif()
+nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
 # The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
 # -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map) and nf_top read
