@@ -54,5 +54,7 @@ set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rt
 set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 if(TARGET nf_regmap_gen)
   add_dependencies(nf_rtl_top nf_regmap_gen)
-  add_dependencies(nf_rtl_top_sc nf_regmap_gen)
+  if(TARGET nf_rtl_top_sc)
+    add_dependencies(nf_rtl_top_sc nf_regmap_gen)
+  endif()
 endif()

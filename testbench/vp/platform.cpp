@@ -91,6 +91,8 @@ bool take_heading_report(const std::string& line, RtlResult& r) {
 RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) {
   // No SystemC banner on stdout (a caller's --json output), unless the caller asked for it.
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  // Nor the kernel's "Simulation stopped by user" info when the run ends (sc_stop).
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   RtlResult r;
   SimPlant plant(sc.plant);
   TopPins pins;
