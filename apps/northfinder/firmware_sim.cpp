@@ -16,6 +16,7 @@ namespace nf::app {
 namespace {
 
 constexpr int kLastFaultCode = 15;  // dsp/app/faults.hpp
+constexpr double kVerdictSigmas = 3.0;
 
 std::string fault_name(int code) {
   if (code < 0 || code > kLastFaultCode) return "unknown";
@@ -160,6 +161,15 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
   r.as_expected = r.state == upper && (upper != "DONE" || (r.heading_rad && r.sigma_rad));
   r.verdict = r.as_expected ? "ended in " + r.state + " as the scenario expects"
                             : fmt::format("ended in {} (fault {}) but the scenario expects {}", r.state, r.fault, upper);
+  // A heading must also be right within its own uncertainty: 3 sigma (a correct run misses this
+  // in 0.27 % of seeds; the shipped scenarios' seeds are fixed).
+  if (r.as_expected && r.error_rad && r.sigma_rad && std::abs(*r.error_rad) > kVerdictSigmas * *r.sigma_rad) {
+    r.as_expected = false;
+    r.verdict = fmt::format("ended in DONE but {:.1f} sigma from the truth (more than {:g})",
+                            std::abs(*r.error_rad) / *r.sigma_rad, kVerdictSigmas);
+  } else if (r.as_expected && r.error_rad && r.sigma_rad) {
+    r.verdict += fmt::format(", {:.2f} sigma from the truth", std::abs(*r.error_rad) / *r.sigma_rad);
+  }
 }
 
 FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
