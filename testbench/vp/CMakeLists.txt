@@ -90,8 +90,9 @@ if(_nf_top_sources)
   add_test(NAME systemc.scenario.rtl.paper_table2_heading45_1min
            COMMAND northfinder simulate --fidelity rtl --quiet --json
                    --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/paper_table2_heading45_1min.json)
+  # COST: CTest starts it first, so its ~6 minutes overlap the rest of the suite instead of trailing it.
   set_tests_properties(systemc.scenario.rtl.paper_table2_heading45_1min PROPERTIES LABELS "systemc;slow;scenario"
-                       TIMEOUT 3600)
+                       TIMEOUT 3600 COST 10000)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
   target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity_off.cpp)
