@@ -324,6 +324,9 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
     b.cycle(line.next());
     if ((line.clock() & 1023) == 0) top_up();
   }
+  // A random glitch in the tail may have started a character: let it end on a quiet line, or it
+  // would end under the next segment's configuration and count there.
+  while (b.model().rx().state() != nf::ref::serial::UartRx::State::Idle) b.cycle(true);
   for (int i = 0; i < 200; ++i) b.cycle(true);  // the last frame leaves the assembler
   b.count_bytes(sent_bytes.size());
 

@@ -113,6 +113,9 @@ class RxBench {
   void run(UartLine& line, double tail_bits = 3.0) {
     const double end = line.queued_until() + tail_bits * line.bit_clocks();
     while (static_cast<double>(line.clock()) < end) cycle(line.next());
+    // A random glitch in the tail may have started a character: let it end on a quiet line, or it
+    // would end under the next segment's configuration and count there.
+    while (model_.state() != UartRx::State::Idle) cycle(true);
     settle(line);
   }
 
