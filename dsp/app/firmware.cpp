@@ -222,6 +222,7 @@ void Firmware::poll() {
       const auto c = protocol::parse_host_command(line);
       if (!c) {
         ++counters_.bad_lines;
+        workflow_.refuse_command(c.error());  // the host is told, not left waiting
         return;
       }
       if (c->kind == protocol::HostCommandKind::Seek) clear_fpga_faults();  // recovery starts clean

@@ -526,6 +526,10 @@ void Workflow::report_heading() {
   out_.push_back(protocol::format_hehdt(r.heading_rad));
 }
 
+void Workflow::refuse_command(const Error& why) {
+  out_.push_back(protocol::format_command_refusal(why.field, why.message));
+}
+
 std::vector<std::string> Workflow::take_output() {
   std::vector<std::string> v;
   v.swap(out_);

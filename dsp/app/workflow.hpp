@@ -22,7 +22,8 @@
 // sensor frames.
 //
 // Output (take_output()): $PNSKPRG at each state change and every report_period_s; $PNSKHDG +
-// $HEHDT at DONE (heading and 1-sigma), FAULT (no heading, the code), ABORT and STATUS.
+// $HEHDT at DONE (heading and 1-sigma), FAULT (no heading, the code), ABORT and STATUS; $PNSKNAK
+// for a refused host command.
 
 #include <array>
 #include <cstdint>
@@ -33,6 +34,7 @@
 #include "dsp/app/config.hpp"
 #include "dsp/app/faults.hpp"
 #include "dsp/app/state.hpp"
+#include "dsp/common/expected.hpp"
 #include "dsp/control/position_loop.hpp"
 #include "dsp/northfinding/general_solver.hpp"
 #include "dsp/northfinding/measurement.hpp"
@@ -81,6 +83,8 @@ class Workflow {
   void on_compass(double t_s, double heading_rad);
   void on_position(double t_s, double latitude_rad, double longitude_rad);
   void on_command(double t_s, const protocol::HostCommand& c);
+  // A host line the command parser refused: $PNSKNAK with its field and reason, nothing else.
+  void refuse_command(const Error& why);
   // FOG frames the FPGA refused (checksum) or dropped (full FIFO) since the last call.
   void on_frames_refused(unsigned long n) { refused_ += n; }
   // A fault found by the firmware itself (FPGA watchdog expired, ...).

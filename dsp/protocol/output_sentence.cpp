@@ -25,6 +25,21 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+// A field's text: no delimiter, checksum or reserved character of NMEA 0183 inside it.
+std::string field_text(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    if (c == ',')
+      out += ';';
+    else if (c < 0x20 || c > 0x7E || c == '*' || c == '$' || c == '!' || c == '\\' || c == '^' || c == '~')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string format_hehdt(std::optional<double> heading_rad) {
@@ -45,6 +60,14 @@ std::string format_heading_report(const HeadingReport& r) {
 std::string format_progress(const ProgressReport& r) {
   return finish_nmea("PNSKPRG," + std::string(r.state) + "," + std::to_string(r.position) + "," +
                      std::to_string(r.positions) + "," + fixed(std::max(0.0, r.seconds_left), 0));
+}
+
+std::string format_command_refusal(std::string_view field, std::string_view reason) {
+  // $ + body + *hh + CR LF within 82 characters.
+  constexpr std::size_t kMaxBody = 82 - 6;
+  std::string body = "PNSKNAK," + field_text(field.substr(0, 24)) + ",";
+  body += field_text(reason.substr(0, kMaxBody > body.size() ? kMaxBody - body.size() : 0));
+  return finish_nmea(body);
 }
 
 }  // namespace nf::dsp::protocol

@@ -7,6 +7,8 @@
 //                                        the workflow state and a fault code (0 none)
 //   $PNSKPRG,<state>,<position>,<positions>,<seconds left>*hh
 //                                        progress while seeking, once per second
+//   $PNSKNAK,<field>,<reason>*hh         a host command refused: the field the parser named
+//                                        ("SEEK.dwell_s", "checksum") and what was expected
 
 #include <optional>
 #include <string>
@@ -32,5 +34,10 @@ struct ProgressReport {
   double seconds_left = 0.0;
 };
 std::string format_progress(const ProgressReport& report);
+
+// The refusal's text made fit for a sentence field: commas become ';', NMEA's reserved characters
+// and anything not printable ASCII become ' ', and the reason is cut so that the sentence stays
+// within 82 characters.
+std::string format_command_refusal(std::string_view field, std::string_view reason);
 
 }  // namespace nf::dsp::protocol

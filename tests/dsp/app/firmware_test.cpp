@@ -499,5 +499,23 @@ TEST(Firmware, StatusReportsTheStateNow) {
   EXPECT_EQ(hdg[0][3], "0");
 }
 
+TEST(Firmware, RefusedCommandsAreAnsweredAndChangeNothing) {
+  Rig r;
+  ASSERT_TRUE(r.run_until_state(State::kReady, 5.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,SEEK,2POS,0.2"));  // dwell below 1 s
+  r.fake.host_line_at(r.fake.time_s() + 0.2, "$PNSKCMD,SEEK,2POS*00\r\n");   // bad checksum
+  r.fake.host_line_at(r.fake.time_s() + 0.3, cmd("PNSKCMD,FLY"));
+  const double until = r.fake.time_s() + 1.0;
+  r.run([] { return false; }, until);
+  r.drain_tx();
+  const auto nak = r.sent("PNSKNAK");
+  ASSERT_EQ(nak.size(), 3u);
+  EXPECT_EQ(nak[0][0], "SEEK.dwell_s");
+  EXPECT_FALSE(nak[0][1].empty());
+  EXPECT_EQ(nak[2][0], "command");
+  EXPECT_EQ(r.fw.state(), State::kReady);  // none of them started a seek
+  EXPECT_EQ(r.fw.counters().bad_lines, 3u);
+}
+
 }  // namespace
 }  // namespace nf::dsp::app

@@ -182,6 +182,23 @@ TEST(OutputSentence, Progress) {
   EXPECT_EQ(format_progress({"TURN", 2, 4, -1.0}), finish_nmea("PNSKPRG,TURN,2,4,0"));
 }
 
+TEST(OutputSentence, CommandRefusalNamesTheFieldAndStaysASentence) {
+  EXPECT_EQ(format_command_refusal("SEEK.dwell_s", "expected 1 to 3600 s"),
+            finish_nmea("PNSKNAK,SEEK.dwell_s,expected 1 to 3600 s"));
+  // Delimiters and reserved characters in the text cannot break the sentence.
+  const std::string odd = format_command_refusal("a,b", "x*y$z,w\r\n");
+  const Expected<NmeaSentence> s = split_nmea(odd);
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->address, "PNSKNAK");
+  ASSERT_EQ(s->fields.size(), 2u);
+  EXPECT_EQ(s->fields[0], "a;b");
+  EXPECT_EQ(s->fields[1], "x y z;w  ");
+  // A long reason is cut to fit 82 characters.
+  const std::string long_one = format_command_refusal("SEEK.mode", std::string(200, 'r'));
+  EXPECT_EQ(long_one.size(), kNmeaMaxLength);
+  EXPECT_TRUE(split_nmea(long_one));
+}
+
 TEST(HostCommand, ParsesEachCommand) {
   Expected<HostCommand> c = parse_host_command(finish_nmea("PNSKCMD,SEEK,2POS"));
   ASSERT_TRUE(c) << c.error().message;
