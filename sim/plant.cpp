@@ -329,6 +329,21 @@ void Plant::rest_until(double t_s) {
   m.record(m.motor_time);
 }
 
+void Plant::drive(const BridgeWindow& window, double until_s) {
+  Impl& m = *impl_;
+  if (until_s <= m.motor_time) return;
+  m.apply_jam();
+  if (m.history.back().t < m.motor_time) m.history.push_back({m.motor_time, m.motor.dial_rad()});
+  const bool gates_off = window.a.high == 0 && window.a.low == 0 && window.b.high == 0 && window.b.low == 0;
+  if (window.clocks > 0 && !(gates_off && motor_at_rest())) {
+    // Substeps of at most 5 us, as sim/motor_drive integrates a 50-us PWM period in ten.
+    const double seconds = until_s - m.motor_time;
+    m.motor.advance(window, seconds, std::max(1, static_cast<int>(std::ceil(seconds / 5e-6))));
+  }
+  m.motor_time = until_s;
+  m.record(m.motor_time);
+}
+
 bool Plant::motor_at_rest() const { return impl_->motor.at_rest() && impl_->motor.current_a() == 0.0; }
 bool Plant::over_current() const { return impl_->motor.over_current(); }
 
@@ -357,6 +372,8 @@ EncoderSample Plant::encoder_sample(double t_s) {
   }
   return s;
 }
+
+bool Plant::encoder_index(double t_s) const { return impl_->encoder.index_at(impl_->dial_at(t_s)); }
 
 double Plant::next_start_s(SensorPort port) const {
   const Impl& m = *impl_;

@@ -120,6 +120,10 @@ class Plant {
                           std::uint32_t off_from, bool fault_latched, const BridgeTiming& timing);
   // The gates off until t_s (>= motor_time_s()): the dial rests, or coasts to rest if it moves.
   void rest_until(double t_s);
+  // The gates as a platform watched them clock by clock over [motor_time_s(), until_s) (the
+  // virtual platform's H-bridge, testbench/vp): the motor integrated under the window's average
+  // bridge voltage. A window of no whole clock only moves the time.
+  void drive(const BridgeWindow& window, double until_s);
   // No current, no motion: nothing changes until the gates switch again.
   bool motor_at_rest() const;
   bool over_current() const;  // the comparator's line is low
@@ -138,6 +142,8 @@ class Plant {
 
   // ---- Encoder: one ADC conversion at t_s <= motor_time_s() (noise, quantization, the open wire).
   EncoderSample encoder_sample(double t_s);
+  // The index mark at t_s <= motor_time_s().
+  bool encoder_index(double t_s) const;
 
   // ---- Sensors
   double next_start_s(SensorPort port) const;

@@ -27,6 +27,7 @@ struct SimulateFlags {
   std::string scenario_file;
   std::string fidelity = "model";
   bool no_firmware = false;
+  bool rtl_timing = false;
   bool quiet = false;
   std::string trace_path;
   bool json = false;
@@ -60,12 +61,13 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
   };
   FirmwareRun r;
   if (f.fidelity == "rtl") {
+    if (f.rtl_timing) throw InputError("", 0, "--rtl-timing", "is model fidelity's preview (rtl fidelity has that timing)");
     RtlOptions o;
     o.trace_path = f.trace_path;
     r = run_rtl_fidelity(s, o, progress);
   } else {
     if (!f.trace_path.empty()) throw InputError("", 0, "--trace", "a waveform needs --fidelity rtl");
-    r = run_model_fidelity(s, progress);
+    r = run_model_fidelity(s, progress, f.rtl_timing ? Fidelity::kRtl : Fidelity::kModel);
   }
   if (!f.summary_path.empty()) {
     if (!r.result) throw InputError("", 0, "--summary", "the run gave no positions to summarise");
@@ -83,8 +85,9 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
 }
 
 void run(const SimulateFlags& f) {
-  if (f.fidelity == "rtl" || !f.scenario_file.empty())
-    throw InputError("", 0, f.fidelity == "rtl" ? "--fidelity" : "--scenario", "needs the firmware (drop --no-firmware)");
+  if (f.fidelity == "rtl" || !f.scenario_file.empty() || f.rtl_timing)
+    throw InputError("", 0, f.fidelity == "rtl" ? "--fidelity" : f.rtl_timing ? "--rtl-timing" : "--scenario",
+                     "needs the firmware (drop --no-firmware)");
   const Scenario s = build_scenario(f.scenario);
   const RunResult r = simulate_run(s, RunOptions{!f.log_path.empty(), true});
   if (!f.log_path.empty()) {
@@ -120,6 +123,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--no-firmware", flags->no_firmware,
                 "the app's own workflow on the simulated instrument instead of the firmware (kinematic turns; "
                 "what montecarlo runs; gives --log)");
+  cmd->add_flag("--rtl-timing", flags->rtl_timing,
+                "model fidelity with the rtl fidelity's short-run timing: an rtl run's twin, in a fraction of a "
+                "second (its timeline, where to put a fault's rtl_at_s)");
   cmd->add_option("--trace", flags->trace_path, "rtl fidelity: write an FST waveform of the FPGA top (GTKWave)");
   cmd->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", flags->json, "print one JSON object");

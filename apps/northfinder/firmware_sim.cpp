@@ -35,7 +35,7 @@ double dwell_s(const ScenarioFile& s, Fidelity fidelity) {
   return fidelity == Fidelity::kRtl && s.rtl_dwell_s ? *s.rtl_dwell_s : s.flags.dwell_s;
 }
 
-sim::PlantConfig plant_config(const ScenarioFile& s) {
+sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
   const ScenarioFlags& f = s.flags;
   if (f.axes != "y")
     throw InputError(s.name, 0, "sensors.axes", "the firmware runs the single-FOG design: expected \"y\"");
@@ -61,7 +61,9 @@ sim::PlantConfig plant_config(const ScenarioFile& s) {
   c.fog_rate_hz = f.rate_hz;
   c.seed = f.seed;
   c.faults.gps_never_fixes = !s.position_from_gps;  // no GPS fitted: the host gives the position
-  for (const FaultInjection& fi : s.faults) {
+  if (timing == Fidelity::kRtl) c.gps_first_fix_s = 0.0;
+  for (FaultInjection fi : s.faults) {
+    if (timing == Fidelity::kRtl && fi.rtl_at_s) fi.at_s = *fi.rtl_at_s;
     switch (fi.kind) {
       case FaultKind::kGyroFramesStop: c.faults.gyro_frames_stop_s = fi.at_s; break;
       case FaultKind::kGyroStatusBad: c.faults.gyro_status_bad_s = fi.at_s; break;
@@ -173,7 +175,7 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
 }
 
 FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
-  sim::Plant plant(plant_config(s));
+  sim::Plant plant(plant_config(s, timing));
   sim::FpgaModel fpga(plant);
   dsp::app::Firmware fw(fpga, firmware_config(s, timing));
   sim::HostSession host(host_config(s, timing));

@@ -29,10 +29,10 @@ class ScenarioMismatch : public std::runtime_error {
 };
 
 // What the scenario asks of each part (throws InputError for what the firmware cannot run).
-sim::PlantConfig plant_config(const ScenarioFile& scenario);
-// At rtl fidelity (cycle-accurate time is slow) the firmware runs with short-run timing: the
-// scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns at 240 deg/s and
-// 720 deg/s^2 (docs/vp.md).
+// At rtl fidelity (cycle-accurate time is slow) the run has short-run timing (docs/vp.md): the
+// firmware the scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns at
+// 240 deg/s and 720 deg/s^2; the plant the faults' rtl_at_s and a GPS fix from its first sentences.
+sim::PlantConfig plant_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
 double dwell_s(const ScenarioFile& scenario, Fidelity fidelity);

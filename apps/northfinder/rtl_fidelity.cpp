@@ -3,56 +3,27 @@
 
 #include "apps/northfinder/rtl_fidelity.hpp"
 
-#include "apps/northfinder/input_error.hpp"
+#include <fmt/format.h>
+
 #include "dsp/math/units.hpp"
-#include "sim/gyro_model.hpp"
 #include "testbench/vp/platform.hpp"
 
 namespace nf::app {
-namespace {
-
-// The platform's plant (testbench/vp/sim_plant) is a still base with the default sensors and no
-// fault model yet: refuse what it would otherwise silently drop.
-void refuse_what_the_platform_lacks(const ScenarioFile& s) {
-  const ScenarioFlags d;
-  auto refuse = [&](const char* field, const char* why) {
-    throw InputError(s.name, 0, field, std::string(why) + " at rtl fidelity (the virtual platform's plant has none yet; "
-                                                          "run it at model fidelity)");
-  };
-  if (!s.faults.empty()) refuse("faults", "fault injection");
-  if (!s.position_from_gps) refuse("site.position_from", "a position from the host");
-  if (s.flags.sway_deg != d.sway_deg) refuse("base.sway_deg", "base sway");
-  if (!sim::gyro_preset(s.flags.gyro)) refuse("sensors.gyro", "a gyro file");
-  if (s.flags.white_noise) refuse("sensors.white_noise", "a white-noise gyro");
-  if (s.flags.inclinometer_noise_deg != d.inclinometer_noise_deg || s.flags.inclinometer_bias_deg != d.inclinometer_bias_deg)
-    refuse("sensors.inclinometer_noise_deg", "another inclinometer");
-  if (s.flags.compass_noise_deg != d.compass_noise_deg) refuse("sensors.compass_noise_deg", "another compass");
-  if (s.flags.rate_hz != d.rate_hz) refuse("sensors.rate_hz", "another FOG rate");
-}
-
-}  // namespace
 
 FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const ProgressLine& progress) {
-  (void)plant_config(s);  // the firmware's own refusals (axes, latitude estimation), as at model fidelity
-  refuse_what_the_platform_lacks(s);
-  const dsp::app::FirmwareConfig fw = firmware_config(s, Fidelity::kRtl);
+  // The model fidelity's plant, host and firmware settings with the rtl fidelity's short-run timing.
   vp::RtlScenario sc;
-  sc.plant.latitude_rad = dsp::deg_to_rad(s.flags.latitude_deg);
-  sc.plant.longitude_rad = dsp::deg_to_rad(s.longitude_deg);
-  sc.plant.heading_rad = dsp::wrap_two_pi(dsp::deg_to_rad(s.flags.heading_deg));
-  sc.plant.pitch_rad = dsp::deg_to_rad(s.flags.pitch_deg);
-  sc.plant.roll_rad = dsp::deg_to_rad(s.flags.roll_deg);
-  sc.plant.gyro = s.flags.gyro;
-  sc.plant.seed = s.flags.seed;
-  sc.commands = {{0.05, "PNSKCMD," + host_config(s, Fidelity::kRtl).seek_command}};
-  sc.dwell_s = fw.dwell_s;
-  sc.settle_s = fw.limits.settle_s;
-  sc.coarse_s = fw.limits.coarse_s;
-  sc.turn_rate_dps = dsp::rad_to_deg(fw.loop.limits.max_rate_radps);
-  sc.turn_accel_dps2 = dsp::rad_to_deg(fw.loop.limits.accel_radps2);
+  sc.plant = plant_config(s, Fidelity::kRtl);
+  sc.host = host_config(s, Fidelity::kRtl);
+  sc.firmware = firmware_config(s, Fidelity::kRtl);
   sc.max_time_s = time_limit_s(s, Fidelity::kRtl);
   sc.fst_path = o.trace_path;
-  if (progress) progress("rtl fidelity: about a microsecond of CPU per FPGA clock; a short run takes minutes");
+  if (progress) {
+    progress("rtl fidelity: about a microsecond of CPU per FPGA clock; a short run takes minutes");
+    sc.on_host_line = [&progress](double t_s, const std::string& line) {
+      progress(fmt::format("{:7.3f} s  {}", t_s, line));
+    };
+  }
 
   const vp::RtlResult v = vp::run_rtl_scenario(sc);
   FirmwareRun r;

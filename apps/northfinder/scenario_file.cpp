@@ -87,7 +87,7 @@ void one_of(const JsonFile& f, const std::string& pointer, const std::string& va
 }
 
 FaultInjection read_fault(const JsonFile& f, const std::string& at) {
-  f.only_keys(at, {"kind", "at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg"});
+  f.only_keys(at, {"kind", "at_s", "rtl_at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg"});
   FaultInjection fi;
   const std::string kind = f.string(at + "/kind");
   bool known = false;
@@ -99,6 +99,8 @@ FaultInjection read_fault(const JsonFile& f, const std::string& at) {
   if (!known) f.fail(at + "/kind", "unknown fault '" + kind + "' (expected one of: " + kind_list() + ")");
   fi.at_s = f.optional_number(at + "/at_s").value_or(0.0);
   if (fi.at_s < 0.0) f.fail(at + "/at_s", "expected a time >= 0 s");
+  fi.rtl_at_s = f.optional_number(at + "/rtl_at_s");
+  if (fi.rtl_at_s && *fi.rtl_at_s < 0.0) f.fail(at + "/rtl_at_s", "expected a time >= 0 s");
   if (fi.kind == FaultKind::kGyroFramesDropped) {
     fi.probability = f.number(at + "/probability");
     if (!(fi.probability > 0.0 && fi.probability <= 1.0)) f.fail(at + "/probability", "expected 0 < p <= 1");

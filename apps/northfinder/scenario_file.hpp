@@ -8,7 +8,7 @@
 //     "base":     {"heading_deg": 0, "pitch_deg": 4, "roll_deg": -3, "sway_deg": 0, "sway_hz": 0.5},
 //     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5},
 //     "workflow": {"mode": "2pos", "dwell_s": 60, "rtl_dwell_s": 0.5},
-//     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30}],
+//     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30, "rtl_at_s": 1.2}],
 //     "expect":   {"fault": "no_gyro_frames"},
 //     "seed": 1
 //   }
@@ -24,7 +24,9 @@
 
 namespace nf::app {
 
-// What a fault injection does (sim/plant's fault model); `at_s` is instrument time from power-on.
+// What a fault injection does (sim/plant's fault model); `at_s` is instrument time from power-on;
+// `rtl_at_s`, when given, the time at rtl fidelity, whose short-run timing puts the same moment of
+// the workflow (a dwell, a turn) much earlier.
 enum class FaultKind {
   kGyroFramesStop,     // the FOG goes silent
   kGyroStatusBad,      // the FOG reports its light source failed
@@ -40,6 +42,7 @@ enum class FaultKind {
 struct FaultInjection {
   FaultKind kind = FaultKind::kGyroFramesStop;
   double at_s = 0.0;
+  std::optional<double> rtl_at_s;
   double probability = 0.0;  // kGyroFramesDropped
   double drag_nm_per_radps = 0.0;  // kDialDrag
   double pitch_deg = 0.0;    // kBaseBump

@@ -9,7 +9,6 @@ add_library(nf_vp STATIC
   hbridge_motor.cpp
   host_port.cpp
   serial_sensor.cpp
-  sim_plant.cpp
   uart_wave.cpp
 )
 add_library(nf::vp ALIAS nf_vp)
@@ -93,6 +92,14 @@ if(_nf_top_sources)
   # COST: CTest starts it first, so its ~6 minutes overlap the rest of the suite instead of trailing it.
   set_tests_properties(systemc.scenario.rtl.paper_table2_heading45_1min PROPERTIES LABELS "systemc;slow;scenario"
                        TIMEOUT 3600 COST 10000)
+  # A fault through the RTL: the inclinometer's frames, through the FPGA's port, say the base is
+  # tilted beyond the compensable range; the run must end in fault tilt_range with no heading
+  # (about 0.55 s of instrument time).
+  add_test(NAME systemc.scenario.rtl.fault_tilt_range
+           COMMAND northfinder simulate --fidelity rtl --quiet --json
+                   --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/fault_tilt_range.json)
+  set_tests_properties(systemc.scenario.rtl.fault_tilt_range PROPERTIES LABELS "systemc;slow;scenario"
+                       TIMEOUT 1800 COST 5000)
 else()
   message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
   target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity_off.cpp)

@@ -1,8 +1,11 @@
 #include "testbench/vp/dual_adc.hpp"
 
+#include <utility>
+
 namespace nf::vp {
 
-DualAdc::DualAdc(sc_core::sc_module_name name, PlantPort& plant) : sc_module(name), plant_(plant) {
+DualAdc::DualAdc(sc_core::sc_module_name name, sim::Plant& plant, std::function<void()> catch_up)
+    : sc_module(name), plant_(plant), catch_up_(std::move(catch_up)) {
   // One process for both edges: a signal has one writer.
   SC_METHOD(on_edge);
   sensitive << cs_n.neg() << sclk.neg();
@@ -23,7 +26,8 @@ void DualAdc::put() {
 }
 
 void DualAdc::on_cs() {
-  last_ = plant_.encoder(sc_core::sc_time_stamp().to_seconds());
+  catch_up_();
+  last_ = plant_.encoder_sample(sc_core::sc_time_stamp().to_seconds());
   sin_ = static_cast<std::uint16_t>(last_.sin);
   cos_ = static_cast<std::uint16_t>(last_.cos);
   bit_ = 15;

@@ -6,7 +6,7 @@
 
 namespace nf::vp {
 
-HBridgeMotor::HBridgeMotor(sc_core::sc_module_name name, PlantPort& plant, double step_s)
+HBridgeMotor::HBridgeMotor(sc_core::sc_module_name name, sim::Plant& plant, double step_s)
     : sc_module(name), plant_(plant), step_s_(step_s) {
   SC_METHOD(on_gates);
   sensitive << ah << al << bh << bl;
@@ -43,17 +43,23 @@ void HBridgeMotor::on_gates() {
   ++gate_edges_;
 }
 
+void HBridgeMotor::catch_up() {
+  const double now = sc_core::sc_time_stamp().to_seconds();
+  if (now <= plant_.motor_time_s()) return;
+  account(now);
+  plant_.drive(window_, now);
+  window_ = {};
+}
+
 void HBridgeMotor::step() {
   fault_n.write(true);
-  index.write(plant_.encoder_index());
+  index.write(plant_.encoder_index(0.0));
   for (std::uint64_t k = 1;; ++k) {
     const double at = static_cast<double>(k) * step_s_;
     sc_core::wait(sc_core::sc_time(at - sc_core::sc_time_stamp().to_seconds(), sc_core::SC_SEC));
-    account(at);
-    if (window_.clocks > 0) plant_.drive(window_, window_.clocks / kClockHz);
-    window_ = {};
+    catch_up();
     fault_n.write(!(forced_ || plant_.over_current()));
-    index.write(plant_.encoder_index());
+    index.write(plant_.encoder_index(plant_.motor_time_s()));
   }
 }
 

@@ -1,6 +1,5 @@
 #include "testbench/vp/host_port.hpp"
 
-#include "dsp/protocol/nmea.hpp"
 #include "testbench/vp/uart_wave.hpp"
 
 namespace nf::vp {
@@ -10,8 +9,8 @@ HostPort::HostPort(sc_core::sc_module_name name, double baud) : sc_module(name),
   SC_THREAD(receiver);
 }
 
-void HostPort::send_command(const std::string& body) {
-  queue_.push_back(dsp::protocol::finish_nmea(body));
+void HostPort::send(const std::string& sentence) {
+  queue_.push_back(sentence);
   queued_.notify(sc_core::SC_ZERO_TIME);
 }
 

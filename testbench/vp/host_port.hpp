@@ -21,8 +21,8 @@ class HostPort : public sc_core::sc_module {
   explicit HostPort(sc_core::sc_module_name name, double baud = 115200);
   SC_HAS_PROCESS(HostPort);
 
-  // Queues a command body ("PNSKCMD,SEEK,2POS"): sent as $body*hh\r\n as soon as the line is free.
-  void send_command(const std::string& body);
+  // Queues a whole sentence ("$PNSKCMD,SEEK,2POS*hh\r\n"): sent as soon as the line is free.
+  void send(const std::string& sentence);
   void on_line(std::function<void(const std::string&)> f) { on_line_ = std::move(f); }
 
   const std::vector<std::string>& lines() const { return lines_; }

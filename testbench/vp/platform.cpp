@@ -10,7 +10,6 @@
 #include <fmt/core.h>
 #include <systemc>
 
-#include "dsp/protocol/nmea.hpp"
 #include "testbench/vp/dual_adc.hpp"
 #include "testbench/vp/emif_bus.hpp"
 #include "testbench/vp/hbridge_motor.hpp"
@@ -52,39 +51,25 @@ struct FirmwareCpu : sc_module {
   FirmwareMain main_;
 };
 
-struct Commander : sc_module {
-  SC_HAS_PROCESS(Commander);
-  Commander(sc_module_name n, HostPort& host, std::vector<RtlScenario::Command> cmds)
-      : sc_module(n), host_(host), cmds_(std::move(cmds)) {
+// The host session (sim/host_session.hpp) on the host port: what the host received goes to the
+// session as it arrives; every millisecond the session may answer (position, seek).
+struct HostDriver : sc_module {
+  SC_HAS_PROCESS(HostDriver);
+  HostDriver(sc_module_name n, HostPort& port, sim::HostSession& session)
+      : sc_module(n), port_(port), session_(session) {
     SC_THREAD(run);
   }
   void run() {
-    for (const auto& c : cmds_) {
-      const double now = sc_time_stamp().to_seconds();
-      if (c.at_s > now) wait(sc_time(c.at_s - now, SC_SEC));
-      host_.send_command(c.body);
+    for (;;) {
+      if (auto line = session_.pending(sc_time_stamp().to_seconds())) port_.send(*line);
+      wait(1, SC_MS);
     }
   }
-  HostPort& host_;
-  std::vector<RtlScenario::Command> cmds_;
+  HostPort& port_;
+  sim::HostSession& session_;
 };
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-// $PNSKHDG,<heading deg>,<sigma deg>,<state>,<fault>: the final report once state is DONE or FAULT.
-bool take_heading_report(const std::string& line, RtlResult& r) {
-  const auto s = dsp::protocol::split_nmea(line);
-  if (!s || s->address != "PNSKHDG" || s->fields.size() < 4) return false;
-  const std::string state(s->fields[2]);
-  if (state != "DONE" && state != "FAULT") return false;
-  r.state = state;
-  r.fault_code = std::stoi(std::string(s->fields[3]));
-  if (!s->fields[0].empty() && !s->fields[1].empty()) {
-    r.heading_deg = std::stod(std::string(s->fields[0]));
-    r.sigma_deg = std::stod(std::string(s->fields[1]));
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -94,30 +79,13 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   // Nor the kernel's "Simulation stopped by user" info when the run ends (sc_stop).
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   RtlResult r;
-  SimPlant plant(sc.plant);
+  sim::Plant plant(sc.plant);
+  sim::HostSession session(sc.host);
   TopPins pins;
   std::unique_ptr<TopEngine> fpga = make_top_engine(pins, sc.fst_path);
 
   ResetGen reset("reset");
   reset.rst_n(pins.rst_n);
-  SerialSensor fog("fog", kFogTiming.baud, kFogTiming.period_s, kFogTiming.first_s, fog_source(plant));
-  fog.txd(pins.fog_rxd);
-  SerialSensor incl("inclinometer", kInclinometerTiming.baud, kInclinometerTiming.period_s, kInclinometerTiming.first_s,
-                    inclinometer_source(plant));
-  incl.txd(pins.incl_rxd);
-  SerialSensor compass("compass", kCompassTiming.baud, kCompassTiming.period_s, kCompassTiming.first_s,
-                       compass_source(plant));
-  compass.txd(pins.compass_rxd);
-  SerialSensor gps("gps", kGpsTiming.baud, kGpsTiming.period_s, kGpsTiming.first_s, gps_source(plant));
-  gps.txd(pins.gps_rxd);
-  HostPort host("host");
-  host.rxd(pins.host_rxd);
-  host.txd(pins.host_txd);
-  DualAdc adc("adc", plant);
-  adc.cs_n(pins.adc_cs_n);
-  adc.sclk(pins.adc_sclk);
-  adc.sdo_a(pins.adc_sdo_a);
-  adc.sdo_b(pins.adc_sdo_b);
   HBridgeMotor motor("motor", plant);
   motor.ah(pins.pwm_ah);
   motor.al(pins.pwm_al);
@@ -125,6 +93,23 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   motor.bl(pins.pwm_bl);
   motor.fault_n(pins.motor_fault_n);
   motor.index(pins.enc_index);
+  auto catch_up = [&motor] { motor.catch_up(); };
+  SerialSensor fog("fog", plant_source(plant, sim::SensorPort::kFog, catch_up));
+  fog.txd(pins.fog_rxd);
+  SerialSensor incl("inclinometer", plant_source(plant, sim::SensorPort::kInclinometer, catch_up));
+  incl.txd(pins.incl_rxd);
+  SerialSensor compass("compass", plant_source(plant, sim::SensorPort::kCompass, catch_up));
+  compass.txd(pins.compass_rxd);
+  SerialSensor gps("gps", plant_source(plant, sim::SensorPort::kGps, catch_up));
+  gps.txd(pins.gps_rxd);
+  HostPort host("host");
+  host.rxd(pins.host_rxd);
+  host.txd(pins.host_txd);
+  DualAdc adc("adc", plant, catch_up);
+  adc.cs_n(pins.adc_cs_n);
+  adc.sclk(pins.adc_sclk);
+  adc.sdo_a(pins.adc_sdo_a);
+  adc.sdo_b(pins.adc_sdo_b);
   EmifMaster emif("emif");
   emif.ce_n(pins.emif_ce_n);
   emif.oe_n(pins.emif_oe_n);
@@ -137,17 +122,17 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   emif.irq(pins.irq);
   VerilatedBus bus(emif);
   FirmwareCpu cpu("dsp", bus, firmware);
-  Commander commander("commander", host, sc.commands);
+  HostDriver host_driver("host_driver", host, session);
 
   host.on_line([&](const std::string& line) {
+    const double now = sc_time_stamp().to_seconds();
     if (sc.verbose) {
-      fmt::print("[{:10.6f} s] {}\n", sc_time_stamp().to_seconds(), line);
+      fmt::print("[{:10.6f} s] {}\n", now, line);
       std::fflush(stdout);
     }
-    if (!r.finished && take_heading_report(line, r)) {
-      r.finished = true;
-      sc_stop();
-    }
+    if (sc.on_host_line) sc.on_host_line(now, line);
+    session.feed(line + "\r\n", now);
+    if (session.finished()) sc_stop();
   });
 
   const auto w0 = std::chrono::steady_clock::now();
@@ -163,8 +148,15 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   r.sync_points = es.sync_points;
   r.cycles_per_s = r.wall_s > 0 ? static_cast<double>(r.cycles) / r.wall_s : 0.0;
   r.cycles_per_cpu_s = r.cpu_s > 0 ? static_cast<double>(r.cycles) / r.cpu_s : 0.0;
-  r.host_lines = host.lines();
-  r.truth_deg = plant.true_heading_rad() * 180.0 / kPi;
+  r.host_lines = session.lines();
+  r.finished = session.finished();
+  if (const auto& h = session.last_heading()) {
+    r.state = h->state;
+    r.fault_code = h->fault_code;
+    r.heading_deg = h->heading_deg;
+    r.sigma_deg = h->sigma_deg;
+  }
+  r.truth_deg = plant.true_heading_rad(r.sim_time_s) * 180.0 / kPi;
   if (r.heading_deg) {
     const double e = std::remainder(*r.heading_deg - r.truth_deg, 360.0);
     r.error_arcsec = e * 3600.0;
@@ -180,6 +172,7 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   r.shoot_through_clocks = motor.shoot_through_clocks();
   r.host_framing_errors = host.framing_errors();
   r.fog_frames = fog.messages();
+  r.fog_silent = fog.silent();
   return r;
 }
 

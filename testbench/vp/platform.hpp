@@ -4,8 +4,11 @@
 // dual ADC, the H-bridge and motor with the over-current line, and the firmware as an SC_THREAD
 // on VerilatedBus running exactly
 //     for (;;) { fw.poll(); bus.wait_for_interrupt(fw.next_timeout_us()); }
-// run_rtl_scenario() builds it, sends the host's seek command, and runs until the host has the
-// final heading sentence ($PNSKHDG with state DONE or FAULT) or the time limit.
+// Outside the FPGA it is the model fidelity's world: the shared plant (sim/plant.hpp: site, base
+// and its disturbances, sensors, motor, fault injections) and the same host session
+// (sim/host_session.hpp: the position when there is no GPS, the seek once the firmware is ready).
+// run_rtl_scenario() builds it and runs until the host has the answer to its seek ($PNSKHDG with
+// state DONE or FAULT) or the time limit.
 // SystemC elaborates once per process: call run_rtl_scenario() at most once per process.
 
 #include <cstdint>
@@ -14,28 +17,24 @@
 #include <string>
 #include <vector>
 
+#include "dsp/app/config.hpp"
 #include "dsp/hal/bus.hpp"
-#include "testbench/vp/sim_plant.hpp"
+#include "sim/host_session.hpp"
+#include "sim/plant.hpp"
 
 namespace nf::vp {
 
 struct RtlScenario {
-  SimPlantConfig plant;
-  // Host command bodies and when to send them (seconds after power-on).
-  struct Command {
-    double at_s = 0.0;
-    std::string body;  // e.g. "PNSKCMD,SEEK,2POS"
-  };
-  std::vector<Command> commands{{0.05, "PNSKCMD,SEEK,2POS"}};
-  // Firmware settings shortened for RTL speed (FirmwareConfig / Limits of dsp/app/config.hpp).
-  double dwell_s = 2.0;          // dwell per position
-  double settle_s = 0.3;         // discarded after a turn settles
-  double coarse_s = 0.5;         // compass averaging of the coarse step (>= 3 readings at 8 /s)
-  double turn_rate_dps = 0.0;    // > 0: the position loop's rate limit (default 120 deg/s)
-  double turn_accel_dps2 = 0.0;  // > 0: its acceleration limit (default 360 deg/s^2)
+  sim::PlantConfig plant;
+  sim::HostSessionConfig host;
+  // The firmware's settings (run_rtl_scenario(scenario) runs the project's firmware with them):
+  // short-run timing, because a second of instrument time costs minutes of CPU here.
+  dsp::app::FirmwareConfig firmware;
   double max_time_s = 30.0;      // simulated-time limit
   std::string fst_path;          // non-empty: FST waveform of the top (large: use on short runs)
   bool verbose = false;          // print every host line with its time
+  // Called with every line the host receives and its time (progress for a caller).
+  std::function<void(double t_s, const std::string& line)> on_host_line;
 };
 
 struct RtlResult {
@@ -54,7 +53,7 @@ struct RtlResult {
   std::string engine;
   std::uint64_t bus_reads = 0, bus_writes = 0, bus_errors = 0, irq_wakeups = 0, waits = 0;
   std::uint64_t adc_conversions = 0, gate_edges = 0, shoot_through_clocks = 0, host_framing_errors = 0;
-  std::uint64_t fog_frames = 0;
+  std::uint64_t fog_frames = 0, fog_silent = 0;
 };
 
 // The firmware's main program: never returns (it runs in an SC_THREAD until the simulation stops).
@@ -62,8 +61,8 @@ using FirmwareMain = std::function<void(dsp::hal::Bus&)>;
 
 RtlResult run_rtl_scenario(const RtlScenario& scenario, const FirmwareMain& firmware);
 
-// The project's firmware (nf::dsp::app::Firmware with its default configuration and the dwell of
-// the scenario): defined in rtl_firmware.cpp.
+// The project's firmware (nf::dsp::app::Firmware with the scenario's configuration): defined in
+// rtl_firmware.cpp.
 RtlResult run_rtl_scenario(const RtlScenario& scenario);
 
 }  // namespace nf::vp

@@ -1,6 +1,6 @@
 // The SystemC + Verilator integration on an existing block, before the FPGA top exists: the
 // Verilated nf_serial_port in SystemC mode (sc_clock, sc_signal ports), its line driven bit by bit
-// by the virtual platform's FOG module (SerialSensor on SimPlant). Checks that every byte sent
+// by the virtual platform's FOG module (SerialSensor on the shared plant, its dial at rest). Checks that every byte sent
 // comes out of the port's byte stream, in order, without line errors, and prints the simulated
 // clock rate of this pure-SystemC arrangement (one sc_clock, evaluation on both edges).
 #include <chrono>
@@ -11,8 +11,8 @@
 
 #include "Vnf_serial_port_sc.h"
 #include "refmodel/serial/baud_gen.hpp"
+#include "sim/plant.hpp"
 #include "testbench/vp/serial_sensor.hpp"
-#include "testbench/vp/sim_plant.hpp"
 #include "testbench/vp/top_pins.hpp"
 
 namespace {
@@ -40,14 +40,17 @@ struct Collector : sc_module {
 }  // namespace
 
 int sc_main(int /*argc*/, char** /*argv*/) {
-  nf::vp::SimPlant plant(nf::vp::SimPlantConfig{});
+  nf::sim::Plant plant(nf::sim::PlantConfig{});
   std::vector<std::uint8_t> sent;
-  auto fog = nf::vp::fog_source(plant);
-  nf::vp::SerialSensor sensor("fog", nf::vp::kFogTiming.baud, nf::vp::kFogTiming.period_s, 20e-6, [&](double t) {
-    auto b = fog(t);
-    sent.insert(sent.end(), b.begin(), b.end());
-    return b;
-  });
+  nf::vp::MessageSource fog;
+  fog.next_start_s = [&plant] { return plant.next_start_s(nf::sim::SensorPort::kFog); };
+  fog.take = [&] {
+    plant.rest_until(sc_time_stamp().to_seconds());
+    nf::sim::Transmission tr = plant.take(nf::sim::SensorPort::kFog);
+    if (tr.sent) sent.insert(sent.end(), tr.bytes.begin(), tr.bytes.end());
+    return tr;
+  };
+  nf::vp::SerialSensor sensor("fog", fog);
   sc_clock clk("clk", nf::vp::kClockPeriod);
   sc_signal<bool> rst_n{"rst_n", false}, rxd{"rxd", true}, lo{"lo", false}, hi{"hi", true};
   sc_signal<std::uint32_t> zero{"zero", 0}, baud{"baud", nf::ref::serial::baud_increment(921600, nf::vp::kClockHz)};

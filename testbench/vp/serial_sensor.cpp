@@ -1,61 +1,42 @@
 #include "testbench/vp/serial_sensor.hpp"
 
+#include <utility>
+
 #include "testbench/vp/uart_wave.hpp"
 
 namespace nf::vp {
 
-SerialSensor::SerialSensor(sc_core::sc_module_name name, double baud, double period_s, double first_s, Source source)
-    : sc_module(name), baud_(baud), period_s_(period_s), first_s_(first_s), source_(std::move(source)) {
+SerialSensor::SerialSensor(sc_core::sc_module_name name, MessageSource source)
+    : sc_module(name), source_(std::move(source)) {
   SC_THREAD(run);
 }
 
 void SerialSensor::run() {
   txd.write(true);
-  for (std::uint64_t k = 0;; ++k) {
+  for (;;) {
     // Absolute times, so the message rate does not drift with the SystemC time resolution.
-    const double at = first_s_ + static_cast<double>(k) * period_s_;
+    const double at = source_.next_start_s();
     const double now = sc_core::sc_time_stamp().to_seconds();
     if (at > now) sc_core::wait(sc_core::sc_time(at - now, sc_core::SC_SEC));
-    const std::vector<std::uint8_t> msg = source_(at);
-    if (msg.empty()) continue;
+    const sim::Transmission tr = source_.take();
+    if (!tr.sent || tr.bytes.empty()) {
+      ++silent_;
+      continue;
+    }
     ++messages_;
-    bytes_ += msg.size();
-    send_uart_bytes(txd, msg.data(), msg.size(), baud_);
+    bytes_ += tr.bytes.size();
+    send_uart_bytes(txd, tr.bytes.data(), tr.bytes.size(), tr.baud);
   }
 }
 
-namespace {
-std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
-}  // namespace
-
-SerialSensor::Source fog_source(PlantPort& plant) {
-  return [&plant](double t) {
-    const auto f = sim::encode_fog_frame(plant.fog(t));
-    return std::vector<std::uint8_t>(f.begin(), f.end());
+MessageSource plant_source(sim::Plant& plant, sim::SensorPort port, std::function<void()> catch_up) {
+  MessageSource s;
+  s.next_start_s = [&plant, port] { return plant.next_start_s(port); };
+  s.take = [&plant, port, catch_up = std::move(catch_up)] {
+    catch_up();
+    return plant.take(port);
   };
-}
-
-SerialSensor::Source inclinometer_source(PlantPort& plant) {
-  return [&plant](double t) {
-    const auto f = sim::encode_inclinometer_frame(plant.inclinometer(t));
-    return std::vector<std::uint8_t>(f.begin(), f.end());
-  };
-}
-
-SerialSensor::Source compass_source(PlantPort& plant) {
-  return [&plant](double t) {
-    const auto c = plant.compass(t);
-    return bytes_of(sim::encode_compass_sentence(c.heading_rad, c.roll_rad, c.pitch_rad));
-  };
-}
-
-SerialSensor::Source gps_source(PlantPort& plant, double utc0_s) {
-  return [&plant, utc0_s](double t) {
-    const auto g = plant.gps(t);
-    const double utc = utc0_s + t;
-    return bytes_of(sim::encode_gga(g.latitude_rad, g.longitude_rad, utc, g.valid ? 1 : 0) +
-                    sim::encode_rmc(g.latitude_rad, g.longitude_rad, utc, g.valid));
-  };
+  return s;
 }
 
 }  // namespace nf::vp

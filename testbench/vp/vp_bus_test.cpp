@@ -11,7 +11,7 @@
 
 int sc_main(int /*argc*/, char** /*argv*/) {
   nf::vp::RtlScenario sc;
-  sc.commands.clear();
+  sc.host.seek_latest_s = 1e9;  // the plumbing check sends no command
   sc.max_time_s = 0.009;
   nf::vp::BusCheckReport rep;
   const auto r = nf::vp::run_rtl_scenario(sc, [&rep](nf::dsp::hal::Bus& bus) { nf::vp::bus_check_main(bus, rep); });

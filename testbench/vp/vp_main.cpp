@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <systemc>  // declares sc_main extern "C"
 
+#include "sim/gyro_model.hpp"
 #include "testbench/vp/platform.hpp"
 
 namespace {
@@ -17,33 +18,47 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 int sc_main(int argc, char** argv) {
   CLI::App app{"SystemC virtual platform: the Verilated nf_top, the firmware and the plant"};
   nf::vp::RtlScenario sc;
-  double heading_deg = 30.0, pitch_deg = 4.0, roll_deg = -3.0, latitude_deg = 39.1, dwell_s = 2.0;
+  double heading_deg = 30.0, pitch_deg = 4.0, roll_deg = -3.0, latitude_deg = 39.1;
+  double turn_rate_dps = 0.0, turn_accel_dps2 = 0.0;
+  std::string gyro = "f120h-m";
   bool json = false;
   std::string mode = "2POS";
+  sc.firmware.dwell_s = 2.0;
+  sc.firmware.limits.settle_s = 0.3;
+  sc.firmware.limits.coarse_s = 0.5;
   app.add_option("--heading-deg", heading_deg, "true heading of the base");
   app.add_option("--pitch-deg", pitch_deg);
   app.add_option("--roll-deg", roll_deg);
   app.add_option("--latitude-deg", latitude_deg);
-  app.add_option("--gyro", sc.plant.gyro, "gyro preset");
+  app.add_option("--gyro", gyro, "gyro preset (sim/gyro_presets)");
   app.add_option("--seed", sc.plant.seed);
-  app.add_option("--dwell-s", dwell_s, "dwell per position");
+  app.add_option("--dwell-s", sc.firmware.dwell_s, "dwell per position");
   app.add_option("--mode", mode, "2POS or 4POS");
-  app.add_option("--settle-s", sc.settle_s, "firmware: discarded after a turn settles");
-  app.add_option("--coarse-s", sc.coarse_s, "firmware: compass averaging of the coarse step");
-  app.add_option("--turn-rate-dps", sc.turn_rate_dps, "firmware: the position loop's rate limit (0: default)");
-  app.add_option("--turn-accel-dps2", sc.turn_accel_dps2, "firmware: its acceleration limit (0: default)");
+  app.add_option("--settle-s", sc.firmware.limits.settle_s, "firmware: discarded after a turn settles");
+  app.add_option("--coarse-s", sc.firmware.limits.coarse_s, "firmware: compass averaging of the coarse step");
+  app.add_option("--turn-rate-dps", turn_rate_dps, "firmware: the position loop's rate limit (0: default)");
+  app.add_option("--turn-accel-dps2", turn_accel_dps2, "firmware: its acceleration limit (0: default)");
   app.add_option("--max-time-s", sc.max_time_s, "simulated-time limit");
   app.add_option("--fst", sc.fst_path, "write an FST waveform of the top (GTKWave)");
   app.add_flag("--verbose", sc.verbose, "print every host line");
   app.add_flag("--json", json);
   CLI11_PARSE(app, argc, argv);
-  sc.plant.heading_rad = heading_deg * kDeg;
-  sc.plant.pitch_rad = pitch_deg * kDeg;
-  sc.plant.roll_rad = roll_deg * kDeg;
+  const auto spec = nf::sim::gyro_preset(gyro);
+  if (!spec) {
+    fmt::print(stderr, "vp_run: --gyro: unknown preset '{}' (expected one of sim/gyro_presets)\n", gyro);
+    return 2;
+  }
+  sc.plant.gyro = *spec;
+  sc.plant.base.heading_rad = heading_deg * kDeg;
+  sc.plant.base.pitch_rad = pitch_deg * kDeg;
+  sc.plant.base.roll_rad = roll_deg * kDeg;
   sc.plant.latitude_rad = latitude_deg * kDeg;
   sc.plant.longitude_rad = 116.3 * kDeg;
-  sc.dwell_s = dwell_s;
-  sc.commands = {{0.05, "PNSKCMD,SEEK," + mode}};
+  sc.plant.gps_first_fix_s = 0.0;  // short-run timing: a fix from the first sentences
+  if (turn_rate_dps > 0) sc.firmware.loop.limits.max_rate_radps = turn_rate_dps * kDeg;
+  if (turn_accel_dps2 > 0) sc.firmware.loop.limits.accel_radps2 = turn_accel_dps2 * kDeg;
+  // A dwell below the protocol's minimum goes as the firmware's default instead of in the command.
+  sc.host.seek_command = "SEEK," + mode;
 
   const nf::vp::RtlResult r = nf::vp::run_rtl_scenario(sc);
   const bool within = r.heading_deg && r.sigma_deg && std::abs(r.error_arcsec) <= 3.0 * *r.sigma_deg * 3600.0;

@@ -18,4 +18,9 @@ foreach(scenario IN LISTS nf_scenarios)
   add_test(NAME apps.scenario.model.${name}
            COMMAND northfinder simulate --scenario ${scenario} --quiet)
   set_tests_properties(apps.scenario.model.${name} PROPERTIES LABELS "scenario" TIMEOUT 120)
+  # Its rtl-fidelity twin at model fidelity (the short-run timing, the faults at their rtl_at_s):
+  # what an rtl run of it would go through ends as the scenario expects too.
+  add_test(NAME apps.scenario.rtl_timing.${name}
+           COMMAND northfinder simulate --scenario ${scenario} --rtl-timing --quiet)
+  set_tests_properties(apps.scenario.rtl_timing.${name} PROPERTIES LABELS "scenario" TIMEOUT 120)
 endforeach()

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/northfinder/firmware_sim.hpp"
 #include "apps/northfinder/scenario_file.hpp"
 
 namespace nf::app {
@@ -47,7 +48,7 @@ TEST(ScenarioFile, ReadsEveryGroup) {
     "base": {"heading_deg": 270, "pitch_deg": 20, "roll_deg": -3, "sway_deg": 0.01, "sway_hz": 1},
     "sensors": {"gyro": "tactical", "white_noise": true, "inclinometer_noise_deg": 0.002},
     "workflow": {"mode": "npos", "positions": 6, "dwell_s": 30, "rtl_dwell_s": 1.5},
-    "faults": [{"kind": "gyro_frames_dropped", "at_s": 3, "probability": 0.25},
+    "faults": [{"kind": "gyro_frames_dropped", "at_s": 3, "rtl_at_s": 0.7, "probability": 0.25},
                {"kind": "base_bump", "at_s": 40, "roll_deg": 0.5}],
     "expect": {"fault": "tilt_range"},
     "seed": 77
@@ -66,7 +67,10 @@ TEST(ScenarioFile, ReadsEveryGroup) {
   ASSERT_EQ(s.faults.size(), 2u);
   EXPECT_EQ(s.faults[0].kind, FaultKind::kGyroFramesDropped);
   EXPECT_DOUBLE_EQ(s.faults[0].probability, 0.25);
+  ASSERT_TRUE(s.faults[0].rtl_at_s.has_value());
+  EXPECT_DOUBLE_EQ(*s.faults[0].rtl_at_s, 0.7);
   EXPECT_EQ(s.faults[1].kind, FaultKind::kBaseBump);
+  EXPECT_FALSE(s.faults[1].rtl_at_s.has_value());
   EXPECT_DOUBLE_EQ(s.faults[1].roll_deg, 0.5);
   EXPECT_EQ(s.expect_state, "fault");
   EXPECT_EQ(s.expect_fault, "tilt_range");
@@ -90,6 +94,26 @@ TEST(ScenarioFile, RefusalsNameFileLineAndField) {
   const std::string dwell = error_of("{\n \"workflow\": {\n  \"dwell_s\": 1}\n}");
   EXPECT_EQ(dwell.rfind("s.json:3: workflow.dwell_s: 1 s is too short", 0), 0u) << dwell;
   EXPECT_EQ(error_of("{\"seed\": -1}"), "s.json:1: seed: expected a whole number >= 0");
+  EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"rtl_at_s\": -1}]}"),
+            "s.json:2: faults[0].rtl_at_s: expected a time >= 0 s");
+}
+
+// The same file at both fidelities: rtl fidelity's short-run timing moves a fault to its rtl_at_s
+// (else it keeps at_s) and gives a GPS fix from the first sentences.
+TEST(ScenarioFile, RtlTimingTakesTheFaultsRtlTimes) {
+  const ScenarioFile s = read_scenario_file(JsonFile::parse("s.json", R"({
+    "faults": [{"kind": "gyro_frames_stop", "at_s": 30, "rtl_at_s": 2.5},
+               {"kind": "inclinometer_silent", "at_s": 12}]
+  })"));
+  const sim::PlantConfig model = plant_config(s), rtl = plant_config(s, Fidelity::kRtl);
+  ASSERT_TRUE(model.faults.gyro_frames_stop_s && rtl.faults.gyro_frames_stop_s);
+  EXPECT_DOUBLE_EQ(*model.faults.gyro_frames_stop_s, 30.0);
+  EXPECT_DOUBLE_EQ(*rtl.faults.gyro_frames_stop_s, 2.5);
+  ASSERT_TRUE(model.faults.inclinometer_silent_s && rtl.faults.inclinometer_silent_s);
+  EXPECT_DOUBLE_EQ(*model.faults.inclinometer_silent_s, 12.0);
+  EXPECT_DOUBLE_EQ(*rtl.faults.inclinometer_silent_s, 12.0);
+  EXPECT_DOUBLE_EQ(model.gps_first_fix_s, sim::PlantConfig{}.gps_first_fix_s);
+  EXPECT_DOUBLE_EQ(rtl.gps_first_fix_s, 0.0);
 }
 
 }  // namespace

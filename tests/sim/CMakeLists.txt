@@ -11,4 +11,5 @@ nf_add_gtest(test_sim_motor SOURCES motor_plant_test.cpp motor_drive_test.cpp LI
 nf_add_gtest(test_sim_instrument_motor SOURCES instrument_motor_test.cpp LIBS nf::sim nf::dsp_northfinding
              TEST_PREFIX sim.)
 nf_add_gtest(test_sim_fpga_model SOURCES fpga_model_test.cpp LIBS nf::sim nf::dsp_protocol TEST_PREFIX sim.)
+nf_add_gtest(test_sim_plant_drive SOURCES plant_drive_test.cpp LIBS nf::sim TEST_PREFIX sim.)
 nf_add_gtest(test_sim_firmware_run SOURCES firmware_run_test.cpp LIBS nf::sim nf::dsp_app TEST_PREFIX sim.)
