@@ -33,6 +33,15 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
     j["fpga_cycles_per_s"] = r.cycles_per_s;
     j["fpga_cycles_per_cpu_s"] = r.cycles_per_cpu_s;
   }
+  if (r.model_twin) {
+    const ModelTwin& m = *r.model_twin;
+    j["model_twin"] = {
+        {"state", m.state},
+        {"fault_code", m.fault_code},
+        {"heading_deg", m.heading_rad ? nlohmann::json(rad_to_deg(*m.heading_rad)) : nlohmann::json()},
+        {"sigma_deg", m.sigma_rad ? nlohmann::json(rad_to_deg(*m.sigma_rad)) : nlohmann::json()},
+        {"difference_arcsec", m.difference_rad ? nlohmann::json(rad_to_arcsec(*m.difference_rad)) : nlohmann::json()}};
+  }
   j["answered"] = r.answered;
   j["as_expected"] = r.as_expected;
   j["verdict"] = r.verdict;
@@ -60,6 +69,12 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
   if (r.fidelity == Fidelity::kRtl)
     t += fmt::format("{:.2f} M FPGA clocks per wall second, {:.2f} M per CPU second\n", r.cycles_per_s * 1e-6,
                      r.cycles_per_cpu_s * 1e-6);
+  if (r.model_twin && r.model_twin->heading_rad && r.model_twin->difference_rad)
+    t += fmt::format("model-fidelity twin (same timing): heading {:.4f} deg, {:+.1f}\" from this run\n",
+                     rad_to_deg(*r.model_twin->heading_rad), rad_to_arcsec(*r.model_twin->difference_rad));
+  else if (r.model_twin)
+    t += fmt::format("model-fidelity twin (same timing): {} (fault code {})\n", r.model_twin->state,
+                     r.model_twin->fault_code);
   t += r.verdict + "\n";
   return t;
 }

@@ -39,6 +39,17 @@ double dwell_s(const ScenarioFile& scenario, Fidelity fidelity);
 // Instrument time after which a run that has not answered is stopped (a firmware hang is a failure).
 double time_limit_s(const ScenarioFile& scenario, Fidelity fidelity);
 
+// An rtl-fidelity run's twin: the same scenario, firmware and plant at model fidelity with the
+// same short-run timing. The fidelities differ only in the FPGA (the model against the RTL), so the
+// two must end alike: the same state and fault, headings apart by a small part of the sigma.
+struct ModelTwin {
+  std::string state;
+  int fault_code = 0;
+  std::optional<double> heading_rad, sigma_rad;
+  std::optional<double> difference_rad;  // rtl heading - twin heading, wrapped to [-pi, pi)
+};
+inline constexpr double kTwinSigmas = 0.25;  // the largest difference that still counts as alike
+
 struct FirmwareRun {
   Fidelity fidelity = Fidelity::kModel;
   bool answered = false;             // the host got a DONE or FAULT heading report after its seek
@@ -55,6 +66,7 @@ struct FirmwareRun {
   double cycles_per_cpu_s = 0.0;     // per CPU second of the process (the figure on a shared machine)
   std::vector<std::string> sentences;           // everything the host received
   std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
+  std::optional<ModelTwin> model_twin;          // rtl fidelity: the run's model-fidelity twin
   // The scenario's "expect": met or not, and a sentence saying what happened against it.
   bool as_expected = false;
   std::string verdict;
