@@ -1,5 +1,6 @@
 # The sin/cos encoder interpolator (DESIGN.md "Block contracts", docs/encoder.md).
 set(encoder_sources
+  ../common/nf_valid_pipe.sv
   nf_cordic_stage.sv
   nf_cordic_vector.sv
   nf_encoder_correct.sv
@@ -9,7 +10,8 @@ set(encoder_sources
 )
 nf_rtl_block(encoder TOP nf_encoder_interp SOURCES ${encoder_sources})
 # The CORDIC core alone in the report, for comparison with other pipelined CORDICs.
-nf_rtl_resources(encoder_cordic TOP nf_cordic_vector SOURCES nf_cordic_stage.sv nf_cordic_vector.sv)
+nf_rtl_resources(encoder_cordic TOP nf_cordic_vector SOURCES ../common/nf_valid_pipe.sv nf_cordic_stage.sv
+                 nf_cordic_vector.sv)
 # The shared two-flop synchronizer (the FPGA top's index input): lint and compile checks now, its
 # resources are negligible.
 nf_rtl_block(sync2 TOP nf_sync2 SOURCES ../common/nf_sync2.sv NO_RESOURCES CHECKS_ONLY)

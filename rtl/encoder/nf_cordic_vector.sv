@@ -159,23 +159,17 @@ module nf_cordic_vector #(
   end
 
   // Valid (reset) and index (data, no reset) travel beside the vector.
-  logic [Iterations-1:0] valid_d, valid_q, index_d, index_q;
-  always_comb begin
-    valid_d = valid_q << 1;
-    index_d = index_q << 1;
-    valid_d[0] = valid_i;
-    index_d[0] = index_i;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q <= '0;
-    end else begin
-      valid_q <= valid_d;
-    end
-  end
-  always_ff @(posedge clk_i) begin
-    index_q <= index_d;
-  end
+  logic [Iterations-1:0] valid_q, index_q;
+  nf_valid_pipe #(
+    .Depth(Iterations)
+  ) u_valid_pipe (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .side_i (index_i),
+    .valid_o(valid_q),
+    .side_o (index_q)
+  );
 
   assign valid_o = valid_q[Iterations-1];
   assign index_o = index_q[Iterations-1];

@@ -92,23 +92,18 @@ module nf_encoder_correct (
     cos_o_q  <= cos_o_d;
   end
 
-  logic [3:0] valid_d, valid_q, index_d, index_q;
-  always_comb begin
-    valid_d = valid_q << 1;
-    index_d = index_q << 1;
-    valid_d[0] = valid_i;
-    index_d[0] = index_i;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q <= '0;
-    end else begin
-      valid_q <= valid_d;
-    end
-  end
-  always_ff @(posedge clk_i) begin
-    index_q <= index_d;
-  end
+  // Valid (reset) and index (data) beside the four stages.
+  logic [3:0] valid_q, index_q;
+  nf_valid_pipe #(
+    .Depth(4)
+  ) u_valid_pipe (
+    .clk_i,
+    .rst_ni,
+    .valid_i,
+    .side_i (index_i),
+    .valid_o(valid_q),
+    .side_o (index_q)
+  );
 
   assign tap_valid_o = valid_q[1];
   assign tap_sin_o   = sin_g_q;
@@ -119,9 +114,9 @@ module nf_encoder_correct (
   assign cos_o       = cos_o_q;
 
   // Bits above the 19 a rounded product can occupy (|p| < 2^32 before the shift of 14; |q| <= 2^31
-  // before the shift of 15) are sign copies.
+  // before the shift of 15) are sign copies; the pipe's inner stages are only passed along.
   logic unused_bits;
-  assign unused_bits = ^{sin_r[32:19], cos_r[32:19], quad_r[32:19]};
+  assign unused_bits = ^{sin_r[32:19], cos_r[32:19], quad_r[32:19], valid_q[2], valid_q[0], index_q[2:0]};
 
 endmodule
 `default_nettype wire
