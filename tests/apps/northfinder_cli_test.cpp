@@ -95,6 +95,20 @@ TEST(NorthfinderCli, SimulateAFaultScenarioEndsInItsFault) {
   EXPECT_TRUE(j["heading_deg"].is_null());  // never a heading without its validity
 }
 
+TEST(NorthfinderCli, RtlTimingRunsTheShortTimelineAtModelFidelity) {
+  // The CI's rtl-fidelity scenario's twin: 0.5 s dwells, so it answers within a few seconds of
+  // instrument time (the same scenario at model timing takes over two minutes of it).
+  const std::string scenario = std::string(NF_SCENARIO_DIR) + "/paper_table2_heading45_1min.json";
+  const Outcome o = northfinder("simulate --json --rtl-timing --scenario " + scenario);
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["fidelity"], "model");
+  EXPECT_EQ(j["state"], "DONE");
+  EXPECT_LT(j["instrument_s"].get<double>(), 6.0);
+  ASSERT_EQ(j["positions"].size(), 2u);
+  EXPECT_NEAR(j["positions"][0]["duration_s"].get<double>(), 0.5, 0.01);
+}
+
 TEST(NorthfinderCli, SimulateWithoutFirmwareJsonHasTheDocumentedFields) {
   const Outcome o = northfinder("simulate --no-firmware --json --dwell-s 20 --seed 7");
   ASSERT_EQ(o.status, 0) << o.err;
@@ -168,6 +182,8 @@ TEST(NorthfinderCli, BadCommandLineValues) {
                    "--pitch-deg: give the scenario either as flags or as --scenario FILE, not both");
   expect_bad_input("simulate --log x.csv", "--log: the sample log comes from --no-firmware runs");
   expect_bad_input("simulate --scenario /nonexistent.json", "/nonexistent.json: cannot open the file");
+  expect_bad_input("simulate --rtl-timing --no-firmware", "--rtl-timing: needs the firmware");
+  expect_bad_input("simulate --rtl-timing --fidelity rtl", "--rtl-timing: is model fidelity's preview");
   expect_bad_input("frobnicate", "frobnicate");
 }
 
