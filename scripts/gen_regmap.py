@@ -354,7 +354,12 @@ def gen_regs(m):
     decls = []      # internal signals
     ff = []         # (q, d, reset expression)
     comb_def = []   # defaults in always_comb
-    comb_wr = []    # write-side logic
+    # The decode under its strobe, so a clock without a bus access tests no address (the Verilated
+    # top runs this every clock): writes, the low-word reads that capture a high-word shadow, then
+    # the w1c sets (after the clear of the same clock).
+    comb_we = []    # under reg_we_i
+    comb_re = []    # under reg_re_i
+    comb_set = []   # every clock
     read_items = []  # (addr const, expression)
     assigns = []
     unused = []     # input bits the map does not use (fields leave them out)
@@ -376,7 +381,7 @@ def gen_regs(m):
                 # needs no package, so it lints, simulates and synthesizes as a file on its own.
                 a0 = ibase + r["offset"]
                 A_ADDR, A_LO_ADDR, A_HI_ADDR = (f"{aw}'h{a0:03X}", f"{aw}'h{a0:03X}", f"{aw}'h{a0 + 1:03X}")
-                we = f"(reg_we_i && reg_addr_i == {A_ADDR})"
+                we = f"(reg_addr_i == {A_ADDR})"
                 hx = f"{w}'h{mask:0{w // 4}X}"
                 rv = r["reset"] or 0
                 rst = f"{w}'h{rv:0{w // 4}X}"
@@ -387,22 +392,22 @@ def gen_regs(m):
                         flop(f"{n}_lo", 16, f"16'h{rv & 0xFFFF:04X}")
                         flop(f"{n}_hi", 16, f"16'h{rv >> 16:04X}")
                         assigns.append(f"  assign {n}_q_o = {{{n}_hi_q, {n}_lo_q}};")
-                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A_LO_ADDR}) "
+                        comb_we.append(f"      if (reg_addr_i == {A_LO_ADDR}) "
                                        f"{n}_lo_d = reg_wdata_i & 16'h{mask & 0xFFFF:04X};")
-                        comb_wr.append(f"    if (reg_we_i && reg_addr_i == {A_HI_ADDR}) "
+                        comb_we.append(f"      if (reg_addr_i == {A_HI_ADDR}) "
                                        f"{n}_hi_d = reg_wdata_i & 16'h{mask >> 16:04X};")
                         read_items.append((A_LO_ADDR, f"{n}_lo_q"))
                         read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
                         flop(n, w, rst)
                         assigns.append(f"  assign {n}_q_o = {n}_q;")
-                        comb_wr.append(f"    if {we} {n}_d = reg_wdata_i & {hx};")
+                        comb_we.append(f"      if {we} {n}_d = reg_wdata_i & {hx};")
                         read_items.append((A_ADDR, f"{n}_q"))
                     if acc == "rws":
                         ports.append(("output", 1, f"{n}_we_o", "one clock after the write, with the new q"))
                         flop(f"{n}_we", 1, "1'b0")
                         comb_def.append(f"    {n}_we_d = 1'b0;")
-                        comb_wr.append(f"    if {we} {n}_we_d = 1'b1;")
+                        comb_we.append(f"      if {we} {n}_we_d = 1'b1;")
                         assigns.append(f"  assign {n}_we_o = {n}_we_q;")
                 elif acc == "ro" and r["constant"]:
                     read_items.append((A_ADDR, rst))
@@ -415,7 +420,7 @@ def gen_regs(m):
                         flop(f"{n}_hi", 16, "16'h0")
                         decls.append(f"  logic [15:0] {n}_lo_w, {n}_hi_w;")
                         assigns.append(f"  assign {{{n}_hi_w, {n}_lo_w}} = {n}_i;")
-                        comb_wr.append(f"    if (reg_re_i && reg_addr_i == {A_LO_ADDR}) {n}_hi_d = {n}_hi_w;")
+                        comb_re.append(f"      if (reg_addr_i == {A_LO_ADDR}) {n}_hi_d = {n}_hi_w;")
                         read_items.append((A_LO_ADDR, f"{n}_lo_w"))
                         read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
@@ -435,25 +440,25 @@ def gen_regs(m):
                     flop(f"{n}_wdata", 16, "16'h0")
                     flop(f"{n}_we", 1, "1'b0")
                     comb_def.append(f"    {n}_we_d = 1'b0;")
-                    comb_wr.append(f"    if {we} begin")
-                    comb_wr.append(f"      {n}_wdata_d = reg_wdata_i & {hx};")
-                    comb_wr.append(f"      {n}_we_d = 1'b1;")
-                    comb_wr.append("    end")
+                    comb_we.append(f"      if {we} begin")
+                    comb_we.append(f"        {n}_wdata_d = reg_wdata_i & {hx};")
+                    comb_we.append(f"        {n}_we_d = 1'b1;")
+                    comb_we.append("      end")
                     assigns.append(f"  assign {n}_wdata_o = {n}_wdata_q;")
                     assigns.append(f"  assign {n}_we_o = {n}_we_q;")
                 elif acc == "wp":
                     ports.append(("output", 16, f"{n}_pulse_o", "wp: the bits written 1, one clock after the write"))
                     flop(f"{n}_pulse", 16, "16'h0")
                     comb_def.append(f"    {n}_pulse_d = 16'h0;")
-                    comb_wr.append(f"    if {we} {n}_pulse_d = reg_wdata_i & {hx};")
+                    comb_we.append(f"      if {we} {n}_pulse_d = reg_wdata_i & {hx};")
                     assigns.append(f"  assign {n}_pulse_o = {n}_pulse_q;")
                 elif acc == "w1c":
                     ports.append(("input", 16, f"{n}_set_i", "w1c: bits set by the hardware"))
                     ports.append(("output", 16, f"{n}_q_o", "w1c: sticky"))
                     flop(n, 16, "16'h0")
                     # Clear first, then set: a set in the clock of a clear wins, no event is lost.
-                    comb_wr.append(f"    if {we} {n}_d = {n}_d & ~reg_wdata_i;")
-                    comb_wr.append(f"    {n}_d = ({n}_d | {n}_set_i) & {hx};")
+                    comb_we.append(f"      if {we} {n}_d = {n}_d & ~reg_wdata_i;")
+                    comb_set.append(f"    {n}_d = ({n}_d | {n}_set_i) & {hx};")
                     assigns.append(f"  assign {n}_q_o = {n}_q;")
                     read_items.append((A_ADDR, f"{n}_q"))
                     if mask != 0xFFFF:
@@ -488,7 +493,13 @@ def gen_regs(m):
     o.append("")
     o.append("  always_comb begin")
     o.extend(comb_def)
-    o.extend(comb_wr)
+    o.append("    if (reg_we_i) begin")
+    o.extend(comb_we)
+    o.append("    end")
+    o.append("    if (reg_re_i) begin")
+    o.extend(comb_re)
+    o.append("    end")
+    o.extend(comb_set)
     o.append("    if (reg_re_i) begin")
     o.append("      case (reg_addr_i)  // distinct constant addresses")
     for a, e in read_items:

@@ -62,19 +62,21 @@ module nf_frame_asm #(
     logic [7:0]  sub;
     logic [15:0] c16;
     logic [31:0] c32;
-    sum = {1'b0, state[7:0]} + {1'b0, b};
-    sub = sum[7:0] + 8'd1;  // sum - 255 when sum >= 255
-    c16 = state[15:0] ^ {b, 8'd0};
-    c32 = state ^ {b, 24'd0};
+    // Casts and masks, no constant part-selects: the call is inside the always_comb (Icarus
+    // does not take part-selects in an always_* process).
+    sum = 9'(state & 32'h0000_00FF) + 9'(b);
+    sub = 8'(sum) + 8'd1;  // sum - 255 when sum >= 255
+    c16 = 16'(state) ^ (16'(b) << 8);
+    c32 = state ^ (32'(b) << 24);
     for (int i = 0; i < 8; i++) begin
-      c16 = c16[15] ? ((c16 << 1) ^ 16'h1021) : (c16 << 1);
-      c32 = c32[31] ? ((c32 << 1) ^ 32'h04C1_1DB7) : (c32 << 1);
+      c16 = ((c16 & 16'h8000) != 16'd0) ? ((c16 << 1) ^ 16'h1021) : (c16 << 1);
+      c32 = ((c32 & 32'h8000_0000) != 32'd0) ? ((c32 << 1) ^ 32'h04C1_1DB7) : (c32 << 1);
     end
     case (kind)
-      3'd0:    v = {24'd0, sum[7:0]};                                  // sum mod 256
-      3'd1:    v = {24'd0, (sum >= 9'd255) ? sub[7:0] : sum[7:0]};       // sum mod 255
-      3'd2:    v = {state[31:8], state[7:0] ^ b};                      // XOR
-      3'd3:    v = {16'd0, c16};                                       // CRC-16/CCITT-FALSE
+      3'd0:    v = 32'(8'(sum));                                       // sum mod 256
+      3'd1:    v = {24'd0, (sum >= 9'd255) ? sub : 8'(sum)};           // sum mod 255
+      3'd2:    v = state ^ 32'(b);                                     // XOR
+      3'd3:    v = 32'(c16);                                           // CRC-16/CCITT-FALSE
       3'd4:    v = c32;                                                // CRC-32/MPEG-2
       default: v = state;
     endcase
@@ -122,7 +124,7 @@ module nf_frame_asm #(
   logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, cs_match;
   logic [7:0]           b_data, sync_byte, cs_top;
   logic [TimeWidth-1:0] b_time;
-  logic [31:0]          cs_in, cs_added, cs_shifted;
+  logic [31:0]          cs_in, cs_shifted;
   logic [CountWidth-1:0] k_count;
 
   assign take     = s_valid_i && s_ready_o;
@@ -150,7 +152,6 @@ module nf_frame_asm #(
   assign cs_in    = (k_q == 6'd0) ? checksum_initial(cfg_checksum_i) : cs_q;
   assign cs_top   = (cs_size == 7'd4) ? cs_in[31:24] : (cs_size == 7'd2) ? cs_in[15:8] : cs_in[7:0];
   assign cs_match = (b_data == cs_top);
-  assign cs_added = checksum_update(cfg_checksum_i, cs_in, b_data);
   assign cs_shifted = {cs_in[23:0], 8'd0};
   assign k_count  = CountWidth'(k_q);
 
@@ -214,7 +215,9 @@ module nf_frame_asm #(
               cs_ok_d = ((({1'b0, k_q} == cs_start) || cs_ok_q) && cs_match);
               cs_d    = cs_shifted;
             end else if (in_sum) begin
-              cs_d = cs_added;
+              // The CRC's eight steps here, not in a continuous assign: a simulator runs them
+              // only for a byte in the sum (the Verilated top evaluates every assign every clock).
+              cs_d = checksum_update(cfg_checksum_i, cs_in, b_data);
             end else begin
               cs_d = cs_in;
             end
