@@ -7,6 +7,7 @@ add_library(nf_refmodel STATIC
   serial/frame_asm.cpp
   serial/uart_rx.cpp
   serial/uart_tx.cpp
+  top/frame_fifo.cpp
 )
 add_library(nf::refmodel ALIAS nf_refmodel)
 target_include_directories(nf_refmodel PUBLIC ${PROJECT_SOURCE_DIR})

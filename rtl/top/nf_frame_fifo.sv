@@ -12,6 +12,7 @@
 // means the FIFO was empty and rd_i pops nothing.
 // frame_done_o is high for one clock after a kept frame's last word was written (the interrupt).
 // Both FIFOs are nf_fifo (a word is readable from the second clock after it was written).
+// Model: nf::ref::top::FrameFifo (refmodel/top/frame_fifo.hpp).
 module nf_frame_fifo #(
   parameter int Depth     = 64,
   parameter int TimeDepth = 8
@@ -44,7 +45,7 @@ module nf_frame_fifo #(
   logic                  keep_q, keep_d, overflow_q, overflow_d, done_q, done_d;
   logic [15:0]           drops_q, drops_d;
   logic [31:0]           ftime_q, ftime_d;
-  logic                  fits, keep_word, push_time;
+  logic                  fits, keep_word, push_time, word_lost;
   logic [CountW-1:0]     count, free;
   logic [TimeCountW-1:0] time_count;
 
@@ -66,6 +67,10 @@ module nf_frame_fifo #(
   assign push_time = s_valid_i && s_first_i && fits;
   assign d_pop     = rd_i && d_valid;
   assign t_pop     = d_pop && d_word[8];
+  // A kept word that finds the data FIFO full (nf_fifo's drop, in the same clock). Not nf_fifo's
+  // sticky overrun_o: that is cleared by the same clear_overflow_i only at this edge, so following
+  // it (one clock late) kept overflow_q set through a single clear.
+  assign word_lost = keep_word && d_full && !d_pop;
 
   nf_fifo #(.Width(10), .Depth(Depth), .CountWidth(16)) u_data (
     .clk_i,
@@ -102,7 +107,7 @@ module nf_frame_fifo #(
   always_comb begin
     keep_d     = keep_q;
     drops_d    = drops_q;
-    overflow_d = (overflow_q && !clear_overflow_i) || d_overrun;
+    overflow_d = (overflow_q && !clear_overflow_i) || word_lost;
     ftime_d    = t_pop ? t_word : ftime_q;
     done_d     = keep_word && s_last_i;
     if (s_valid_i && s_first_i) begin
@@ -138,11 +143,12 @@ module nf_frame_fifo #(
   assign frame_done_o = done_q;
 
   // Not needed: the gap bits (a whole-frame drop is counted here, a word lost in nf_fifo sets
-  // overflow_o), full flags (count_o says it), the time FIFO's overrun (it cannot overrun: a frame
+  // overflow_o), the time FIFO's full flag (time_count says it), the data FIFO's sticky overrun
+  // (word_lost is its event), the time FIFO's overrun (it cannot overrun: a frame
   // is kept only with a free time entry), the valid of the time FIFO (a first word has its time)
   // and nf_fifo's own overrun counts (drop_count_o counts frames).
   logic unused;
-  assign unused = ^{d_gap, d_full, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
+  assign unused = ^{d_gap, d_overrun, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
 
 endmodule
 `default_nettype wire

@@ -5,3 +5,6 @@ if(NOT TARGET nf_rtl_top)
 endif()
 nf_rtl_testbench(tb_top BLOCK top SOURCES tb_top.cpp LIBS nf::refmodel nf::sim nlohmann_json::nlohmann_json TIMEOUT 120)
 target_compile_definitions(tb_top PRIVATE NF_REGMAP_JSON="${PROJECT_SOURCE_DIR}/rtl/top/regmap.json")
+# The top's own blocks, each against its refmodel (refmodel/top/), every output every clock.
+# tb_frame_fifo: 4*10^6 clocks (about 1.5 s) of random frames, reads, overflows and resets.
+nf_rtl_testbench(tb_frame_fifo BLOCK frame_fifo SOURCES tb_frame_fifo.cpp LIBS nf::refmodel TIMEOUT 120)
