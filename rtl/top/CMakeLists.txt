@@ -10,16 +10,17 @@ set(motor ../motor/nf_pwm_leg.sv ../motor/nf_pwm.sv)
 set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_fifo.sv nf_rx_port.sv
         nf_tx_port.sv nf_irq.sv)
 
-# The top's own blocks, checked on their own (lint, Icarus, Yosys); tb_top exercises them in place.
+# The top's own blocks, checked on their own (lint, Icarus, Yosys; Verilated for their testbenches in
+# testbench/top/, CHECKS_ONLY where there is none yet); tb_top exercises them in place.
 nf_rtl_block(reset_sync TOP nf_reset_sync SOURCES ../common/nf_reset_sync.sv CHECKS_ONLY NO_RESOURCES)
-nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv CHECKS_ONLY NO_RESOURCES)
-nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv CHECKS_ONLY NO_RESOURCES)
-nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv CHECKS_ONLY NO_RESOURCES)
+nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv NO_RESOURCES)
+nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv NO_RESOURCES)
+nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv NO_RESOURCES)
 nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv)
 nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv CHECKS_ONLY)
 nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv)
 nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
-             nf_tx_port.sv CHECKS_ONLY NO_RESOURCES)
+             nf_tx_port.sv NO_RESOURCES)
 nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
 
 # NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since

@@ -11,3 +11,10 @@ nf_rtl_testbench(tb_frame_fifo BLOCK frame_fifo SOURCES tb_frame_fifo.cpp LIBS n
 # tb_emif_bridge: 10^6 random EMIF accesses (about 2.2*10^7 clocks, about 2 s) from a bus master of the pin
 # contract, with a popping register file.
 nf_rtl_testbench(tb_emif_bridge BLOCK emif_bridge SOURCES tb_emif_bridge.cpp LIBS nf::refmodel TIMEOUT 120)
+# tb_timebase: 10^7 clocks with resets; tb_watchdog: 4*10^6 clocks of random ticks, timeouts and
+# kicks; tb_irq: 2*10^6 clocks of events, edges and clears; tb_tx_port: 4*10^6 clocks of writes,
+# read back from the line by the receiver model.
+nf_rtl_testbench(tb_timebase BLOCK timebase SOURCES tb_timebase.cpp LIBS nf::refmodel TIMEOUT 120)
+nf_rtl_testbench(tb_watchdog BLOCK watchdog SOURCES tb_watchdog.cpp LIBS nf::refmodel TIMEOUT 120)
+nf_rtl_testbench(tb_irq BLOCK irq SOURCES tb_irq.cpp LIBS nf::refmodel TIMEOUT 120)
+nf_rtl_testbench(tb_tx_port BLOCK tx_port SOURCES tb_tx_port.cpp LIBS nf::refmodel TIMEOUT 120)

@@ -1,0 +1,62 @@
+// Verilator testbench of nf_timebase (ClkPerUs 100, as nf_top): the RTL against the cycle model
+// nf::ref::top::Timebase, time_o and us_tick_o every clock, and against the closed form of the
+// contract (n edges after reset: time_o = n / 100, us_tick_o high when n is a non-zero multiple
+// of 100). --samples N clocks (default 10^7), with a reset of 1..5 clocks at random times
+// (about every 10^5 clocks, so in every phase of the prescaler). Not covered: the 32-bit wrap
+// (2^32 microseconds, 4.3*10^11 clocks).
+//
+//   tb_timebase [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
+
+#include <Vnf_timebase.h>
+
+#include <cstdint>
+#include <iostream>
+#include <string>
+
+#include "refmodel/top/timebase.hpp"
+#include "testbench/common/options.hpp"
+#include "testbench/common/rng.hpp"
+#include "testbench/common/scoreboard.hpp"
+#include "testbench/common/testbench.hpp"
+
+namespace {
+constexpr std::uint64_t kClkPerUs = 100;  // as rtl/top/CMakeLists.txt verilates it (the default)
+}
+
+int main(int argc, char** argv) {
+  const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "tb_timebase");
+  nf::tb::Testbench<Vnf_timebase> tb(opt, argc, argv);
+  nf::tb::Scoreboard sb("nf_timebase", opt.inject_mismatch);
+  nf::tb::Rng rng(opt.seed);
+  nf::ref::top::Timebase model(kClkPerUs);
+  for (const char* p : {"us_tick", "reset", "reset_mid_us", "time_1000"}) sb.declare(p);
+  tb.reset();
+  std::uint64_t since_reset = 0, resets = 0;
+  const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 10'000'000;
+  auto& d = tb.dut();
+  while (tb.cycle() < clocks) {
+    if (rng.chance(1e-5)) {
+      sb.cover("reset");
+      sb.cover("reset_mid_us", since_reset % kClkPerUs != 0);
+      tb.reset(static_cast<unsigned>(rng.range(1, 5)));
+      model.reset();
+      since_reset = 0;
+      ++resets;
+      continue;
+    }
+    const std::uint64_t cyc = tb.cycle();
+    tb.tick();
+    model.tick();
+    ++since_reset;
+    sb.check(cyc, resets, [] { return "free running"; },
+             {{"time_o", d.time_o, model.time()},
+              {"us_tick_o", d.us_tick_o, model.us_tick()},
+              {"closed_form.time_o", d.time_o, static_cast<std::int64_t>(since_reset / kClkPerUs)},
+              {"closed_form.us_tick_o", d.us_tick_o, since_reset % kClkPerUs == 0}});
+    sb.cover("us_tick", model.us_tick());
+    sb.cover("time_1000", model.time() >= 1000);
+  }
+  std::cout << "tb_timebase: " << tb.cycle() << " cycles, " << resets << " resets, "
+            << static_cast<std::uint64_t>(tb.cycles_per_second()) << " cycles/s\n";
+  return sb.verdict(std::cout);
+}
