@@ -17,7 +17,7 @@ nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv NO_RESOURCES)
 nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv NO_RESOURCES)
 nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv NO_RESOURCES)
 nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv)
-nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv CHECKS_ONLY)
+nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv)
 nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv)
 nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
              nf_tx_port.sv NO_RESOURCES)

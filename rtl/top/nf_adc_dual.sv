@@ -15,6 +15,7 @@
 // cfg_en_i low stops new conversions; one that has started finishes. The first conversion starts
 // in the clock after cfg_en_i rises.
 // index_i (asynchronous) passes nf_sync2; its level at the conversion start goes with the sample.
+// Model: nf::ref::top::AdcDual (refmodel/top/adc_dual.hpp).
 module nf_adc_dual #(
   parameter int MinPeriod = 68
 ) (

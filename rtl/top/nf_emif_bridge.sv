@@ -18,6 +18,7 @@
 // d_o holds its value until the next read. d_oe_o is the registered "read data ready" gated by
 // the raw oe_n and ce_n pins, so the FPGA stops driving the bus as soon as the DSP ends its
 // strobe, not two synchronizer clocks later (the bus turnaround of the next access).
+// Model: nf::ref::top::EmifBridge (refmodel/top/emif_bridge.hpp).
 module nf_emif_bridge (
   input  logic        clk_i,
   input  logic        rst_ni,

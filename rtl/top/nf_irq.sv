@@ -6,6 +6,7 @@
 // a clear by the firmware is not undone while the level stays (it is raised again by the next
 // rising edge). A level already high when reset ends is no event (the edge register resets to
 // ones): the firmware reads irq_raw when it starts.
+// Model: nf::ref::top::Irq (refmodel/top/irq.hpp).
 module nf_irq #(
   parameter int N = 9
 ) (

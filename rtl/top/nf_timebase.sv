@@ -3,6 +3,7 @@
 // after 71.6 minutes), the time every received byte and frame carries and sys.time reads.
 // A prescaler divides the clock by ClkPerUs (100 at the core board's 100 MHz); us_tick_o is high
 // in the clock after each increment of time_o (the watchdog's time base).
+// Model: nf::ref::top::Timebase (refmodel/top/timebase.hpp).
 module nf_timebase #(
   parameter int ClkPerUs = 100
 ) (

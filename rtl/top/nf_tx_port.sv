@@ -4,6 +4,7 @@
 // dropped_o (nf_fifo's overrun: sticky until clear_dropped_i), so none is lost silently. The
 // transmitter takes the next byte as soon as it is idle. empty_o: no byte waiting (the line may
 // still be sending one: busy_o).
+// Model: nf::ref::top::TxPort (refmodel/top/tx_port.hpp).
 module nf_tx_port #(
   parameter int Depth = 128
 ) (

@@ -6,6 +6,7 @@
 // expired_o is sticky: it stays high from the expiry until the next valid kick; it feeds the
 // w1c bit sys.wdog_status.expired, which the firmware can therefore clear only after kicking.
 // With cfg_timeout_i = 0 the count is held at zero (expired_o keeps its value).
+// Model: nf::ref::top::Watchdog (refmodel/top/watchdog.hpp).
 module nf_watchdog #(
   parameter int UsPerMs = 1000
 ) (

@@ -18,3 +18,5 @@ nf_rtl_testbench(tb_timebase BLOCK timebase SOURCES tb_timebase.cpp LIBS nf::ref
 nf_rtl_testbench(tb_watchdog BLOCK watchdog SOURCES tb_watchdog.cpp LIBS nf::refmodel TIMEOUT 120)
 nf_rtl_testbench(tb_irq BLOCK irq SOURCES tb_irq.cpp LIBS nf::refmodel TIMEOUT 120)
 nf_rtl_testbench(tb_tx_port BLOCK tx_port SOURCES tb_tx_port.cpp LIBS nf::refmodel TIMEOUT 120)
+# tb_adc_dual: 4*10^6 clocks of conversions against an ADC model on the pins.
+nf_rtl_testbench(tb_adc_dual BLOCK adc_dual SOURCES tb_adc_dual.cpp LIBS nf::refmodel TIMEOUT 120)
