@@ -20,7 +20,7 @@ const FrameFifoOutput& FrameFifo::tick(const FrameFifoInput& in) {
   const serial::FifoOutput d = data_.output();
   const serial::FifoOutput t = time_.output();
   const std::uint32_t free = (1u << depth_log2_) - d.count;
-  const bool fits = free >= (in.cfg_frame_len & 0x7Fu) && t.count != (1u << time_depth_log2_);
+  const bool fits = free >= (in.cfg_frame_len & 0x7Fu) && free != 0 && t.count != (1u << time_depth_log2_);
   const bool first = in.s_valid && in.s_first;
   const bool keep_word = in.s_valid && (in.s_first ? fits : keep_);
   const bool pop = in.rd && d.rd_valid;

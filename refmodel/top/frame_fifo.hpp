@@ -3,8 +3,9 @@
 // as its inputs and outputs. Good frames come in one word per clock ({last, first, data} and the
 // frame's start-bit time), the DSP pops one word per read. The contract:
 //   - at a frame's first word the FIFO decides for the whole frame: it is kept when
-//     cfg_frame_len words fit in the data FIFO (Depth words, counted before this clock's pop) and
-//     the time FIFO (TimeDepth frames) has a free entry; otherwise every word of it is dropped,
+//     cfg_frame_len words fit in the data FIFO (Depth words, counted before this clock's pop; at
+//     least one word free, also with cfg_frame_len = 0) and the time FIFO (TimeDepth frames) has a
+//     free entry; otherwise every word of it is dropped,
 //     drop_count counts the frame (16 bits, wrapping) and overflow is set;
 //   - a word of a kept frame that finds the data FIFO full anyway (a frame longer than
 //     cfg_frame_len: the profile changed while it came in) is lost in nf_fifo and sets overflow too;

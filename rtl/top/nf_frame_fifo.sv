@@ -2,7 +2,8 @@
 // The frame FIFO of one serial port (uart.frame_data): good frames from nf_frame_asm (one word
 // per clock for frame_len clocks, no back-pressure) wait here for the DSP, which pops one word
 // {last, first, data} per read of frame_data. Frames are kept whole: at a frame's first word the
-// FIFO decides whether all cfg_frame_len_i words fit (and its time has a place); if not, the whole
+// FIFO decides whether all cfg_frame_len_i words fit (at least the first one, also with
+// cfg_frame_len_i = 0) and its time has a place; if not, the whole
 // frame is dropped, frame_drop_count counts it and overflow_o is set (sticky until
 // clear_overflow_i). Nothing is lost silently: a word that finds the data FIFO full anyway (the
 // profile changed while a frame came in) is counted by nf_fifo and sets overflow_o too.
@@ -60,8 +61,10 @@ module nf_frame_fifo #(
   logic [15:0] t_overrun_count;
 
   assign free      = DepthW - count;
+  // free != 0: the first word itself must fit even when cfg_frame_len_i is 0, or its time would
+  // be queued without it and every later frame_time would belong to the frame before.
   assign fits      = (free >= {{(CountW > 7 ? CountW - 7 : 0){1'b0}}, cfg_frame_len_i})
-                     && (time_count != TimeDepthW);
+                     && (free != '0) && (time_count != TimeDepthW);
   // The first word decides for the whole frame; the others follow the decision.
   assign keep_word = s_valid_i && (s_first_i ? fits : keep_q);
   assign push_time = s_valid_i && s_first_i && fits;

@@ -7,9 +7,12 @@
 // Directed first: a word lost in the data FIFO (a 70-word frame with cfg_frame_len_i 64), then one
 // clear_overflow_i clock must clear overflow_o (the RTL used to need two: it followed nf_fifo's own
 // sticky overrun flag one clock late, which the same clear resets only at that edge).
-// Stimulus: --samples N clocks (default 4*10^6, about 1.5 s) in phases of random settings: frame length 1..64
-// (short ones fill the 8-entry time FIFO, long ones the 64 words), gaps between frames 0..200
-// clocks, read probability 0..1 (stalls to full speed, reads of an empty FIFO), frames of another
+// The random phases include cfg_frame_len_i = 0 (frames of 1..80 words come anyway): the
+// first word itself must fit, or the frame is dropped (the RTL used to keep the frame, lose its
+// first word on a full FIFO and queue its time: every later frame_time was the previous frame's).
+// Stimulus: --samples N clocks (default 4*10^6, about 1.5 s) in phases of random settings: frame
+// length 1..64 (short ones fill the 8-entry time FIFO, long ones the 64 words), gaps between
+// frames 0..200 clocks, read probability 0..1 (stalls to full speed, reads of an empty FIFO), frames of another
 // length than cfg_frame_len_i (a profile change: words lost in the data FIFO), clear_overflow_i at
 // random times, and a reset now and then (mid-frame included).
 //
@@ -46,7 +49,7 @@ class FrameFifoBench {
       : tb_(opt, argc, argv), sb_("nf_frame_fifo", opt.inject_mismatch), rng_(opt.seed) {
     for (const char* p : {"frame_kept", "drop_data_full", "drop_time_full", "word_lost", "loss_while_clearing",
                           "overflow_cleared", "fifo_full", "pop_first", "pop_empty", "pop_with_push", "frame_done",
-                          "frame_len_1", "frame_len_64", "reset_mid_frame"}) {
+                          "frame_len_0", "drop_len_0_full", "frame_len_1", "frame_len_64", "reset_mid_frame"}) {
       sb_.declare(p);
     }
     reset();
@@ -108,6 +111,7 @@ class FrameFifoBench {
         sb_.cover("frame_kept", frame_kept_);
         sb_.cover("drop_data_full", !frame_kept_ && time_count < 8);
         sb_.cover("drop_time_full", !frame_kept_ && time_count == 8);
+        sb_.cover("drop_len_0_full", !frame_kept_ && in.cfg_frame_len == 0 && before.count == model_.depth());
       }
       if (frame_kept_ && !model_.word_lost()) {
         const auto word = static_cast<std::uint16_t>((in.s_last << 9) | (in.s_first << 8) | in.s_data);
@@ -175,7 +179,7 @@ int main(int argc, char** argv) {
   while (b.cycles() < clocks) {
     // One phase: its settings, then frames until the phase's clocks are spent.
     const int kind = static_cast<int>(rng.range(0, 3));
-    const auto len = static_cast<std::uint8_t>(kind == 0   ? rng.range(1, 8)
+    const auto len = static_cast<std::uint8_t>(kind == 0   ? rng.range(0, 8)
                                                : kind == 1 ? (rng.chance(0.2) ? 64 : rng.range(40, 64))
                                                            : rng.range(1, 64));
     const std::int64_t max_gap = rng.chance(0.5) ? 3 : 200;
@@ -183,11 +187,12 @@ int main(int argc, char** argv) {
     const double p_other_len = rng.chance(0.3) ? 0.2 : 0.0;
     const double p_clear = rng.chance(0.5) ? (rng.chance(0.5) ? 0.01 : 0.1) : 0.0;
     const std::uint64_t end = b.cycles() + static_cast<std::uint64_t>(rng.range(200, 20000));
+    b.sb().cover("frame_len_0", len == 0);
     b.sb().cover("frame_len_1", len == 1);
     b.sb().cover("frame_len_64", len == 64);
     while (b.cycles() < end) {
       std::int64_t n = len;
-      if (rng.chance(p_other_len)) n = rng.range(1, 80);
+      if (len == 0 || rng.chance(p_other_len)) n = rng.range(1, 80);
       const auto time = static_cast<std::uint32_t>(rng.next());
       const std::int64_t reset_at = rng.chance(0.0005) ? rng.range(0, n) : -1;
       for (std::int64_t i = 0; i < n; ++i) {
