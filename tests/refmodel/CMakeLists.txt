@@ -7,3 +7,5 @@ nf_add_gtest(test_refmodel_pwm SOURCES pwm_model_test.cpp LIBS nf::refmodel)
 nf_add_gtest(test_refmodel_serial
              SOURCES checksum_test.cpp uart_rx_test.cpp fifo_test.cpp frame_asm_test.cpp uart_tx_test.cpp
              LIBS nf::refmodel nf::sim)
+# The models of the FPGA top's own blocks (refmodel/top/): frame FIFO, watchdog, timebase, ADC.
+nf_add_gtest(test_refmodel_top SOURCES top_models_test.cpp LIBS nf::refmodel)
