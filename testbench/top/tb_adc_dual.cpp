@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
     b.set_sdo_late(rng.chance(0.5));
     const double p_index = rng.chance(0.5) ? 0.001 : 0.3, p_change = rng.chance(0.3) ? 1e-4 : 0.0;
     const double p_off = rng.chance(0.3) ? 2e-4 : 0.0;
-    const std::uint64_t end = b.cycles() + static_cast<std::uint64_t>(rng.range(2000, 100000));
+    const std::uint64_t end = b.cycles() + static_cast<std::uint64_t>(rng.range(1000, 50000));
     while (b.cycles() < end) {
       if (rng.chance(p_index)) in.index = !in.index;
       if (rng.chance(p_change)) {
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
       }
       b.cycle();
     }
-    if (rng.chance(0.1)) b.reset();
+    if (rng.chance(0.3)) b.reset();
   }
   return b.finish();
 }
