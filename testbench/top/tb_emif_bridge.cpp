@@ -18,9 +18,9 @@
 // Per access the master checks: exactly one reg_re_o (read) or reg_we_o (write) clock and none for
 // another chip select; its address and write data; a read's data (driven, and the value the pop
 // sequence predicts, so a second pop or a write to the wrong address shows).
-// Margins measured with this master (not in the run): reads fail with a programmed strobe under
-// 3 + (its wait lateness) clocks (measured for lateness 0..2; the contract's 6 is that limit for 3);
-// one idle clock between strobes is enough (the contract has 3).
+// Margins measured once with this master (not in the run): with wait seen up to 2 clocks late,
+// programmed strobes of 5 clocks passed and of 4 failed (a read needs 3 + the lateness; the
+// contract's 6 covers lateness 3); 1 idle clock between strobes passed, 0 failed (the contract: 3).
 // --samples N accesses (default 10^6, about 2.2*10^7 clocks, about 2 s).
 //
 //   tb_emif_bridge [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
