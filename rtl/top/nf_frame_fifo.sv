@@ -2,7 +2,8 @@
 // The frame FIFO of one serial port (uart.frame_data): good frames from nf_frame_asm (one word
 // per clock for frame_len clocks, no back-pressure) wait here for the DSP, which pops one word
 // {last, first, data} per read of frame_data. Frames are kept whole: at a frame's first word the
-// FIFO decides whether all cfg_frame_len_i words fit (and its time has a place); if not, the whole
+// FIFO decides whether all cfg_frame_len_i words fit (at least the first one, also with
+// cfg_frame_len_i = 0) and its time has a place; if not, the whole
 // frame is dropped, frame_drop_count counts it and overflow_o is set (sticky until
 // clear_overflow_i). Nothing is lost silently: a word that finds the data FIFO full anyway (the
 // profile changed while a frame came in) is counted by nf_fifo and sets overflow_o too.
@@ -12,6 +13,7 @@
 // means the FIFO was empty and rd_i pops nothing.
 // frame_done_o is high for one clock after a kept frame's last word was written (the interrupt).
 // Both FIFOs are nf_fifo (a word is readable from the second clock after it was written).
+// Model: nf::ref::top::FrameFifo (refmodel/top/frame_fifo.hpp).
 module nf_frame_fifo #(
   parameter int Depth     = 64,
   parameter int TimeDepth = 8
@@ -44,7 +46,7 @@ module nf_frame_fifo #(
   logic                  keep_q, keep_d, overflow_q, overflow_d, done_q, done_d;
   logic [15:0]           drops_q, drops_d;
   logic [31:0]           ftime_q, ftime_d;
-  logic                  fits, keep_word, push_time;
+  logic                  fits, keep_word, push_time, word_lost;
   logic [CountW-1:0]     count, free;
   logic [TimeCountW-1:0] time_count;
 
@@ -59,13 +61,19 @@ module nf_frame_fifo #(
   logic [15:0] t_overrun_count;
 
   assign free      = DepthW - count;
+  // free != 0: the first word itself must fit even when cfg_frame_len_i is 0, or its time would
+  // be queued without it and every later frame_time would belong to the frame before.
   assign fits      = (free >= {{(CountW > 7 ? CountW - 7 : 0){1'b0}}, cfg_frame_len_i})
-                     && (time_count != TimeDepthW);
+                     && (free != '0) && (time_count != TimeDepthW);
   // The first word decides for the whole frame; the others follow the decision.
   assign keep_word = s_valid_i && (s_first_i ? fits : keep_q);
   assign push_time = s_valid_i && s_first_i && fits;
   assign d_pop     = rd_i && d_valid;
   assign t_pop     = d_pop && d_word[8];
+  // A kept word that finds the data FIFO full (nf_fifo's drop, in the same clock). Not nf_fifo's
+  // sticky overrun_o: that is cleared by the same clear_overflow_i only at this edge, so following
+  // it (one clock late) kept overflow_q set through a single clear.
+  assign word_lost = keep_word && d_full && !d_pop;
 
   nf_fifo #(.Width(10), .Depth(Depth), .CountWidth(16)) u_data (
     .clk_i,
@@ -102,7 +110,7 @@ module nf_frame_fifo #(
   always_comb begin
     keep_d     = keep_q;
     drops_d    = drops_q;
-    overflow_d = (overflow_q && !clear_overflow_i) || d_overrun;
+    overflow_d = (overflow_q && !clear_overflow_i) || word_lost;
     ftime_d    = t_pop ? t_word : ftime_q;
     done_d     = keep_word && s_last_i;
     if (s_valid_i && s_first_i) begin
@@ -138,11 +146,12 @@ module nf_frame_fifo #(
   assign frame_done_o = done_q;
 
   // Not needed: the gap bits (a whole-frame drop is counted here, a word lost in nf_fifo sets
-  // overflow_o), full flags (count_o says it), the time FIFO's overrun (it cannot overrun: a frame
+  // overflow_o), the time FIFO's full flag (time_count says it), the data FIFO's sticky overrun
+  // (word_lost is its event), the time FIFO's overrun (it cannot overrun: a frame
   // is kept only with a free time entry), the valid of the time FIFO (a first word has its time)
   // and nf_fifo's own overrun counts (drop_count_o counts frames).
   logic unused;
-  assign unused = ^{d_gap, d_full, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
+  assign unused = ^{d_gap, d_overrun, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
 
 endmodule
 `default_nettype wire
