@@ -2,7 +2,7 @@
 # See docs/fpga-flow.md for the whole recipe (refmodel, hls, rtl, testbench).
 #
 #   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [PACKAGES <pkg.sv>...]
-#                [VERILATOR_ARGS <arg>...] [NO_RESOURCES] [CHECKS_ONLY] [SYSTEMC])
+#                [VERILATOR_ARGS <arg>...] [OPT_FAST <flag>...] [NO_RESOURCES] [CHECKS_ONLY] [SYSTEMC])
 #     SOURCES are every file of the block, shared submodules (rtl/common/...) included; one module
 #     per file, the file named after the module. It creates:
 #       - nf_rtl_<name> (alias nf::rtl_<name>): static library with the Verilated model V<TOP>
@@ -20,6 +20,8 @@
 #     PACKAGES: SystemVerilog packages the sources import (e.g. the generated nf_regmap_pkg.sv): read
 #     first by every tool, and put before each file of the block in its lint and Icarus tests (the
 #     tools do not find a package through -y); they get no per-file test of their own here.
+#     OPT_FAST: the C++ compiler flags of the model's fast path (verilate()'s OPT_FAST; its default
+#     otherwise), e.g. -O3 for a model that also runs long simulations.
 #     SYSTEMC: also nf_rtl_<name>_sc (alias nf::rtl_<name>_sc), the same model Verilated for SystemC
 #     (verilate(... SYSTEMC ...), PREFIX V<TOP>_sc, sc_in/sc_out ports, linked with libsystemc),
 #     for the virtual platform. Each Verilated library carries its own Verilator run-time: link one
@@ -60,7 +62,11 @@ endif()
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
 
 function(nf_rtl_block name)
-  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS;OPT_FAST" ${ARGN})
+  set(opt_fast "")
+  if(ARG_OPT_FAST)
+    set(opt_fast OPT_FAST ${ARG_OPT_FAST})
+  endif()
   if(NOT ARG_TOP OR NOT ARG_SOURCES)
     message(FATAL_ERROR "nf_rtl_block(${name}): TOP and SOURCES are required")
   endif()
@@ -92,7 +98,8 @@ function(nf_rtl_block name)
     add_library(${lib} STATIC)
     add_library(nf::rtl_${name} ALIAS ${lib})
     verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
-             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
+             ${opt_fast})
     # verilate() lists the generated C++ files at configure time: re-configure when the RTL changes,
     # or an edit that adds a generated file (a constant pool, a split) fails to link incrementally.
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sources})
@@ -105,7 +112,8 @@ function(nf_rtl_block name)
     add_library(${sclib} STATIC)
     add_library(nf::rtl_${name}_sc ALIAS ${sclib})
     verilate(${sclib} SYSTEMC TRACE_FST PREFIX V${ARG_TOP}_sc TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
-             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS})
+             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
+             ${opt_fast})
     verilator_link_systemc(${sclib})
     target_link_libraries(${sclib} PUBLIC Threads::Threads)
     get_target_property(vinc ${sclib} INCLUDE_DIRECTORIES)

@@ -27,13 +27,16 @@ nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv
 # NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since
 # verilate() runs Verilator then, and again by nf_regmap_gen when regmap.json changes).
 
-# The whole top: Verilated (nf::rtl_top for C++ testbenches, nf::rtl_top_sc with SystemC ports for
-# the virtual platform), lint, Icarus, Yosys synth_xilinx of everything, and its resources entry.
+# The whole top: Verilated (nf::rtl_top for tb_top and the virtual platform's fast engine, the one
+# model of the top, compiled for speed since the platform runs it for 10^8 clocks and more;
+# nf::rtl_top_sc with SystemC ports for the platform's sc engine), lint, Icarus, Yosys synth_xilinx
+# of everything, and its resources entry.
 if(NF_VP_SC_ENGINE)
   set(nf_top_systemc SYSTEMC)
 endif()
 nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV}
-             SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv)
+             SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
+             VERILATOR_ARGS -O3 OPT_FAST -O3)
 # The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
 # -iopad (the tri-state becomes the data pins' IOBUFs, which -noiopad cannot map) and nf_top read
 # with -lib, as a black box: rtl.yosys.top synthesizes the top itself, and twice would double the

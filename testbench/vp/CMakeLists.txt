@@ -17,53 +17,15 @@ verilator_link_systemc(nf_vp)
 target_include_directories(nf_vp PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol PRIVATE nf::options)
 
-# The integration proven on an existing block: nf_serial_port Verilated in SystemC mode, its line
-# driven by the FOG module.
-add_library(nf_vp_serial_port_sc STATIC)
-verilate(nf_vp_serial_port_sc SYSTEMC PREFIX Vnf_serial_port_sc TOP_MODULE nf_serial_port
-         SOURCES ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv
-                 ${PROJECT_SOURCE_DIR}/rtl/serial/nf_uart_rx.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_fifo.sv
-                 ${PROJECT_SOURCE_DIR}/rtl/serial/nf_frame_asm.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_serial_port.sv
-         VERILATOR_ARGS -y ${PROJECT_SOURCE_DIR}/rtl/common -y ${PROJECT_SOURCE_DIR}/rtl/serial -Wno-fatal
-                        --x-assign fast --x-initial fast -O3)
-target_link_libraries(nf_vp_serial_port_sc PUBLIC Threads::Threads)
-verilator_link_systemc(nf_vp_serial_port_sc)
-get_target_property(_vinc nf_vp_serial_port_sc INCLUDE_DIRECTORIES)
-target_include_directories(nf_vp_serial_port_sc SYSTEM INTERFACE ${_vinc})
-
-add_executable(vp_serial_port_sc_test serial_port_sc_test.cpp)
-target_link_libraries(vp_serial_port_sc_test PRIVATE nf_vp_serial_port_sc nf::vp nf::refmodel nf::options)
-add_test(NAME systemc.serial_port_sc COMMAND vp_serial_port_sc_test)
-set_tests_properties(systemc.serial_port_sc PROPERTIES LABELS "systemc" TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
-
-# ---- The platform on the FPGA top (rtl/top: branch `top`).
+# ---- The platform on the FPGA top (rtl/top).
 add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp rtl_firmware.cpp)
 target_link_libraries(nf_vp_platform PUBLIC nf::vp nf::regmap nf::dsp_app fmt::fmt PRIVATE nf::options)
 
-# The fast engine: nf_top Verilated in C++ mode for speed (-O3, X values fast, no X randomization;
-# FST tracing compiled in, opened only with --fst), sources as the top's nf_rtl_block registered them.
-get_property(_nf_top_sources GLOBAL PROPERTY NF_RTL_BLOCK_top_SOURCES)
-if(_nf_top_sources)
-  set(_dirs "")
-  foreach(_src IN LISTS _nf_top_sources)
-    get_filename_component(_dir "${_src}" DIRECTORY)
-    list(APPEND _dirs "${_dir}")
-  endforeach()
-  list(REMOVE_DUPLICATES _dirs)
-  set(_ydirs "")
-  foreach(_dir IN LISTS _dirs)
-    list(APPEND _ydirs -y "${_dir}")
-  endforeach()
+# The fast engine: the top's one Verilated model (nf::rtl_top, rtl/top/CMakeLists.txt: C++ mode,
+# compiled -O3, FST tracing compiled in and opened only with --fst) clocked inside SystemC.
+if(TARGET nf_rtl_top)
   add_library(nf_vp_top_fast STATIC fast_top.cpp)
-  verilate(nf_vp_top_fast TRACE_FST PREFIX Vnf_top TOP_MODULE nf_top SOURCES ${_nf_top_sources}
-           VERILATOR_ARGS ${_ydirs} -Wno-fatal --x-assign fast --x-initial fast -O3
-           OPT_FAST -O3)
-  target_link_libraries(nf_vp_top_fast PUBLIC nf::vp Threads::Threads)
-  if(TARGET nf_regmap_gen)
-    add_dependencies(nf_vp_top_fast nf_regmap_gen)
-  endif()
-  get_target_property(_vinc nf_vp_top_fast INCLUDE_DIRECTORIES)
-  target_include_directories(nf_vp_top_fast SYSTEM PRIVATE ${_vinc})
+  target_link_libraries(nf_vp_top_fast PUBLIC nf::vp nf::rtl_top)
   # What a program links for run_rtl_scenario(): the platform, then the engine it calls.
   add_library(nf_vp_rtl INTERFACE)
   target_link_libraries(nf_vp_rtl INTERFACE nf_vp_platform nf_vp_top_fast)
@@ -113,4 +75,26 @@ if(TARGET nf_rtl_top_sc)
   target_link_libraries(vp_bus_test_sc PRIVATE nf_vp_platform nf_vp_top_sc nf::options)
   add_test(NAME systemc.vp_bus_sc COMMAND vp_bus_test_sc)
   set_tests_properties(systemc.vp_bus_sc PROPERTIES LABELS "systemc" TIMEOUT 300)
+endif()
+
+# Verilator's SystemC mode on an existing block (nf_serial_port with sc_in/sc_out ports and an
+# sc_clock, its line driven by the FOG module): with the sc engine only (-DNF_VP_SC_ENGINE=ON), as
+# the platform's default engine does not use SystemC-mode models.
+if(NF_VP_SC_ENGINE)
+  add_library(nf_vp_serial_port_sc STATIC)
+  verilate(nf_vp_serial_port_sc SYSTEMC PREFIX Vnf_serial_port_sc TOP_MODULE nf_serial_port
+           SOURCES ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv
+                   ${PROJECT_SOURCE_DIR}/rtl/serial/nf_uart_rx.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_fifo.sv
+                   ${PROJECT_SOURCE_DIR}/rtl/serial/nf_frame_asm.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_serial_port.sv
+           VERILATOR_ARGS -y ${PROJECT_SOURCE_DIR}/rtl/common -y ${PROJECT_SOURCE_DIR}/rtl/serial -Wno-fatal
+                          --x-assign fast --x-initial fast -O3)
+  target_link_libraries(nf_vp_serial_port_sc PUBLIC Threads::Threads)
+  verilator_link_systemc(nf_vp_serial_port_sc)
+  get_target_property(_vinc nf_vp_serial_port_sc INCLUDE_DIRECTORIES)
+  target_include_directories(nf_vp_serial_port_sc SYSTEM INTERFACE ${_vinc})
+
+  add_executable(vp_serial_port_sc_test serial_port_sc_test.cpp)
+  target_link_libraries(vp_serial_port_sc_test PRIVATE nf_vp_serial_port_sc nf::vp nf::refmodel nf::options)
+  add_test(NAME systemc.serial_port_sc COMMAND vp_serial_port_sc_test)
+  set_tests_properties(systemc.serial_port_sc PROPERTIES LABELS "systemc" TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS")
 endif()
