@@ -22,6 +22,7 @@ add_library(nf_sim STATIC
   sensor_frames.cpp
   slow_drift.cpp
   turntable.cpp
+  unit_mounting.cpp
   uart_line.cpp
 )
 add_library(nf::sim ALIAS nf_sim)

@@ -62,6 +62,7 @@ struct Plant::Impl {
     assert(c.fog_rate_hz > 0.0 && c.inclinometer.rate_hz > 0.0 && c.compass_rate_hz > 0.0);
     assert(c.inclinometer_latency_s >= dt);
     history.push_back({0.0, c.initial_dial_rad});
+    sensitive = sensitive_axis_in_gyro(c.fog_mounting, c.gyro_axis);
     static_earth_body = earth_in_body(c.base.heading_rad, c.base.pitch_rad, c.base.roll_rad);
   }
 
@@ -146,9 +147,8 @@ struct Plant::Impl {
         if (s > 0) w_body += rel.vec() * (angle / s / dt);
       }
     }
-    const int a = dsp::axis_index(cfg.gyro_axis);
-    double truth = body_to_gyro(em, w_body)[a];
-    if (cfg.gyro_axis == dsp::GyroAxis::Z) truth += (e1 - e0) / dt;
+    // The sensitive axis as mounted (sim/unit_mounting.hpp); its g_z part also sees the dial's rate.
+    double truth = sensitive.dot(body_to_gyro(em, w_body)) + sensitive.z() * (e1 - e0) / dt;
     const std::uint64_t block = n / kThermalBlock;
     if (block != temp_block || n == 0) {
       temp_block = block;
@@ -258,7 +258,20 @@ struct Plant::Impl {
     std::array<double, 2> value;
   };
 
+  // ---- encoder glitch: the phantom dial offset (rad) added to the signals' angle at t
+  double glitch_shift(double t) {
+    const PlantFaults& f = cfg.faults;
+    if (!f.encoder_glitch_s || t < *f.encoder_glitch_s) return 0.0;
+    if (!glitch_start && std::abs(motor.rate_radps()) > kGlitchMinRateRadps) glitch_start = t;
+    if (!glitch_start || t >= *glitch_start + f.encoder_glitch_ramp_s) return 0.0;  // whole periods: the same signals
+    const double period_rad = dsp::kTwoPi / cfg.encoder.lines_per_rev;
+    return f.encoder_glitch_periods * period_rad * (t - *glitch_start) / f.encoder_glitch_ramp_s;
+  }
+  static constexpr double kGlitchMinRateRadps = 0.01745;  // 1 deg/s: the motor is driven
+
   PlantConfig cfg;
+  Eigen::Vector3d sensitive;
+  std::optional<double> glitch_start;
   Eigen::Vector3d w_nav, static_earth_body;
   double dt;
   BaseMotion base;
@@ -364,8 +377,10 @@ double Plant::dial_rate_radps() const { return impl_->motor.rate_radps(); }
 double Plant::current_a() const { return impl_->motor.current_a(); }
 
 EncoderSample Plant::encoder_sample(double t_s) {
-  EncoderSample s = impl_->encoder.sample(impl_->dial_at(t_s));
+  const double dial = impl_->dial_at(t_s);
+  EncoderSample s = impl_->encoder.sample(dial + impl_->glitch_shift(t_s));
   const PlantFaults& f = impl_->cfg.faults;
+  s.index = !f.encoder_no_index && impl_->encoder.index_at(dial);
   if (f.encoder_open_s && t_s >= *f.encoder_open_s && f.encoder_break != EncoderBreak::kNone) {
     s.sin = 0;
     if (f.encoder_break == EncoderBreak::kBothOpen) s.cos = 0;
@@ -373,7 +388,21 @@ EncoderSample Plant::encoder_sample(double t_s) {
   return s;
 }
 
-bool Plant::encoder_index(double t_s) const { return impl_->encoder.index_at(impl_->dial_at(t_s)); }
+bool Plant::encoder_index(double t_s) const {
+  return !impl_->cfg.faults.encoder_no_index && impl_->encoder.index_at(impl_->dial_at(t_s));
+}
+std::optional<double> Plant::encoder_glitch_began_s() const { return impl_->glitch_start; }
+
+void apply_mounting(const UnitMounting& m, PlantConfig& c) {
+  c.encoder.index_dial_rad = m.index_offset_rad;
+  c.fog_mounting = m.fog;
+  c.gyro.scale_factor_ppm = m.fog_scale_factor_ppm;
+}
+
+double initial_dial_from_seed(std::uint64_t seed) {
+  boost::random::mt19937_64 engine(stream_seed(seed, stream::kInitialDial));
+  return static_cast<double>(engine() >> 11) * 0x1.0p-53 * dsp::kTwoPi;
+}
 
 double Plant::next_start_s(SensorPort port) const {
   const Impl& m = *impl_;

@@ -36,6 +36,7 @@
 #include "sim/motor_drive.hpp"
 #include "sim/motor_plant.hpp"
 #include "sim/pwm_bridge.hpp"
+#include "sim/unit_mounting.hpp"
 
 namespace nf::sim {
 
@@ -63,6 +64,15 @@ struct PlantFaults {
   double dial_drag_nm_per_radps = 0.0;
   bool gps_never_fixes = false;
   std::optional<BaseBump> bump;
+  bool encoder_no_index = false;              // the encoder's index mark never comes (a broken track or wire)
+  // Counts lost: from encoder_glitch_s on, the first time the dial turns (motor noise couples into
+  // the encoder lines while it is driven), the sin/cos signals follow a phantom path that slips
+  // encoder_glitch_periods whole signal periods over encoder_glitch_ramp_s, each step well within
+  // what the interpolator tracks (no overspeed flag), then the true signals again: the count is off
+  // by that many periods and nothing but the index mark can tell.
+  std::optional<double> encoder_glitch_s;
+  int encoder_glitch_periods = -1;
+  double encoder_glitch_ramp_s = 1e-3;
 };
 
 struct PlantConfig {
@@ -76,8 +86,9 @@ struct PlantConfig {
   CompassSpec compass;
   ThermalSpec thermal;
   MotorPlantSpec motor;
-  EncoderSignalSpec encoder = MotorDriveSpec::default_encoder();
-  double initial_dial_rad = 0.0;
+  EncoderSignalSpec encoder = MotorDriveSpec::default_encoder();  // index_dial_rad: the index offset
+  FogMounting fog_mounting;  // the FOG's axis in this unit (the scale factor is gyro.scale_factor_ppm)
+  double initial_dial_rad = 0.0;  // where the dial rests at power-on
   // Timing of the sensors' transmissions.
   double fog_rate_hz = 1000.0;
   double fog_latency_s = 20e-6;           // frame start after its sample interval ends
@@ -92,6 +103,14 @@ struct PlantConfig {
   std::uint64_t seed = 1;
   PlantFaults faults;
 };
+
+// The unit's installation errors into a plant configuration: the index mark's dial angle, the
+// FOG's axis, its scale factor (replacing the gyro spec's).
+void apply_mounting(const UnitMounting& mounting, PlantConfig& config);
+
+// A dial angle in [0, 2 pi) drawn from a run's seed (its own stream): where the dial rests at
+// power-on when a scenario does not say.
+double initial_dial_from_seed(std::uint64_t seed);
 
 enum class SensorPort : int { kFog = 0, kInclinometer = 1, kCompass = 2, kGps = 3 };
 inline constexpr int kSensorPorts = 4;
@@ -140,10 +159,13 @@ class Plant {
   double dial_rate_radps() const;
   double current_a() const;  // the motor current at motor_time_s()
 
-  // ---- Encoder: one ADC conversion at t_s <= motor_time_s() (noise, quantization, the open wire).
+  // ---- Encoder: one ADC conversion at t_s <= motor_time_s() (noise, quantization, the open wire,
+  // the glitch; conversions in time order).
   EncoderSample encoder_sample(double t_s);
-  // The index mark at t_s <= motor_time_s().
+  // The index mark at t_s <= motor_time_s() (none with encoder_no_index).
   bool encoder_index(double t_s) const;
+  // When the glitch of PlantFaults began (nothing before it, or without one).
+  std::optional<double> encoder_glitch_began_s() const;
 
   // ---- Sensors
   double next_start_s(SensorPort port) const;

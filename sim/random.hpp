@@ -61,6 +61,7 @@ inline constexpr std::uint64_t kCompass = 201;
 inline constexpr std::uint64_t kBaseDisturbance = 202;
 inline constexpr std::uint64_t kEncoderNoise = 203;  // the motor drive's encoder ADC
 inline constexpr std::uint64_t kFogDrop = 204;       // the plant's FOG frame losses (PlantFaults)
+inline constexpr std::uint64_t kInitialDial = 205;   // where the dial rests at power-on
 }  // namespace stream
 
 }  // namespace nf::sim

@@ -15,11 +15,10 @@
 namespace nf::app {
 namespace {
 
-constexpr int kLastFaultCode = 15;  // dsp/app/faults.hpp
 constexpr double kVerdictSigmas = 3.0;
 
 std::string fault_name(int code) {
-  if (code < 0 || code > kLastFaultCode) return "unknown";
+  if (code < 0 || code > dsp::app::code(dsp::app::kLastFaultCode)) return "unknown";
   return dsp::app::to_string(static_cast<dsp::app::FaultCode>(code));
 }
 

@@ -7,10 +7,12 @@
 #include <cstdint>
 
 #include "dsp/control/encoder_angle.hpp"
+#include "dsp/control/homing.hpp"
 #include "dsp/control/position_loop.hpp"
 #include "dsp/hal/fpga.hpp"
 #include "dsp/math/frames.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/northfinding/installation_calibration.hpp"
 #include "dsp/northfinding/plan.hpp"
 
 namespace nf::dsp::app {
@@ -60,6 +62,13 @@ struct FirmwareConfig {
 
   PositionLoopSpec loop;
   EncoderAngleSpec encoder;  // lines_per_rev 2048, direction +1 (docs/encoder.md, sim/motor_drive)
+  // The home to the index mark at power-on (and again after the encoder lost its count); off, the
+  // dial is counted from wherever it rested at power-on (only for the test that shows why not).
+  bool home_to_index = true;
+  HomingSpec homing;
+  // This unit's installation calibration, as loaded at start-up (docs/calibration.md); a $PNSKCAL
+  // host command replaces it.
+  InstallationCalibration calibration;
   hal::EncoderConfig encoder_fpga;
   std::uint8_t pwm_watchdog_periods = 4;
 

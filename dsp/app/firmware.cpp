@@ -74,6 +74,73 @@ void Firmware::attach_loop() {
   workflow_.attach_loop(&*loop_);
 }
 
+IndexLatch Firmware::read_index_latch() {
+  IndexLatch l;
+  l.seen = (fpga_.encoder_status() & hal::reg::enc::status::kIndexSeen) != 0;
+  l.position = fpga_.encoder_index_position();
+  return l;
+}
+
+// The dial counted from the mark's counter-clockwise edge plus the calibrated index offset; the
+// loop starts again in that frame (released: it only holds the dial passively between turns).
+void Firmware::set_reference(const IndexEdges& edges) {
+  edges_ = edges;
+  angle_ = homed_encoder(cfg_.encoder, edges.ccw, cfg_.calibration.index_offset_rad);
+  loop_.emplace(cfg_.loop, angle_);
+  workflow_.attach_loop(&*loop_);
+}
+
+void Firmware::watch_index(double now) {
+  const bool homing = workflow_.homing_wanted();
+  if (!homing) homing_.reset();  // the workflow left the home (a fault ended it)
+  if (!homing && !edges_) return;
+  // While the dial may move, every poll; at rest with the sweep.
+  if (!homing && !engaged_ && now < next_index_s_) return;
+  next_index_s_ = now + kSweepPeriodS;
+  const IndexLatch latch = read_index_latch();
+  if (homing) {
+    if (!homing_) {
+      edges_.reset();
+      homing_.emplace(cfg_.homing, angle_);
+      homing_->start(*loop_, latch);
+    }
+    const HomingStatus st = homing_->update(*loop_, latch);
+    if (st == HomingStatus::kDone) {
+      set_reference(homing_->edges());
+      last_latch_ = latch;
+      homing_.reset();
+      workflow_.on_homed(now);
+    } else if (st == HomingStatus::kNoIndex) {
+      homing_.reset();
+      workflow_.fail(now, FaultCode::kIndexMissing);
+    } else if (st == HomingStatus::kLoopFault) {
+      homing_.reset();  // the workflow reports the loop's own fault
+    }
+    return;
+  }
+  if (!latch.seen || latch.position == last_latch_.position) return;
+  const CrossingCheck c = check_crossing(*edges_, latch.position, loop_->status().rate_radps, cfg_.homing, angle_);
+  last_latch_ = latch;
+  ++counters_.index_crossings;
+  if (!c.ok) {
+    edges_.reset();  // the count is off by whole periods: nothing to check against until homed again
+    workflow_.fail(now, FaultCode::kEncoderSlip);
+  }
+}
+
+void Firmware::take_calibration(const protocol::HostCommand& c) {
+  if (workflow_.busy() || engaged_) {
+    workflow_.refuse_command(make_error("PNSKCAL", std::string("refused while ") + to_string(workflow_.state()) +
+                                                       ": the dial's frame must not move under a turn or a dwell"));
+    return;
+  }
+  cfg_.calibration.id = c.calibration_id;
+  cfg_.calibration.index_offset_rad = c.index_offset_rad;
+  cfg_.calibration.scale_factor_ppm = c.scale_factor_ppm;
+  if (edges_) set_reference(*edges_);
+  workflow_.set_calibration(cfg_.calibration);
+}
+
 void Firmware::engage(bool on) {
   if (on == engaged_) return;
   engaged_ = on;
@@ -121,7 +188,7 @@ void Firmware::drain_fog() {
     ++counters_.fog_frames;
     GyroSample s;
     s.t_s = frame_time_s(f->time_us);
-    s.rate_radps = cfg_.fog_sign * d->rate_radps;
+    s.rate_radps = corrected_rate(cfg_.calibration, cfg_.fog_sign * d->rate_radps);
     s.healthy = d->healthy();
     s.lost_before = fog_counter_.observe(d->counter);
     counters_.fog_lost += s.lost_before;
@@ -225,6 +292,7 @@ void Firmware::poll() {
         workflow_.refuse_command(c.error());  // the host is told, not left waiting
         return;
       }
+      if (c->kind == protocol::HostCommandKind::Calibration) return take_calibration(*c);
       if (c->kind == protocol::HostCommandKind::Seek) clear_fpga_faults();  // recovery starts clean
       workflow_.on_command(now, *c);
     });
@@ -233,9 +301,10 @@ void Firmware::poll() {
     next_counters_s_ = now + kCountersPeriodS;
     take_counters();
   }
+  if (loop_) watch_index(now);
 
   workflow_.tick(now);
-  engage(workflow_.loop_wanted());
+  engage(workflow_.loop_wanted() || (homing_ && homing_->running()));
   send_output();
   fpga_.kick_watchdog();
 }

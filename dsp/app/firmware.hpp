@@ -11,6 +11,10 @@
 // poll():
 //   1. reads the FPGA time and irq_status, acknowledges what it read (before draining, so an
 //      event arriving meanwhile raises the line again);
+//   (HOMING) runs dsp/control's Homing on the loop with the interpolator's index latch, then counts
+//      the dial from the mark plus the calibration's index offset; once homed, checks every later
+//      index crossing against the mark's edges (every poll while the loop runs, every sweep else):
+//      one off by more than its scatter is fault encoder_slip;
 //   2. on the PWM-period interrupt (enabled only while the workflow turns the dial) runs one
 //      PositionLoop::update() on the encoder count and the PWM flags and writes the duty;
 //   3. drains the ports whose interrupt is pending (all of them every sweep_period): FOG frames
@@ -30,10 +34,12 @@
 #include "dsp/app/state.hpp"
 #include "dsp/app/workflow.hpp"
 #include "dsp/control/encoder_angle.hpp"
+#include "dsp/control/homing.hpp"
 #include "dsp/control/position_loop.hpp"
 #include "dsp/hal/bus.hpp"
 #include "dsp/hal/fpga.hpp"
 #include "dsp/protocol/fog_frame.hpp"
+#include "dsp/protocol/host_command.hpp"
 
 namespace nf::dsp::app {
 
@@ -44,6 +50,7 @@ struct FirmwareCounters {
   unsigned long fog_refused = 0;  // FPGA counters: checksum refusals, assembler and FIFO overruns
   unsigned long incl_frames = 0, incl_decode_errors = 0;
   unsigned long compass_lines = 0, gps_lines = 0, host_lines = 0, bad_lines = 0;
+  unsigned long index_crossings = 0;  // crossings of the index mark checked once homed
 };
 
 class Firmware {
@@ -62,6 +69,9 @@ class Firmware {
   const Workflow& workflow() const { return workflow_; }
   const FirmwareCounters& counters() const { return counters_; }
   const std::optional<PositionLoop>& loop() const { return loop_; }
+  // The index mark's edges once homed (none before, or after counts were lost).
+  const std::optional<IndexEdges>& index_edges() const { return edges_; }
+  const InstallationCalibration& calibration() const { return cfg_.calibration; }
   hal::Fpga& fpga() { return fpga_; }
   double time_s() const { return static_cast<double>(now_us_) * 1e-6; }
 
@@ -69,6 +79,10 @@ class Firmware {
   void update_time();
   double frame_time_s(std::uint32_t frame_us) const;
   void attach_loop();
+  IndexLatch read_index_latch();
+  void watch_index(double now);
+  void set_reference(const IndexEdges& edges);
+  void take_calibration(const protocol::HostCommand& c);
   void run_loop();
   void engage(bool on);
   void drain_fog();
@@ -84,6 +98,10 @@ class Firmware {
   Workflow workflow_;
   std::optional<PositionLoop> loop_;
   EncoderAngle angle_;
+  std::optional<Homing> homing_;
+  std::optional<IndexEdges> edges_;
+  IndexLatch last_latch_;
+  double next_index_s_ = 0;
   bool bus_ok_ = false;
   bool engaged_ = false;
   bool pwm_enable_ = false;

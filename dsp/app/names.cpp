@@ -21,6 +21,8 @@ const char* to_string(FaultCode f) {
     case FaultCode::kWatchdog: return "watchdog";
     case FaultCode::kMotorOverCurrent: return "motor_over_current";
     case FaultCode::kCompassMissing: return "compass_missing";
+    case FaultCode::kIndexMissing: return "index_missing";
+    case FaultCode::kEncoderSlip: return "encoder_slip";
   }
   return "unknown";
 }
@@ -28,6 +30,7 @@ const char* to_string(FaultCode f) {
 const char* to_string(State s) {
   switch (s) {
     case State::kPowerOn: return "POWER_ON";
+    case State::kHoming: return "HOMING";
     case State::kBuiltInTest: return "BIT";
     case State::kWaitPosition: return "WAIT_POSITION";
     case State::kReady: return "READY";

@@ -7,6 +7,7 @@ namespace nf::dsp::app {
 
 enum class State : std::uint8_t {
   kPowerOn = 0,
+  kHoming,        // turning the dial to the encoder's index mark: the dial's reference
   kBuiltInTest,
   kWaitPosition,  // no site latitude yet (GPS or the host's POS)
   kReady,         // waiting for a SEEK
@@ -18,7 +19,7 @@ enum class State : std::uint8_t {
   kFault,
 };
 
-// "POWER_ON", "BIT", "WAIT_POSITION", "READY", "COARSE", "TURNING", "DWELL", "SOLVING", "DONE", "FAULT".
+// "POWER_ON", "HOMING", "BIT", "WAIT_POSITION", "READY", "COARSE", "TURNING", "DWELL", "SOLVING", "DONE", "FAULT".
 const char* to_string(State s);
 
 }  // namespace nf::dsp::app

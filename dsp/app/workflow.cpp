@@ -45,7 +45,28 @@ void Workflow::start(double t_s, bool bus_ok) {
     fail(t_s, FaultCode::kBus);
     return;
   }
-  start_bit(t_s);
+  if (cfg_.home_to_index)
+    start_home(t_s);
+  else
+    start_bit(t_s);
+}
+
+void Workflow::start_home(double t_s) {
+  homed_ = false;
+  bit_passed_ = false;
+  loop_wanted_ = false;
+  if (loop_ != nullptr && loop_->status().state == LoopState::kFault) loop_->clear_fault();
+  fault_ = FaultCode::kNone;
+  enter(t_s, State::kHoming);
+}
+
+void Workflow::on_homed(double t_s) {
+  homed_ = true;
+  if (state_ == State::kHoming) start_bit(t_s);
+}
+
+bool Workflow::busy() const {
+  return state_ == State::kHoming || state_ == State::kBuiltInTest || seeking() || seek_waiting_ || loop_wanted_;
 }
 
 void Workflow::start_bit(double t_s) {
@@ -70,6 +91,8 @@ bool Workflow::seeking() const {
 void Workflow::fail(double t_s, FaultCode f) {
   if (state_ == State::kFault) return;  // the first fault is the one reported
   fault_ = f;
+  // Counts may have been lost: the dial's reference must be found again before the next seek.
+  if (f == FaultCode::kIndexMissing || f == FaultCode::kEncoderSlip || f == FaultCode::kEncoderSignal) homed_ = false;
   release_turntable();
   seek_waiting_ = false;
   run_.recording = false;
@@ -214,7 +237,7 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
   switch (c.kind) {
     case protocol::HostCommandKind::Seek:
       pending_seek_ = c;
-      if (state_ != State::kPowerOn && state_ != State::kBuiltInTest) begin_seek(t_s);
+      if (state_ != State::kPowerOn && state_ != State::kHoming && state_ != State::kBuiltInTest) begin_seek(t_s);
       return;
     case protocol::HostCommandKind::Position: on_position(t_s, c.latitude_rad, c.longitude_rad); return;
     case protocol::HostCommandKind::Abort:
@@ -231,6 +254,7 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       report_heading();
       report_progress(t_s);
       return;
+    case protocol::HostCommandKind::Calibration: return;  // the firmware's (it moves the dial's frame)
   }
 }
 
@@ -240,6 +264,10 @@ void Workflow::begin_seek(double t_s) {
   if (fault_ == FaultCode::kBus) {  // nothing works without the bus: no recovery but a power cycle
     pending_seek_.reset();
     report_heading();
+    return;
+  }
+  if (cfg_.home_to_index && !homed_) {  // the reference is lost: home and test again, the SEEK waits
+    start_home(t_s);
     return;
   }
   if (!bit_passed_) {  // the BIT failed before: run it again, the SEEK waits for it
@@ -386,6 +414,10 @@ void Workflow::tick(double t_s) {
   now_s_ = std::max(now_s_, t_s);
   const Limits& L = cfg_.limits;
   switch (state_) {
+    case State::kHoming:
+      // The firmware moves the dial; a fault of the loop ends the home.
+      if (loop_ != nullptr && loop_->status().state == LoopState::kFault) fail(t_s, motor_fault_code(loop_->status().fault));
+      break;
     case State::kBuiltInTest: tick_bit(t_s); break;
     case State::kWaitPosition:
       if (seek_waiting_ && t_s - run_.seek_s >= L.position_wait_s) continue_seek(t_s);
@@ -510,6 +542,7 @@ void Workflow::report_progress(double t_s) {
   else if (state_ == State::kSolving || state_ == State::kDone)
     p.position = p.positions;
   p.seconds_left = seconds_left(t_s);
+  p.calibration = cfg_.calibration.id;
   out_.push_back(protocol::format_progress(p));
   next_report_s_ = t_s + cfg_.report_period_s;
 }

@@ -3,7 +3,11 @@
 // (firmware.hpp) decodes what the FPGA delivers into the events below, with FPGA timestamps in
 // seconds, and moves the output sentences and the turntable commands to the hardware.
 //
-//   POWER_ON -> BIT: bus (the firmware's id/scratch test), FOG frames arrive with status ok, the
+//   POWER_ON -> HOMING: the dial to the encoder's index mark (the firmware runs dsp/control's
+//                    Homing on the loop and reports on_homed(); the dial is counted from the mark
+//                    and the calibration's index offset from then on). Again after a fault that
+//                    may have cost encoder counts (index_missing, encoder_slip, encoder_signal).
+//            -> BIT: bus (the firmware's id/scratch test), FOG frames arrive with status ok, the
 //                    inclinometer is alive, the encoder reports no amplitude fault, the motor
 //                    turns the dial out by bit_turn_rad and back.
 //            -> WAIT_POSITION until a GPS fix or the host's POS gives the latitude -> READY.
@@ -75,8 +79,13 @@ class Workflow {
   // motor check waits).
   void attach_loop(PositionLoop* loop) { loop_ = loop; }
 
-  // Power-on: the bus test's verdict; BIT starts, or FAULT bus.
+  // Power-on: the bus test's verdict; HOMING (or BIT without the home) starts, or FAULT bus.
   void start(double t_s, bool bus_ok);
+  // The firmware found the index mark: the BIT starts.
+  void on_homed(double t_s);
+  // The calibration the firmware now applies (a $PNSKCAL): reported from the next $PNSKPRG on.
+  void set_calibration(const InstallationCalibration& c) { cfg_.calibration = c; }
+  const InstallationCalibration& calibration() const { return cfg_.calibration; }
 
   void on_gyro(const GyroSample& s);
   void on_tilt(const TiltSample& s);
@@ -97,6 +106,10 @@ class Workflow {
   const Result* result() const { return result_ ? &*result_ : nullptr; }
   // The position loop must run on the PWM-period interrupt (a turn is in progress).
   bool loop_wanted() const { return loop_wanted_; }
+  // The firmware must home the dial now.
+  bool homing_wanted() const { return state_ == State::kHoming; }
+  // Turning, seeking or testing: the calibration must not change under the dial's frame now.
+  bool busy() const;
   // The next time tick() has something to do (a timeout, a report), seconds.
   double next_deadline_s() const;
   // Sentences for the output port, in order (moved out).
@@ -147,6 +160,7 @@ class Workflow {
   void begin_seek(double t_s);
   void continue_seek(double t_s);
   void start_bit(double t_s);
+  void start_home(double t_s);
   void plan(double t_s);
   void start_turn(double t_s);
   void start_dwell(double t_s);
@@ -190,6 +204,7 @@ class Workflow {
   BitStep bit_step_ = BitStep::kSensors;
   int bit_gyro_ok_ = 0, bit_gyro_bad_ = 0, bit_tilt_ = 0;
   bool bit_passed_ = false;
+  bool homed_ = false;  // the dial's reference is the index mark (home_to_index)
   double bit_dial0_ = 0;
   double last_dial_rad_ = 0;
   double turn_start_s_ = 0;

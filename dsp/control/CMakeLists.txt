@@ -3,6 +3,7 @@
 add_library(nf_dsp_control STATIC
   encoder_angle.cpp
   encoder_calibration.cpp
+  homing.cpp
   motion_profile.cpp
   position_loop.cpp
 )

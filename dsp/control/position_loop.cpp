@@ -45,27 +45,30 @@ PositionLoop::PositionLoop(const PositionLoopSpec& spec, const EncoderAngle& enc
   rate_alpha_ = 1.0 - std::exp(-kTwoPi * spec.rate_filter_hz * dt_);
 }
 
-bool PositionLoop::turn_to(double dial_rad) {
+bool PositionLoop::turn_to(double dial_rad) { return turn_to(dial_rad, spec_.limits); }
+
+bool PositionLoop::turn_to(double dial_rad, const MotionLimits& limits) {
   if (st_.state == LoopState::kFault) return false;
-  pending_ = Pending{Cmd::kTurnTo, dial_rad};
+  assert(limits.max_rate_radps > 0 && limits.accel_radps2 > 0);
+  pending_ = Pending{Cmd::kTurnTo, dial_rad, limits};
   return true;
 }
 
 bool PositionLoop::turn_by(double delta_rad) {
   if (st_.state == LoopState::kFault) return false;
-  pending_ = Pending{Cmd::kTurnBy, delta_rad};
+  pending_ = Pending{Cmd::kTurnBy, delta_rad, spec_.limits};
   return true;
 }
 
 bool PositionLoop::hold() {
   if (st_.state == LoopState::kFault) return false;
-  pending_ = Pending{Cmd::kHold, 0.0};
+  pending_ = Pending{Cmd::kHold, 0.0, spec_.limits};
   return true;
 }
 
 bool PositionLoop::release() {
   if (st_.state == LoopState::kFault) return false;
-  pending_ = Pending{Cmd::kRelease, 0.0};
+  pending_ = Pending{Cmd::kRelease, 0.0, spec_.limits};
   return true;
 }
 
@@ -90,11 +93,11 @@ void PositionLoop::fail(MotorFault f) {
   enter(LoopState::kFault);
 }
 
-void PositionLoop::start_turn(double target) {
+void PositionLoop::start_turn(double target, const MotionLimits& limits) {
   const bool moving = st_.state == LoopState::kMoving;
   const MotionState now = moving ? profile_.at(profile_t_) : MotionState{st_.angle_rad, 0.0, 0.0};
   if (!moving) st_.integral_nm = 0;
-  profile_ = MotionProfile(now.position_rad, now.rate_radps, target, spec_.limits);
+  profile_ = MotionProfile(now.position_rad, now.rate_radps, target, limits);
   profile_t_ = 0;
   command_t_ = 0;
   st_.target_rad = target;
@@ -159,8 +162,8 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
     const bool has_target = st_.state == LoopState::kMoving || st_.state == LoopState::kSettling ||
                             st_.state == LoopState::kHolding;
     switch (p.cmd) {
-      case Cmd::kTurnTo: start_turn(p.angle); break;
-      case Cmd::kTurnBy: start_turn((has_target ? st_.target_rad : angle) + p.angle); break;
+      case Cmd::kTurnTo: start_turn(p.angle, p.limits); break;
+      case Cmd::kTurnBy: start_turn((has_target ? st_.target_rad : angle) + p.angle, p.limits); break;
       case Cmd::kHold:
         st_.target_rad = angle;
         st_.hold_corrections = 0;

@@ -7,6 +7,8 @@
 //
 // Commands (from the workflow, at any time; taken at the next update()):
 //   turn_to(angle)  turn to an absolute dial angle (no wrap: the turntable is cabled);
+//   turn_to(angle, limits)  the same with other motion limits for this turn (the home's slow
+//                   approach to the index mark);
 //   turn_by(delta)  turn by delta from the current target (from the measured angle when released);
 //   hold()          hold where the dial is now;
 //   release()       gates off, no position control (faults are still watched).
@@ -147,6 +149,7 @@ class PositionLoop {
 
   // Commands: return false when refused (a fault is latched).
   bool turn_to(double dial_rad);
+  bool turn_to(double dial_rad, const MotionLimits& limits);
   bool turn_by(double delta_rad);
   bool hold();
   bool release();
@@ -166,8 +169,9 @@ class PositionLoop {
   struct Pending {
     Cmd cmd;
     double angle;
+    MotionLimits limits;
   };
-  void start_turn(double target);
+  void start_turn(double target, const MotionLimits& limits);
   void enter(LoopState s);
   void fail(MotorFault f);
   double control(const MotionState& ref, bool& saturated);

@@ -3,6 +3,7 @@ add_library(nf_dsp_northfinding STATIC
   paper_formulas.cpp
   plan.cpp
   general_solver.cpp
+  installation_calibration.cpp
   detail/solver_problem.cpp
   detail/solver_model.cpp
   detail/heading_search.cpp

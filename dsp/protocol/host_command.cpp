@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dsp/common/calibration_limits.hpp"
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/nmea.hpp"
 #include "dsp/protocol/text.hpp"
@@ -79,12 +80,29 @@ Expected<HostCommand> position(const std::vector<std::string_view>& f) {
   return c;
 }
 
+Expected<HostCommand> calibration(const std::vector<std::string_view>& f) {
+  if (f.size() != 3) return arity("PNSKCAL", f.size(), "3: <id>,<index offset deg>,<scale factor ppm>");
+  if (!valid_calibration_id(f[0])) return bad("PNSKCAL.id", f[0], "1 to 16 letters, digits, '.', '_' or '-'");
+  const std::optional<double> offset = parse_decimal(f[1]);
+  if (!offset || *offset < 0.0 || *offset >= 360.0) return bad("PNSKCAL.index_offset_deg", f[1], "degrees 0 to 360");
+  const std::optional<double> ppm = parse_decimal(f[2]);
+  if (!ppm || std::abs(*ppm) > kMaxScaleFactorPpm) return bad("PNSKCAL.scale_factor_ppm", f[2], "-5000 to 5000 ppm");
+  HostCommand c;
+  c.kind = HostCommandKind::Calibration;
+  c.calibration_id = std::string(f[0]);
+  c.index_offset_rad = deg_to_rad(*offset);
+  c.scale_factor_ppm = *ppm;
+  return c;
+}
+
 }  // namespace
 
 Expected<HostCommand> parse_host_command(std::string_view line) {
   const Expected<NmeaSentence> s = split_nmea(line);
   if (!s) return s.error();
-  if (s->address != "PNSKCMD") return make_error("address", "'" + std::string(s->address) + "' is not PNSKCMD");
+  if (s->address == "PNSKCAL") return calibration(s->fields);
+  if (s->address != "PNSKCMD")
+    return make_error("address", "'" + std::string(s->address) + "' is neither PNSKCMD nor PNSKCAL");
   const std::vector<std::string_view>& f = s->fields;
   if (f.empty() || f[0].empty()) return make_error("command", "expected SEEK, POS, ABORT or STATUS");
   if (f[0] == "SEEK") return seek(f);

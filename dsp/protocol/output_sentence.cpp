@@ -1,5 +1,7 @@
 #include "dsp/protocol/output_sentence.hpp"
 
+#include "dsp/common/calibration_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,7 +61,8 @@ std::string format_heading_report(const HeadingReport& r) {
 
 std::string format_progress(const ProgressReport& r) {
   return finish_nmea("PNSKPRG," + std::string(r.state) + "," + std::to_string(r.position) + "," +
-                     std::to_string(r.positions) + "," + fixed(std::max(0.0, r.seconds_left), 0));
+                     std::to_string(r.positions) + "," + fixed(std::max(0.0, r.seconds_left), 0) + "," +
+                     field_text(r.calibration.substr(0, kMaxCalibrationIdLength)));
 }
 
 std::string format_command_refusal(std::string_view field, std::string_view reason) {

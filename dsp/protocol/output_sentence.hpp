@@ -5,8 +5,9 @@
 //   $PNSKHDG,<heading deg>,<1-sigma deg>,<state>,<fault code>*hh
 //                                        the project's sentence: the heading always with its 1-sigma,
 //                                        the workflow state and a fault code (0 none)
-//   $PNSKPRG,<state>,<position>,<positions>,<seconds left>*hh
-//                                        progress while seeking, once per second
+//   $PNSKPRG,<state>,<position>,<positions>,<seconds left>,<calibration>*hh
+//                                        progress while seeking, once per second, with the name of
+//                                        the installation calibration in use ("NONE": none)
 //   $PNSKNAK,<field>,<reason>*hh         a host command refused: the field the parser named
 //                                        ("SEEK.dwell_s", "checksum") and what was expected
 
@@ -32,6 +33,7 @@ struct ProgressReport {
   int position = 0;        // 1-based, 0 before the first
   int positions = 0;
   double seconds_left = 0.0;
+  std::string_view calibration = "NONE";  // the installation calibration's id
 };
 std::string format_progress(const ProgressReport& report);
 

@@ -12,6 +12,7 @@ nf_add_gtest(test_dsp_northfinding
     northfinding/plan_test.cpp
     northfinding/dwell_test.cpp
     northfinding/allan_test.cpp
+    northfinding/installation_calibration_test.cpp
   LIBS nf::dsp_northfinding rapidcheck rapidcheck_gtest)
 target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE
@@ -26,7 +27,7 @@ nf_add_gtest(test_dsp_protocol
 # motion profile, position loop (on a small ideal plant of its own; the closed loop on the real plant
 # model is in tests/sim/motor_drive_test.cpp).
 nf_add_gtest(test_dsp_control SOURCES control/encoder_angle_test.cpp control/encoder_calibration_test.cpp
-             control/motion_profile_test.cpp control/position_loop_test.cpp
+             control/motion_profile_test.cpp control/position_loop_test.cpp control/homing_test.cpp
              LIBS nf::dsp_control nf::sim nf::refmodel)
 
 # The FPGA driver on a fake register file (tests/dsp/hal/fake_fpga: the map's semantics, scripted
@@ -38,7 +39,8 @@ target_link_libraries(nf_test_fake_fpga PUBLIC nf::dsp_hal nf::dsp_control nf::d
 nf_add_gtest(test_dsp_hal SOURCES hal/fpga_test.cpp LIBS nf::dsp_hal nf_test_fake_fpga nf::refmodel)
 
 # The firmware (workflow, faults, recovery) end to end over the fake FPGA.
-nf_add_gtest(test_dsp_app SOURCES app/firmware_test.cpp LIBS nf::dsp_app nf_test_fake_fpga)
+nf_add_gtest(test_dsp_app SOURCES app/firmware_test.cpp app/firmware_home_test.cpp app/firmware_calibration_test.cpp
+             LIBS nf::dsp_app nf_test_fake_fpga)
 
 # The generated register-map header (rtl/top/regmap.json -> dsp/hal/registers.hpp).
 nf_add_gtest(test_dsp_hal_registers SOURCES hal/registers_test.cpp LIBS nf::regmap)

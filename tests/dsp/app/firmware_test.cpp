@@ -16,95 +16,26 @@
 
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/nmea.hpp"
+#include "tests/dsp/app/firmware_rig.hpp"
 #include "tests/dsp/hal/fake_fpga.hpp"
 
 namespace nf::dsp::app {
 namespace {
 
-using nf::testing::FakeFpga;
-using nf::testing::FakeScenario;
-
-std::string cmd(const std::string& body) { return protocol::finish_nmea(body); }
-
-FirmwareConfig test_config() {
-  FirmwareConfig c;
-  c.dwell_s = 5.0;
-  c.limits.settle_s = 0.5;
-  return c;
-}
-
-struct Rig {
-  explicit Rig(const FakeScenario& sc = {}, const FirmwareConfig& cfg = test_config())
-      : fake(sc, cfg.loop), fw(fake, cfg) {}
-
-  // The platform's main loop until `done` or max_s of FPGA time; `each` runs after every poll.
-  bool run(const std::function<bool()>& done, double max_s, const std::function<void()>& each = {}) {
-    while (fake.time_s() < max_s) {
-      fw.poll();
-      if (each) each();
-      if (done()) return true;
-      fake.wait_for_interrupt(fw.next_timeout_us());
-    }
-    return false;
-  }
-  bool run_until_state(State s, double max_s) {
-    return run([&] { return fw.state() == s; }, max_s);
-  }
-  bool run_until_finished(double max_s) {
-    return run([&] { return fw.state() == State::kDone || fw.state() == State::kFault; }, max_s);
-  }
-  // Sentences of one kind that were sent (the body between $ and *).
-  std::vector<std::vector<std::string>> sent(const std::string& address) const {
-    std::vector<std::vector<std::string>> v;
-    for (const auto& l : fake.tx_lines()) {
-      auto s = protocol::split_nmea(l.text);
-      if (!s || s->address != address) continue;
-      std::vector<std::string> f;
-      for (auto x : s->fields) f.emplace_back(x);
-      v.push_back(f);
-    }
-    return v;
-  }
-  // Lets the output UART finish what is queued.
-  void drain_tx() {
-    for (int i = 0; i < 200; ++i) {
-      fw.poll();
-      fake.wait_for_interrupt(2000);
-    }
-  }
-  FakeFpga fake;
-  Firmware fw;
-};
-
-void expect_fault_reported(Rig& r, FaultCode f) {
-  ASSERT_EQ(r.fw.state(), State::kFault) << "fault " << to_string(r.fw.fault());
-  EXPECT_EQ(r.fw.fault(), f) << to_string(r.fw.fault()) << " instead of " << to_string(f);
-  EXPECT_EQ(r.fw.result(), nullptr);
-  r.drain_tx();
-  const auto hdg = r.sent("PNSKHDG");
-  ASSERT_FALSE(hdg.empty());
-  const auto& last = hdg.back();  // heading, sigma, state, code
-  ASSERT_EQ(last.size(), 4u);
-  EXPECT_EQ(last[0], "");
-  EXPECT_EQ(last[1], "");
-  EXPECT_EQ(last[2], "FAULT");
-  EXPECT_EQ(last[3], std::to_string(code(f)));
-  const auto hdt = r.sent("HEHDT");
-  ASSERT_FALSE(hdt.empty());
-  EXPECT_EQ(hdt.back()[0], "");  // never a heading without its validity
-  EXPECT_FALSE(r.fake.pwm_enabled());
-}
+using namespace nf::dsp::app::test_rig;
 
 // ---- built-in test and position --------------------------------------------------------------
 
 TEST(Firmware, BuiltInTestPassesAndTheMotorReturns) {
   Rig r;
-  EXPECT_EQ(r.fw.state(), State::kBuiltInTest);
+  EXPECT_EQ(r.fw.state(), State::kHoming);
+  ASSERT_TRUE(r.run_until_state(State::kBuiltInTest, 5.0));
+  const double home = r.fake.dial_rad();
   double max_dial = 0;
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 5.0,
+  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 8.0,
                     [&] { max_dial = std::max(max_dial, r.fake.dial_rad()); }));
-  EXPECT_NEAR(max_dial, deg_to_rad(5.0), deg_to_rad(0.1));  // out by the BIT turn ...
-  EXPECT_NEAR(r.fake.dial_rad(), 0.0, arcsec_to_rad(5.0));  // ... and back
+  EXPECT_NEAR(max_dial - home, deg_to_rad(5.0), deg_to_rad(0.1));  // out by the BIT turn ...
+  EXPECT_NEAR(r.fake.dial_rad(), home, arcsec_to_rad(5.0));       // ... and back
   EXPECT_FALSE(r.fake.pwm_enabled());
   EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);  // no PWM interrupt while nothing turns
   ASSERT_TRUE(r.fw.workflow().latitude_rad());
@@ -152,34 +83,13 @@ SeekOutcome seek_to_done(Rig& r, const std::string& seek, double max_s) {
   return o;
 }
 
-void expect_heading_found(Rig& r) {
-  ASSERT_EQ(r.fw.state(), State::kDone) << to_string(r.fw.fault());
-  ASSERT_NE(r.fw.result(), nullptr);
-  const Result& res = *r.fw.result();
-  const double err = wrap_pi(res.heading_rad - r.fake.scenario().heading_rad);
-  EXPECT_GT(res.sigma_rad, 0.0);
-  EXPECT_LT(res.sigma_rad, deg_to_rad(0.5));
-  EXPECT_LT(std::abs(err), 5.0 * res.sigma_rad)
-      << "error " << rad_to_deg(err) << " deg, sigma " << rad_to_deg(res.sigma_rad);
-  const auto hdg = r.sent("PNSKHDG");
-  ASSERT_FALSE(hdg.empty());
-  EXPECT_EQ(hdg.back()[2], "DONE");
-  EXPECT_EQ(hdg.back()[3], "0");
-  EXPECT_NEAR(std::stod(hdg.back()[0]), rad_to_deg(res.heading_rad), 1e-4);
-  EXPECT_NEAR(std::stod(hdg.back()[1]), rad_to_deg(res.sigma_rad), 1e-4);
-  const auto hdt = r.sent("HEHDT");
-  ASSERT_FALSE(hdt.empty());
-  EXPECT_EQ(hdt.back()[0], hdg.back()[0]);
-  EXPECT_FALSE(r.fake.pwm_enabled());
-}
-
 TEST(Firmware, TwoPositionSeekFindsNorth) {
   Rig r;
   const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
-  const std::vector<std::string> want{"BIT",     "READY", "COARSE",  "TURNING", "DWELL",
-                                      "TURNING", "DWELL", "SOLVING", "DONE"};
+  const std::vector<std::string> want{"HOMING", "BIT",     "READY", "COARSE",  "TURNING", "DWELL",
+                                      "TURNING", "DWELL",  "SOLVING", "DONE"};
   EXPECT_EQ(o.states, want);
   EXPECT_LE(o.max_progress_gap_s, 1.05);
   EXPECT_FALSE(o.pwm_irq_in_dwell);
@@ -188,8 +98,8 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   EXPECT_NEAR(r.fw.result()->positions[0].dial_rad, 0.0, deg_to_rad(0.01));
   EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, kPi, deg_to_rad(0.01));
   EXPECT_NEAR(r.fw.result()->positions[0].pitch_rad, r.fake.scenario().pitch_rad, 1e-6);
-  // The loop ran only for the turns (about 1.5 s of 20 kHz), not the dwells.
-  EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 5.0 * 20000);
+  // The loop ran only for the home and the turns (about 5.4 s of 20 kHz), not the dwells.
+  EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 7.0 * 20000);
   EXPECT_GT(r.fake.wdog_kicks(), 100u);
   EXPECT_FALSE(r.fake.wdog_expired());
   // No busy polling: about one poll per interrupt (FOG frames, PWM periods of the turns, the
@@ -269,26 +179,6 @@ TEST(Firmware, FourPositionOnATiltedBaseWithoutPositionUsesTheCompassForTheMirro
 
 // ---- faults -----------------------------------------------------------------------------------
 
-// The state the progress sentences showed last before FAULT: where the fault was found.
-std::string state_before_fault(const Rig& r) {
-  std::string before;
-  for (const auto& f : r.sent("PNSKPRG")) {
-    if (f[0] == "FAULT") return before;
-    before = f[0];
-  }
-  return "(no fault)";
-}
-
-// Seeks (2POS, 5 s dwells by default) with the scenario's fault, runs until the firmware stops;
-// the fault must be the named one, found in state `during`.
-void seek_into_fault(Rig& r, FaultCode f, const std::string& during, const std::string& seek = "PNSKCMD,SEEK,2POS,5",
-                     double max_s = 40.0) {
-  r.fake.host_line_at(0.2, cmd(seek));
-  r.run_until_finished(max_s);
-  expect_fault_reported(r, f);
-  EXPECT_EQ(state_before_fault(r), during);
-}
-
 TEST(FirmwareFault, NoGyroFrames) {
   FakeScenario sc;
   sc.fog_stop_s = 6.0;  // during the first dwell
@@ -354,7 +244,7 @@ TEST(FirmwareFault, EncoderSignal) {
 TEST(FirmwareFault, MotorStall) {
   FakeScenario sc;
   sc.heading_rad = deg_to_rad(5.0);  // the 45 deg first turn
-  sc.jam_s = 1.5;                    // after the BIT
+  sc.jam_s = 3.5;                    // after the home and the BIT
   Rig r(sc);
   seek_into_fault(r, FaultCode::kMotorStall, "TURNING");
 }

@@ -24,8 +24,26 @@ std::uint64_t at_us(double t_s) { return t_s < 0 ? kNever : static_cast<std::uin
 }  // namespace
 
 FakeFpga::FakeFpga(const FakeScenario& scenario, const dsp::PositionLoopSpec& motor)
-    : sc_(scenario), motor_(motor), rng_(scenario.seed) {
+    : sc_(scenario), motor_(motor), rng_(scenario.seed), dial_(scenario.initial_dial_rad) {
   regs_[0x382] = 2500;  // pwm.top reset
+  sample_index();
+}
+
+std::int32_t FakeFpga::encoder_count() const {
+  const dsp::EncoderAngle a;
+  return static_cast<std::int32_t>(static_cast<std::int64_t>(sc_.encoder_offset) + std::llround(dial_ / a.count_rad()) +
+                                   slipped_);
+}
+
+// The interpolator's index latch: the count at each rising edge of the mark, and index_seen.
+void FakeFpga::sample_index() {
+  const double past = std::fmod(dial_ - sc_.index_dial_rad, 6.283185307179586);
+  const bool in = !sc_.index_missing && (past < 0 ? past + 6.283185307179586 : past) < sc_.index_width_rad;
+  if (in && !in_index_) {
+    index_position_ = encoder_count();
+    index_seen_ = true;
+  }
+  in_index_ = in;
 }
 
 bool FakeFpga::irq_line() const { return (irq_status_ & regs_[0x006]) != 0; }
@@ -36,11 +54,8 @@ double FakeFpga::true_pitch() const {
 
 std::uint32_t FakeFpga::value32(std::uint16_t lo) {
   if (lo == 0x003) return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
-  if (lo == 0x30A) {
-    const dsp::EncoderAngle a;
-    return static_cast<std::uint32_t>(static_cast<std::int64_t>(sc_.encoder_offset) +
-                                      std::llround(dial_ / a.count_rad()));
-  }
+  if (lo == 0x30A) return static_cast<std::uint32_t>(encoder_count());
+  if (lo == 0x30E) return static_cast<std::uint32_t>(index_position_);
   if (lo >= kUartBase && lo < kUartBase + 6 * kUartStride) {
     const int p = (lo - kUartBase) / kUartStride;
     const std::uint16_t off = (lo - kUartBase) % kUartStride;
@@ -53,7 +68,7 @@ std::uint32_t FakeFpga::value32(std::uint16_t lo) {
 std::uint16_t FakeFpga::read(std::uint16_t addr) {
   ++reads_;
   // The low word of a 32-bit register latches its high word.
-  static constexpr std::uint16_t kWide[] = {0x003, 0x30A};
+  static constexpr std::uint16_t kWide[] = {0x003, 0x30A, 0x30E};
   for (std::uint16_t w : kWide) {
     if (addr == w) {
       const std::uint32_t v = value32(w);
@@ -78,7 +93,7 @@ std::uint16_t FakeFpga::read(std::uint16_t addr) {
     case 0x30D: return 24000;
     case 0x310:
       if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) enc_fault_ |= 0x2;
-      return static_cast<std::uint16_t>(enc_fault_ | (enc_fault_ & 0x2 ? 0x8 : 0));
+      return static_cast<std::uint16_t>(enc_fault_ | (enc_fault_ & 0x2 ? 0x8 : 0) | (index_seen_ ? 0x1 : 0));
     case 0x386: return pwm_status_;
     default: break;
   }
@@ -136,7 +151,8 @@ void FakeFpga::write(std::uint16_t addr, std::uint16_t value) {
       if (tx_fifo_.empty()) next_tx_ = now_us_ + kTxByteUs;
       tx_fifo_.push_back(static_cast<std::uint8_t>(value & 0xFF));
       return;
-    case 0x301:  // enc.cmd
+    case 0x301:  // enc.cmd: clear and fault_clear both clear index_seen (nf_encoder_interp clear_i)
+      if ((value & 0x5) != 0) index_seen_ = false;
       if ((value & 0x4) != 0) {
         enc_fault_ = 0;
         if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) sc_.encoder_fault_s = -1;  // a fixed wire
@@ -267,7 +283,8 @@ void FakeFpga::fog_frame() {
     return;  // lost on the line: the counter shows the gap
   sim::FogFrameValues v;
   v.rate_radps =
-      dsp::model_rate(dsp::GyroAxis::Y, sc_.heading_rad, sc_.latitude_rad, dial_, true_pitch(), sc_.roll_rad) +
+      (1.0 + sc_.gyro_scale_factor_ppm * 1e-6) *
+          dsp::model_rate(dsp::GyroAxis::Y, sc_.heading_rad, sc_.latitude_rad, dial_, true_pitch(), sc_.roll_rad) +
       sc_.gyro_bias_radps + sc_.gyro_noise_radps * normal_(rng_);
   v.counter = counter;
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
@@ -310,6 +327,11 @@ void FakeFpga::pwm_period() {
       motor_.viscous_nm_per_radps * rate_;
   rate_ += dt * torque / motor_.inertia_kgm2;
   dial_ += dt * rate_;
+  if (sc_.slip_s >= 0 && time_s() >= sc_.slip_s && rate_ != 0.0) {
+    slipped_ += sc_.slip_counts;
+    sc_.slip_s = -1;
+  }
+  sample_index();
 }
 
 void FakeFpga::advance_us(std::uint64_t us) {

@@ -6,7 +6,9 @@
 // 1000 /s (the Earth rate the dsp solver's model gives at the true dial, plus bias and noise),
 // inclinometer frames at 50 /s, compass sentences at 8 /s, GPS GGA at 1 /s, host lines at given
 // times; and a dial driven by the PWM duty through an ideal motor (inertia, viscous friction, held
-// still by perfect friction while the gates are off). Faults are injected at given times. Time
+// still by perfect friction while the gates are off), resting at initial_dial_rad at power-on, with
+// the encoder's index mark (latched, like nf_encoder_interp, at each rising edge sampled once per
+// PWM period). Faults are injected at given times. Time
 // advances only in wait_for_interrupt(), event by event. Not the model FPGA (sim/fpga_model on
 // branch fpgamodel, with the full plant): just enough to make the firmware's paths meaningful.
 
@@ -31,6 +33,7 @@ struct FakeScenario {
   double roll_rad = -0.0524;         // -3 deg
   double gyro_bias_radps = 2.4e-6;   // 0.5 deg/h
   double gyro_noise_radps = 2.4e-6;  // per frame
+  double gyro_scale_factor_ppm = 0;  // the FOG reads (1 + ppm 1e-6) times the true rate
   std::uint64_t seed = 1;
   bool gps = true;
   bool compass = true;
@@ -38,6 +41,12 @@ struct FakeScenario {
   std::uint16_t id = 0x4E53;
   bool scratch_ok = true;
   std::int32_t encoder_offset = 123456;  // the count at dial 0
+  double initial_dial_rad = 1.7;         // where the dial rests at power-on
+  double index_dial_rad = 2.0;           // where the index mark begins (its counter-clockwise end)
+  double index_width_rad = 0.5 * 6.283185307179586 / 2048;  // half a signal period
+  bool index_missing = false;            // no index mark
+  double slip_s = -1;                    // from then, the first PWM period that turns the dial ...
+  std::int32_t slip_counts = -65536;     // ... loses these counts (a signal period)
   std::uint64_t time_origin_us = 0;       // what the FPGA's time counter reads at the fake's time 0
   // Faults: times in seconds of FPGA time, negative = never.
   double fog_stop_s = -1;
@@ -90,6 +99,7 @@ class FakeFpga final : public dsp::hal::Bus {
   unsigned long tx_overflows() const { return tx_overflows_; }
   std::size_t tx_fifo_depth() const { return kTxDepth; }
   double dial_rad() const { return dial_; }
+  std::int32_t encoder_count() const;
   bool pwm_enabled() const { return (reg(0x380) & 1u) != 0; }
   std::uint16_t reg(std::uint16_t addr) const { return regs_[addr]; }
   unsigned long wdog_kicks() const { return kicks_; }
@@ -137,6 +147,9 @@ class FakeFpga final : public dsp::hal::Bus {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   double dial_ = 0, rate_ = 0;
+  std::int32_t slipped_ = 0, index_position_ = 0;
+  bool index_seen_ = false, in_index_ = false;
+  void sample_index();
   std::uint16_t pwm_status_ = 0, enc_fault_ = 0, wdog_status_ = 0;
   bool enc_fault_raised_ = false, wdog_raised_ = false;
   std::uint64_t last_kick_us_ = 0;

@@ -178,8 +178,10 @@ TEST(OutputSentence, HeadingReportNeverCarriesAHeadingWithoutItsSigma) {
 }
 
 TEST(OutputSentence, Progress) {
-  EXPECT_EQ(format_progress({"DWELL", 1, 2, 42.4}), finish_nmea("PNSKPRG,DWELL,1,2,42"));
-  EXPECT_EQ(format_progress({"TURN", 2, 4, -1.0}), finish_nmea("PNSKPRG,TURN,2,4,0"));
+  EXPECT_EQ(format_progress({"DWELL", 1, 2, 42.4}), finish_nmea("PNSKPRG,DWELL,1,2,42,NONE"));
+  EXPECT_EQ(format_progress({"TURN", 2, 4, -1.0, "factory"}), finish_nmea("PNSKPRG,TURN,2,4,0,factory"));
+  // The longest state and calibration name still make a sentence.
+  EXPECT_TRUE(split_nmea(format_progress({"WAIT_POSITION", 36, 36, 99999.0, "0123456789abcdef"})));
 }
 
 TEST(OutputSentence, CommandRefusalNamesTheFieldAndStaysASentence) {
@@ -225,6 +227,12 @@ TEST(HostCommand, ParsesEachCommand) {
   c = parse_host_command(finish_nmea("PNSKCMD,STATUS"));
   ASSERT_TRUE(c);
   EXPECT_EQ(c->kind, HostCommandKind::Status);
+  c = parse_host_command(finish_nmea("PNSKCAL,unit-7.a_2,41.7125,-60.5"));
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->kind, HostCommandKind::Calibration);
+  EXPECT_EQ(c->calibration_id, "unit-7.a_2");
+  EXPECT_NEAR(rad_to_deg(c->index_offset_rad), 41.7125, 1e-12);
+  EXPECT_DOUBLE_EQ(c->scale_factor_ppm, -60.5);
 }
 
 TEST(HostCommand, RefusesBadCommandsByName) {
@@ -246,6 +254,14 @@ TEST(HostCommand, RefusesBadCommandsByName) {
   EXPECT_EQ(field_of("PNSKCMD,POS,39,Q,1,E"), "POS.latitude_hemisphere");
   EXPECT_EQ(field_of("PNSKCMD,POS,39,N,1"), "POS");
   EXPECT_EQ(field_of("PNSKCMD,ABORT,NOW"), "ABORT");
+  EXPECT_EQ(field_of("PNSKCAL,unit,1"), "PNSKCAL");
+  EXPECT_EQ(field_of("PNSKCAL,,1,0"), "PNSKCAL.id");
+  EXPECT_EQ(field_of("PNSKCAL,a b,1,0"), "PNSKCAL.id");
+  EXPECT_EQ(field_of("PNSKCAL,0123456789abcdefg,1,0"), "PNSKCAL.id");
+  EXPECT_EQ(field_of("PNSKCAL,unit,360,0"), "PNSKCAL.index_offset_deg");
+  EXPECT_EQ(field_of("PNSKCAL,unit,-1,0"), "PNSKCAL.index_offset_deg");
+  EXPECT_EQ(field_of("PNSKCAL,unit,10,5001"), "PNSKCAL.scale_factor_ppm");
+  EXPECT_EQ(field_of("PNSKCAL,unit,10,ppm"), "PNSKCAL.scale_factor_ppm");
   EXPECT_FALSE(parse_host_command("$PNSKCMD,ABORT*00"));
 }
 
