@@ -54,7 +54,8 @@ void HostSession::take_line(const std::string& line, double now_s) {
     last_state_ = h.state;
     last_heading_ = h;
   }
-  if (last_state_ == "READY" || last_state_ == "WAIT_POSITION") ready_seen_ = true;
+  // Ready, waiting for a position, or failed before the seek (a BIT or home fault: the seek retries).
+  if (last_state_ == "READY" || last_state_ == "WAIT_POSITION" || last_state_ == "FAULT") ready_seen_ = true;
 }
 
 std::optional<std::string> HostSession::pending(double now_s) {

@@ -17,8 +17,9 @@ struct HostSessionConfig {
   bool send_position = false;              // POS once, at position_at_s
   double latitude_deg = 0.0, longitude_deg = 0.0;
   double position_at_s = 0.5;
-  // The SEEK goes when a progress or heading sentence reports READY or WAIT_POSITION, or at this
-  // time at the latest (a firmware that never reports its state still gets asked).
+  // The SEEK goes when a progress or heading sentence reports READY, WAIT_POSITION or FAULT (a
+  // failed BIT or home: the seek retries it), or at this time at the latest (a firmware that never
+  // reports its state still gets asked).
   double seek_latest_s = 20.0;
 };
 

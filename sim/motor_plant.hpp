@@ -40,7 +40,9 @@ struct DialMechanicsSpec {
   double inertia_kgm2 = 2.5e-3;           // dial, gyro, slip ring
   double coulomb_nm = 0.03;               // bearings, brushes, slip ring: also the stiction level
   double viscous_nm_per_radps = 2e-3;
-  double cable_nm_per_rad = 3e-3;         // the cable's spring
+  // The cable's spring: a clock-spring cable soft enough for the passive hold over +-3.5 turns (the
+  // dial rests anywhere in its first turn; the home may add 1.2 turns, a plan one more).
+  double cable_nm_per_rad = 1e-3;
   double cable_zero_rad = 0.0;            // dial angle where the spring is relaxed
   double cable_offset_nm = 2e-3;          // T0: a constant twist of the cable
 };

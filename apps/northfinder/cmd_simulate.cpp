@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "apps/northfinder/calibration_file.hpp"
 #include "apps/northfinder/commands.hpp"
 #include "apps/northfinder/csv_log.hpp"
 #include "apps/northfinder/firmware_sim.hpp"
@@ -33,6 +34,7 @@ struct SimulateFlags {
   bool json = false;
   std::string log_path;
   std::string summary_path;
+  std::string calibration;
 };
 
 std::ofstream open_output(const std::string& path, const char* flag) {
@@ -54,6 +56,15 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
     s.name = "command line";
     s.flags = f.scenario;
     (void)build_scenario(s.flags);  // the flags' own checks
+    s.calibration = resolve_calibration(s.calibration_source);
+  }
+  if (!f.calibration.empty()) {  // beside a scenario file too: it says which calibration the unit loads
+    try {
+      s.calibration = resolve_calibration(f.calibration);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.line(), e.field().empty() ? "--calibration" : e.field(), e.what());
+    }
+    s.calibration_source = f.calibration;
   }
   const bool show_progress = !f.quiet && isatty(STDERR_FILENO);
   const ProgressLine progress = [&](const std::string& line) {
@@ -75,6 +86,8 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
     summary.latitude_rad = dsp::deg_to_rad(s.flags.latitude_deg);
     summary.coarse_heading_rad = r.result->coarse_heading_rad.value_or(0.0);
     summary.positions = r.result->positions;
+    summary.reference_heading_rad = r.truth_rad;  // what a turntable would say: the calibration's input
+    summary.calibration = s.calibration;
     open_output(f.summary_path, "--summary") << position_summary_to_json(summary).dump(2) << "\n";
   }
   if (f.json)
@@ -85,8 +98,12 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
 }
 
 void run(const SimulateFlags& f) {
-  if (f.fidelity == "rtl" || !f.scenario_file.empty() || f.rtl_timing)
-    throw InputError("", 0, f.fidelity == "rtl" ? "--fidelity" : f.rtl_timing ? "--rtl-timing" : "--scenario",
+  if (f.fidelity == "rtl" || !f.scenario_file.empty() || f.rtl_timing || !f.calibration.empty())
+    throw InputError("", 0,
+                     f.fidelity == "rtl"            ? "--fidelity"
+                     : f.rtl_timing                 ? "--rtl-timing"
+                     : !f.calibration.empty()       ? "--calibration"
+                                                    : "--scenario",
                      "needs the firmware (drop --no-firmware)");
   const Scenario s = build_scenario(f.scenario);
   const RunResult r = simulate_run(s, RunOptions{!f.log_path.empty(), true});
@@ -126,6 +143,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--rtl-timing", flags->rtl_timing,
                 "model fidelity with the rtl fidelity's short-run timing: an rtl run's twin, in a fraction of a "
                 "second (its timeline, where to put a fault's rtl_at_s)");
+  cmd->add_option("--calibration", flags->calibration,
+                  "the installation calibration the firmware loads: factory (the default unit's, the default), "
+                  "none, or CAL.json (northfinder calibrate); beside --scenario it replaces the file's");
   cmd->add_option("--trace", flags->trace_path, "rtl fidelity: write an FST waveform of the FPGA top (GTKWave)");
   cmd->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", flags->json, "print one JSON object");

@@ -10,5 +10,6 @@ void add_simulate_command(CLI::App& app);
 void add_solve_command(CLI::App& app);
 void add_montecarlo_command(CLI::App& app);
 void add_allan_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace nf::app

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "apps/northfinder/calibration_file.hpp"
 #include "apps/northfinder/firmware_sim.hpp"
 #include "apps/northfinder/report.hpp"
 #include "dsp/math/units.hpp"
@@ -27,6 +28,9 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
   j["sigma_arcsec"] = r.sigma_rad ? nlohmann::json(rad_to_arcsec(*r.sigma_rad)) : nlohmann::json();
   j["truth_deg"] = rad_to_deg(r.truth_rad);
   j["error_arcsec"] = r.error_rad ? nlohmann::json(rad_to_arcsec(*r.error_rad)) : nlohmann::json();
+  j["calibration"] = calibration_json(s.calibration);
+  j["calibration"]["source"] = s.calibration_source;
+  j["calibration"]["reported"] = r.calibration_reported;
   j["instrument_s"] = r.sim_s;
   j["wall_s"] = r.wall_s;
   if (r.fidelity == Fidelity::kRtl) {
@@ -65,6 +69,9 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
                      rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad), rad_to_arcsec(*r.error_rad));
   else
     t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
+  t += fmt::format("calibration {} ({}: index offset {:.4f} deg, FOG scale factor {:+.1f} ppm), reported as '{}'\n",
+                   s.calibration.id, s.calibration_source, rad_to_deg(s.calibration.index_offset_rad),
+                   s.calibration.scale_factor_ppm, r.calibration_reported);
   if (r.result && !r.result->positions.empty()) t += positions_text(r.result->positions);
   if (r.fidelity == Fidelity::kRtl)
     t += fmt::format("{:.2f} M FPGA clocks per wall second, {:.2f} M per CPU second\n", r.cycles_per_s * 1e-6,

@@ -9,6 +9,7 @@
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/host_command.hpp"
+#include "dsp/protocol/nmea.hpp"
 #include "sim/firmware_run.hpp"
 #include "sim/fpga_model.hpp"
 
@@ -53,6 +54,9 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
   c.base.sway_frequency_hz = f.sway_hz;
   c.gyro = resolve_gyro(f.gyro);
   if (f.white_noise) c.gyro = white_noise_only(c.gyro);
+  sim::apply_mounting(s.mounting, c);  // the unit's index offset, FOG axis and scale factor
+  c.initial_dial_rad = std::isnan(f.initial_dial_deg) ? sim::initial_dial_from_seed(f.seed)
+                                                      : dsp::wrap_two_pi(dsp::deg_to_rad(f.initial_dial_deg));
   c.inclinometer = Scenario::default_inclinometer();
   c.inclinometer.noise_rad = dsp::deg_to_rad(f.inclinometer_noise_deg);
   c.inclinometer.bias_pitch_rad = c.inclinometer.bias_roll_rad = dsp::deg_to_rad(f.inclinometer_bias_deg);
@@ -73,7 +77,7 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
       case FaultKind::kInclinometerSilent: c.faults.inclinometer_silent_s = fi.at_s; break;
       case FaultKind::kEncoderOpen:
         c.faults.encoder_open_s = fi.at_s;
-        c.faults.encoder_break = sim::EncoderBreak::kSinOpen;
+        c.faults.encoder_break = fi.both_wires ? sim::EncoderBreak::kBothOpen : sim::EncoderBreak::kSinOpen;
         break;
       case FaultKind::kDialJammed: c.faults.dial_jammed_s = fi.at_s; break;
       case FaultKind::kDialDrag:
@@ -81,6 +85,11 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
         c.faults.dial_drag_nm_per_radps = fi.drag_nm_per_radps;
         break;
       case FaultKind::kGpsNoFix: c.faults.gps_never_fixes = true; break;
+      case FaultKind::kIndexMissing: c.faults.encoder_no_index = true; break;
+      case FaultKind::kEncoderGlitch:
+        c.faults.encoder_glitch_s = fi.at_s;
+        c.faults.encoder_glitch_periods = fi.periods;
+        break;
       case FaultKind::kBaseBump: {
         sim::BaseBump b;
         b.t_s = fi.at_s;
@@ -98,11 +107,18 @@ dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s, Fidelity timing)
   dsp::app::FirmwareConfig c;
   c.dwell_s = dwell_s(s, timing);
   c.limits.settle_s = s.flags.settle_s;
+  c.calibration = s.calibration;
   if (timing == Fidelity::kRtl) {
     c.limits.settle_s = std::min(s.flags.settle_s, 0.1);
     c.limits.coarse_s = 0.4;
-    c.loop.limits.max_rate_radps = dsp::deg_to_rad(240.0);
-    c.loop.limits.accel_radps2 = dsp::deg_to_rad(720.0);
+    c.loop.limits.max_rate_radps = dsp::deg_to_rad(480.0);
+    c.loop.limits.accel_radps2 = dsp::deg_to_rad(2880.0);
+    // The home in half a second on average: the search at 480 deg/s (the interpolator tracks 879),
+    // braked hard (the motor gives 5000 deg/s^2), the approach at 10 deg/s (93 counts per sample).
+    c.homing.search_rate_radps = dsp::deg_to_rad(480.0);
+    c.homing.accel_radps2 = dsp::deg_to_rad(2880.0);
+    c.homing.approach_rate_radps = dsp::deg_to_rad(10.0);
+    c.homing.backoff_rad = dsp::deg_to_rad(0.3);
   }
   c.limits.gyro_rate_hz = s.flags.rate_hz;
   c.first_position =
@@ -135,14 +151,26 @@ sim::HostSessionConfig host_config(const ScenarioFile& s, Fidelity fidelity) {
 }
 
 double time_limit_s(const ScenarioFile& s, Fidelity fidelity) {
-  // Power-on and BIT, the position wait, the coarse step, and per position a turn (at most the
-  // firmware's turn timeout), the settling and the dwell; then a margin.
+  // Power-on, the home (1.2 turns of search at most) and BIT, the position wait, the coarse step,
+  // and per position a turn (at most the firmware's turn timeout), the settling and the dwell; then
+  // a margin.
   const dsp::app::FirmwareConfig fw = firmware_config(s, fidelity);
-  return 30.0 + positions(s) * (fw.limits.turn_timeout_s + fw.limits.settle_s + dwell_s(s, fidelity)) * 1.5;
+  const double home_s = fw.homing.max_search_rad / fw.homing.search_rate_radps + 5.0;
+  return 30.0 + home_s + positions(s) * (fw.limits.turn_timeout_s + fw.limits.settle_s + dwell_s(s, fidelity)) * 1.5;
+}
+
+// The calibration's name in the last $PNSKPRG (the firmware's own word for what it applied).
+std::string reported_calibration(const std::vector<std::string>& sentences) {
+  for (auto it = sentences.rbegin(); it != sentences.rend(); ++it) {
+    const auto p = dsp::protocol::split_nmea(*it);
+    if (p && p->address == "PNSKPRG" && p->fields.size() >= 5) return std::string(p->fields[4]);
+  }
+  return "";
 }
 
 void judge(const ScenarioFile& s, FirmwareRun& r) {
   r.fault = fault_name(r.fault_code);
+  r.calibration_reported = reported_calibration(r.sentences);
   if (r.heading_rad) r.error_rad = dsp::wrap_pi(*r.heading_rad - r.truth_rad);
   if (!r.answered) {
     r.as_expected = false;
@@ -170,6 +198,11 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
                             std::abs(*r.error_rad) / *r.sigma_rad, kVerdictSigmas);
   } else if (r.as_expected && r.error_rad && r.sigma_rad) {
     r.verdict += fmt::format(", {:.2f} sigma from the truth", std::abs(*r.error_rad) / *r.sigma_rad);
+  }
+  if (r.as_expected && r.calibration_reported != s.calibration.id) {
+    r.as_expected = false;
+    r.verdict += fmt::format("; but the firmware reported calibration '{}', not the '{}' it was given",
+                             r.calibration_reported, s.calibration.id);
   }
 }
 

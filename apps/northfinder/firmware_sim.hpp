@@ -65,6 +65,7 @@ struct FirmwareRun {
   double cycles_per_s = 0.0;         // simulated FPGA clocks per wall second (rtl fidelity)
   double cycles_per_cpu_s = 0.0;     // per CPU second of the process (the figure on a shared machine)
   std::vector<std::string> sentences;           // everything the host received
+  std::string calibration_reported;             // the calibration's name in the last $PNSKPRG
   std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
   std::optional<ModelTwin> model_twin;          // rtl fidelity: the run's model-fidelity twin
   // The scenario's "expect": met or not, and a sentence saying what happened against it.

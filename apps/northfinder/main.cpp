@@ -17,12 +17,13 @@ int main(int argc, char** argv) {
   nf::app::add_solve_command(app);
   nf::app::add_montecarlo_command(app);
   nf::app::add_allan_command(app);
+  nf::app::add_calibrate_command(app);
   try {
     // CLI11 would only say that a subcommand is required; name the word it did not know.
     if (argc > 1 && argv[1][0] != '-') {
       const auto known = app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); });
       if (known.empty())
-        throw CLI::ExtrasError(std::string("'") + argv[1] + "' is not a command (expected simulate, solve, montecarlo or allan)",
+        throw CLI::ExtrasError(std::string("'") + argv[1] + "' is not a command (expected simulate, solve, montecarlo, allan or calibrate)",
                                CLI::ExitCodes::ExtrasError);
     }
     app.parse(argc, argv);

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <limits>
 
+#include "apps/northfinder/calibration_file.hpp"
+#include "dsp/math/units.hpp"
+
 namespace nf::app {
 namespace {
 
@@ -21,6 +24,7 @@ constexpr NumberKey kNumbers[] = {
     {"/base/heading_deg", "--heading-deg", &ScenarioFlags::heading_deg},
     {"/base/pitch_deg", "--pitch-deg", &ScenarioFlags::pitch_deg},
     {"/base/roll_deg", "--roll-deg", &ScenarioFlags::roll_deg},
+    {"/base/initial_dial_deg", "--initial-dial-deg", &ScenarioFlags::initial_dial_deg},
     {"/base/sway_deg", "--sway-deg", &ScenarioFlags::sway_deg},
     {"/base/sway_hz", "--sway-hz", &ScenarioFlags::sway_hz},
     {"/sensors/rate_hz", "--rate-hz", &ScenarioFlags::rate_hz},
@@ -61,7 +65,8 @@ constexpr KindName kKinds[] = {
     {FaultKind::kGyroFramesDropped, "gyro_frames_dropped"}, {FaultKind::kInclinometerSilent, "inclinometer_silent"},
     {FaultKind::kEncoderOpen, "encoder_open"},              {FaultKind::kDialJammed, "dial_jammed"},
     {FaultKind::kDialDrag, "dial_drag"},                  {FaultKind::kGpsNoFix, "gps_no_fix"},
-    {FaultKind::kBaseBump, "base_bump"},
+    {FaultKind::kBaseBump, "base_bump"},                  {FaultKind::kIndexMissing, "index_missing"},
+    {FaultKind::kEncoderGlitch, "encoder_glitch"},
 };
 
 std::string kind_list() {
@@ -87,7 +92,7 @@ void one_of(const JsonFile& f, const std::string& pointer, const std::string& va
 }
 
 FaultInjection read_fault(const JsonFile& f, const std::string& at) {
-  f.only_keys(at, {"kind", "at_s", "rtl_at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg"});
+  f.only_keys(at, {"kind", "at_s", "rtl_at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg", "periods", "wire"});
   FaultInjection fi;
   const std::string kind = f.string(at + "/kind");
   bool known = false;
@@ -123,7 +128,48 @@ FaultInjection read_fault(const JsonFile& f, const std::string& at) {
   } else if (f.has(at + "/pitch_deg") || f.has(at + "/roll_deg")) {
     f.fail(at, "only base_bump takes pitch_deg and roll_deg");
   }
+  if (fi.kind == FaultKind::kEncoderOpen && f.has(at + "/wire")) {
+    const std::string w = f.string(at + "/wire");
+    one_of(f, at + "/wire", w, {"sin", "both"});
+    fi.both_wires = w == "both";
+  } else if (f.has(at + "/wire")) {
+    f.fail(at + "/wire", "only encoder_open takes a wire");
+  }
+  if (fi.kind == FaultKind::kIndexMissing && (f.has(at + "/at_s") || f.has(at + "/rtl_at_s")))
+    f.fail(at, "the index mark is missing from power-on: no at_s");
+  if (fi.kind == FaultKind::kEncoderGlitch) {
+    if (auto p = f.optional_number(at + "/periods")) {
+      if (*p != std::floor(*p) || *p == 0.0 || std::abs(*p) > 8.0)
+        f.fail(at + "/periods", "expected a whole number of signal periods, -8..8, not 0");
+      fi.periods = static_cast<int>(*p);
+    }
+  } else if (f.has(at + "/periods")) {
+    f.fail(at + "/periods", "only encoder_glitch takes periods");
+  }
   return fi;
+}
+
+// The unit: every key optional, the default unit's value otherwise.
+void read_instrument(const JsonFile& f, ScenarioFile& s) {
+  sim::UnitMounting& m = s.mounting;
+  if (auto v = f.optional_number("/instrument/index_offset_deg")) {
+    if (!(*v >= 0.0 && *v < 360.0)) f.fail("/instrument/index_offset_deg", "expected 0 <= offset < 360 deg");
+    m.index_offset_rad = dsp::deg_to_rad(*v);
+  }
+  constexpr double kMaxMisalignmentArcsec = 3600.0;
+  if (auto v = f.optional_number("/instrument/fog_in_plane_arcsec")) {
+    if (!(std::abs(*v) <= kMaxMisalignmentArcsec)) f.fail("/instrument/fog_in_plane_arcsec", "expected -3600..3600\"");
+    m.fog.in_plane_rad = dsp::arcsec_to_rad(*v);
+  }
+  if (auto v = f.optional_number("/instrument/fog_out_of_plane_arcsec")) {
+    if (!(std::abs(*v) <= kMaxMisalignmentArcsec))
+      f.fail("/instrument/fog_out_of_plane_arcsec", "expected -3600..3600\"");
+    m.fog.out_of_plane_rad = dsp::arcsec_to_rad(*v);
+  }
+  if (auto v = f.optional_number("/instrument/fog_scale_factor_ppm")) {
+    if (!(std::abs(*v) <= dsp::kMaxScaleFactorPpm)) f.fail("/instrument/fog_scale_factor_ppm", "expected -5000..5000 ppm");
+    m.fog_scale_factor_ppm = *v;
+  }
 }
 
 }  // namespace
@@ -135,9 +181,14 @@ const char* fault_kind_name(FaultKind kind) {
 }
 
 ScenarioFile read_scenario_file(const JsonFile& f) {
-  f.only_keys("", {"description", "site", "base", "sensors", "workflow", "faults", "expect", "seed"});
+  f.only_keys("", {"description", "site", "base", "instrument", "calibration", "sensors", "workflow", "faults",
+                   "expect", "seed"});
   if (f.has("/site")) f.only_keys("/site", {"latitude_deg", "longitude_deg", "position_from"});
-  if (f.has("/base")) f.only_keys("/base", {"heading_deg", "pitch_deg", "roll_deg", "sway_deg", "sway_hz"});
+  if (f.has("/base"))
+    f.only_keys("/base", {"heading_deg", "pitch_deg", "roll_deg", "sway_deg", "sway_hz", "initial_dial_deg"});
+  if (f.has("/instrument"))
+    f.only_keys("/instrument",
+                {"index_offset_deg", "fog_in_plane_arcsec", "fog_out_of_plane_arcsec", "fog_scale_factor_ppm"});
   if (f.has("/sensors"))
     f.only_keys("/sensors", {"gyro", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
                              "inclinometer_bias_deg", "compass_noise_deg"});
@@ -182,6 +233,16 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
   if (f.has("/faults")) {
     const nlohmann::json& faults = f.array("/faults");
     for (std::size_t i = 0; i < faults.size(); ++i) s.faults.push_back(read_fault(f, "/faults/" + std::to_string(i)));
+  }
+  read_instrument(f, s);
+  if (f.has("/calibration")) s.calibration_source = f.string("/calibration");
+  {
+    const std::string dir = s.name.find('/') == std::string::npos ? "." : s.name.substr(0, s.name.rfind('/'));
+    try {
+      s.calibration = resolve_calibration(s.calibration_source, dir);
+    } catch (const InputError& e) {
+      f.fail("/calibration", e.one_line());
+    }
   }
   if (f.has("/expect/state")) s.expect_state = f.string("/expect/state");
   if (f.has("/expect/fault")) {

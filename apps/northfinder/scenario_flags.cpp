@@ -21,6 +21,8 @@ void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("--heading-deg", f.heading_deg, "true heading of the base")->capture_default_str();
   app.add_option("--pitch-deg", f.pitch_deg, "base pitch")->capture_default_str();
   app.add_option("--roll-deg", f.roll_deg, "base roll")->capture_default_str();
+  app.add_option("--initial-dial-deg", f.initial_dial_deg,
+                 "where the dial rests at power-on (default: an angle drawn from the seed; the firmware homes)");
   app.add_option("--latitude-deg", f.latitude_deg, "site latitude (known to the solver unless --estimate-latitude)")
       ->capture_default_str();
   app.add_flag("--estimate-latitude", f.estimate_latitude, "solve for the latitude too (needs 3+ positions)");
@@ -57,6 +59,8 @@ Scenario build_scenario(const ScenarioFlags& f) {
   s.plan.drift_cancelling = f.drift_cancelling;
   s.heading_rad = dsp::wrap_two_pi(dsp::deg_to_rad(f.heading_deg));
   if (!std::isfinite(f.heading_deg)) throw InputError("", 0, "--heading-deg", "expected a finite angle");
+  if (!std::isnan(f.initial_dial_deg) && !std::isfinite(f.initial_dial_deg))
+    throw InputError("", 0, "--initial-dial-deg", "expected a finite angle");
   s.pitch_rad = dsp::deg_to_rad(f.pitch_deg);
   s.roll_rad = dsp::deg_to_rad(f.roll_deg);
   s.latitude_rad = dsp::deg_to_rad(f.latitude_deg);

@@ -2,6 +2,7 @@
 // The scenario flags shared by `simulate` and `montecarlo`.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,8 @@ struct ScenarioFlags {
   double heading_deg = 0.0;
   double pitch_deg = 4.0;
   double roll_deg = -3.0;
+  // Where the dial rests at power-on; NaN: drawn from the seed (sim::initial_dial_from_seed).
+  double initial_dial_deg = std::numeric_limits<double>::quiet_NaN();
   double latitude_deg = 39.1;
   bool estimate_latitude = false;
   double dwell_s = 60.0;

@@ -21,8 +21,22 @@ void check_angle_range(const JsonFile& f, const std::string& pointer, double deg
 }  // namespace
 
 PositionSummary read_position_summary(const JsonFile& f) {
-  f.only_keys("", {"latitude_deg", "coarse_heading_deg", "positions"});
+  f.only_keys("", {"latitude_deg", "coarse_heading_deg", "positions", "reference_heading_deg", "calibration"});
   PositionSummary s;
+  if (auto ref = f.optional_number("/reference_heading_deg")) s.reference_heading_rad = dsp::deg_to_rad(*ref);
+  if (f.has("/calibration")) {
+    f.only_keys("/calibration", {"calibration", "index_offset_deg", "scale_factor_ppm"});
+    dsp::InstallationCalibration c;
+    c.id = f.string("/calibration/calibration");
+    if (!dsp::valid_calibration_id(c.id)) f.fail("/calibration/calibration", "expected a calibration name");
+    const double offset = f.number("/calibration/index_offset_deg");
+    if (!(offset >= 0.0 && offset < 360.0)) f.fail("/calibration/index_offset_deg", "expected 0 <= offset < 360 deg");
+    c.index_offset_rad = dsp::deg_to_rad(offset);
+    c.scale_factor_ppm = f.number("/calibration/scale_factor_ppm");
+    if (!(std::abs(c.scale_factor_ppm) <= dsp::kMaxScaleFactorPpm))
+      f.fail("/calibration/scale_factor_ppm", "expected -5000..5000 ppm");
+    s.calibration = c;
+  }
   if (auto lat = f.optional_number("/latitude_deg")) {
     check_angle_range(f, "/latitude_deg", *lat, 90.0);
     s.latitude_rad = dsp::deg_to_rad(*lat);
@@ -73,6 +87,11 @@ nlohmann::json position_summary_to_json(const PositionSummary& s) {
   nlohmann::json j;
   if (s.latitude_rad) j["latitude_deg"] = dsp::rad_to_deg(*s.latitude_rad);
   if (s.coarse_heading_rad) j["coarse_heading_deg"] = dsp::rad_to_deg(*s.coarse_heading_rad);
+  if (s.reference_heading_rad) j["reference_heading_deg"] = dsp::rad_to_deg(*s.reference_heading_rad);
+  if (s.calibration)
+    j["calibration"] = {{"calibration", s.calibration->id},
+                        {"index_offset_deg", dsp::rad_to_deg(s.calibration->index_offset_rad)},
+                        {"scale_factor_ppm", s.calibration->scale_factor_ppm}};
   j["positions"] = nlohmann::json::array();
   for (const dsp::PositionMeasurement& m : s.positions) {
     nlohmann::json p;

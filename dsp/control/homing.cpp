@@ -36,12 +36,13 @@ void Homing::start(PositionLoop& loop, const IndexLatch& latch) {
 
 bool Homing::command(PositionLoop& loop, double target_rad, double rate_radps) {
   command_updates_ = loop.status().updates;
-  return loop.turn_to(target_rad, MotionLimits{rate_radps, loop.spec().limits.accel_radps2});
+  const double accel = spec_.accel_radps2 > 0 ? spec_.accel_radps2 : loop.spec().limits.accel_radps2;
+  return loop.turn_to(target_rad, MotionLimits{rate_radps, accel});
 }
 
-// The last command's move has ended: the loop took it (an update since) and holds.
-bool Homing::move_done(const PositionLoop& loop) const {
-  return loop.status().updates > command_updates_ && loop.settled();
+// The last command's profile has ended: the loop took it (an update since) and left kMoving.
+bool Homing::profile_done(const PositionLoop& loop) const {
+  return loop.status().updates > command_updates_ && loop.status().state != LoopState::kMoving;
 }
 
 double Homing::scatter_counts(double rate_radps) const {
@@ -69,12 +70,12 @@ HomingStatus Homing::update(PositionLoop& loop, const IndexLatch& latch) {
         phase_ = Phase::kPass;
         if (!command(loop, first_latch_rad_ + spec_.backoff_rad, spec_.search_rate_radps))
           return finish(loop, HomingStatus::kLoopFault);
-      } else if (move_done(loop)) {
+      } else if (profile_done(loop)) {
         return finish(loop, HomingStatus::kNoIndex);
       }
       break;
     case Phase::kPass:
-      if (move_done(loop)) {
+      if (profile_done(loop)) {
         phase_ = Phase::kBackoff;
         if (!command(loop, first_latch_rad_ - spec_.backoff_rad, spec_.search_rate_radps))
           return finish(loop, HomingStatus::kLoopFault);
@@ -85,7 +86,7 @@ HomingStatus Homing::update(PositionLoop& loop, const IndexLatch& latch) {
         edges_.cw = latch.position;
         edges_.cw_scatter_counts = scatter_counts(rate);
       }
-      if (move_done(loop)) {
+      if (profile_done(loop)) {
         phase_ = Phase::kApproach;
         if (!command(loop, first_latch_rad_ + spec_.backoff_rad, spec_.approach_rate_radps))
           return finish(loop, HomingStatus::kLoopFault);
@@ -95,15 +96,9 @@ HomingStatus Homing::update(PositionLoop& loop, const IndexLatch& latch) {
       if (edge) {
         edges_.ccw = latch.position;
         edges_.ccw_scatter_counts = scatter_counts(rate);
-        phase_ = Phase::kStop;
-        if (!command(loop, encoder_.dial_unwrapped_rad(latch.position), spec_.approach_rate_radps))
-          return finish(loop, HomingStatus::kLoopFault);
-      } else if (move_done(loop)) {
-        return finish(loop, HomingStatus::kNoIndex);  // seen once, not again: a mark that cannot be trusted
+        return finish(loop, HomingStatus::kDone);
       }
-      break;
-    case Phase::kStop:
-      if (move_done(loop)) return finish(loop, HomingStatus::kDone);
+      if (profile_done(loop)) return finish(loop, HomingStatus::kNoIndex);  // seen once, not again: not to be trusted
       break;
   }
   return status_;

@@ -13,7 +13,10 @@
 //   2. pass: on to backoff_rad beyond that latch (out of the mark, however slowly the search met it);
 //   3. back off: clockwise to backoff_rad before the latch, through the mark: its cw edge, latched;
 //   4. approach: counter-clockwise at approach_rate (a few counts per sample): the ccw edge;
-// then the dial stops on the edge. A search (or approach) that ends without a latch: kNoIndex.
+// and done: the loop is released there (the dial, at approach_rate, stops by friction within a few
+// hundredths of a degree; whatever comes next turns it anyway). Each move follows the last as soon
+// as its profile has ended (no settling between them). A search (or an approach) whose profile
+// ends without a latch: kNoIndex.
 //
 // Later crossings (check_crossing): counts can only be lost in whole signal periods (the
 // interpolator's phase within a period is absolute), 65536 counts, while a crossing's count
@@ -30,6 +33,7 @@ namespace nf::dsp {
 
 struct HomingSpec {
   double search_rate_radps = 1.0471975511965976;    // 60 deg/s: far below the interpolator's 879 deg/s
+  double accel_radps2 = 0.0;                        // 0: the loop's own
   double approach_rate_radps = 0.03490658503988659; // 2 deg/s: 18 counts per 50-us sample
   double backoff_rad = 0.008726646259971648;        // 0.5 deg, beyond the mark (0.09 deg) and settling
   double max_search_rad = 7.5398223686155035;       // 1.2 turns
@@ -71,9 +75,9 @@ class Homing {
   const IndexEdges& edges() const { return edges_; }
 
  private:
-  enum class Phase : std::uint8_t { kSearch, kPass, kBackoff, kApproach, kStop };
+  enum class Phase : std::uint8_t { kSearch, kPass, kBackoff, kApproach };
   bool command(PositionLoop& loop, double target_rad, double rate_radps);
-  bool move_done(const PositionLoop& loop) const;
+  bool profile_done(const PositionLoop& loop) const;
   double scatter_counts(double rate_radps) const;
   HomingStatus finish(PositionLoop& loop, HomingStatus s);
 

@@ -187,6 +187,76 @@ TEST(NorthfinderCli, BadCommandLineValues) {
   expect_bad_input("frobnicate", "frobnicate");
 }
 
+// A unit with the default mounting on a turntable, four positions of 30 s per reference heading.
+std::string calibration_scenario() {
+  return write_temp("cal_scenario.json", R"({
+    "base": {"heading_deg": 0, "pitch_deg": 4, "roll_deg": -3},
+    "calibration": "none",
+    "workflow": {"mode": "4pos", "dwell_s": 30},
+    "seed": 31
+  })");
+}
+
+TEST(NorthfinderCli, CalibrateFromAScenarioThenSimulateWithIt) {
+  const std::string scenario = calibration_scenario(), cal = temp_path("cal.json");
+  const Outcome o = northfinder("calibrate --scenario " + scenario + " --headings-deg 0,120,240 --id bench-1 --output " +
+                                cal + " --json --quiet");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["calibration"], "bench-1");
+  EXPECT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["estimated_from"]["positions"], 12);
+  // The default unit: index mark 41.7 deg, the FOG's in-plane axis 95" (sim/unit_mounting.hpp).
+  const double sigma_deg = j["sigma"]["index_offset_arcsec"].get<double>() / 3600.0;
+  EXPECT_NEAR(j["index_offset_deg"].get<double>(), 41.7 + 95.0 / 3600.0, 5.0 * sigma_deg);
+  // Each run without a calibration was off by about the offset.
+  for (const auto& r : j["runs"]) EXPECT_GT(std::abs(r["uncalibrated_error_arcsec"].get<double>()), 30000.0);
+  // The file it wrote is what simulate loads, and the firmware reports its name.
+  const Outcome s = northfinder("simulate --scenario " + scenario + " --calibration " + cal + " --json");
+  ASSERT_EQ(s.status, 0) << s.err;
+  const nlohmann::json r = nlohmann::json::parse(s.out);
+  EXPECT_TRUE(r["as_expected"].get<bool>()) << r["verdict"];
+  EXPECT_EQ(r["calibration"]["reported"], "bench-1");
+  EXPECT_EQ(r["calibration"]["source"], cal);
+}
+
+TEST(NorthfinderCli, CalibrateFromRecordedSummaries) {
+  const std::string scenario = calibration_scenario();
+  std::string summaries;
+  for (int h : {30, 150, 270}) {
+    const std::string file = write_temp("cal_run_" + std::to_string(h) + ".json", R"({
+      "base": {"heading_deg": )" + std::to_string(h) + R"(, "pitch_deg": 4, "roll_deg": -3},
+      "calibration": "none", "workflow": {"mode": "4pos", "dwell_s": 30}, "seed": )" + std::to_string(40 + h) + "}");
+    const std::string summary = temp_path("summary_" + std::to_string(h) + ".json");
+    const Outcome s = northfinder("simulate --scenario " + file + " --summary " + summary + " --quiet");
+    EXPECT_EQ(s.status, 1) << s.err;  // no calibration: off by the offset, not as expected
+    const nlohmann::json sj = nlohmann::json::parse(read_file(summary));
+    EXPECT_DOUBLE_EQ(sj["reference_heading_deg"].get<double>(), h);
+    EXPECT_EQ(sj["calibration"]["calibration"], "NONE");
+    summaries += " " + summary;
+  }
+  const Outcome o = northfinder("calibrate --summaries" + summaries + " --json");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  const double sigma_deg = j["sigma"]["index_offset_arcsec"].get<double>() / 3600.0;
+  EXPECT_NEAR(j["index_offset_deg"].get<double>(), 41.7 + 95.0 / 3600.0, 5.0 * sigma_deg);
+}
+
+TEST(NorthfinderCli, BadCalibrationInput) {
+  expect_bad_input("calibrate --output x.json", "--scenario: give either --scenario FILE.json");
+  expect_bad_input("calibrate --scenario " + calibration_scenario() + " --headings-deg 0 --json",
+                   "--headings-deg: expected at least 2 reference headings");
+  expect_bad_input("calibrate --scenario " + calibration_scenario() + " --id 'a b' --json", "--id: 'a b'");
+  const std::string no_ref = write_temp("noref.json", R"({"latitude_deg": 39.1, "positions": [
+    {"dial_deg": 0, "pitch_deg": 0, "roll_deg": 0, "duration_s": 60, "rate_dph": {"y": 11.6}, "sigma_dph": {"y": 0.003}}]})");
+  expect_bad_input("calibrate --summaries " + no_ref + " " + no_ref + " --json",
+                   no_ref + ":1: reference_heading_deg: a calibration run needs the reference heading");
+  expect_bad_input("simulate --calibration /nonexistent/cal.json", "/nonexistent/cal.json: --calibration: cannot open the file");
+  expect_bad_input("simulate --no-firmware --calibration none", "--calibration: needs the firmware");
+  const std::string bad = write_temp("badcal.json", "{\"calibration\": \"x\",\n \"index_offset_deg\": -3, \"scale_factor_ppm\": 0}");
+  expect_bad_input("simulate --calibration " + bad, bad + ":2: index_offset_deg: expected 0 <= offset < 360 deg");
+}
+
 TEST(NorthfinderCli, BadGyroFile) {
   const std::string path = write_temp("gyro.json", "{\n  \"base\": \"f120h-m\",\n  \"arw_dprh\": -1\n}\n");
   expect_bad_input("simulate --gyro " + path, path + ":3: arw_dprh: expected a value >= 0");

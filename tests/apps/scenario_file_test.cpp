@@ -1,5 +1,6 @@
 // The scenario file: the shipped scenarios read, bad files are refused with file, line and field.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -79,13 +80,15 @@ TEST(ScenarioFile, ReadsEveryGroup) {
 
 TEST(ScenarioFile, RefusalsNameFileLineAndField) {
   EXPECT_EQ(error_of("{\n \"base\": {\"pitch_dg\": 4}\n}"),
-            "s.json:2: base.pitch_dg: unknown field (expected one of: heading_deg, pitch_deg, roll_deg, sway_deg, sway_hz)");
+            "s.json:2: base.pitch_dg: unknown field (expected one of: heading_deg, pitch_deg, roll_deg, sway_deg, sway_hz, "
+            "initial_dial_deg)");
   EXPECT_EQ(error_of("{\n \"base\": {\n  \"pitch_deg\": 40}\n}"), "s.json:3: base.pitch_deg: expected a tilt within +-30 deg");
   EXPECT_EQ(error_of("{\n \"workflow\": {\n  \"mode\": \"3pos\"}\n}"),
             "s.json:3: workflow.mode: '3pos': expected one of 2pos, 4pos, npos");
   EXPECT_EQ(error_of("{\"faults\": [\n {\"kind\": \"gremlins\"}]}"),
             "s.json:2: faults[0].kind: unknown fault 'gremlins' (expected one of: gyro_frames_stop, gyro_status_bad, "
-            "gyro_frames_dropped, inclinometer_silent, encoder_open, dial_jammed, dial_drag, gps_no_fix, base_bump)");
+            "gyro_frames_dropped, inclinometer_silent, encoder_open, dial_jammed, dial_drag, gps_no_fix, base_bump, "
+            "index_missing, encoder_glitch)");
   EXPECT_EQ(error_of("{\"faults\": [\n {\"kind\": \"gyro_frames_dropped\"}]}"),
             "s.json:2: faults[0].probability: missing (required)");
   EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"probability\": 0.5}]}"),
@@ -96,6 +99,56 @@ TEST(ScenarioFile, RefusalsNameFileLineAndField) {
   EXPECT_EQ(error_of("{\"seed\": -1}"), "s.json:1: seed: expected a whole number >= 0");
   EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"rtl_at_s\": -1}]}"),
             "s.json:2: faults[0].rtl_at_s: expected a time >= 0 s");
+  EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"index_missing\",\n \"at_s\": 3}]}"),
+            "s.json:1: faults[0]: the index mark is missing from power-on: no at_s");
+  EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_glitch\", \"at_s\": 3,\n \"periods\": 0}]}"),
+            "s.json:2: faults[0].periods: expected a whole number of signal periods, -8..8, not 0");
+  EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"wire\": \"cos\"}]}"),
+            "s.json:2: faults[0].wire: 'cos': expected one of sin, both");
+  EXPECT_EQ(error_of("{\"instrument\": {\n \"index_offset_deg\": 360}}"),
+            "s.json:2: instrument.index_offset_deg: expected 0 <= offset < 360 deg");
+  EXPECT_EQ(error_of("{\"instrument\": {\n \"fog_scale_factor_ppm\": 6000}}"),
+            "s.json:2: instrument.fog_scale_factor_ppm: expected -5000..5000 ppm");
+  const std::string cal = error_of("{\n \"calibration\": \"no_such_file.json\"}");
+  EXPECT_EQ(cal.rfind("s.json:2: calibration: ", 0), 0u) << cal;
+  EXPECT_NE(cal.find("no_such_file.json"), std::string::npos) << cal;
+}
+
+// The unit and its calibration: the default unit and the factory calibration unless the file says.
+TEST(ScenarioFile, TheUnitAndItsCalibration) {
+  const ScenarioFile d = read_scenario_file(JsonFile::parse("s.json", "{}"));
+  const sim::UnitMounting unit = sim::UnitMounting::default_unit();
+  EXPECT_EQ(d.mounting.index_offset_rad, unit.index_offset_rad);
+  EXPECT_EQ(d.mounting.fog.in_plane_rad, unit.fog.in_plane_rad);
+  EXPECT_EQ(d.mounting.fog_scale_factor_ppm, unit.fog_scale_factor_ppm);
+  EXPECT_EQ(d.calibration_source, "factory");
+  EXPECT_EQ(d.calibration.id, "factory");
+  EXPECT_TRUE(std::isnan(d.flags.initial_dial_deg));
+  const ScenarioFile s = read_scenario_file(JsonFile::parse("s.json", R"({
+    "base": {"initial_dial_deg": 200},
+    "instrument": {"index_offset_deg": 10, "fog_in_plane_arcsec": 0, "fog_out_of_plane_arcsec": 0,
+                   "fog_scale_factor_ppm": -20},
+    "calibration": "none",
+    "faults": [{"kind": "encoder_glitch", "at_s": 5, "periods": 2}, {"kind": "index_missing"}]
+  })"));
+  EXPECT_DOUBLE_EQ(s.flags.initial_dial_deg, 200.0);
+  EXPECT_NEAR(s.mounting.index_offset_rad, dsp::deg_to_rad(10.0), 1e-15);
+  EXPECT_EQ(s.mounting.fog.in_plane_rad, 0.0);
+  EXPECT_EQ(s.mounting.fog_scale_factor_ppm, -20.0);
+  EXPECT_EQ(s.calibration.id, "NONE");
+  const sim::PlantConfig p = plant_config(s);
+  EXPECT_NEAR(p.initial_dial_rad, dsp::deg_to_rad(200.0), 1e-12);
+  EXPECT_NEAR(p.encoder.index_dial_rad, dsp::deg_to_rad(10.0), 1e-15);
+  EXPECT_EQ(p.gyro.scale_factor_ppm, -20.0);
+  ASSERT_TRUE(p.faults.encoder_glitch_s);
+  EXPECT_EQ(*p.faults.encoder_glitch_s, 5.0);
+  EXPECT_EQ(p.faults.encoder_glitch_periods, 2);
+  EXPECT_TRUE(p.faults.encoder_no_index);
+  // Without initial_dial_deg the seed draws the resting angle: another seed, another angle.
+  ScenarioFile a = d, b = d;
+  b.flags.seed = a.flags.seed + 1;
+  EXPECT_NE(plant_config(a).initial_dial_rad, plant_config(b).initial_dial_rad);
+  EXPECT_EQ(plant_config(a).initial_dial_rad, plant_config(a).initial_dial_rad);
 }
 
 // The same file at both fidelities: rtl fidelity's short-run timing moves a fault to its rtl_at_s

@@ -110,7 +110,8 @@ TEST(MotorDrive, PassiveHoldKeepsTheGatesOffAndTheDialStill) {
 
 TEST(MotorDrive, WeakFrictionReengagesThePassiveHoldAndTheActiveHoldKeepsIt) {
   MotorDriveSpec s;
-  s.plant.mechanics.coulomb_nm = 0.004;  // below the cable's torque at 90 deg (0.0067 N m)
+  s.plant.mechanics.coulomb_nm = 0.004;        // below the cable's torque at 90 deg (0.0067 N m) ...
+  s.plant.mechanics.cable_nm_per_rad = 3e-3;  // ... of a stiffer cable than the default
   MotorDrive passive(s);
   const TurnMetrics m = measure_turn(passive, 90 * kDeg, 5.0, 0.0);
   ASSERT_TRUE(m.settled);

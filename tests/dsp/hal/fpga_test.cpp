@@ -143,6 +143,7 @@ TEST(Fpga, TransmitQueueDropsWholeSentencesBeyondItsCapacity) {
 TEST(Fpga, ReadsTheEncoderPositionAsOneSignedValue) {
   FakeScenario sc;
   sc.encoder_offset = -5;  // across the word boundary: 0xFFFFFFFB
+  sc.initial_dial_rad = 0.0;
   FakeFpga fake(sc);
   Fpga fpga(fake);
   EXPECT_EQ(fpga.encoder_position(), -5);
