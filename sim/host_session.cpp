@@ -28,7 +28,9 @@ void HostSession::feed(std::string_view bytes, double now_s) {
       if (!partial_.empty() && partial_.back() == '\r') partial_.pop_back();
       if (!partial_.empty()) take_line(partial_, now_s);
       partial_.clear();
-    } else if (partial_.size() < 256) {  // a line that never ends is cut, not kept growing
+    } else if (partial_.size() < dsp::protocol::kNmeaMaxLength) {
+      // A line that never ends is cut, not kept growing: at the longest sentence split_nmea takes
+      // (with its CR), so that a longer one is still refused by its length, not by a cut checksum.
       partial_ += c;
     }
   }

@@ -228,6 +228,7 @@ void Firmware::poll() {
       if (c->kind == protocol::HostCommandKind::Seek) clear_fpga_faults();  // recovery starts clean
       workflow_.on_command(now, *c);
     });
+  counters_.long_lines = compass_.overlong_lines() + gps_.overlong_lines() + host_.overlong_lines();
   if ((pending & irq::kFault) != 0 && fpga_.watchdog_expired()) workflow_.fail(now, FaultCode::kWatchdog);
   if (now >= next_counters_s_) {
     next_counters_s_ = now + kCountersPeriodS;

@@ -34,6 +34,7 @@
 #include "dsp/hal/bus.hpp"
 #include "dsp/hal/fpga.hpp"
 #include "dsp/protocol/fog_frame.hpp"
+#include "dsp/protocol/nmea.hpp"
 
 namespace nf::dsp::app {
 
@@ -44,6 +45,7 @@ struct FirmwareCounters {
   unsigned long fog_refused = 0;  // FPGA counters: checksum refusals, assembler and FIFO overruns
   unsigned long incl_frames = 0, incl_decode_errors = 0;
   unsigned long compass_lines = 0, gps_lines = 0, host_lines = 0, bad_lines = 0;
+  unsigned long long_lines = 0;  // ASCII lines longer than their port's buffer, dropped whole (not in *_lines)
 };
 
 class Firmware {
@@ -96,7 +98,9 @@ class Firmware {
   std::optional<hal::PortCounters> last_counters_;
 
   protocol::FogCounterTracker fog_counter_;
-  LineBuffer compass_, gps_, host_;
+  LineBuffer compass_;  // 19-character lines: the default capacity
+  // The NMEA ports hold the longest sentence the decoders take (protocol::kNmeaMaxLength).
+  LineBuffer gps_{line_capacity_for(protocol::kNmeaMaxLength)}, host_{line_capacity_for(protocol::kNmeaMaxLength)};
   FirmwareCounters counters_;
 };
 

@@ -1,6 +1,8 @@
 #pragma once
 // Bytes of an ASCII port (compass, GPS, host) into lines: a line ends at LF (a CR before it is
-// dropped). A line longer than the capacity is discarded whole, up to its LF, and counted.
+// dropped). A line longer than the capacity is discarded whole, up to its LF, and counted. The
+// capacity counts what a line holds before its LF (the CR included): line_capacity_for() gives the
+// one for sentences of a length counted from the first character to the LF, as NMEA counts.
 
 #include <cstddef>
 #include <optional>
@@ -8,6 +10,8 @@
 #include <string_view>
 
 namespace nf::dsp::app {
+
+constexpr std::size_t line_capacity_for(std::size_t length_with_crlf) { return length_with_crlf - 1; }
 
 class LineBuffer {
  public:

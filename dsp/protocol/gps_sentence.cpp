@@ -41,10 +41,35 @@ Expected<std::optional<double>> parse_angle(const std::string& type, const char*
   return std::optional<double>(deg_to_rad(signed_deg));
 }
 
+// A one-letter field from `allowed`; empty -> none.
+Expected<std::optional<char>> parse_letter(const std::string& type, const char* field, std::string_view value,
+                                           std::string_view allowed, const char* expected) {
+  if (value.empty()) return std::optional<char>();
+  if (value.size() != 1 || allowed.find(value[0]) == std::string_view::npos) return bad(type, field, value, expected);
+  return std::optional<char>(value[0]);
+}
+
+// The GGA fix quality code of an RMC mode indicator (NMEA 2.3+, the FAA mode).
+int quality_of_mode(char mode) {
+  switch (mode) {
+    case 'A': return 1;  // autonomous
+    case 'D': return 2;  // differential
+    case 'P': return 3;  // precise
+    case 'R': return 4;  // RTK fixed
+    case 'F': return 5;  // RTK float
+    case 'E': return 6;  // estimated (dead reckoning)
+    case 'M': return 7;  // manual input
+    case 'S': return 8;  // simulator
+    default: return 0;   // 'N' not valid
+  }
+}
+
 Expected<GpsFix> decode_gga(const NmeaSentence& s) {
   const std::string t = "GGA";
-  if (s.fields.size() != 14)
-    return make_error("GGA.fields", std::to_string(s.fields.size()) + " fields, expected 14");
+  // time, lat, N/S, lon, E/W, quality, satellites, hdop, altitude, M, geoid separation, M
+  // [, DGPS age, station id]; what follows the station id is a receiver's own.
+  if (s.fields.size() < 12)
+    return make_error("GGA.fields", std::to_string(s.fields.size()) + " fields, expected at least 12 (through the geoid separation's unit)");
   GpsFix fix;
   auto time = parse_time(t, s.fields[0]);
   if (!time) return time.error();
@@ -55,9 +80,11 @@ Expected<GpsFix> decode_gga(const NmeaSentence& s) {
   if (!lon) return lon.error();
   fix.latitude_rad = *lat;
   fix.longitude_rad = *lon;
-  const std::optional<long> q = parse_count(s.fields[5]);
-  if (!q || *q > 9) return bad(t, "quality", s.fields[5], "a fix quality 0..9");
-  fix.quality = static_cast<int>(*q);
+  if (!s.fields[5].empty()) {  // empty: no fix (a receiver that has none yet)
+    const std::optional<long> q = parse_count(s.fields[5]);
+    if (!q || *q > 9) return bad(t, "quality", s.fields[5], "a fix quality 0..9");
+    fix.quality = static_cast<int>(*q);
+  }
   if (!s.fields[6].empty()) {
     const std::optional<long> n = parse_count(s.fields[6]);
     if (!n || *n > 99) return bad(t, "satellites", s.fields[6], "a count 0..99");
@@ -74,14 +101,16 @@ Expected<GpsFix> decode_gga(const NmeaSentence& s) {
     if (s.fields[9] != "M") return bad(t, "altitude_unit", s.fields[9], "'M'");
     fix.altitude_m = *a;
   }
-  fix.valid = fix.quality > 0 && fix.latitude_rad && fix.longitude_rad;
+  fix.valid = fix_quality_usable(fix.quality) && fix.latitude_rad && fix.longitude_rad;
   return fix;
 }
 
 Expected<GpsFix> decode_rmc(const NmeaSentence& s) {
   const std::string t = "RMC";
-  if (s.fields.size() < 11 || s.fields.size() > 13)
-    return make_error("RMC.fields", std::to_string(s.fields.size()) + " fields, expected 11 to 13");
+  // time, status, lat, N/S, lon, E/W, speed, course, date [, magnetic variation, E/W
+  // [, mode (2.3) [, navigational status (4.1)]]]; what follows is a receiver's own.
+  if (s.fields.size() < 9)
+    return make_error("RMC.fields", std::to_string(s.fields.size()) + " fields, expected at least 9 (through the date)");
   GpsFix fix;
   auto time = parse_time(t, s.fields[0]);
   if (!time) return time.error();
@@ -93,12 +122,25 @@ Expected<GpsFix> decode_rmc(const NmeaSentence& s) {
   if (!lon) return lon.error();
   fix.latitude_rad = *lat;
   fix.longitude_rad = *lon;
-  fix.quality = s.fields[1] == "A" ? 1 : 0;
-  fix.valid = fix.quality > 0 && fix.latitude_rad && fix.longitude_rad;
+  if (s.fields.size() > 11) {
+    auto mode = parse_letter(t, "mode", s.fields[11], "ADEFMNPRS", "a mode indicator A, D, E, F, M, N, P, R or S");
+    if (!mode) return mode.error();
+    fix.mode = *mode;
+  }
+  if (s.fields.size() > 12) {
+    auto nav = parse_letter(t, "navigational_status", s.fields[12], "SCUV",
+                            "a navigational status S, C, U or V");
+    if (!nav) return nav.error();
+    fix.navigational_status = *nav;
+  }
+  if (s.fields[1] == "A") fix.quality = fix.mode ? quality_of_mode(*fix.mode) : 1;
+  fix.valid = fix_quality_usable(fix.quality) && fix.latitude_rad && fix.longitude_rad;
   return fix;
 }
 
 }  // namespace
+
+bool fix_quality_usable(int quality) { return quality >= 1 && quality <= 9 && quality != 8; }
 
 Expected<GpsFix> decode_gps_sentence(std::string_view line) {
   const Expected<NmeaSentence> s = split_nmea(line);

@@ -29,11 +29,12 @@ std::string finish_nmea(std::string_view body) {
 }
 
 Expected<NmeaSentence> split_nmea(std::string_view line) {
-  if (line.size() >= 2 && line.substr(line.size() - 2) == "\r\n") line.remove_suffix(2);
-  else if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
-  // 82 characters with the CR LF: 80 from '$' to the checksum.
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  while (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CR CR LF: some receivers
+  // kNmeaMaxLength with the CR LF: two fewer from '$' to the checksum.
   if (line.size() + 2 > kNmeaMaxLength)
-    return make_error("length", std::to_string(line.size() + 2) + " characters with CR LF, NMEA allows at most 82");
+    return make_error("length", std::to_string(line.size() + 2) + " characters with CR LF, expected at most " +
+                                    std::to_string(kNmeaMaxLength));
   if (line.empty() || line[0] != '$') return make_error("start", "expected '$' at the start, got '" + printable(line) + "'");
   for (char c : line)
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7E)

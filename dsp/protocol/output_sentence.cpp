@@ -63,8 +63,8 @@ std::string format_progress(const ProgressReport& r) {
 }
 
 std::string format_command_refusal(std::string_view field, std::string_view reason) {
-  // $ + body + *hh + CR LF within 82 characters.
-  constexpr std::size_t kMaxBody = 82 - 6;
+  // $ + body + *hh + CR LF within the standard's 82 characters.
+  constexpr std::size_t kMaxBody = kNmeaSendLength - 6;
   std::string body = "PNSKNAK," + field_text(field.substr(0, 24)) + ",";
   body += field_text(reason.substr(0, kMaxBody > body.size() ? kMaxBody - body.size() : 0));
   return finish_nmea(body);

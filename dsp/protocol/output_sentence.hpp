@@ -37,7 +37,7 @@ std::string format_progress(const ProgressReport& report);
 
 // The refusal's text made fit for a sentence field: commas become ';', NMEA's reserved characters
 // and anything not printable ASCII become ' ', and the reason is cut so that the sentence stays
-// within 82 characters.
+// within kNmeaSendLength (82) characters.
 std::string format_command_refusal(std::string_view field, std::string_view reason);
 
 }  // namespace nf::dsp::protocol

@@ -37,7 +37,7 @@ TEST(Nmea, RefusesEachKindOfDamageByName) {
     return s ? std::string("accepted") : s.error().field;
   };
   EXPECT_EQ(field_of(good.substr(1)), "start");
-  EXPECT_EQ(field_of("$GPGGA,1*47" + std::string(80, ' ')), "length");
+  EXPECT_EQ(field_of("$GPGGA,1*47" + std::string(100, ' ')), "length");
   std::string wrong = good;
   wrong[10] = '9';
   EXPECT_EQ(field_of(wrong), "checksum");
@@ -49,18 +49,26 @@ TEST(Nmea, RefusesEachKindOfDamageByName) {
   EXPECT_EQ(field_of(finish_nmea("G,1")), "address");
 }
 
-TEST(Nmea, EightyTwoCharactersIncludingTheLineEnd) {
-  const std::string body80 = "GPTXT," + std::string(70, 'A');  // "$" + 76 + "*hh" = 80, + CR LF = 82
-  EXPECT_TRUE(split_nmea(finish_nmea(body80)));
-  const std::string no_crlf = finish_nmea(body80).substr(0, 80);
+TEST(Nmea, AtMostTheMaximumLengthIncludingTheLineEnd) {
+  ASSERT_EQ(kNmeaMaxLength, 102u);  // gpsd 3.22's NMEA_MAX (nmea.hpp says why)
+  const std::string body100 = "GPTXT," + std::string(90, 'A');  // "$" + 96 + "*hh" = 100, + CR LF = 102
+  EXPECT_TRUE(split_nmea(finish_nmea(body100)));
+  const std::string no_crlf = finish_nmea(body100).substr(0, 100);
   EXPECT_TRUE(split_nmea(no_crlf));  // found by the fuzzer: the limit holds with or without CR LF
-  const std::string body81 = body80 + "A";
-  EXPECT_EQ(split_nmea(finish_nmea(body81)).error().field, "length");
-  EXPECT_EQ(split_nmea(finish_nmea(body81).substr(0, 81)).error().field, "length");
+  EXPECT_TRUE(split_nmea(no_crlf + "\n"));
+  EXPECT_TRUE(split_nmea(no_crlf + "\r\r\n"));  // CR CR LF (some receivers): the same sentence
+  const std::string body101 = body100 + "A";
+  EXPECT_EQ(split_nmea(finish_nmea(body101)).error().field, "length");
+  EXPECT_EQ(split_nmea(finish_nmea(body101).substr(0, 101)).error().field, "length");
+  EXPECT_EQ(split_nmea(finish_nmea(body101)).error().message, "103 characters with CR LF, expected at most 102");
+  // The standard's 82 and everything between is taken.
+  for (std::size_t n = 70; n <= 90; ++n) EXPECT_TRUE(split_nmea(finish_nmea("GPTXT," + std::string(n, 'A')))) << n;
 }
 
 TEST(Nmea, LowerCaseChecksumDigitsAreAccepted) {
   EXPECT_TRUE(split_nmea("$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6a"));
+  EXPECT_EQ(split_nmea("$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6b").error().field,
+            "checksum");
 }
 
 TEST(GpsSentence, GgaTextbookValues) {
@@ -108,6 +116,73 @@ TEST(GpsSentence, SouthAndWestAreNegativeAndSimRoundTrips) {
   }
 }
 
+TEST(GpsSentence, EachGgaFixQualityHasItsTreatment) {
+  // docs/protocols.md "Fix quality": 6 (dead reckoning) and 7 (manual input) are usable latitudes,
+  // 8 (simulator) is not a fix.
+  const bool usable[10] = {false, true, true, true, true, true, true, true, false, true};
+  for (int q = 0; q <= 9; ++q) {
+    EXPECT_EQ(fix_quality_usable(q), usable[q]) << q;
+    const std::string body = "GNGGA,123519.00,4807.03800,N,01131.00000,E," + std::to_string(q) + ",08,0.9,545.4,M,46.9,M,,";
+    const Expected<GpsFix> f = decode_gps_sentence(finish_nmea(body));
+    ASSERT_TRUE(f) << q << ": " << f.error().message;
+    EXPECT_EQ(f->quality, q);
+    EXPECT_EQ(f->valid, usable[q]) << q;
+    EXPECT_TRUE(f->latitude_rad) << q;  // the position is decoded either way; valid says whether to use it
+  }
+  EXPECT_FALSE(fix_quality_usable(-1));
+  EXPECT_FALSE(fix_quality_usable(10));
+  // An empty quality field is no fix.
+  const Expected<GpsFix> e = decode_gps_sentence(finish_nmea("GPGGA,123519,4807.038,N,01131.000,E,,08,0.9,545.4,M,46.9,M,,"));
+  ASSERT_TRUE(e) << e.error().message;
+  EXPECT_EQ(e->quality, 0);
+  EXPECT_FALSE(e->valid);
+}
+
+TEST(GpsSentence, RmcStatusModeAndNavigationalStatus) {
+  struct Case {
+    const char* tail;  // after the date: magnetic variation, mode, navigational status
+    bool valid;
+    int quality;
+  };
+  const char* head = "GNRMC,123519.00,";
+  const Case cases[] = {
+      {"A|,", true, 1},          // NMEA 2.0: no mode, status A
+      {"V|,", false, 0},
+      {"A|,,A", true, 1},        // NMEA 2.3
+      {"A|,,D", true, 2},
+      {"A|,,E", true, 6},        // estimated (dead reckoning): usable
+      {"A|,,F", true, 5},
+      {"A|,,M", true, 7},        // manual input: usable
+      {"A|,,N", false, 0},       // not valid, whatever the status says
+      {"A|,,P", true, 3},
+      {"A|,,R", true, 4},
+      {"A|,,S", false, 8},       // simulator: not a fix
+      {"V|,,A", false, 0},       // void, whatever the mode says (u-blox: limits exceeded)
+      {"V|,,E", false, 0},
+      {"A|,,", true, 1},         // an empty mode field
+      {"A|,,A,V", true, 1},      // NMEA 4.1: V = no navigational status given (u-blox sends it always)
+      {"A|,,A,S", true, 1},
+      {"A|,,A,C", true, 1},
+      {"A|,,A,U", true, 1},
+      {"A|,,R,V,extra,9", true, 4},  // fields after the navigational status are ignored
+  };
+  for (const Case& c : cases) {
+    const std::string tail = c.tail;
+    const std::string status = tail.substr(0, tail.find('|'));
+    const std::string rest = tail.substr(tail.find('|') + 1);
+    const std::string body = head + status + ",4807.03800,N,01131.00000,E,0.011,,230394," + rest;
+    const Expected<GpsFix> f = decode_gps_sentence(finish_nmea(body));
+    ASSERT_TRUE(f) << body << ": " << f.error().field << " " << f.error().message;
+    EXPECT_EQ(f->valid, c.valid) << body;
+    EXPECT_EQ(f->quality, c.quality) << body;
+    EXPECT_NEAR(rad_to_deg(*f->latitude_rad), 48.0 + 7.038 / 60.0, 1e-12) << body;
+  }
+  const Expected<GpsFix> u = decode_gps_sentence(finish_nmea("GNRMC,123519.00,A,4807.03800,N,01131.00000,E,0.011,,230394,,,D,C"));
+  ASSERT_TRUE(u);
+  EXPECT_EQ(u->mode, 'D');
+  EXPECT_EQ(u->navigational_status, 'C');
+}
+
 TEST(GpsSentence, RefusesMalformedFieldsByName) {
   auto field_of = [](const std::string& body) {
     const Expected<GpsFix> f = decode_gps_sentence(finish_nmea(body));
@@ -119,9 +194,14 @@ TEST(GpsSentence, RefusesMalformedFieldsByName) {
   EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,18131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "GGA.longitude");
   EXPECT_EQ(field_of("GPGGA,253519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "GGA.time");
   EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,01131.000,E,Q,08,0.9,545.4,M,46.9,M,,"), "GGA.quality");
-  EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M"), "GGA.fields");
+  EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9"), "GGA.fields");
+  EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M"), "accepted");
+  EXPECT_EQ(field_of("GPGGA,123519,4807.038,N,01131.000,E,10,08,0.9,545.4,M,46.9,M,,"), "GGA.quality");
   EXPECT_EQ(field_of("GPRMC,123519,X,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W"), "RMC.status");
-  EXPECT_EQ(field_of("GPRMC,123519,A,4807.038,N,01131.000,E"), "RMC.fields");
+  EXPECT_EQ(field_of("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4"), "RMC.fields");
+  EXPECT_EQ(field_of("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394"), "accepted");
+  EXPECT_EQ(field_of("GNRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,,,X,V"), "RMC.mode");
+  EXPECT_EQ(field_of("GNRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,,,A,AV"), "RMC.navigational_status");
   EXPECT_EQ(field_of("GPGSV,1,1,00"), "address");
   EXPECT_EQ(field_of("GPGGA,123519,48x7.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "GGA.latitude");
   EXPECT_EQ(field_of("GPGGA,123519,1e3,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "GGA.latitude");
@@ -174,7 +254,7 @@ TEST(OutputSentence, HeadingReportNeverCarriesAHeadingWithoutItsSigma) {
   r.sigma_rad.reset();
   EXPECT_EQ(format_heading_report(r), finish_nmea("PNSKHDG,,,DONE,0"));
   EXPECT_EQ(format_heading_report({std::nullopt, std::nullopt, "FAULT", 7}), finish_nmea("PNSKHDG,,,FAULT,7"));
-  EXPECT_LE(format_heading_report({deg_to_rad(359.0), deg_to_rad(99.0), "DONE", 0}).size(), kNmeaMaxLength);
+  EXPECT_LE(format_heading_report({deg_to_rad(359.0), deg_to_rad(99.0), "DONE", 0}).size(), kNmeaSendLength);
 }
 
 TEST(OutputSentence, Progress) {
@@ -193,9 +273,9 @@ TEST(OutputSentence, CommandRefusalNamesTheFieldAndStaysASentence) {
   ASSERT_EQ(s->fields.size(), 2u);
   EXPECT_EQ(s->fields[0], "a;b");
   EXPECT_EQ(s->fields[1], "x y z;w  ");
-  // A long reason is cut to fit 82 characters.
+  // A long reason is cut to fit the standard's 82 characters: what the instrument sends, any reader takes.
   const std::string long_one = format_command_refusal("SEEK.mode", std::string(200, 'r'));
-  EXPECT_EQ(long_one.size(), kNmeaMaxLength);
+  EXPECT_EQ(long_one.size(), kNmeaSendLength);
   EXPECT_TRUE(split_nmea(long_one));
 }
 
