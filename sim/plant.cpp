@@ -238,10 +238,12 @@ struct Plant::Impl {
     tr.start_s = gps_start(s);
     tr.baud = kGpsBaud;
     const bool fix = !cfg.faults.gps_never_fixes && tr.start_s >= cfg.gps_first_fix_s;
+    const GpsReceiverSpec& rx = cfg.gps_receiver;
+    const bool converging = rx.converging_quality != 0 && tr.start_s < cfg.gps_first_fix_s + rx.converging_s;
+    const int quality = !fix ? 0 : converging ? rx.converging_quality : rx.fix_quality;
     const double utc = cfg.gps_utc_start_s + static_cast<double>(s);
-    const std::string text = encode_gga(cfg.latitude_rad, cfg.longitude_rad, utc, fix ? 1 : 0, fix ? 9 : 0, 0.9,
-                                        cfg.altitude_m) +
-                             encode_rmc(cfg.latitude_rad, cfg.longitude_rad, utc, fix);
+    std::string text = encode_gga(rx, cfg.latitude_rad, cfg.longitude_rad, utc, quality, cfg.altitude_m);
+    if (rx.sends_rmc) text += encode_rmc(rx, cfg.latitude_rad, cfg.longitude_rad, utc, quality);
     tr.bytes.assign(text.begin(), text.end());
     return tr;
   }

@@ -36,6 +36,7 @@
 #include "sim/motor_drive.hpp"
 #include "sim/motor_plant.hpp"
 #include "sim/pwm_bridge.hpp"
+#include "sim/sensor_frames.hpp"
 
 namespace nf::sim {
 
@@ -89,6 +90,7 @@ struct PlantConfig {
   double gps_phase_s = 0.1;               // GGA then RMC each second, from this offset
   double gps_first_fix_s = 1.0;           // no fix before (time to first fix)
   double gps_utc_start_s = 12.0 * 3600.0; // UTC time of day at t = 0
+  GpsReceiverSpec gps_receiver;           // the sentences' format (default "nmea2")
   std::uint64_t seed = 1;
   PlantFaults faults;
 };

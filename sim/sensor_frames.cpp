@@ -29,15 +29,39 @@ void seal(std::array<std::uint8_t, N>& f, const ref::FrameProfile& p) {
 
 std::uint32_t temp16(double c) { return static_cast<std::uint32_t>(round_saturate(c * 100.0, -32768, 32767)) & 0xFFFFu; }
 
-// ddmm.mmmm / dddmm.mmmm with hemisphere.
-std::string nmea_angle(double rad, int degree_digits, char positive, char negative) {
+// ddmm.mmmm / dddmm.mmmm with hemisphere, `decimals` decimals of minutes.
+std::string nmea_angle(double rad, int degree_digits, char positive, char negative, int decimals) {
   const double deg = std::abs(dsp::rad_to_deg(rad));
-  long ten_thousandths_of_minute = std::lround(deg * 60.0 * 1e4);
-  const long d = ten_thousandths_of_minute / (60L * 10000L);
-  const double minutes = static_cast<double>(ten_thousandths_of_minute - d * 60L * 10000L) / 1e4;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%0*ld%07.4f,%c", degree_digits, d, minutes, rad < 0 ? negative : positive);
+  const double scale = std::pow(10.0, decimals);
+  const std::int64_t units_per_degree = std::llround(60.0 * scale);
+  const std::int64_t units = std::llround(deg * 60.0 * scale);  // of the last decimal of a minute
+  const std::int64_t d = units / units_per_degree;
+  const double minutes = static_cast<double>(units - d * units_per_degree) / scale;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%0*lld%0*.*f,%c", degree_digits, static_cast<long long>(d), decimals + 3, decimals,
+                minutes, rad < 0 ? negative : positive);
   return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The RMC mode indicator (NMEA 2.3) of a GGA fix quality.
+char rmc_mode(int quality) {
+  switch (quality) {
+    case 0: return 'N';
+    case 2: return 'D';
+    case 3: return 'P';
+    case 4: return 'R';
+    case 5: return 'F';
+    case 6: return 'E';
+    case 7: return 'M';
+    case 8: return 'S';
+    default: return 'A';
+  }
 }
 
 std::string nmea_time(double utc_s) {
@@ -99,15 +123,79 @@ std::string encode_compass_sentence(double heading_rad, double roll_rad, double 
   return buf;
 }
 
+std::optional<GpsReceiverSpec> gps_receiver_preset(std::string_view name) {
+  GpsReceiverSpec r;
+  if (name == "nmea2") return r;
+  if (name == "nmea41") {
+    r.talker = "GN";
+    r.minute_decimals = 5;
+    r.hdop_decimals = 2;
+    r.satellites = 14;
+    r.hdop = 0.78;
+    r.rmc_motion = "0.011,";
+    r.navigational_status = true;
+    r.empty_without_fix = true;
+    return r;
+  }
+  if (name == "high_precision") {
+    r.talker = "GN";
+    r.minute_decimals = 7;
+    r.hdop_decimals = 2;
+    r.altitude_decimals = 3;
+    r.satellites = 24;
+    r.hdop = 0.52;
+    r.geoid_separation_m = -9.874;
+    r.dgps = "1.0,0031";
+    r.fix_quality = 4;
+    r.converging_quality = 5;
+    r.converging_s = 3.0;
+    r.sends_rmc = false;
+    r.empty_without_fix = true;
+    return r;
+  }
+  return std::nullopt;
+}
+
+const std::vector<std::string>& gps_receiver_names() {
+  static const std::vector<std::string> names = {"nmea2", "nmea41", "high_precision"};
+  return names;
+}
+
+std::string encode_gga(const GpsReceiverSpec& r, double lat, double lon, double utc_s, int quality, double altitude_m) {
+  std::string body = r.talker + "GGA," + nmea_time(utc_s) + ",";
+  if (quality == 0 && r.empty_without_fix) {
+    body += ",,,,0,00,99.99,,,,,,";
+  } else {
+    body += nmea_angle(lat, 2, 'N', 'S', r.minute_decimals) + "," + nmea_angle(lon, 3, 'E', 'W', r.minute_decimals);
+    char counts[32];
+    std::snprintf(counts, sizeof counts, ",%d,%02d,", quality, quality > 0 ? r.satellites : 0);
+    body += counts + fixed(r.hdop, r.hdop_decimals) + "," + fixed(altitude_m, r.altitude_decimals) + ",M," +
+            fixed(r.geoid_separation_m, r.altitude_decimals) + ",M," + (quality > 0 && !r.dgps.empty() ? r.dgps : ",");
+  }
+  return finish(body);
+}
+
+std::string encode_rmc(const GpsReceiverSpec& r, double lat, double lon, double utc_s, int quality) {
+  std::string body = r.talker + "RMC," + nmea_time(utc_s) + (quality > 0 ? ",A," : ",V,");
+  if (quality == 0 && r.empty_without_fix)
+    body += ",,,,,";
+  else
+    body += nmea_angle(lat, 2, 'N', 'S', r.minute_decimals) + "," + nmea_angle(lon, 3, 'E', 'W', r.minute_decimals) + "," +
+            r.rmc_motion;
+  body += ",131226,,," + std::string(1, rmc_mode(quality));
+  if (r.navigational_status) body += ",V";
+  return finish(body);
+}
+
 std::string encode_gga(double lat, double lon, double utc_s, int quality, int satellites, double hdop, double altitude_m) {
-  char tail[64];
-  std::snprintf(tail, sizeof tail, ",%d,%02d,%.1f,%.1f,M,0.0,M,,", quality, satellites, hdop, altitude_m);
-  return finish("GPGGA," + nmea_time(utc_s) + "," + nmea_angle(lat, 2, 'N', 'S') + "," + nmea_angle(lon, 3, 'E', 'W') + tail);
+  GpsReceiverSpec r;
+  r.satellites = satellites;
+  r.hdop = hdop;
+  return encode_gga(r, lat, lon, utc_s, quality, altitude_m);
 }
 
 std::string encode_rmc(double lat, double lon, double utc_s, bool valid) {
-  return finish("GPRMC," + nmea_time(utc_s) + (valid ? ",A," : ",V,") + nmea_angle(lat, 2, 'N', 'S') + "," +
-                nmea_angle(lon, 3, 'E', 'W') + ",0.0,0.0,131226,,,A");
+  return encode_rmc(GpsReceiverSpec{}, lat, lon, utc_s, valid ? 1 : 0);
 }
 
 }  // namespace nf::sim

@@ -5,7 +5,10 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "refmodel/serial/frame_profile.hpp"
 
@@ -34,7 +37,43 @@ std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> encode_inclinomete
 // "hhh.h,rrr.r,ppp.p\r\n"
 std::string encode_compass_sentence(double heading_rad, double roll_rad, double pitch_rad);
 
-// NMEA GGA and RMC for a fix at latitude/longitude (radians), UTC seconds of day.
+// What a GPS receiver's GGA and RMC look like (docs/simulation.md "GPS receiver"): talker, decimals,
+// NMEA version, the fix quality it reports. The presets (gps_receiver_preset) are the formats the
+// decoder must take from real receivers; every number here is a field of the sentence.
+struct GpsReceiverSpec {
+  std::string talker = "GP";           // GP, GN, BD, ...
+  int minute_decimals = 4;             // ddmm.mmmm
+  int hdop_decimals = 1;
+  int altitude_decimals = 1;
+  int satellites = 9;                  // with a fix (0 without)
+  double hdop = 0.9;
+  double geoid_separation_m = 0.0;     // GGA field 11, printed with altitude_decimals
+  std::string dgps;                    // GGA's DGPS age and station id, e.g. "1.0,0031" (empty: both empty)
+  int fix_quality = 1;                 // GGA quality with a fix (the RMC mode follows it: 1 A, 2 D, 4 R, 5 F, 6 E)
+  int converging_quality = 0;          // when not 0, the quality for the first converging_s after the first fix
+  double converging_s = 0.0;           //   (an RTK receiver's float solution, 5, before it fixes, 4)
+  std::string rmc_motion = "0.0,0.0";  // RMC speed and course fields
+  bool navigational_status = false;    // NMEA 4.1 RMC: the navigational status field (V, not given)
+  bool sends_rmc = true;               // false: GGA only (an RTK rover configured for GGA, as NTRIP casters want)
+  bool empty_without_fix = false;      // without a fix: empty position fields (else the site, quality 0, status V)
+};
+
+// "nmea2": a GPS-only NMEA 2.3 receiver (GP talker, 4-decimal minutes; the default).
+// "nmea41": a multi-GNSS NMEA 4.10 receiver (u-blox M8/M9 style: GN talker, 5-decimal minutes,
+//   RMC with mode and navigational status, empty fields without a fix).
+// "high_precision": an RTK rover (GN talker, 7-decimal minutes, 3-decimal altitude, DGPS age and
+//   station id, quality 5 for 3 s then 4) sending GGA only: 89 characters at 39.1 N 116.3 E, over
+//   NMEA's 82 like the Trimble BX-960's 91, so that a decoder held to 82 gets no position at all.
+std::optional<GpsReceiverSpec> gps_receiver_preset(std::string_view name);
+const std::vector<std::string>& gps_receiver_names();
+
+// NMEA GGA and RMC of a receiver for a fix at latitude/longitude (radians), UTC seconds of day, with
+// a GGA fix quality (0: no fix; RMC status V).
+std::string encode_gga(const GpsReceiverSpec& receiver, double latitude_rad, double longitude_rad, double utc_s,
+                       int quality, double altitude_m);
+std::string encode_rmc(const GpsReceiverSpec& receiver, double latitude_rad, double longitude_rad, double utc_s,
+                       int quality);
+// The same from the default receiver ("nmea2").
 std::string encode_gga(double latitude_rad, double longitude_rad, double utc_s, int quality = 1, int satellites = 9,
                        double hdop = 0.9, double altitude_m = 50.0);
 std::string encode_rmc(double latitude_rad, double longitude_rad, double utc_s, bool valid = true);

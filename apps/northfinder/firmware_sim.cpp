@@ -61,6 +61,9 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
   c.fog_rate_hz = f.rate_hz;
   c.seed = f.seed;
   c.faults.gps_never_fixes = !s.position_from_gps;  // no GPS fitted: the host gives the position
+  const std::optional<sim::GpsReceiverSpec> receiver = sim::gps_receiver_preset(s.gps_receiver);
+  if (!receiver) throw InputError(s.name, 0, "sensors.gps_receiver", "unknown receiver '" + s.gps_receiver + "'");
+  c.gps_receiver = *receiver;
   if (timing == Fidelity::kRtl) c.gps_first_fix_s = 0.0;
   for (FaultInjection fi : s.faults) {
     if (timing == Fidelity::kRtl && fi.rtl_at_s) fi.at_s = *fi.rtl_at_s;

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "sim/sensor_frames.hpp"
+
 namespace nf::app {
 namespace {
 
@@ -140,7 +142,7 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
   if (f.has("/base")) f.only_keys("/base", {"heading_deg", "pitch_deg", "roll_deg", "sway_deg", "sway_hz"});
   if (f.has("/sensors"))
     f.only_keys("/sensors", {"gyro", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
-                             "inclinometer_bias_deg", "compass_noise_deg"});
+                             "inclinometer_bias_deg", "compass_noise_deg", "gps_receiver"});
   if (f.has("/workflow"))
     f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude",
                               "dwell_s", "settle_s", "rtl_dwell_s"});
@@ -174,6 +176,14 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
     const std::string from = f.string("/site/position_from");
     one_of(f, "/site/position_from", from, {"gps", "host"});
     s.position_from_gps = from == "gps";
+  }
+  if (f.has("/sensors/gps_receiver")) {
+    s.gps_receiver = f.string("/sensors/gps_receiver");
+    if (!sim::gps_receiver_preset(s.gps_receiver)) {
+      std::string list;
+      for (const std::string& n : sim::gps_receiver_names()) list += (list.empty() ? "" : ", ") + n;
+      f.fail("/sensors/gps_receiver", "'" + s.gps_receiver + "': expected one of " + list);
+    }
   }
   if (auto d = f.optional_number("/workflow/rtl_dwell_s")) {
     if (!(*d > 0.0 && *d <= 60.0)) f.fail("/workflow/rtl_dwell_s", "expected 0 < dwell <= 60 s");

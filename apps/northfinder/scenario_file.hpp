@@ -6,7 +6,8 @@
 //     "description": "Paper table 1: heading 0, pitch 4, roll -3, 1-minute dwells",
 //     "site":     {"latitude_deg": 39.1, "longitude_deg": 116.3, "position_from": "gps"},
 //     "base":     {"heading_deg": 0, "pitch_deg": 4, "roll_deg": -3, "sway_deg": 0, "sway_hz": 0.5},
-//     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5},
+//     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5,
+//                  "gps_receiver": "nmea2"},
 //     "workflow": {"mode": "2pos", "dwell_s": 60, "rtl_dwell_s": 0.5},
 //     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30, "rtl_at_s": 1.2}],
 //     "expect":   {"fault": "no_gyro_frames"},
@@ -55,6 +56,7 @@ struct ScenarioFile {
   ScenarioFlags flags;      // everything the command line can say
   double longitude_deg = 116.3;
   bool position_from_gps = true;     // false: the host sends $PNSKCMD,POS (no GPS fitted)
+  std::string gps_receiver = "nmea2"; // sensors.gps_receiver: the GPS's sentence format (sim::gps_receiver_preset)
   std::optional<double> rtl_dwell_s; // dwell at rtl fidelity (short: cycle-accurate time is slow)
   std::vector<FaultInjection> faults;
   // What the run must end in: a state name ("done") or a fault name ("motor_stall"); empty: not checked.

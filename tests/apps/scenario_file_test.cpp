@@ -46,7 +46,8 @@ TEST(ScenarioFile, ReadsEveryGroup) {
     "description": "d",
     "site": {"latitude_deg": -33.5, "longitude_deg": 151.2, "position_from": "host"},
     "base": {"heading_deg": 270, "pitch_deg": 20, "roll_deg": -3, "sway_deg": 0.01, "sway_hz": 1},
-    "sensors": {"gyro": "tactical", "white_noise": true, "inclinometer_noise_deg": 0.002},
+    "sensors": {"gyro": "tactical", "white_noise": true, "inclinometer_noise_deg": 0.002,
+                "gps_receiver": "nmea41"},
     "workflow": {"mode": "npos", "positions": 6, "dwell_s": 30, "rtl_dwell_s": 1.5},
     "faults": [{"kind": "gyro_frames_dropped", "at_s": 3, "rtl_at_s": 0.7, "probability": 0.25},
                {"kind": "base_bump", "at_s": 40, "roll_deg": 0.5}],
@@ -60,6 +61,9 @@ TEST(ScenarioFile, ReadsEveryGroup) {
   EXPECT_DOUBLE_EQ(s.flags.pitch_deg, 20.0);  // beyond the compensable range: the firmware's to refuse
   EXPECT_EQ(s.flags.gyro, "tactical");
   EXPECT_TRUE(s.flags.white_noise);
+  EXPECT_EQ(s.gps_receiver, "nmea41");
+  EXPECT_EQ(plant_config(s).gps_receiver.talker, "GN");  // the preset reaches the plant
+  EXPECT_EQ(plant_config(read_scenario_file(JsonFile::parse("s.json", "{}"))).gps_receiver.talker, "GP");
   EXPECT_EQ(s.flags.mode, "npos");
   EXPECT_EQ(s.flags.positions, 6);
   ASSERT_TRUE(s.rtl_dwell_s.has_value());
@@ -94,6 +98,8 @@ TEST(ScenarioFile, RefusalsNameFileLineAndField) {
   const std::string dwell = error_of("{\n \"workflow\": {\n  \"dwell_s\": 1}\n}");
   EXPECT_EQ(dwell.rfind("s.json:3: workflow.dwell_s: 1 s is too short", 0), 0u) << dwell;
   EXPECT_EQ(error_of("{\"seed\": -1}"), "s.json:1: seed: expected a whole number >= 0");
+  EXPECT_EQ(error_of("{\"sensors\": {\n \"gps_receiver\": \"nmea3\"}}"),
+            "s.json:2: sensors.gps_receiver: 'nmea3': expected one of nmea2, nmea41, high_precision");
   EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"rtl_at_s\": -1}]}"),
             "s.json:2: faults[0].rtl_at_s: expected a time >= 0 s");
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -181,6 +182,52 @@ TEST(GpsSentence, RmcStatusModeAndNavigationalStatus) {
   ASSERT_TRUE(u);
   EXPECT_EQ(u->mode, 'D');
   EXPECT_EQ(u->navigational_status, 'C');
+}
+
+TEST(GpsSentence, EverySimulatedReceiverDecodesToItsSite) {
+  ASSERT_EQ(sim::gps_receiver_names().size(), 3u);
+  EXPECT_FALSE(sim::gps_receiver_preset("nmea3"));
+  for (const std::string& name : sim::gps_receiver_names()) {
+    const std::optional<sim::GpsReceiverSpec> r = sim::gps_receiver_preset(name);
+    ASSERT_TRUE(r) << name;
+    for (double lat : {-39.1234567, 39.1, 89.9999999}) {
+      for (int quality : {0, r->fix_quality, r->converging_quality}) {
+        const std::string gga = sim::encode_gga(*r, deg_to_rad(lat), deg_to_rad(-116.3), 45296.5, quality, 1234.5678);
+        const std::string rmc = sim::encode_rmc(*r, deg_to_rad(lat), deg_to_rad(-116.3), 45296.5, quality);
+        for (const std::string& line : {gga, rmc}) {
+          EXPECT_LE(line.size(), kNmeaMaxLength) << line;
+          const Expected<GpsFix> f = decode_gps_sentence(line);
+          ASSERT_TRUE(f) << line << f.error().field << ": " << f.error().message;
+          EXPECT_EQ(f->valid, quality != 0) << line;
+          EXPECT_EQ(f->quality, quality) << line;
+          if (quality == 0 && r->empty_without_fix) {
+            EXPECT_FALSE(f->latitude_rad) << line;
+            continue;
+          }
+          ASSERT_TRUE(f->latitude_rad) << line;
+          const double lsb_deg = std::pow(10.0, -r->minute_decimals) / 60.0;
+          EXPECT_NEAR(rad_to_deg(*f->latitude_rad), lat, 0.5 * lsb_deg + 1e-12) << line;
+          EXPECT_NEAR(rad_to_deg(*f->longitude_rad), -116.3, 0.5 * lsb_deg + 1e-12) << line;
+        }
+      }
+    }
+  }
+  // Today's receiver, byte for byte (checksums computed apart, in Python), and the RTK one over the standard's 82 characters.
+  EXPECT_EQ(sim::encode_gga(*sim::gps_receiver_preset("nmea2"), deg_to_rad(39.1), deg_to_rad(116.3), 43200.0, 1, 50.0),
+            "$GPGGA,120000.00,3906.0000,N,11618.0000,E,1,09,0.9,50.0,M,0.0,M,,*69\r\n");
+  const sim::GpsReceiverSpec rtk = *sim::gps_receiver_preset("high_precision");
+  const std::string gga = sim::encode_gga(rtk, deg_to_rad(39.1), deg_to_rad(116.3), 43200.0, 4, 50.0);
+  EXPECT_EQ(gga, "$GNGGA,120000.00,3906.0000000,N,11618.0000000,E,4,24,0.52,50.000,M,-9.874,M,1.0,0031*41\r\n");
+  EXPECT_EQ(gga.size(), 89u);  // over the standard's 82: the decoder held to it took no position from this receiver
+  EXPECT_FALSE(rtk.sends_rmc);
+  // The lengths docs/simulation.md gives.
+  auto lengths = [](const char* name) {
+    const sim::GpsReceiverSpec r = *sim::gps_receiver_preset(name);
+    return std::make_pair(sim::encode_gga(r, deg_to_rad(39.1), deg_to_rad(116.3), 43200.0, r.fix_quality, 50.0).size(),
+                          sim::encode_rmc(r, deg_to_rad(39.1), deg_to_rad(116.3), 43200.0, r.fix_quality).size());
+  };
+  EXPECT_EQ(lengths("nmea2"), std::make_pair(std::size_t{70}, std::size_t{67}));
+  EXPECT_EQ(lengths("nmea41"), std::make_pair(std::size_t{73}, std::size_t{70}));
 }
 
 TEST(GpsSentence, RefusesMalformedFieldsByName) {
