@@ -10,6 +10,8 @@
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
 #include "sim/firmware_scenario.hpp"
+#include "sim/fpga_regs.hpp"
+#include "sim/sensor_frames.hpp"
 
 namespace nf::sim {
 namespace {
@@ -86,6 +88,42 @@ TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
   print("4POS 60 s, heading 90", o);
   ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
   EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
+}
+
+// The GPS port end to end (plant, FPGA model's 16-byte FIFO at 9600 baud, the firmware's interrupt
+// and line buffer, the decoder): a GGA-only receiver whose every sentence has the longest length the
+// decoder takes gives the position; one character more and there is none.
+TEST(FirmwareRun, PositionFromTheLongestGgaAndNoneFromALongerOne) {
+  for (std::size_t length : {dsp::protocol::kNmeaMaxLength, dsp::protocol::kNmeaMaxLength + 1}) {
+    PlantConfig pc = paper_plant(30, 4);
+    pc.gps_receiver = *gps_receiver_preset("high_precision");
+    const std::size_t base =
+        encode_gga(pc.gps_receiver, pc.latitude_rad, pc.longitude_rad, 0.0, 4, pc.altitude_m).size();
+    pc.gps_receiver.dgps += "," + std::string(length - base - 1, '9');  // digits after the station id
+    ASSERT_EQ(encode_gga(pc.gps_receiver, pc.latitude_rad, pc.longitude_rad, 0.0, 4, pc.altitude_m).size(), length);
+    State state = State::kPowerOn;
+    dsp::app::FirmwareCounters counters;
+    std::uint16_t overruns = 1;
+    run_seek<Firmware>(
+        pc, FirmwareConfig{}, "PNSKCMD,STATUS", 0.5, 6.0, [](const Firmware& fw) { return fw.time_s() >= 5.5; },
+        [&](Firmware& fw, FpgaModel& bus, Plant&) {
+          state = fw.state();
+          counters = fw.counters();
+          overruns = bus.read(fpga_regs::uart::addr(fpga_regs::uart::kGps, fpga_regs::uart::kOverrunCount));
+        });
+    EXPECT_EQ(overruns, 0u) << length;
+    // GGA at 0.1, 1.1, ... 5.1 s (no fix before 1 s): 6 lines, none of them lost.
+    if (length == dsp::protocol::kNmeaMaxLength) {
+      EXPECT_EQ(state, State::kReady) << length << ": " << dsp::app::to_string(state);
+      EXPECT_EQ(counters.gps_lines, 6u);
+      EXPECT_EQ(counters.long_lines, 0u);
+      EXPECT_EQ(counters.bad_lines, 0u);
+    } else {
+      EXPECT_EQ(state, State::kWaitPosition) << length << ": " << dsp::app::to_string(state);
+      EXPECT_EQ(counters.gps_lines, 1u);  // the one without a fix (empty fields) is short
+      EXPECT_EQ(counters.long_lines, 5u);
+    }
+  }
 }
 
 // Each fault injection of the plant ends the seek in its named fault (20-s dwells at heading 30:

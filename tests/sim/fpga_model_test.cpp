@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "dsp/protocol/fog_frame.hpp"
+#include "dsp/protocol/gps_sentence.hpp"
 #include "dsp/protocol/inclinometer_frame.hpp"
+#include "dsp/protocol/nmea.hpp"
 #include "refmodel/serial/frame_profile.hpp"
 #include "sim/fpga_model.hpp"
 #include "sim/fpga_regs.hpp"
@@ -508,6 +511,76 @@ TEST(FpgaModel, GpsNeverFixes) {
   EXPECT_NE(gps.find("$GPRMC,"), std::string::npos);
   EXPECT_EQ(gps.find(",A,"), std::string::npos);
   EXPECT_NE(gps.find(",V,"), std::string::npos);
+}
+
+// A receiver whose GGA with a fix has exactly `length` characters at the plant's site: the RTK
+// rover's, with a field of digits after the station id.
+GpsReceiverSpec gga_of_length(const PlantConfig& c, std::size_t length) {
+  GpsReceiverSpec r = *gps_receiver_preset("high_precision");
+  const std::size_t base = encode_gga(r, c.latitude_rad, c.longitude_rad, 0.0, r.fix_quality, c.altitude_m).size();
+  r.dgps += "," + std::string(length - base - 1, '9');
+  return r;
+}
+
+// The GPS port in byte mode for `seconds`, its interrupt served `delay_us` after it rises (0: at
+// once; < 0: not at all, the port drained every 100 ms as the firmware's sweep does). Returns what
+// was read; `most` is the most bytes the FIFO held when the reader came.
+std::string read_gps(FpgaModel& f, double seconds, int delay_us, unsigned& most) {
+  byte_port(f, r::uart::kGps, 9600);
+  const std::uint16_t irq = delay_us < 0 ? 0 : r::sys::kIrqGps;
+  f.write(r::sys::kIrqEnable, irq);
+  std::string text;
+  most = 0;
+  while (f.time_s() < seconds) {
+    f.wait_for_interrupt(100000);
+    if (delay_us > 0 && (f.read(r::sys::kIrqStatus) & irq) != 0) {
+      f.write(r::sys::kIrqEnable, 0);  // a poll busy elsewhere: the line stays up, nobody reads
+      f.wait_for_interrupt(static_cast<std::uint32_t>(delay_us));
+      f.write(r::sys::kIrqEnable, irq);
+    }
+    f.write(r::sys::kIrqStatus, r::sys::kIrqGps);  // acknowledged before draining, as the firmware does
+    most = std::max(most, static_cast<unsigned>(f.read(r::uart::addr(r::uart::kGps, r::uart::kStatus)) & 0x3Fu));
+    text += drain_bytes(f, r::uart::kGps);
+  }
+  return text;
+}
+
+TEST(FpgaModel, GpsPortLosesNothingOfTheLongestSentenceWhenItsInterruptIsServed) {
+  PlantConfig c = quiet_plant();
+  c.gps_first_fix_s = 0.0;
+  c.gps_receiver = gga_of_length(c, dsp::protocol::kNmeaMaxLength);
+  const std::string one = encode_gga(c.gps_receiver, c.latitude_rad, c.longitude_rad, 0.0, 5, c.altitude_m);
+  ASSERT_EQ(one.size(), 102u);
+  // 102 bytes at 9600 baud last 106 ms; the 16-byte FIFO fills in 16.7 ms.
+  for (int delay_us : {0, 16000}) {
+    Plant plant(c);
+    FpgaModel f(plant);
+    unsigned most = 0;
+    const std::string text = read_gps(f, 3.5, delay_us, most);
+    EXPECT_EQ(f.read(r::uart::addr(r::uart::kGps, r::uart::kOverrunCount)), 0u) << delay_us;
+    EXPECT_LE(most, delay_us == 0 ? 1u : 16u) << delay_us;
+    std::size_t lines = 0;
+    for (std::size_t at = 0; (at = text.find('$', at)) != std::string::npos; at += one.size(), ++lines) {
+      const std::string line = text.substr(at, one.size());
+      ASSERT_EQ(line.size(), one.size()) << delay_us;
+      EXPECT_EQ(line.substr(line.size() - 2), "\r\n") << delay_us;
+      const auto fix = dsp::protocol::decode_gps_sentence(line);
+      ASSERT_TRUE(fix) << delay_us << ": " << fix.error().field << " " << fix.error().message;
+      EXPECT_TRUE(fix->valid);
+    }
+    EXPECT_EQ(lines, 4u) << delay_us;  // at 0.1, 1.1, 2.1 and 3.1 s
+    EXPECT_EQ(text.size(), lines * one.size()) << delay_us;
+  }
+  // Served later than 16 byte times, or left to the 100 ms sweep, the FIFO overruns.
+  for (int delay_us : {17000, -1}) {
+    Plant plant(c);
+    FpgaModel f(plant);
+    unsigned most = 0;
+    const std::string text = read_gps(f, 3.5, delay_us, most);
+    EXPECT_GT(f.read(r::uart::addr(r::uart::kGps, r::uart::kOverrunCount)), 0u) << delay_us;
+    EXPECT_EQ(most, 16u) << delay_us;
+    EXPECT_LT(text.size(), 4 * one.size()) << delay_us;
+  }
 }
 
 TEST(FpgaModel, BaseBumpShowsInTheInclinometerAndTheGyro) {
