@@ -19,8 +19,10 @@ target_compile_definitions(test_dsp_northfinding PRIVATE
 
 # Serial protocols: frame and sentence decoders, output sentences, host commands (with sim's encoders).
 nf_add_gtest(test_dsp_protocol
-  SOURCES protocol/binary_frames_test.cpp protocol/sentences_test.cpp
+  SOURCES protocol/binary_frames_test.cpp protocol/sentences_test.cpp protocol/gps_corpus_test.cpp
   LIBS nf::dsp_protocol nf::sim)
+# The GPS corpus: real receivers' formats, each line with what the decoder must give.
+target_compile_definitions(test_dsp_protocol PRIVATE NF_GPS_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/protocol/data/gps_corpus.txt")
 
 # Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel),
 # motion profile, position loop (on a small ideal plant of its own; the closed loop on the real plant
