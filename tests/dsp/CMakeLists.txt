@@ -23,6 +23,10 @@ nf_add_gtest(test_dsp_protocol
   LIBS nf::dsp_protocol nf::sim)
 # The GPS corpus: real receivers' formats, each line with what the decoder must give.
 target_compile_definitions(test_dsp_protocol PRIVATE NF_GPS_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/protocol/data/gps_corpus.txt")
+# gpsd 3.22 as the oracle of the corpus's latitudes (gpsfake; scripts/bootstrap installs it): label interop.
+nf_add_gtest(test_dsp_protocol_gpsd SOURCES protocol/gps_gpsd_interop_test.cpp LIBS nf::dsp_protocol LABELS interop
+             TIMEOUT 300)
+target_compile_definitions(test_dsp_protocol_gpsd PRIVATE NF_GPS_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/protocol/data/gps_corpus.txt")
 
 # Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel),
 # motion profile, position loop (on a small ideal plant of its own; the closed loop on the real plant

@@ -1,0 +1,129 @@
+// gpsd as an oracle for the GPS decoder (label `interop`): every corpus line that the decoder takes
+// as a usable fix is fed to gpsd 3.22 (`gpsfake -1 -q -p LOG`, Debian packages gpsd and
+// gpsd-clients, installed by scripts/bootstrap), and gpsd's TPV latitude must equal ours. Where
+// gpsd 3.22 differs (gpsd=none in the corpus: a talker it does not know, GQ or GI; a GGA with 0
+// satellites, which it takes for no fix, dead reckoning and manual input included) it must give no
+// latitude, so that the difference is known and docs/protocols.md stays true.
+// gpsfake needs about 2 s per log, mostly waiting: the logs run 8 at a time.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "dsp/math/units.hpp"
+#include "dsp/protocol/gps_sentence.hpp"
+#include "tests/dsp/protocol/gps_corpus.hpp"
+
+namespace nf::dsp::protocol {
+namespace {
+
+using Entry = test::GpsCorpusEntry;
+
+constexpr std::size_t kAtOnce = 8;
+
+struct GpsdRun {
+  std::string log;
+  FILE* pipe = nullptr;
+  std::string output;
+};
+
+// For each sentence, the last TPV latitude gpsd reports for a log holding it alone, or nothing.
+std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>& sentences) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("nf_gpsd_interop_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::vector<std::optional<double>> lat(sentences.size());
+  for (std::size_t first = 0; first < sentences.size(); first += kAtOnce) {
+    std::vector<GpsdRun> runs;
+    for (std::size_t i = first; i < std::min(sentences.size(), first + kAtOnce); ++i) {
+      GpsdRun r;
+      r.log = (dir / ("line" + std::to_string(i) + ".log")).string();
+      std::ofstream(r.log) << sentences[i] << "\r\n";
+      // gpsd is in /usr/sbin, which a user's PATH may lack.
+      const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout 60 gpsfake -1 -q -p '" + r.log + "' 2>&1";
+      r.pipe = ::popen(cmd.c_str(), "r");
+      runs.push_back(r);
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      GpsdRun& r = runs[k];
+      if (r.pipe == nullptr) continue;
+      char buf[4096];
+      while (std::fgets(buf, sizeof buf, r.pipe) != nullptr) r.output += buf;
+      ::pclose(r.pipe);
+      for (std::size_t at = 0; (at = r.output.find("{\"class\":\"TPV\"", at)) != std::string::npos; ++at) {
+        const std::size_t end = r.output.find('\n', at);
+        const std::string tpv = r.output.substr(at, end == std::string::npos ? std::string::npos : end - at);
+        const std::size_t l = tpv.find("\"lat\":");
+        if (l != std::string::npos) lat[first + k] = std::strtod(tpv.c_str() + l + 6, nullptr);
+      }
+    }
+  }
+  std::filesystem::remove_all(dir);
+  return lat;
+}
+
+bool gpsfake_installed() {
+  return std::system("PATH=\"$PATH:/usr/sbin:/sbin\"; command -v gpsfake >/dev/null && command -v gpsd >/dev/null") == 0;
+}
+
+TEST(GpsdInterop, EveryUsableCorpusLatitudeIsGpsds) {
+  ASSERT_TRUE(gpsfake_installed()) << "gpsfake and gpsd are missing: scripts/bootstrap installs gpsd and gpsd-clients";
+  std::vector<Entry> entries;
+  std::vector<std::string> sentences;
+  for (const Entry& e : test::load_gps_corpus(NF_GPS_CORPUS))
+    if (e.kind == Entry::Kind::kValid && e.gpsd_reads) {
+      entries.push_back(e);
+      sentences.push_back(e.sentence);
+    }
+  ASSERT_EQ(entries.size(), 41u);
+  const std::vector<std::optional<double>> gpsd = gpsd_latitudes(sentences);
+  int compared = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    SCOPED_TRACE("gps_corpus.txt:" + std::to_string(entries[i].line) + " (" + entries[i].note + "): " + sentences[i]);
+    const Expected<GpsFix> ours = decode_gps_sentence(sentences[i]);
+    if (!ours || !ours->valid || !ours->latitude_rad) {
+      ADD_FAILURE() << "not a usable fix for the decoder";
+      continue;
+    }
+    if (!gpsd[i]) {
+      ADD_FAILURE() << "gpsd reported no latitude";
+      continue;
+    }
+    // gpsd prints 9 decimals of a degree.
+    EXPECT_NEAR(rad_to_deg(*ours->latitude_rad), *gpsd[i], 1e-9);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 41);
+}
+
+TEST(GpsdInterop, GpsdGivesNoLatitudeWhereTheCorpusSaysItDiffers) {
+  ASSERT_TRUE(gpsfake_installed()) << "gpsfake and gpsd are missing: scripts/bootstrap installs gpsd and gpsd-clients";
+  std::vector<std::string> differs, too_long;
+  for (const Entry& e : test::load_gps_corpus(NF_GPS_CORPUS)) {
+    if (!e.gpsd_reads) differs.push_back(e.sentence);
+    if (e.kind == Entry::Kind::kRefused && e.refused_field == "length") too_long.push_back(e.sentence);
+  }
+  ASSERT_EQ(differs.size(), 5u);  // GQ (QZSS), GI (NavIC); quality 6 twice and 7 with 0 satellites
+  ASSERT_EQ(too_long.size(), 1u);  // 103 characters: over gpsd's NMEA_MAX as over ours
+  std::vector<std::string> all = differs;
+  all.insert(all.end(), too_long.begin(), too_long.end());
+  const std::vector<std::optional<double>> gpsd = gpsd_latitudes(all);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_FALSE(gpsd[i]) << all[i] << ": gpsd reads it now; correct its corpus line";
+    const Expected<GpsFix> ours = decode_gps_sentence(all[i]);
+    // For the instrument a usable fix all the same, but the one too long.
+    EXPECT_EQ(ours && ours->valid, i < differs.size()) << all[i];
+  }
+}
+
+}  // namespace
+}  // namespace nf::dsp::protocol
