@@ -25,11 +25,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string again = p::finish_nmea(body);
     if (!p::split_nmea(again)) __builtin_trap();
     if (again.size() > line.size() + 2) __builtin_trap();
+    // Nothing longer than the one limit splits (counted with one CR LF, as again is).
+    if (again.size() > p::kNmeaMaxLength) __builtin_trap();
   }
   if (auto g = p::decode_gps_sentence(line)) {
     if (g->latitude_rad && !(std::abs(*g->latitude_rad) <= 1.5707963268)) __builtin_trap();
     if (g->longitude_rad && !(std::abs(*g->longitude_rad) <= 3.1415926536)) __builtin_trap();
     if (g->valid && !(g->latitude_rad && g->longitude_rad)) __builtin_trap();
+    // valid is the fix-quality table's verdict, and the quality one of its codes.
+    if (g->quality < 0 || g->quality > 9) __builtin_trap();
+    if (g->valid != (p::fix_quality_usable(g->quality) && g->latitude_rad && g->longitude_rad)) __builtin_trap();
+    if (g->mode && std::string_view("ADEFMNPRS").find(*g->mode) == std::string_view::npos) __builtin_trap();
   }
   if (auto c = p::decode_compass_sentence(line)) {
     if (!(c->heading_rad >= 0.0 && c->heading_rad < 6.2831853072)) __builtin_trap();
