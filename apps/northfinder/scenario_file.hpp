@@ -10,7 +10,8 @@
 //     "instrument": {"index_offset_deg": 41.7, "fog_in_plane_arcsec": 95, "fog_out_of_plane_arcsec": -140,
 //                    "fog_scale_factor_ppm": 60},
 //     "calibration": "factory",
-//     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5},
+//     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5,
+//                  "gps_receiver": "nmea2"},
 //     "workflow": {"mode": "2pos", "dwell_s": 60, "rtl_dwell_s": 0.5},
 //     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30, "rtl_at_s": 1.2}],
 //     "expect":   {"fault": "no_gyro_frames"},
@@ -65,6 +66,7 @@ struct ScenarioFile {
   ScenarioFlags flags;      // everything the command line can say
   double longitude_deg = 116.3;
   bool position_from_gps = true;     // false: the host sends $PNSKCMD,POS (no GPS fitted)
+  std::string gps_receiver = "nmea2"; // sensors.gps_receiver: the GPS's sentence format (sim::gps_receiver_preset)
   std::optional<double> rtl_dwell_s; // dwell at rtl fidelity (short: cycle-accurate time is slow)
   std::vector<FaultInjection> faults;
   // The unit (its installation errors; "instrument") and the calibration its firmware loads
