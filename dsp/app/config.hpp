@@ -5,6 +5,7 @@
 // counts per dial turn, rising counter-clockwise), the single FOG's rate as the rate about g_y.
 
 #include <cstdint>
+#include <string>
 
 #include "dsp/control/encoder_angle.hpp"
 #include "dsp/control/position_loop.hpp"
@@ -12,6 +13,7 @@
 #include "dsp/math/frames.hpp"
 #include "dsp/math/units.hpp"
 #include "dsp/northfinding/plan.hpp"
+#include "dsp/protocol/output_sentence.hpp"
 
 namespace nf::dsp::app {
 
@@ -56,6 +58,8 @@ struct Limits {
 struct FirmwareConfig {
   double dwell_s = 60.0;         // default dwell per position (a SEEK may give its own)
   double report_period_s = 1.0;  // $PNSKPRG at least this often
+  // Talker of the heading sentence ($HEHDT): the default; the host's $PNSKCMD,TALKER changes it.
+  std::string heading_talker{protocol::kDefaultHeadingTalker};
   Limits limits;
 
   PositionLoopSpec loop;

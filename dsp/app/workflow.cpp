@@ -231,6 +231,10 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       report_heading();
       report_progress(t_s);
       return;
+    case protocol::HostCommandKind::Talker:  // answered with the heading sentences under the new talker
+      cfg_.heading_talker = c.talker;
+      report_heading();
+      return;
   }
 }
 
@@ -523,7 +527,7 @@ void Workflow::report_heading() {
   r.state = to_string(state_);
   r.fault_code = code(fault_);
   out_.push_back(protocol::format_heading_report(r));
-  out_.push_back(protocol::format_hehdt(r.heading_rad));
+  out_.push_back(protocol::format_hdt(r.heading_rad, cfg_.heading_talker));
 }
 
 void Workflow::refuse_command(const Error& why) {

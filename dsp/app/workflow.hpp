@@ -22,8 +22,8 @@
 // sensor frames.
 //
 // Output (take_output()): $PNSKPRG at each state change and every report_period_s; $PNSKHDG +
-// $HEHDT at DONE (heading and 1-sigma), FAULT (no heading, the code), ABORT and STATUS; $PNSKNAK
-// for a refused host command.
+// $HEHDT (the talker config.heading_talker, or the host's TALKER) at DONE (heading and 1-sigma),
+// FAULT (no heading, the code), ABORT, STATUS and TALKER; $PNSKNAK for a refused host command.
 
 #include <array>
 #include <cstdint>

@@ -6,6 +6,7 @@
 
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/nmea.hpp"
+#include "dsp/protocol/output_sentence.hpp"
 #include "dsp/protocol/text.hpp"
 
 namespace nf::dsp::protocol {
@@ -79,6 +80,15 @@ Expected<HostCommand> position(const std::vector<std::string_view>& f) {
   return c;
 }
 
+Expected<HostCommand> talker(const std::vector<std::string_view>& f) {
+  if (f.size() != 2) return arity("TALKER", f.size() - 1, "1: the talker, e.g. HC");
+  if (!is_heading_talker(f[1])) return bad("TALKER.talker", f[1], "two upper-case letters, not P... (HE, HC, GP, IN)");
+  HostCommand c;
+  c.kind = HostCommandKind::Talker;
+  c.talker = std::string(f[1]);
+  return c;
+}
+
 }  // namespace
 
 Expected<HostCommand> parse_host_command(std::string_view line) {
@@ -86,16 +96,17 @@ Expected<HostCommand> parse_host_command(std::string_view line) {
   if (!s) return s.error();
   if (s->address != "PNSKCMD") return make_error("address", "'" + std::string(s->address) + "' is not PNSKCMD");
   const std::vector<std::string_view>& f = s->fields;
-  if (f.empty() || f[0].empty()) return make_error("command", "expected SEEK, POS, ABORT or STATUS");
+  if (f.empty() || f[0].empty()) return make_error("command", "expected SEEK, POS, ABORT, STATUS or TALKER");
   if (f[0] == "SEEK") return seek(f);
   if (f[0] == "POS") return position(f);
+  if (f[0] == "TALKER") return talker(f);
   if (f[0] == "ABORT" || f[0] == "STATUS") {
     if (f.size() != 1) return arity(f[0] == "ABORT" ? "ABORT" : "STATUS", f.size() - 1, "none");
     HostCommand c;
     c.kind = f[0] == "ABORT" ? HostCommandKind::Abort : HostCommandKind::Status;
     return c;
   }
-  return bad("command", f[0], "SEEK, POS, ABORT or STATUS");
+  return bad("command", f[0], "SEEK, POS, ABORT, STATUS or TALKER");
 }
 
 }  // namespace nf::dsp::protocol

@@ -6,15 +6,18 @@
 //   $PNSKCMD,POS,<lat deg>,<N|S>,<lon deg>,<E|W>*hh   site position when no GPS
 //   $PNSKCMD,ABORT*hh                         stop seeking, release the turntable
 //   $PNSKCMD,STATUS*hh                        report state and counters now
+//   $PNSKCMD,TALKER,<XX>*hh                   the heading sentence's talker from now on ($XXHDT):
+//                                             two upper-case letters, not P... (is_heading_talker)
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "dsp/common/expected.hpp"
 
 namespace nf::dsp::protocol {
 
-enum class HostCommandKind { Seek, Position, Abort, Status };
+enum class HostCommandKind { Seek, Position, Abort, Status, Talker };
 enum class SeekMode { TwoPosition, FourPosition, NPosition };
 
 struct HostCommand {
@@ -24,13 +27,15 @@ struct HostCommand {
   std::optional<double> dwell_s;          // Seek: absent = the configured default
   double latitude_rad = 0.0;              // Position
   double longitude_rad = 0.0;             // Position
+  std::string talker;                     // Talker: two letters, is_heading_talker()
 };
 
 inline constexpr double kMinDwellS = 1.0;  // short dwells prove the chain at rtl fidelity
 inline constexpr double kMaxDwellS = 3600.0;
 
 // Refuses what split_nmea refuses, another address ("address"), an unknown verb ("command"), and
-// missing, extra or out-of-range arguments, named by the argument ("SEEK.dwell_s", "POS.latitude").
+// missing, extra or out-of-range arguments, named by the argument ("SEEK.dwell_s", "POS.latitude",
+// "TALKER.talker").
 Expected<HostCommand> parse_host_command(std::string_view line);
 
 }  // namespace nf::dsp::protocol

@@ -42,9 +42,15 @@ std::string field_text(std::string_view s) {
 
 }  // namespace
 
-std::string format_hehdt(std::optional<double> heading_rad) {
+bool is_heading_talker(std::string_view t) {
+  auto upper = [](char c) { return c >= 'A' && c <= 'Z'; };
+  return t.size() == 2 && upper(t[0]) && upper(t[1]) && t[0] != 'P';
+}
+
+std::string format_hdt(std::optional<double> heading_rad, std::string_view talker) {
   const bool ok = heading_rad && std::isfinite(*heading_rad);
-  return finish_nmea("HEHDT," + (ok ? heading_field(*heading_rad) : std::string()) + ",T");
+  const std::string_view t = is_heading_talker(talker) ? talker : kDefaultHeadingTalker;
+  return finish_nmea(std::string(t) + "HDT," + (ok ? heading_field(*heading_rad) : std::string()) + ",T");
 }
 
 std::string format_heading_report(const HeadingReport& r) {

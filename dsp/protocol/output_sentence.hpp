@@ -1,7 +1,8 @@
 #pragma once
 // Sentences the instrument sends on its output port (DESIGN.md "Serial protocols", docs/protocols.md):
 //   $HEHDT,<heading deg>,T*hh            standard true heading; the heading field is empty when
-//                                        there is no valid heading
+//                                        there is no valid heading. The talker (HE, the talker of a
+//                                        north-seeking gyro) is selectable: $HCHDT, $GPHDT, ...
 //   $PNSKHDG,<heading deg>,<1-sigma deg>,<state>,<fault code>*hh
 //                                        the project's sentence: the heading always with its 1-sigma,
 //                                        the workflow state and a fault code (0 none)
@@ -23,7 +24,16 @@ struct HeadingReport {
   int fault_code = 0;
 };
 
-std::string format_hehdt(std::optional<double> heading_rad);
+// The heading sentence's talker: HE by default (a north-seeking gyro). Clients differ in what they
+// read: gpsd 3.22 drops HE and reads HC, GP, IN, GN (docs/protocols.md), Signal K reads any.
+inline constexpr std::string_view kDefaultHeadingTalker = "HE";
+// A talker the heading sentence may carry: two upper-case letters, the first not P (an address
+// beginning with P is a proprietary sentence, $P<maker>..., not a talker's).
+bool is_heading_talker(std::string_view talker);
+
+// $<talker>HDT,<heading>,T; a talker that is not is_heading_talker() is sent as HE (the sentence
+// stays well-formed whatever the caller passed).
+std::string format_hdt(std::optional<double> heading_rad, std::string_view talker = kDefaultHeadingTalker);
 // A heading without its sigma is sent as no heading: never a heading without its validity.
 std::string format_heading_report(const HeadingReport& report);
 

@@ -11,6 +11,7 @@
 #include "dsp/protocol/gps_sentence.hpp"
 #include "dsp/protocol/host_command.hpp"
 #include "dsp/protocol/nmea.hpp"
+#include "dsp/protocol/output_sentence.hpp"
 
 namespace p = nf::dsp::protocol;
 
@@ -37,6 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (auto h = p::parse_host_command(line)) {
     if (h->dwell_s && !(*h->dwell_s >= p::kMinDwellS && *h->dwell_s <= p::kMaxDwellS)) __builtin_trap();
     if (h->kind == p::HostCommandKind::Seek && (h->positions < 2 || h->positions > 36)) __builtin_trap();
+    if (h->kind == p::HostCommandKind::Talker && !p::is_heading_talker(h->talker)) __builtin_trap();
   }
   return 0;
 }

@@ -152,7 +152,7 @@ SeekOutcome seek_to_done(Rig& r, const std::string& seek, double max_s) {
   return o;
 }
 
-void expect_heading_found(Rig& r) {
+void expect_heading_found(Rig& r, const std::string& hdt_address = "HEHDT") {
   ASSERT_EQ(r.fw.state(), State::kDone) << to_string(r.fw.fault());
   ASSERT_NE(r.fw.result(), nullptr);
   const Result& res = *r.fw.result();
@@ -167,7 +167,7 @@ void expect_heading_found(Rig& r) {
   EXPECT_EQ(hdg.back()[3], "0");
   EXPECT_NEAR(std::stod(hdg.back()[0]), rad_to_deg(res.heading_rad), 1e-4);
   EXPECT_NEAR(std::stod(hdg.back()[1]), rad_to_deg(res.sigma_rad), 1e-4);
-  const auto hdt = r.sent("HEHDT");
+  const auto hdt = r.sent(hdt_address);
   ASSERT_FALSE(hdt.empty());
   EXPECT_EQ(hdt.back()[0], hdg.back()[0]);
   EXPECT_FALSE(r.fake.pwm_enabled());
@@ -497,6 +497,28 @@ TEST(Firmware, StatusReportsTheStateNow) {
   ASSERT_EQ(hdg.size(), 1u);
   EXPECT_EQ(hdg[0][2], "READY");
   EXPECT_EQ(hdg[0][3], "0");
+}
+
+TEST(Firmware, TheHeadingTalkerComesFromTheConfigOrTheHost) {
+  FirmwareConfig cfg = test_config();
+  cfg.heading_talker = "GN";
+  Rig r({}, cfg);
+  ASSERT_TRUE(r.run_until_state(State::kReady, 5.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,STATUS"));
+  r.fake.host_line_at(r.fake.time_s() + 0.2, cmd("PNSKCMD,TALKER,HC"));  // answered at once
+  r.fake.host_line_at(r.fake.time_s() + 0.3, cmd("PNSKCMD,TALKER,PN"));  // refused: a proprietary address
+  r.fake.host_line_at(r.fake.time_s() + 0.4, cmd("PNSKCMD,SEEK,2POS,5"));
+  ASSERT_TRUE(r.run_until_finished(r.fake.time_s() + 40.0));
+  r.drain_tx();
+  EXPECT_EQ(r.sent("GNHDT").size(), 1u);  // the STATUS answer, under the configured talker
+  const auto nak = r.sent("PNSKNAK");
+  ASSERT_EQ(nak.size(), 1u);
+  EXPECT_EQ(nak[0][0], "TALKER.talker");
+  const auto hdt = r.sent("HCHDT");  // the TALKER answer, then the heading at DONE
+  ASSERT_EQ(hdt.size(), 2u);
+  EXPECT_EQ(hdt[0][0], "");
+  expect_heading_found(r, "HCHDT");
+  EXPECT_TRUE(r.sent("HEHDT").empty());
 }
 
 TEST(Firmware, RefusedCommandsAreAnsweredAndChangeNothing) {

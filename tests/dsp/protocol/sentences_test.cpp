@@ -156,16 +156,30 @@ TEST(CompassSentence, RefusesMalformedInputByName) {
   EXPECT_EQ(field_of(std::string(50, '1')), "length");
 }
 
-TEST(OutputSentence, HehdtCarriesTheHeadingOrNothing) {
-  EXPECT_EQ(format_hehdt(deg_to_rad(123.45678)), finish_nmea("HEHDT,123.4568,T"));
-  EXPECT_EQ(format_hehdt(deg_to_rad(359.99996)), finish_nmea("HEHDT,0.0000,T"));
-  EXPECT_EQ(format_hehdt(deg_to_rad(-0.5)), finish_nmea("HEHDT,359.5000,T"));
-  EXPECT_EQ(format_hehdt(std::nullopt), finish_nmea("HEHDT,,T"));
-  EXPECT_EQ(format_hehdt(std::nan("")), finish_nmea("HEHDT,,T"));
-  const std::string line = format_hehdt(1.0);  // split_nmea returns views into the line
+TEST(OutputSentence, HdtCarriesTheHeadingOrNothing) {
+  EXPECT_EQ(format_hdt(deg_to_rad(123.45678)), finish_nmea("HEHDT,123.4568,T"));
+  EXPECT_EQ(format_hdt(deg_to_rad(359.99996)), finish_nmea("HEHDT,0.0000,T"));
+  EXPECT_EQ(format_hdt(deg_to_rad(-0.5)), finish_nmea("HEHDT,359.5000,T"));
+  EXPECT_EQ(format_hdt(std::nullopt), finish_nmea("HEHDT,,T"));
+  EXPECT_EQ(format_hdt(std::nan("")), finish_nmea("HEHDT,,T"));
+  const std::string line = format_hdt(1.0);  // split_nmea returns views into the line
   const Expected<NmeaSentence> s = split_nmea(line);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->address, "HEHDT");
+}
+
+TEST(OutputSentence, HdtTalkerIsSelectable) {
+  EXPECT_EQ(format_hdt(deg_to_rad(45.0), "HC"), finish_nmea("HCHDT,45.0000,T"));
+  EXPECT_EQ(format_hdt(std::nullopt, "GP"), finish_nmea("GPHDT,,T"));
+  // Not a talker: the sentence stays a well-formed $HEHDT.
+  for (const char* bad : {"", "H", "hc", "HCX", "PN", "H1", "  "})
+    EXPECT_EQ(format_hdt(deg_to_rad(45.0), bad), finish_nmea("HEHDT,45.0000,T")) << "'" << bad << "'";
+  EXPECT_TRUE(is_heading_talker("HE"));
+  EXPECT_TRUE(is_heading_talker("IN"));
+  EXPECT_TRUE(is_heading_talker("ZZ"));
+  EXPECT_FALSE(is_heading_talker("PX"));  // $PXHDT would be a proprietary sentence of maker XHD
+  EXPECT_FALSE(is_heading_talker("He"));
+  EXPECT_FALSE(is_heading_talker("U1"));
 }
 
 TEST(OutputSentence, HeadingReportNeverCarriesAHeadingWithoutItsSigma) {
@@ -225,6 +239,10 @@ TEST(HostCommand, ParsesEachCommand) {
   c = parse_host_command(finish_nmea("PNSKCMD,STATUS"));
   ASSERT_TRUE(c);
   EXPECT_EQ(c->kind, HostCommandKind::Status);
+  c = parse_host_command(finish_nmea("PNSKCMD,TALKER,HC"));
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->kind, HostCommandKind::Talker);
+  EXPECT_EQ(c->talker, "HC");
 }
 
 TEST(HostCommand, RefusesBadCommandsByName) {
@@ -246,6 +264,12 @@ TEST(HostCommand, RefusesBadCommandsByName) {
   EXPECT_EQ(field_of("PNSKCMD,POS,39,Q,1,E"), "POS.latitude_hemisphere");
   EXPECT_EQ(field_of("PNSKCMD,POS,39,N,1"), "POS");
   EXPECT_EQ(field_of("PNSKCMD,ABORT,NOW"), "ABORT");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER"), "TALKER");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER,HC,GP"), "TALKER");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER,hc"), "TALKER.talker");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER,HCX"), "TALKER.talker");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER,PN"), "TALKER.talker");
+  EXPECT_EQ(field_of("PNSKCMD,TALKER,"), "TALKER.talker");
   EXPECT_FALSE(parse_host_command("$PNSKCMD,ABORT*00"));
 }
 
