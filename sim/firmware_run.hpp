@@ -49,6 +49,16 @@ RunResult run_firmware(FpgaModel& bus, Firmware& fw, Done&& done, Host&& host, d
       std::forward<Done>(done), std::forward<Host>(host), max_sim_s);
 }
 
+// Everything the firmware has sent is on the host's side of the output port: nothing left in the
+// firmware's transmit queue (its driver's, fw.fpga().tx_pending()), the FPGA's transmit FIFO empty
+// and its UART idle. A run that stops at the answer to its seek stops here, not before: the
+// sentences sent with the answer ($PNSKHDG, then $HEHDT) are then all in (DESIGN.md: every
+// sentence reaches the host, the last one included).
+template <class Firmware>
+bool output_drained(Firmware& fw, const FpgaModel& bus) {
+  return fw.fpga().tx_pending() == 0 && bus.tx_idle();
+}
+
 // A host that sends each line at its time (seconds of FPGA time), in order.
 class ScriptedHost {
  public:

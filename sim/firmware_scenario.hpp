@@ -17,6 +17,7 @@ namespace nf::sim {
 struct SeekRun {
   RunResult run;
   bool finished = false;           // ended in DONE or a fault within the time limit
+  bool drained = false;            // then everything the firmware sent reached the host (output_drained)
   std::string host_text;           // everything the output UART sent
   FpgaModelStats fpga;
   double truth_heading_rad = 0.0;  // at the end of the run
@@ -24,8 +25,10 @@ struct SeekRun {
 
 // Runs `Firmware` (constructed as Firmware(bus, config)) until `finished(fw)` or max_sim_s,
 // the host sending `seek_body` (without $ and checksum) at seek_at_s; then at_end(fw, bus, plant)
-// (to read the firmware's result while it exists). After finished() the loop runs 0.5 s more, so
-// the output UART sends the last sentences; run.sim_s and run.wall_s are up to finished().
+// (to read the firmware's result while it exists). After finished() the loop runs on until the
+// output is drained (output_drained(): the sentences sent at DONE or FAULT, the last one
+// included, are in host_text), at most kMaxTailS; run.sim_s and run.wall_s are up to finished().
+inline constexpr double kMaxTailS = 2.0;  // the driver's 4096-byte queue takes 0.36 s at 115200
 template <class Firmware, class Config, class Finished, class AtEnd>
 SeekRun run_seek(const PlantConfig& plant_config, const Config& fw_config, const std::string& seek_body,
                  double seek_at_s, double max_sim_s, Finished&& finished, AtEnd&& at_end,
@@ -41,9 +44,9 @@ SeekRun run_seek(const PlantConfig& plant_config, const Config& fw_config, const
       bus, *fw, [&] { return finished(*fw); }, host, max_sim_s);
   r.finished = r.run.done;
   // The output UART finishes the last sentences (the firmware keeps running, its state kept).
-  const double tail_end = bus.time_s() + 0.5;
-  run_firmware(
-      bus, *fw, [] { return false; }, host, tail_end);
+  r.drained = run_firmware(
+                  bus, *fw, [&] { return output_drained(*fw, bus); }, host, bus.time_s() + kMaxTailS)
+                  .done;
   r.host_text = bus.host_received();
   r.fpga = bus.stats();
   r.truth_heading_rad = plant.true_heading_rad(bus.time_s());

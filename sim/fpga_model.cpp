@@ -837,6 +837,7 @@ std::string FpgaModel::take_host_received() {
   s.swap(impl_->host_rx);
   return s;
 }
+bool FpgaModel::tx_idle() const { return !impl_->tx.busy && impl_->tx.fifo.empty(); }
 bool FpgaModel::irq_line() const { return impl_->line(); }
 std::uint64_t FpgaModel::clock() const { return impl_->now; }
 double FpgaModel::time_s() const { return impl_->seconds(impl_->now); }

@@ -83,6 +83,8 @@ class FpgaModel : public dsp::hal::Bus {
   void host_send(const std::string& text);
   const std::string& host_received() const;
   std::string take_host_received();
+  // The output UART has nothing left to send: its FIFO empty, no byte on the line.
+  bool tx_idle() const;
 
   bool irq_line() const;
   std::uint64_t clock() const;

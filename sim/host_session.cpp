@@ -53,18 +53,30 @@ void HostSession::take_line(const std::string& line, double now_s) {
     h.received_s = now_s;
     last_state_ = h.state;
     last_heading_ = h;
+    hdt_.reset();  // the heading sentence sent with this report comes next
+  } else if (s->address.size() == 5 && s->address.substr(2) == "HDT" && !f.empty()) {
+    HostHdt d;
+    d.talker = std::string(s->address.substr(0, 2));
+    d.heading_deg = number(f[0]);
+    d.sentence = line;
+    d.received_s = now_s;
+    hdt_ = d;
   }
   if (last_state_ == "READY" || last_state_ == "WAIT_POSITION") ready_seen_ = true;
 }
 
 std::optional<std::string> HostSession::pending(double now_s) {
+  if (cfg_.send_talker && !talker_sent_ && now_s >= cfg_.position_at_s) {
+    talker_sent_ = true;
+    return dsp::protocol::finish_nmea("PNSKCMD,TALKER," + cfg_.heading_talker);
+  }
   if (cfg_.send_position && !position_sent_ && now_s >= cfg_.position_at_s) {
     position_sent_ = true;
     const double lat = cfg_.latitude_deg, lon = cfg_.longitude_deg;
     return dsp::protocol::finish_nmea(fmt::format("PNSKCMD,POS,{:.6f},{},{:.6f},{}", std::abs(lat), lat < 0 ? 'S' : 'N',
                                                   std::abs(lon), lon < 0 ? 'W' : 'E'));
   }
-  const bool position_first = cfg_.send_position && !position_sent_;
+  const bool position_first = (cfg_.send_position && !position_sent_) || (cfg_.send_talker && !talker_sent_);
   if (!seek_sent_at_ && !position_first && (ready_seen_ || now_s >= cfg_.seek_latest_s)) {
     seek_sent_at_ = now_s;
     return dsp::protocol::finish_nmea("PNSKCMD," + cfg_.seek_command);

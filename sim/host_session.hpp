@@ -1,9 +1,13 @@
 #pragma once
 // The host (display or PC) on the instrument's output port, as a scenario drives it at either
-// fidelity: it listens to the sentences the firmware sends, gives the site position when the
+// fidelity: it listens to the sentences the firmware sends, asks for its heading talker when it
+// wants another than the firmware's default ($PNSKCMD,TALKER), gives the site position when the
 // instrument has no GPS ($PNSKCMD,POS), asks for a seek once the firmware reports it is ready or
-// waiting for a position ($PNSKCMD,SEEK), and keeps the last heading report. The platform moves
-// bytes: feed() what the output UART sent, send what pending() returns on the host's line.
+// waiting for a position ($PNSKCMD,SEEK), and keeps the last heading report and the heading
+// sentence ($xxHDT) that followed it. The platform moves bytes: feed() what the output UART sent,
+// send what pending() returns on the host's line. A run ends once finished() and the output is
+// drained (nothing left in the firmware's queue or the FPGA's FIFO, !mid_line()): the $HEHDT sent
+// after the final $PNSKHDG is then in.
 
 #include <optional>
 #include <string>
@@ -14,6 +18,8 @@ namespace nf::sim {
 
 struct HostSessionConfig {
   std::string seek_command = "SEEK,2POS";  // after $PNSKCMD, (mode and dwell: host_command.hpp)
+  std::string heading_talker = "HE";       // the talker the host reads the heading sentence from
+  bool send_talker = false;                // TALKER,<heading_talker> once, at position_at_s, first
   bool send_position = false;              // POS once, at position_at_s
   double latitude_deg = 0.0, longitude_deg = 0.0;
   double position_at_s = 0.5;
@@ -31,6 +37,14 @@ struct HostHeading {
   double received_s = 0.0;
 };
 
+// The heading sentence ($<talker>HDT,<heading>,T) that followed the last $PNSKHDG.
+struct HostHdt {
+  std::string talker;                // "HE", "HC", ...
+  std::optional<double> heading_deg; // absent: the field was empty (no valid heading)
+  std::string sentence;              // as received
+  double received_s = 0.0;
+};
+
 class HostSession {
  public:
   explicit HostSession(const HostSessionConfig& config);
@@ -44,6 +58,10 @@ class HostSession {
   // The firmware's answer to the seek: a heading report in DONE or FAULT after the seek.
   bool finished() const;
   const std::optional<HostHeading>& last_heading() const { return last_heading_; }
+  // The $xxHDT received after the last $PNSKHDG (none yet: nullopt).
+  const std::optional<HostHdt>& hdt_after_heading() const { return hdt_; }
+  // Part of a line received (the rest still on its way).
+  bool mid_line() const { return !partial_.empty(); }
   const std::string& last_state() const { return last_state_; }
   const std::vector<std::string>& lines() const { return lines_; }  // every sentence, as received
   int bad_lines() const { return bad_lines_; }                      // refused by their checksum
@@ -56,7 +74,9 @@ class HostSession {
   std::vector<std::string> lines_;
   std::string last_state_;
   std::optional<HostHeading> last_heading_;
+  std::optional<HostHdt> hdt_;
   std::optional<double> seek_sent_at_;
+  bool talker_sent_ = false;
   bool position_sent_ = false;
   bool ready_seen_ = false;
   int bad_lines_ = 0;

@@ -33,6 +33,7 @@ struct SimulateFlags {
   bool json = false;
   std::string log_path;
   std::string summary_path;
+  std::string host_log_path;
 };
 
 std::ofstream open_output(const std::string& path, const char* flag) {
@@ -77,6 +78,12 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
     summary.positions = r.result->positions;
     open_output(f.summary_path, "--summary") << position_summary_to_json(summary).dump(2) << "\n";
   }
+  if (!f.host_log_path.empty()) {
+    // Every line the host received, as it came on the line (CR LF): a log for real clients
+    // (gpsfake, Signal K's parser: tests/interop).
+    std::ofstream out = open_output(f.host_log_path, "--host-log");
+    for (const std::string& line : r.sentences) out << line << "\r\n";
+  }
   if (f.json)
     std::cout << firmware_run_json(s, r).dump(2) << "\n";
   else
@@ -85,6 +92,7 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
 }
 
 void run(const SimulateFlags& f) {
+  if (!f.host_log_path.empty()) throw InputError("", 0, "--host-log", "the host's lines come from runs of the firmware");
   if (f.fidelity == "rtl" || !f.scenario_file.empty() || f.rtl_timing)
     throw InputError("", 0, f.fidelity == "rtl" ? "--fidelity" : f.rtl_timing ? "--rtl-timing" : "--scenario",
                      "needs the firmware (drop --no-firmware)");
@@ -131,6 +139,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--json", flags->json, "print one JSON object");
   cmd->add_option("--log", flags->log_path, "write the sample-level log (CSV, the `solve` input format)");
   cmd->add_option("--summary", flags->summary_path, "write the position summaries (JSON, the `solve` input format)");
+  cmd->add_option("--host-log", flags->host_log_path,
+                  "write every line the host received on the output port, CR LF ended (an NMEA log for gpsfake)");
   cmd->callback([flags, cmd] {
     if (flags->no_firmware)
       run(*flags);

@@ -42,6 +42,14 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
         {"sigma_deg", m.sigma_rad ? nlohmann::json(rad_to_deg(*m.sigma_rad)) : nlohmann::json()},
         {"difference_arcsec", m.difference_rad ? nlohmann::json(rad_to_arcsec(*m.difference_rad)) : nlohmann::json()}};
   }
+  j["heading_talker"] = s.flags.heading_talker;
+  // The heading sentence after the answer's $PNSKHDG, as the host decoded it (null: none came).
+  j["hdt"] = r.hdt ? nlohmann::json{{"talker", r.hdt->talker},
+                                    {"heading_deg", r.hdt->heading_deg ? nlohmann::json(*r.hdt->heading_deg)
+                                                                       : nlohmann::json()},
+                                    {"sentence", r.hdt->sentence}}
+                   : nlohmann::json();
+  j["hdt_agrees"] = r.hdt_agrees;
   j["answered"] = r.answered;
   j["as_expected"] = r.as_expected;
   j["verdict"] = r.verdict;

@@ -132,6 +132,9 @@ sim::HostSessionConfig host_config(const ScenarioFile& s, Fidelity fidelity) {
   h.send_position = !s.position_from_gps && !gps_dead;
   h.latitude_deg = s.flags.latitude_deg;
   h.longitude_deg = s.longitude_deg;
+  // The host asks for its talker when the firmware's default is not it (gpsd reads no HE).
+  h.heading_talker = s.flags.heading_talker;
+  h.send_talker = h.heading_talker != dsp::app::FirmwareConfig{}.heading_talker;
   return h;
 }
 
@@ -142,8 +145,9 @@ double time_limit_s(const ScenarioFile& s, Fidelity fidelity) {
   return 30.0 + positions(s) * (fw.limits.turn_timeout_s + fw.limits.settle_s + dwell_s(s, fidelity)) * 1.5;
 }
 
-void judge(const ScenarioFile& s, FirmwareRun& r) {
-  r.fault = fault_name(r.fault_code);
+namespace {
+
+void judge_heading_report(const ScenarioFile& s, FirmwareRun& r) {
   if (r.heading_rad) r.error_rad = dsp::wrap_pi(*r.heading_rad - r.truth_rad);
   if (!r.answered) {
     r.as_expected = false;
@@ -174,6 +178,40 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
   }
 }
 
+// What is wrong with the heading sentence the host got after the answer's $PNSKHDG, if anything:
+// it must come from the scenario's talker and carry the same heading to the sentences' 4
+// decimals, or no heading when $PNSKHDG has none (FAULT).
+std::string hdt_problem(const ScenarioFile& s, const FirmwareRun& r) {
+  const std::string want = "$" + s.flags.heading_talker + "HDT";
+  if (!r.hdt) return "no " + want + " reached the host after the $PNSKHDG";
+  const sim::HostHdt& d = *r.hdt;
+  if (d.talker != s.flags.heading_talker) return "the heading sentence came as $" + d.talker + "HDT, not " + want;
+  const auto ten_thousandths = [](double deg) { return std::llround(deg * 1e4); };
+  std::optional<double> hdg_deg;
+  if (r.heading_rad) hdg_deg = dsp::rad_to_deg(*r.heading_rad);
+  if (hdg_deg && !d.heading_deg) return fmt::format("{} has no heading but $PNSKHDG has {:.4f}", want, *hdg_deg);
+  if (!hdg_deg && d.heading_deg) return fmt::format("{} has heading {:.4f} but $PNSKHDG has none", want, *d.heading_deg);
+  if (hdg_deg && ten_thousandths(*d.heading_deg) != ten_thousandths(*hdg_deg))
+    return fmt::format("{} heading {:.4f} differs from $PNSKHDG's {:.4f}", want, *d.heading_deg, *hdg_deg);
+  return {};
+}
+
+}  // namespace
+
+void judge(const ScenarioFile& s, FirmwareRun& r) {
+  r.fault = fault_name(r.fault_code);
+  judge_heading_report(s, r);
+  if (!r.answered) return;
+  const std::string problem = hdt_problem(s, r);
+  r.hdt_agrees = problem.empty();
+  if (!r.hdt_agrees) {
+    r.as_expected = false;
+    r.verdict += "; but " + problem;
+  } else {
+    r.verdict += "; $" + s.flags.heading_talker + "HDT agrees";
+  }
+}
+
 FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
   sim::Plant plant(plant_config(s, timing));
   sim::FpgaModel fpga(plant);
@@ -197,8 +235,10 @@ FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progre
       }
     }
   };
-  const sim::RunResult loop =
-      sim::run_firmware(fpga, fw, [&] { return host.finished(); }, on_host, time_limit_s(s, timing));
+  // The run ends once the host has the answer and every sentence the firmware sent is in: the
+  // $HEHDT after the answer's $PNSKHDG included.
+  const auto done = [&] { return host.finished() && sim::output_drained(fw, fpga) && !host.mid_line(); };
+  const sim::RunResult loop = sim::run_firmware(fpga, fw, done, on_host, time_limit_s(s, timing));
   r.sim_s = loop.sim_s;
   r.wall_s = loop.wall_s;
   r.cycles_per_s = loop.wall_s > 0 ? loop.sim_s * 100e6 / loop.wall_s : 0.0;
@@ -213,6 +253,7 @@ FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progre
       r.sigma_rad = dsp::deg_to_rad(*h->sigma_deg);
     }
   }
+  r.hdt = host.hdt_after_heading();
   if (const dsp::app::Result* res = fw.result()) r.result = *res;
   judge(s, r);
   return r;

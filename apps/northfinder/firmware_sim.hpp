@@ -65,6 +65,8 @@ struct FirmwareRun {
   double cycles_per_s = 0.0;         // simulated FPGA clocks per wall second (rtl fidelity)
   double cycles_per_cpu_s = 0.0;     // per CPU second of the process (the figure on a shared machine)
   std::vector<std::string> sentences;           // everything the host received
+  std::optional<sim::HostHdt> hdt;              // the heading sentence after the answer's $PNSKHDG
+  bool hdt_agrees = false;                      // it has the scenario's talker and $PNSKHDG's heading
   std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
   std::optional<ModelTwin> model_twin;          // rtl fidelity: the run's model-fidelity twin
   // The scenario's "expect": met or not, and a sentence saying what happened against it.
@@ -80,7 +82,10 @@ using ProgressLine = std::function<void(const std::string& line)>;
 FirmwareRun run_model_fidelity(const ScenarioFile& scenario, const ProgressLine& progress = {},
                                Fidelity timing = Fidelity::kModel);
 
-// Fills fault, error and the verdict of a run from what the host received.
+// Fills fault, error and the verdict of a run from what the host received: the answer's $PNSKHDG
+// against the scenario's expect, and the heading sentence after it ($HEHDT, or the scenario's
+// talker) against $PNSKHDG (the same heading to 4 decimals, none at FAULT): a missing or
+// disagreeing one makes the run not as expected.
 void judge(const ScenarioFile& scenario, FirmwareRun& run);
 
 // The run for the command line: --json as one object, or a few readable lines.

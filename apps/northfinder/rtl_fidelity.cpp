@@ -71,6 +71,7 @@ FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const P
   r.cycles_per_s = v.cycles_per_s;
   r.cycles_per_cpu_s = v.cycles_per_cpu_s;
   r.sentences = v.host_lines;
+  r.hdt = v.hdt;
   judge(s, r);
   compare_with_model_twin(s, r);
   if (v.bus_errors != 0 || v.shoot_through_clocks != 0) {

@@ -40,6 +40,7 @@ constexpr StringKey kStrings[] = {
     {"/sensors/axes", "--axes", &ScenarioFlags::axes},
     {"/workflow/mode", "--mode", &ScenarioFlags::mode},
     {"/workflow/first_position", "--first-position", &ScenarioFlags::first_position},
+    {"/output/heading_talker", "--heading-talker", &ScenarioFlags::heading_talker},
 };
 struct BoolKey {
   const char* pointer;
@@ -135,7 +136,8 @@ const char* fault_kind_name(FaultKind kind) {
 }
 
 ScenarioFile read_scenario_file(const JsonFile& f) {
-  f.only_keys("", {"description", "site", "base", "sensors", "workflow", "faults", "expect", "seed"});
+  f.only_keys("", {"description", "site", "base", "sensors", "workflow", "output", "faults", "expect", "seed"});
+  if (f.has("/output")) f.only_keys("/output", {"heading_talker"});
   if (f.has("/site")) f.only_keys("/site", {"latitude_deg", "longitude_deg", "position_from"});
   if (f.has("/base")) f.only_keys("/base", {"heading_deg", "pitch_deg", "roll_deg", "sway_deg", "sway_hz"});
   if (f.has("/sensors"))

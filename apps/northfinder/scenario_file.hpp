@@ -8,6 +8,7 @@
 //     "base":     {"heading_deg": 0, "pitch_deg": 4, "roll_deg": -3, "sway_deg": 0, "sway_hz": 0.5},
 //     "sensors":  {"gyro": "f120h-m", "inclinometer_noise_deg": 0.001, "compass_noise_deg": 0.5},
 //     "workflow": {"mode": "2pos", "dwell_s": 60, "rtl_dwell_s": 0.5},
+//     "output":   {"heading_talker": "HC"},
 //     "faults":   [{"kind": "gyro_frames_stop", "at_s": 30, "rtl_at_s": 1.2}],
 //     "expect":   {"fault": "no_gyro_frames"},
 //     "seed": 1

@@ -36,6 +36,10 @@ void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("--inclinometer-bias-deg", f.inclinometer_bias_deg, "bias on pitch and roll")->capture_default_str();
   app.add_option("--compass-noise-deg", f.compass_noise_deg, "1-sigma per compass reading")->capture_default_str();
   app.add_option("--seed", f.seed, "random seed (runs are deterministic for a seed)")->capture_default_str();
+  app.add_option("--heading-talker", f.heading_talker,
+                 "talker of the heading sentence ($XXHDT): HE (a north-seeking gyro; Signal K reads it), HC, GP, "
+                 "IN or GN for gpsd, which drops HE")
+      ->capture_default_str();
   app.option_defaults()->group(group_before);
 }
 
@@ -83,6 +87,9 @@ Scenario build_scenario(const ScenarioFlags& f) {
   if (!(f.compass_noise_deg >= 0.0)) throw InputError("", 0, "--compass-noise-deg", "expected a value >= 0");
   s.compass.noise_rad = dsp::deg_to_rad(f.compass_noise_deg);
   s.seed = f.seed;
+  if (!dsp::protocol::is_heading_talker(f.heading_talker))
+    throw InputError("", 0, "--heading-talker",
+                     "'" + f.heading_talker + "': expected two upper-case letters, not P... (HE, HC, GP, IN, GN)");
   validate(s);
   return s;
 }

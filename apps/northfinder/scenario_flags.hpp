@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/northfinder/scenario.hpp"
+#include "dsp/protocol/output_sentence.hpp"
 
 namespace nf::app {
 
@@ -35,6 +36,9 @@ struct ScenarioFlags {
   double inclinometer_bias_deg = 0.0;
   double compass_noise_deg = 0.5;
   std::uint64_t seed = 1;
+  // Talker of the firmware's heading sentence ($HEHDT); the simulated host asks for another with
+  // $PNSKCMD,TALKER (runs of the firmware only).
+  std::string heading_talker = std::string(dsp::protocol::kDefaultHeadingTalker);
 };
 
 void add_scenario_flags(CLI::App& app, ScenarioFlags& flags);

@@ -24,18 +24,29 @@ void HostPort::sender() {
   }
 }
 
+std::optional<sc_core::sc_time> HostPort::idle_since() const {
+  if (in_character_ || !partial_.empty()) return std::nullopt;
+  return last_stop_;
+}
+
 void HostPort::receiver() {
   const sc_core::sc_time bit(1.0 / baud_, sc_core::SC_SEC);
   for (;;) {
     if (txd.read()) sc_core::wait(txd.negedge_event());
+    in_character_ = true;
     sc_core::wait(bit / 2);
-    if (txd.read()) continue;  // a glitch, not a start bit
+    if (txd.read()) {  // a glitch, not a start bit
+      in_character_ = false;
+      continue;
+    }
     unsigned byte = 0;
     for (int b = 0; b < 8; ++b) {
       sc_core::wait(bit);
       byte |= (txd.read() ? 1u : 0u) << b;
     }
     sc_core::wait(bit);
+    in_character_ = false;
+    last_stop_ = sc_core::sc_time_stamp();
     if (!txd.read()) {
       ++framing_errors_;
       continue;

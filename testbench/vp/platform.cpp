@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <fmt/core.h>
 #include <systemc>
@@ -69,6 +72,38 @@ struct HostDriver : sc_module {
   sim::HostSession& session_;
 };
 
+// The run's end: once the host has the answer to its seek, the first moment everything the
+// firmware sent is in (DESIGN.md: every sentence reaches the host, the last one included): the host
+// between lines, its line idle for 1.5 bits after the last stop bit's middle (so the FPGA's
+// transmit FIFO is empty and its UART idle: back to back, the next start bit would have begun half
+// a bit after that middle), and nothing left in the firmware's transmit queue.
+struct EndWatch : sc_module {
+  SC_HAS_PROCESS(EndWatch);
+  EndWatch(sc_module_name n, HostPort& port, sim::HostSession& session, std::function<std::size_t()> queued)
+      : sc_module(n), port_(port), session_(session), queued_(std::move(queued)) {
+    SC_THREAD(run);
+  }
+  void arm() { armed_.notify(SC_ZERO_TIME); }
+  void run() {
+    const sc_time bit(1.0 / port_.baud(), SC_SEC);
+    wait(armed_);
+    for (;;) {
+      const std::optional<sc_time> idle = port_.idle_since();
+      if (session_.finished() && idle && sc_time_stamp() - *idle >= 1.5 * bit && (!queued_ || queued_() == 0)) {
+        drained = true;
+        sc_stop();
+        return;
+      }
+      wait(bit);
+    }
+  }
+  HostPort& port_;
+  sim::HostSession& session_;
+  std::function<std::size_t()> queued_;
+  sc_event armed_;
+  bool drained = false;
+};
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
@@ -123,6 +158,7 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   VerilatedBus bus(emif);
   FirmwareCpu cpu("dsp", bus, firmware);
   HostDriver host_driver("host_driver", host, session);
+  EndWatch end_watch("end_watch", host, session, sc.firmware_output_queued);
 
   host.on_line([&](const std::string& line) {
     const double now = sc_time_stamp().to_seconds();
@@ -132,7 +168,7 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
     }
     if (sc.on_host_line) sc.on_host_line(now, line);
     session.feed(line + "\r\n", now);
-    if (session.finished()) sc_stop();
+    if (session.finished()) end_watch.arm();
   });
 
   const auto w0 = std::chrono::steady_clock::now();
@@ -150,6 +186,8 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   r.cycles_per_cpu_s = r.cpu_s > 0 ? static_cast<double>(r.cycles) / r.cpu_s : 0.0;
   r.host_lines = session.lines();
   r.finished = session.finished();
+  r.drained = end_watch.drained;
+  r.hdt = session.hdt_after_heading();
   if (const auto& h = session.last_heading()) {
     r.state = h->state;
     r.fault_code = h->fault_code;

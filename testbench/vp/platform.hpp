@@ -8,7 +8,8 @@
 // and its disturbances, sensors, motor, fault injections) and the same host session
 // (sim/host_session.hpp: the position when there is no GPS, the seek once the firmware is ready).
 // run_rtl_scenario() builds it and runs until the host has the answer to its seek ($PNSKHDG with
-// state DONE or FAULT) or the time limit.
+// state DONE or FAULT) and everything the firmware sent is in (the $HEHDT after it included: the
+// host's line idle, the firmware's transmit queue empty), or the time limit.
 // SystemC elaborates once per process: call run_rtl_scenario() at most once per process.
 
 #include <cstdint>
@@ -35,10 +36,15 @@ struct RtlScenario {
   bool verbose = false;          // print every host line with its time
   // Called with every line the host receives and its time (progress for a caller).
   std::function<void(double t_s, const std::string& line)> on_host_line;
+  // Bytes the firmware still holds for the output port (its driver's queue): the run ends only when
+  // none are left. run_rtl_scenario(scenario) sets it for the project's firmware; empty: none.
+  std::function<std::size_t()> firmware_output_queued;
 };
 
 struct RtlResult {
   bool finished = false;  // the final heading sentence arrived
+  bool drained = false;   // and then everything the firmware sent (the run ended there)
+  std::optional<sim::HostHdt> hdt;  // the heading sentence after the final $PNSKHDG
   std::optional<double> heading_deg, sigma_deg;
   std::string state;
   int fault_code = -1;

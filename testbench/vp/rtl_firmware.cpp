@@ -51,8 +51,14 @@ void trace_state(dsp::app::Firmware& fw) {
 RtlResult run_rtl_scenario(const RtlScenario& sc) {
   const dsp::app::FirmwareConfig cfg = sc.firmware;
   const bool verbose = sc.verbose;
-  return run_rtl_scenario(sc, [cfg, verbose](dsp::hal::Bus& bus) {
+  // The firmware lives on its thread's stack for the whole run (its main never returns): the
+  // platform asks it what its driver still holds for the output port.
+  dsp::app::Firmware* running = nullptr;
+  RtlScenario with_queue = sc;
+  with_queue.firmware_output_queued = [&running] { return running ? running->fpga().tx_pending() : 0; };
+  return run_rtl_scenario(with_queue, [cfg, verbose, &running](dsp::hal::Bus& bus) {
     dsp::app::Firmware fw(bus, cfg);
+    running = &fw;
     for (;;) {
       fw.poll();
       if (verbose) trace_state(fw);

@@ -62,7 +62,11 @@ int sc_main(int argc, char** argv) {
 
   const nf::vp::RtlResult r = nf::vp::run_rtl_scenario(sc);
   const bool within = r.heading_deg && r.sigma_deg && std::abs(r.error_arcsec) <= 3.0 * *r.sigma_deg * 3600.0;
-  const bool pass = r.finished && r.state == "DONE" && within && r.bus_errors == 0 && r.shoot_through_clocks == 0;
+  // The $HEHDT after the final $PNSKHDG reached the host with the same heading (4 decimals).
+  const bool hdt_agrees = r.hdt && r.hdt->heading_deg && r.heading_deg &&
+                          std::llround(*r.hdt->heading_deg * 1e4) == std::llround(*r.heading_deg * 1e4);
+  const bool pass = r.finished && r.state == "DONE" && within && hdt_agrees && r.bus_errors == 0 &&
+                    r.shoot_through_clocks == 0;
   if (json) {
     fmt::print(
         "{{\"heading_deg\": {}, \"sigma_deg\": {}, \"truth_deg\": {}, \"error_arcsec\": {:.2f}, \"state\": \"{}\", "
@@ -93,6 +97,7 @@ int sc_main(int argc, char** argv) {
     } else {
       fmt::print("result: no final heading sentence within {} s ({} host lines)\n", sc.max_time_s, r.host_lines.size());
     }
+    fmt::print("host's heading sentence: {}\n", r.hdt ? r.hdt->sentence : "none after the final $PNSKHDG");
     fmt::print("{}\n", pass ? "PASS" : "FAIL");
   }
   return pass ? 0 : 1;

@@ -74,10 +74,21 @@ TEST(NorthfinderCli, SimulateRunsTheFirmwareAndReportsWhatTheHostReceived) {
   EXPECT_EQ(j["fault"], "none");
   EXPECT_TRUE(j["as_expected"].get<bool>());
   EXPECT_EQ(j["positions"].size(), 2u);
-  // The host received progress sentences and the heading report last.
+  // The host received progress sentences, the heading report, and last the $HEHDT sent after it
+  // (the run ends when the output has drained), with the same heading.
   const auto& sentences = j["sentences"];
   ASSERT_GE(sentences.size(), 20u);
-  EXPECT_EQ(sentences.back().get<std::string>().rfind("$PNSKHDG,", 0), 0u);
+  const std::string hdg = sentences[sentences.size() - 2].get<std::string>();
+  const std::string hdt = sentences.back().get<std::string>();
+  EXPECT_EQ(hdg.rfind("$PNSKHDG,", 0), 0u) << hdg;
+  EXPECT_EQ(hdt.rfind("$HEHDT,", 0), 0u) << hdt;
+  EXPECT_EQ(hdt.substr(7, hdt.find(',', 7) - 7), hdg.substr(9, hdg.find(',', 9) - 9));
+  EXPECT_EQ(j["heading_talker"], "HE");
+  ASSERT_TRUE(j["hdt"].is_object());
+  EXPECT_EQ(j["hdt"]["talker"], "HE");
+  EXPECT_EQ(j["hdt"]["sentence"], hdt);
+  EXPECT_NEAR(j["hdt"]["heading_deg"].get<double>(), j["heading_deg"].get<double>(), 0.5e-4);
+  EXPECT_TRUE(j["hdt_agrees"].get<bool>());
   EXPECT_GE(j["heading_deg"].get<double>(), 0.0);
   EXPECT_LT(j["heading_deg"].get<double>(), 360.0);
   const double sigma_arcsec = j["sigma_deg"].get<double>() * 3600.0;
@@ -93,6 +104,44 @@ TEST(NorthfinderCli, SimulateAFaultScenarioEndsInItsFault) {
   EXPECT_EQ(j["fault"], "tilt_range");
   EXPECT_EQ(j["fault_code"], 5);
   EXPECT_TRUE(j["heading_deg"].is_null());  // never a heading without its validity
+  ASSERT_TRUE(j["hdt"].is_object());
+  EXPECT_TRUE(j["hdt"]["heading_deg"].is_null());
+  EXPECT_EQ(j["hdt"]["sentence"].get<std::string>().rfind("$HEHDT,,T*", 0), 0u);
+  EXPECT_TRUE(j["hdt_agrees"].get<bool>());
+}
+
+// --heading-talker: the simulated host asks for it ($PNSKCMD,TALKER before its seek), the firmware
+// answers under it at once and sends the heading under it; --host-log has every line, CR LF ended.
+TEST(NorthfinderCli, SimulateWithAnotherHeadingTalker) {
+  const std::string log = temp_path("host.log");
+  const Outcome o = northfinder("simulate --json --dwell-s 20 --seed 7 --heading-talker HC --host-log " + log);
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["heading_talker"], "HC");
+  EXPECT_EQ(j["hdt"]["talker"], "HC");
+  EXPECT_TRUE(j["hdt_agrees"].get<bool>());
+  std::string expected;
+  int hc = 0, he = 0;
+  for (const auto& line : j["sentences"]) {
+    const std::string l = line.get<std::string>();
+    expected += l + "\r\n";
+    hc += l.rfind("$HCHDT,", 0) == 0;
+    he += l.rfind("$HEHDT,", 0) == 0;
+  }
+  EXPECT_EQ(read_file(log), expected);
+  EXPECT_EQ(hc, 2);  // the answer to TALKER (no heading yet), the heading at DONE
+  EXPECT_EQ(he, 0);
+}
+
+// A scenario file's output.heading_talker does what --heading-talker does; the verdict says the
+// heading sentence agrees with $PNSKHDG.
+TEST(NorthfinderCli, AScenarioFileChoosesTheTalker) {
+  const std::string path = write_temp("talker.json", "{\"workflow\": {\"dwell_s\": 20}, \"output\": {\"heading_talker\": \"GP\"}}\n");
+  const Outcome o = northfinder("simulate --json --scenario " + path);
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["hdt"]["talker"], "GP");
+  EXPECT_NE(j["verdict"].get<std::string>().find("$GPHDT agrees"), std::string::npos) << j["verdict"];
 }
 
 TEST(NorthfinderCli, RtlTimingRunsTheShortTimelineAtModelFidelity) {
@@ -184,6 +233,10 @@ TEST(NorthfinderCli, BadCommandLineValues) {
   expect_bad_input("simulate --scenario /nonexistent.json", "/nonexistent.json: cannot open the file");
   expect_bad_input("simulate --rtl-timing --no-firmware", "--rtl-timing: needs the firmware");
   expect_bad_input("simulate --rtl-timing --fidelity rtl", "--rtl-timing: is model fidelity's preview");
+  expect_bad_input("simulate --heading-talker hc", "--heading-talker: 'hc': expected two upper-case letters");
+  expect_bad_input("simulate --heading-talker PN", "--heading-talker: 'PN'");
+  expect_bad_input("simulate --heading-talker HCX", "--heading-talker");
+  expect_bad_input("simulate --no-firmware --host-log x.log", "--host-log: the host's lines come from runs of the firmware");
   expect_bad_input("frobnicate", "frobnicate");
 }
 

@@ -1,12 +1,15 @@
 // The scenario file: the shipped scenarios read, bad files are refused with file, line and field.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include "apps/northfinder/firmware_sim.hpp"
 #include "apps/northfinder/scenario_file.hpp"
+#include "dsp/math/units.hpp"
 
 namespace nf::app {
 namespace {
@@ -50,9 +53,11 @@ TEST(ScenarioFile, ReadsEveryGroup) {
     "workflow": {"mode": "npos", "positions": 6, "dwell_s": 30, "rtl_dwell_s": 1.5},
     "faults": [{"kind": "gyro_frames_dropped", "at_s": 3, "rtl_at_s": 0.7, "probability": 0.25},
                {"kind": "base_bump", "at_s": 40, "roll_deg": 0.5}],
+    "output": {"heading_talker": "IN"},
     "expect": {"fault": "tilt_range"},
     "seed": 77
   })"));
+  EXPECT_EQ(s.flags.heading_talker, "IN");
   EXPECT_DOUBLE_EQ(s.flags.latitude_deg, -33.5);
   EXPECT_DOUBLE_EQ(s.longitude_deg, 151.2);
   EXPECT_FALSE(s.position_from_gps);
@@ -94,8 +99,66 @@ TEST(ScenarioFile, RefusalsNameFileLineAndField) {
   const std::string dwell = error_of("{\n \"workflow\": {\n  \"dwell_s\": 1}\n}");
   EXPECT_EQ(dwell.rfind("s.json:3: workflow.dwell_s: 1 s is too short", 0), 0u) << dwell;
   EXPECT_EQ(error_of("{\"seed\": -1}"), "s.json:1: seed: expected a whole number >= 0");
+  EXPECT_EQ(error_of("{\n \"output\": {\n  \"heading_talker\": \"he\"}\n}"),
+            "s.json:3: output.heading_talker: 'he': expected two upper-case letters, not P... (HE, HC, GP, IN, GN)");
+  EXPECT_EQ(error_of("{\"output\": {\"talker\": \"HC\"}}"),
+            "s.json:1: output.talker: unknown field (expected one of: heading_talker)");
   EXPECT_EQ(error_of("{\"faults\": [{\"kind\": \"encoder_open\",\n \"rtl_at_s\": -1}]}"),
             "s.json:2: faults[0].rtl_at_s: expected a time >= 0 s");
+}
+
+// judge(): the heading sentence after the answer's $PNSKHDG is part of the verdict, at both
+// fidelities (both runners fill FirmwareRun the same way).
+TEST(Judge, TheHeadingSentenceIsPartOfTheVerdict) {
+  ScenarioFile s;
+  s.flags.heading_talker = "HC";
+  auto done_run = [](std::optional<sim::HostHdt> hdt) {
+    FirmwareRun r;
+    r.answered = true;
+    r.state = "DONE";
+    r.heading_rad = dsp::deg_to_rad(45.0123);
+    r.sigma_rad = dsp::deg_to_rad(0.01);
+    r.truth_rad = dsp::deg_to_rad(45.0);
+    r.hdt = std::move(hdt);
+    return r;
+  };
+  auto hdt = [](const char* talker, std::optional<double> deg) {
+    sim::HostHdt d;
+    d.talker = talker;
+    d.heading_deg = deg;
+    return d;
+  };
+  FirmwareRun good = done_run(hdt("HC", 45.0123));
+  judge(s, good);
+  EXPECT_TRUE(good.as_expected) << good.verdict;
+  EXPECT_TRUE(good.hdt_agrees);
+  EXPECT_NE(good.verdict.find("$HCHDT agrees"), std::string::npos) << good.verdict;
+  const std::pair<std::optional<sim::HostHdt>, const char*> bad[] = {
+      {std::nullopt, "no $HCHDT reached the host"},
+      {hdt("HE", 45.0123), "came as $HEHDT, not $HCHDT"},
+      {hdt("HC", 45.0124), "$HCHDT heading 45.0124 differs from $PNSKHDG's 45.0123"},
+      {hdt("HC", std::nullopt), "$HCHDT has no heading but $PNSKHDG has 45.0123"},
+  };
+  for (const auto& [d, why] : bad) {
+    FirmwareRun r = done_run(d);
+    judge(s, r);
+    EXPECT_FALSE(r.as_expected) << why;
+    EXPECT_FALSE(r.hdt_agrees) << why;
+    EXPECT_NE(r.verdict.find(why), std::string::npos) << r.verdict;
+  }
+  // At FAULT the heading sentence must have no heading either.
+  s.expect_fault = "tilt_range";
+  FirmwareRun fault;
+  fault.answered = true;
+  fault.state = "FAULT";
+  fault.fault_code = 5;
+  fault.hdt = hdt("HC", std::nullopt);
+  judge(s, fault);
+  EXPECT_TRUE(fault.as_expected) << fault.verdict;
+  fault.hdt = hdt("HC", 12.5);
+  judge(s, fault);
+  EXPECT_FALSE(fault.as_expected);
+  EXPECT_NE(fault.verdict.find("$HCHDT has heading 12.5000 but $PNSKHDG has none"), std::string::npos) << fault.verdict;
 }
 
 // The same file at both fidelities: rtl fidelity's short-run timing moves a fault to its rtl_at_s

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
@@ -56,6 +57,25 @@ Outcome seek(const PlantConfig& pc, const std::string& body, double max_s, Firmw
   return o;
 }
 
+// The last two lines the host received: the answer's $PNSKHDG and the $HEHDT sent after it, with
+// the same heading field (empty at FAULT). The run ends when the output has drained, so the
+// $HEHDT is in, and nothing after it.
+void expect_answer_last(const Outcome& o) {
+  EXPECT_TRUE(o.run.drained);
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  for (std::size_t nl; (nl = o.run.host_text.find("\r\n", at)) != std::string::npos; at = nl + 2)
+    lines.push_back(o.run.host_text.substr(at, nl - at));
+  EXPECT_EQ(at, o.run.host_text.size()) << "a line not finished";
+  ASSERT_GE(lines.size(), 2u);
+  const auto hdg = dsp::protocol::split_nmea(lines[lines.size() - 2]);
+  const auto hdt = dsp::protocol::split_nmea(lines.back());
+  ASSERT_TRUE(hdg && hdt) << lines[lines.size() - 2] << " / " << lines.back();
+  EXPECT_EQ(hdg->address, "PNSKHDG");
+  EXPECT_EQ(hdt->address, "HEHDT");
+  EXPECT_EQ(hdt->fields.at(0), hdg->fields.at(0));
+}
+
 double error_rad(const Outcome& o) { return dsp::wrap_pi(o.heading_rad - o.run.truth_heading_rad); }
 
 void print(const char* what, const Outcome& o) {
@@ -79,6 +99,7 @@ TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
   ASSERT_TRUE(o.has_result);
   EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
   EXPECT_NE(o.run.host_text.find("$PNSKHDG,"), std::string::npos);
+  expect_answer_last(o);
 }
 
 TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
@@ -109,6 +130,7 @@ TEST_P(FirmwareFault, EndsInItsNamedFault) {
   EXPECT_FALSE(o.has_result);
   const std::string code = ",FAULT," + std::to_string(dsp::app::code(GetParam().expected)) + "*";
   EXPECT_NE(o.run.host_text.find(code), std::string::npos) << o.run.host_text.substr(o.run.host_text.size() > 400 ? o.run.host_text.size() - 400 : 0);
+  expect_answer_last(o);
 }
 
 INSTANTIATE_TEST_SUITE_P(
