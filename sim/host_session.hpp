@@ -14,11 +14,13 @@
 #include <string_view>
 #include <vector>
 
+#include "dsp/protocol/output_sentence.hpp"
+
 namespace nf::sim {
 
 struct HostSessionConfig {
   std::string seek_command = "SEEK,2POS";  // after $PNSKCMD, (mode and dwell: host_command.hpp)
-  std::string heading_talker = "HE";       // the talker the host reads the heading sentence from
+  std::string heading_talker{dsp::protocol::kDefaultHeadingTalker};  // the talker it reads the HDT from
   bool send_talker = false;                // TALKER,<heading_talker> once, at position_at_s, first
   bool send_position = false;              // POS once, at position_at_s
   double latitude_deg = 0.0, longitude_deg = 0.0;

@@ -12,4 +12,5 @@ nf_add_gtest(test_sim_instrument_motor SOURCES instrument_motor_test.cpp LIBS nf
              TEST_PREFIX sim.)
 nf_add_gtest(test_sim_fpga_model SOURCES fpga_model_test.cpp LIBS nf::sim nf::dsp_protocol TEST_PREFIX sim.)
 nf_add_gtest(test_sim_plant_drive SOURCES plant_drive_test.cpp LIBS nf::sim TEST_PREFIX sim.)
+nf_add_gtest(test_sim_host_session SOURCES host_session_test.cpp LIBS nf::sim TEST_PREFIX sim.)
 nf_add_gtest(test_sim_firmware_run SOURCES firmware_run_test.cpp LIBS nf::sim nf::dsp_app TEST_PREFIX sim.)
