@@ -255,6 +255,10 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       report_progress(t_s);
       return;
     case protocol::HostCommandKind::Calibration: return;  // the firmware's (it moves the dial's frame)
+    case protocol::HostCommandKind::Talker:  // answered with the heading sentences under the new talker
+      cfg_.heading_talker = c.talker;
+      report_heading();
+      return;
   }
 }
 
@@ -556,7 +560,7 @@ void Workflow::report_heading() {
   r.state = to_string(state_);
   r.fault_code = code(fault_);
   out_.push_back(protocol::format_heading_report(r));
-  out_.push_back(protocol::format_hehdt(r.heading_rad));
+  out_.push_back(protocol::format_hdt(r.heading_rad, cfg_.heading_talker));
 }
 
 void Workflow::refuse_command(const Error& why) {

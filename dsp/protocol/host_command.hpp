@@ -6,6 +6,8 @@
 //   $PNSKCMD,POS,<lat deg>,<N|S>,<lon deg>,<E|W>*hh   site position when no GPS
 //   $PNSKCMD,ABORT*hh                         stop seeking, release the turntable
 //   $PNSKCMD,STATUS*hh                        report state and counters now
+//   $PNSKCMD,TALKER,<XX>*hh                   the heading sentence's talker from now on ($XXHDT):
+//                                             two upper-case letters, not P... (is_heading_talker)
 //   $PNSKCAL,<id>,<index offset deg>,<scale factor ppm>*hh
 //                                             the unit's installation calibration (docs/calibration.md)
 
@@ -17,7 +19,7 @@
 
 namespace nf::dsp::protocol {
 
-enum class HostCommandKind { Seek, Position, Abort, Status, Calibration };
+enum class HostCommandKind { Seek, Position, Abort, Status, Talker, Calibration };
 enum class SeekMode { TwoPosition, FourPosition, NPosition };
 
 struct HostCommand {
@@ -27,6 +29,7 @@ struct HostCommand {
   std::optional<double> dwell_s;          // Seek: absent = the configured default
   double latitude_rad = 0.0;              // Position
   double longitude_rad = 0.0;             // Position
+  std::string talker;                     // Talker: two letters, is_heading_talker()
   std::string calibration_id;             // Calibration: 1..16 of [A-Za-z0-9._-]
   double index_offset_rad = 0.0;          // Calibration: [0, 2 pi)
   double scale_factor_ppm = 0.0;          // Calibration: within +-5000 ppm
@@ -37,7 +40,7 @@ inline constexpr double kMaxDwellS = 3600.0;
 
 // Refuses what split_nmea refuses, another address ("address"), an unknown verb ("command"), and
 // missing, extra or out-of-range arguments, named by the argument ("SEEK.dwell_s", "POS.latitude",
-// "PNSKCAL.scale_factor_ppm").
+// "TALKER.talker", "PNSKCAL.scale_factor_ppm").
 Expected<HostCommand> parse_host_command(std::string_view line);
 
 }  // namespace nf::dsp::protocol

@@ -25,8 +25,10 @@ nf_add_gtest(test_dsp_protocol
 # The GPS corpus: real receivers' formats, each line with what the decoder must give.
 target_compile_definitions(test_dsp_protocol PRIVATE NF_GPS_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/protocol/data/gps_corpus.txt")
 # gpsd 3.22 as the oracle of the corpus's latitudes (gpsfake; scripts/bootstrap installs it): label interop.
+# gpsfake runs a gpsd of its own: one gpsfake at a time (RESOURCE_LOCK gpsfake, the interop tests'
+# too), or two of them in parallel clash and fail.
 nf_add_gtest(test_dsp_protocol_gpsd SOURCES protocol/gps_gpsd_interop_test.cpp LIBS nf::dsp_protocol LABELS interop
-             TIMEOUT 300)
+             TIMEOUT 300 RESOURCE_LOCK gpsfake)
 target_compile_definitions(test_dsp_protocol_gpsd PRIVATE NF_GPS_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/protocol/data/gps_corpus.txt")
 
 # Firmware control: encoder angle, encoder self-calibration (on the signal model and the refmodel),

@@ -116,7 +116,7 @@ inline void seek_into_fault(Rig& r, FaultCode f, const std::string& during, cons
 }
 
 // DONE with a heading within 5 sigma of the truth, sent as $PNSKHDG and $HEHDT.
-inline void expect_heading_found(Rig& r) {
+inline void expect_heading_found(Rig& r, const std::string& hdt_address = "HEHDT") {
   ASSERT_EQ(r.fw.state(), State::kDone) << to_string(r.fw.fault());
   ASSERT_NE(r.fw.result(), nullptr);
   const Result& res = *r.fw.result();
@@ -131,7 +131,7 @@ inline void expect_heading_found(Rig& r) {
   EXPECT_EQ(hdg.back()[3], "0");
   EXPECT_NEAR(std::stod(hdg.back()[0]), rad_to_deg(res.heading_rad), 1e-4);
   EXPECT_NEAR(std::stod(hdg.back()[1]), rad_to_deg(res.sigma_rad), 1e-4);
-  const auto hdt = r.sent("HEHDT");
+  const auto hdt = r.sent(hdt_address);
   ASSERT_FALSE(hdt.empty());
   EXPECT_EQ(hdt.back()[0], hdg.back()[0]);
   EXPECT_FALSE(r.fake.pwm_enabled());

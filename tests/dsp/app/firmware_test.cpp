@@ -389,6 +389,28 @@ TEST(Firmware, StatusReportsTheStateNow) {
   EXPECT_EQ(hdg[0][3], "0");
 }
 
+TEST(Firmware, TheHeadingTalkerComesFromTheConfigOrTheHost) {
+  FirmwareConfig cfg = test_config();
+  cfg.heading_talker = "GN";
+  Rig r({}, cfg);
+  ASSERT_TRUE(r.run_until_state(State::kReady, 5.0));
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,STATUS"));
+  r.fake.host_line_at(r.fake.time_s() + 0.2, cmd("PNSKCMD,TALKER,HC"));  // answered at once
+  r.fake.host_line_at(r.fake.time_s() + 0.3, cmd("PNSKCMD,TALKER,PN"));  // refused: a proprietary address
+  r.fake.host_line_at(r.fake.time_s() + 0.4, cmd("PNSKCMD,SEEK,2POS,5"));
+  ASSERT_TRUE(r.run_until_finished(r.fake.time_s() + 40.0));
+  r.drain_tx();
+  EXPECT_EQ(r.sent("GNHDT").size(), 1u);  // the STATUS answer, under the configured talker
+  const auto nak = r.sent("PNSKNAK");
+  ASSERT_EQ(nak.size(), 1u);
+  EXPECT_EQ(nak[0][0], "TALKER.talker");
+  const auto hdt = r.sent("HCHDT");  // the TALKER answer, then the heading at DONE
+  ASSERT_EQ(hdt.size(), 2u);
+  EXPECT_EQ(hdt[0][0], "");
+  expect_heading_found(r, "HCHDT");
+  EXPECT_TRUE(r.sent("HEHDT").empty());
+}
+
 TEST(Firmware, RefusedCommandsAreAnsweredAndChangeNothing) {
   Rig r;
   ASSERT_TRUE(r.run_until_state(State::kReady, 5.0));
