@@ -27,6 +27,7 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
   j["sigma_deg"] = r.sigma_rad ? nlohmann::json(rad_to_deg(*r.sigma_rad)) : nlohmann::json();
   j["sigma_arcsec"] = r.sigma_rad ? nlohmann::json(rad_to_arcsec(*r.sigma_rad)) : nlohmann::json();
   j["truth_deg"] = rad_to_deg(r.truth_rad);
+  j["initial_dial_deg"] = rad_to_deg(r.initial_dial_rad);
   j["error_arcsec"] = r.error_rad ? nlohmann::json(rad_to_arcsec(*r.error_rad)) : nlohmann::json();
   j["calibration"] = calibration_json(s.calibration);
   j["calibration"]["source"] = s.calibration_source;
@@ -77,6 +78,7 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
                      rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad), rad_to_arcsec(*r.error_rad));
   else
     t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
+  t += fmt::format("the dial rested at {:.1f} deg at power-on; homed to the index mark\n", rad_to_deg(r.initial_dial_rad));
   t += fmt::format("calibration {} ({}: index offset {:.4f} deg, FOG scale factor {:+.1f} ppm), reported as '{}'\n",
                    s.calibration.id, s.calibration_source, rad_to_deg(s.calibration.index_offset_rad),
                    s.calibration.scale_factor_ppm, r.calibration_reported);

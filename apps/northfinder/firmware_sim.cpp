@@ -280,6 +280,7 @@ FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progre
   r.answered = host.finished();
   r.sentences = host.lines();
   r.truth_rad = plant.true_heading_rad(r.sim_s);
+  r.initial_dial_rad = plant.config().initial_dial_rad;
   if (const auto& h = host.last_heading()) {
     r.state = h->state;
     r.fault_code = h->fault_code;

@@ -30,8 +30,9 @@ class ScenarioMismatch : public std::runtime_error {
 
 // What the scenario asks of each part (throws InputError for what the firmware cannot run).
 // At rtl fidelity (cycle-accurate time is slow) the run has short-run timing (docs/vp.md): the
-// firmware the scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns at
-// 240 deg/s and 720 deg/s^2; the plant the faults' rtl_at_s and a GPS fix from its first sentences.
+// firmware the scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns (and the
+// home's search) at 480 deg/s and 2880 deg/s^2, the home's approach at 10 deg/s; the plant the
+// faults' rtl_at_s and a GPS fix from its first sentences.
 sim::PlantConfig plant_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
@@ -59,6 +60,7 @@ struct FirmwareRun {
   std::optional<double> heading_rad; // as the host received it (absent: no valid heading)
   std::optional<double> sigma_rad;
   double truth_rad = 0.0;
+  double initial_dial_rad = 0.0;     // where the dial rested at power-on (the firmware homed it)
   std::optional<double> error_rad;   // heading - truth, wrapped to [-pi, pi)
   double sim_s = 0.0;                // instrument time at the end
   double wall_s = 0.0;

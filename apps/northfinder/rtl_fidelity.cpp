@@ -66,6 +66,7 @@ FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const P
     r.sigma_rad = dsp::deg_to_rad(*v.sigma_deg);
   }
   r.truth_rad = dsp::deg_to_rad(v.truth_deg);
+  r.initial_dial_rad = sc.plant.initial_dial_rad;
   r.sim_s = v.sim_time_s;
   r.wall_s = v.wall_s;
   r.cycles_per_s = v.cycles_per_s;

@@ -44,10 +44,11 @@ if(TARGET nf_rtl_top)
   add_executable(vp_run vp_main.cpp)
   target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
   # The whole 2-position workflow on the RTL through the app, one shipped scenario at rtl fidelity
-  # (BIT, GPS position, host SEEK, coarse heading, two dwells of 0.5 s after 0.1 s of settling, a
-  # 180 deg turn at 240 deg/s between): the exit status says north was found as the scenario
-  # expects, the heading with its sigma. About 3 s of instrument time, 3e8 clocks: about 5 min of
-  # CPU (docs/vp.md). vp_run runs the same platform from its own flags.
+  # (the home to the index mark, BIT, GPS position from the RTK rover's long GGA, host SEEK, coarse
+  # heading, two dwells of 0.5 s after 0.1 s of settling, a 180 deg turn at 480 deg/s between): the
+  # exit status says north was found as the scenario expects, the heading with its sigma and the
+  # HDT agreeing. About 4.1 s of instrument time, 4e8 clocks: about 5-6 min of CPU (docs/vp.md).
+  # vp_run runs the same platform from its own flags.
   add_test(NAME systemc.scenario.rtl.paper_table2_heading45_1min
            COMMAND northfinder simulate --fidelity rtl --quiet --json
                    --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/paper_table2_heading45_1min.json)
@@ -56,7 +57,7 @@ if(TARGET nf_rtl_top)
                        TIMEOUT 3600 COST 10000)
   # A fault through the RTL: the inclinometer's frames, through the FPGA's port, say the base is
   # tilted beyond the compensable range; the run must end in fault tilt_range with no heading
-  # (about 0.55 s of instrument time).
+  # (about 1.3 s of instrument time, the home included).
   add_test(NAME systemc.scenario.rtl.fault_tilt_range
            COMMAND northfinder simulate --fidelity rtl --quiet --json
                    --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/fault_tilt_range.json)
