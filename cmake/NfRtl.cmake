@@ -24,8 +24,9 @@
 #     otherwise), e.g. -O3 for a model that also runs long simulations.
 #     SYSTEMC: also nf_rtl_<name>_sc (alias nf::rtl_<name>_sc), the same model Verilated for SystemC
 #     (verilate(... SYSTEMC ...), PREFIX V<TOP>_sc, sc_in/sc_out ports, linked with libsystemc),
-#     for the virtual platform. Each Verilated library carries its own Verilator run-time: link one
-#     of them into a program, not both.
+#     for the virtual platform. The C++ models share one Verilator run-time (nf_verilated_runtime,
+#     compiled once, not once per block: about 20 s of CPU each); a SystemC-mode library keeps its
+#     own (link one of those into a program, not two).
 #
 #   nf_rtl_resources(<name> TOP <module> SOURCES <file.sv>...)
 #     Only an entry in the `resources` report (e.g. a block's core on its own, for comparison);
@@ -60,6 +61,31 @@ if(NF_BUILD_RTL)
 endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
+
+# The Verilator run-time (verilated.cpp, verilated_fst_c.cpp, verilated_threads.cpp) that verilate()
+# adds to every library it makes, compiled once for all the C++-mode models: they are all Verilated
+# with the same switches (FST tracing, no coverage, no SystemC, one thread), which the definitions
+# below repeat. A library Verilated otherwise keeps the run-time verilate() gave it.
+function(nf_share_verilator_runtime lib)
+  foreach(property VERILATOR_COVERAGE VERILATOR_SYSTEMC VERILATOR_TRACE_VCD)
+    get_target_property(flag ${lib} ${property})
+    if(flag)
+      return()
+    endif()
+  endforeach()
+  set(inc ${VERILATOR_ROOT}/include)
+  if(NOT TARGET nf_verilated_runtime)
+    add_library(nf_verilated_runtime STATIC ${inc}/verilated.cpp ${inc}/verilated_fst_c.cpp ${inc}/verilated_threads.cpp)
+    target_include_directories(nf_verilated_runtime SYSTEM PUBLIC ${inc} ${inc}/vltstd)
+    target_compile_definitions(nf_verilated_runtime PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0
+                                                            VM_TRACE_FST=1)
+    target_link_libraries(nf_verilated_runtime PUBLIC Threads::Threads z)
+  endif()
+  get_target_property(srcs ${lib} SOURCES)
+  list(FILTER srcs EXCLUDE REGEX "^${inc}/verilated(_fst_c|_threads)?\\.cpp$")
+  set_property(TARGET ${lib} PROPERTY SOURCES ${srcs})
+  target_link_libraries(${lib} PUBLIC nf_verilated_runtime)
+endfunction()
 
 function(nf_rtl_block name)
   cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS;OPT_FAST" ${ARGN})
@@ -104,6 +130,7 @@ function(nf_rtl_block name)
     # or an edit that adds a generated file (a constant pool, a split) fails to link incrementally.
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sources})
     target_link_libraries(${lib} PUBLIC Threads::Threads)
+    nf_share_verilator_runtime(${lib})
     get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
     target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
   endif()
