@@ -15,6 +15,23 @@ namespace {
 
 std::string line(const std::string& body) { return dsp::protocol::finish_nmea(body); }
 
+// A fault before the seek (the home or the BIT failed): the host seeks once the fault's heading
+// report is in, not at the progress sentence just before it, so that report is not taken for the
+// answer.
+TEST(HostSession, SeeksAfterAFaultsHeadingReportAndWaitsForTheRetrysAnswer) {
+  HostSession h({});
+  h.feed(line("PNSKPRG,HOMING,0,0,0,factory"), 0.1);
+  EXPECT_FALSE(h.pending(0.2));
+  h.feed(line("PNSKPRG,FAULT,0,0,0,factory"), 1.0);
+  EXPECT_FALSE(h.pending(1.0));  // the report is still coming
+  h.feed(line("PNSKHDG,,,FAULT,16") + line("HEHDT,,T"), 1.002);
+  ASSERT_TRUE(h.pending(1.003));  // now the seek
+  EXPECT_FALSE(h.finished());     // the report came before it
+  h.feed(line("PNSKPRG,HOMING,0,0,0,factory"), 1.01);
+  h.feed(line("PNSKHDG,,,FAULT,16") + line("HEHDT,,T"), 2.1);
+  EXPECT_TRUE(h.finished());  // the retry's answer
+}
+
 TEST(HostSession, KeepsTheHeadingSentenceAfterTheLastReport) {
   HostSession h({});
   h.feed(line("PNSKPRG,READY,0,0,0"), 0.1);
