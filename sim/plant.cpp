@@ -265,9 +265,10 @@ struct Plant::Impl {
     const PlantFaults& f = cfg.faults;
     if (!f.encoder_glitch_s || t < *f.encoder_glitch_s) return 0.0;
     if (!glitch_start && std::abs(motor.rate_radps()) > kGlitchMinRateRadps) glitch_start = t;
-    if (!glitch_start || t >= *glitch_start + f.encoder_glitch_ramp_s) return 0.0;  // whole periods: the same signals
+    const double ramp_s = std::abs(f.encoder_glitch_periods) * f.encoder_glitch_ramp_s_per_period;
+    if (!glitch_start || t >= *glitch_start + ramp_s) return 0.0;  // whole periods: the same signals
     const double period_rad = dsp::kTwoPi / cfg.encoder.lines_per_rev;
-    return f.encoder_glitch_periods * period_rad * (t - *glitch_start) / f.encoder_glitch_ramp_s;
+    return f.encoder_glitch_periods * period_rad * (t - *glitch_start) / ramp_s;
   }
   static constexpr double kGlitchMinRateRadps = 0.01745;  // 1 deg/s: the motor is driven
 

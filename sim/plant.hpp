@@ -66,14 +66,16 @@ struct PlantFaults {
   bool gps_never_fixes = false;
   std::optional<BaseBump> bump;
   bool encoder_no_index = false;              // the encoder's index mark never comes (a broken track or wire)
-  // Counts lost: from encoder_glitch_s on, the first time the dial turns (motor noise couples into
-  // the encoder lines while it is driven), the sin/cos signals follow a phantom path that slips
-  // encoder_glitch_periods whole signal periods over encoder_glitch_ramp_s, each step well within
-  // what the interpolator tracks (no overspeed flag), then the true signals again: the count is off
-  // by that many periods and nothing but the index mark can tell.
+  // Counts lost: from encoder_glitch_s on, the first time the dial turns, the sin/cos signals
+  // follow a phantom path that slips encoder_glitch_periods whole signal periods, one per
+  // encoder_glitch_ramp_s_per_period (3277 counts per 50-us sample at 1 ms: with the dial's own
+  // step at 480 deg/s still within the interpolator's quarter period, no overspeed flag), then the
+  // true signals again: the count is off by that many periods and nothing but the index mark can
+  // tell. A synthetic worst case of lost counts (real noise on the lines more often trips the
+  // overspeed or amplitude flag), timed to the motor's being driven, when its noise couples in.
   std::optional<double> encoder_glitch_s;
   int encoder_glitch_periods = -1;
-  double encoder_glitch_ramp_s = 1e-3;
+  double encoder_glitch_ramp_s_per_period = 1e-3;
 };
 
 struct PlantConfig {

@@ -16,11 +16,21 @@ dsp::InstallationCalibration read_calibration_file(const JsonFile& f) {
   if (!dsp::valid_calibration_id(c.id))
     f.fail("/calibration", "'" + c.id + "': expected a name of 1 to 16 letters, digits, '.', '_' or '-'");
   const double offset = f.number("/index_offset_deg");
-  if (!(offset >= 0.0 && offset < 360.0)) f.fail("/index_offset_deg", "expected 0 <= offset < 360 deg");
+  if (!dsp::valid_index_offset_deg(offset)) f.fail("/index_offset_deg", "expected 0 <= offset < 360 deg");
   c.index_offset_rad = dsp::deg_to_rad(offset);
   c.scale_factor_ppm = f.number("/scale_factor_ppm");
-  if (!(std::abs(c.scale_factor_ppm) <= dsp::kMaxScaleFactorPpm)) f.fail("/scale_factor_ppm", "expected -5000..5000 ppm");
-  if (f.has("/sigma")) f.object("/sigma");
+  if (!dsp::valid_scale_factor_ppm(c.scale_factor_ppm)) f.fail("/scale_factor_ppm", "expected -5000..5000 ppm");
+  if (f.has("/sigma")) {
+    f.only_keys("/sigma", {"index_offset_arcsec", "scale_factor_ppm", "correlation"});
+    if (auto so = f.optional_number("/sigma/index_offset_arcsec")) {
+      if (!(*so >= 0.0)) f.fail("/sigma/index_offset_arcsec", "expected a sigma >= 0");
+      c.sigma_index_offset_rad = dsp::arcsec_to_rad(*so);
+    }
+    if (auto sk = f.optional_number("/sigma/scale_factor_ppm")) {
+      if (!(*sk >= 0.0)) f.fail("/sigma/scale_factor_ppm", "expected a sigma >= 0");
+      c.sigma_scale_factor_ppm = *sk;
+    }
+  }
   if (f.has("/estimated_from")) f.object("/estimated_from");
   return c;
 }
@@ -38,6 +48,9 @@ nlohmann::json calibration_json(const dsp::InstallationCalibration& c, const dsp
   j["calibration"] = c.id;
   j["index_offset_deg"] = dsp::rad_to_deg(c.index_offset_rad);
   j["scale_factor_ppm"] = c.scale_factor_ppm;
+  if (c.sigma_index_offset_rad > 0.0 || c.sigma_scale_factor_ppm > 0.0)
+    j["sigma"] = {{"index_offset_arcsec", dsp::rad_to_arcsec(c.sigma_index_offset_rad)},
+                  {"scale_factor_ppm", c.sigma_scale_factor_ppm}};
   if (e != nullptr) {
     j["sigma"] = {{"index_offset_arcsec", dsp::rad_to_arcsec(e->sigma_index_offset_rad)},
                   {"scale_factor_ppm", e->sigma_scale_factor_ppm},

@@ -78,7 +78,8 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
                      rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad), rad_to_arcsec(*r.error_rad));
   else
     t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
-  t += fmt::format("the dial rested at {:.1f} deg at power-on; homed to the index mark\n", rad_to_deg(r.initial_dial_rad));
+  t += fmt::format("the dial rested at {:.1f} deg at power-on{}\n", rad_to_deg(r.initial_dial_rad),
+                   r.fault == "index_missing" ? "; the home found no index mark" : "; the firmware homed it to the index mark");
   t += fmt::format("calibration {} ({}: index offset {:.4f} deg, FOG scale factor {:+.1f} ppm), reported as '{}'\n",
                    s.calibration.id, s.calibration_source, rad_to_deg(s.calibration.index_offset_rad),
                    s.calibration.scale_factor_ppm, r.calibration_reported);

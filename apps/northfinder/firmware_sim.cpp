@@ -117,7 +117,7 @@ dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s, Fidelity timing)
     c.loop.limits.max_rate_radps = dsp::deg_to_rad(480.0);
     c.loop.limits.accel_radps2 = dsp::deg_to_rad(2880.0);
     // The home in half a second on average: the search at 480 deg/s (the interpolator tracks 879),
-    // braked hard (the motor gives 5000 deg/s^2), the approach at 10 deg/s (93 counts per sample).
+    // braked hard (the motor gives 5000 deg/s^2), the approach at 10 deg/s (186 counts per sample).
     c.homing.search_rate_radps = dsp::deg_to_rad(480.0);
     c.homing.accel_radps2 = dsp::deg_to_rad(2880.0);
     c.homing.approach_rate_radps = dsp::deg_to_rad(10.0);

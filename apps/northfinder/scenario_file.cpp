@@ -155,7 +155,7 @@ FaultInjection read_fault(const JsonFile& f, const std::string& at) {
 void read_instrument(const JsonFile& f, ScenarioFile& s) {
   sim::UnitMounting& m = s.mounting;
   if (auto v = f.optional_number("/instrument/index_offset_deg")) {
-    if (!(*v >= 0.0 && *v < 360.0)) f.fail("/instrument/index_offset_deg", "expected 0 <= offset < 360 deg");
+    if (!dsp::valid_index_offset_deg(*v)) f.fail("/instrument/index_offset_deg", "expected 0 <= offset < 360 deg");
     m.index_offset_rad = dsp::deg_to_rad(*v);
   }
   constexpr double kMaxMisalignmentArcsec = 3600.0;
@@ -169,7 +169,7 @@ void read_instrument(const JsonFile& f, ScenarioFile& s) {
     m.fog.out_of_plane_rad = dsp::arcsec_to_rad(*v);
   }
   if (auto v = f.optional_number("/instrument/fog_scale_factor_ppm")) {
-    if (!(std::abs(*v) <= dsp::kMaxScaleFactorPpm)) f.fail("/instrument/fog_scale_factor_ppm", "expected -5000..5000 ppm");
+    if (!dsp::valid_scale_factor_ppm(*v)) f.fail("/instrument/fog_scale_factor_ppm", "expected -5000..5000 ppm");
     m.fog_scale_factor_ppm = *v;
   }
 }

@@ -30,10 +30,10 @@ PositionSummary read_position_summary(const JsonFile& f) {
     c.id = f.string("/calibration/calibration");
     if (!dsp::valid_calibration_id(c.id)) f.fail("/calibration/calibration", "expected a calibration name");
     const double offset = f.number("/calibration/index_offset_deg");
-    if (!(offset >= 0.0 && offset < 360.0)) f.fail("/calibration/index_offset_deg", "expected 0 <= offset < 360 deg");
+    if (!dsp::valid_index_offset_deg(offset)) f.fail("/calibration/index_offset_deg", "expected 0 <= offset < 360 deg");
     c.index_offset_rad = dsp::deg_to_rad(offset);
     c.scale_factor_ppm = f.number("/calibration/scale_factor_ppm");
-    if (!(std::abs(c.scale_factor_ppm) <= dsp::kMaxScaleFactorPpm))
+    if (!dsp::valid_scale_factor_ppm(c.scale_factor_ppm))
       f.fail("/calibration/scale_factor_ppm", "expected -5000..5000 ppm");
     s.calibration = c;
   }

@@ -1,4 +1,4 @@
-// The installation calibration's campaign (docs/accuracy.md section 6, docs/calibration.md): the
+// The installation calibration's campaign (docs/accuracy.md section 5, docs/calibration.md): the
 // same runs of the real firmware at model fidelity (random heading and resting angle per run, the
 // paper's tilt and dwells) on three units, with common random numbers (run k has the same seed,
 // hence the same gyro noise, in every cell):
@@ -6,7 +6,7 @@
 //   uncalibrated  the default unit (index mark 41.7 deg off, FOG axis, scale factor), no calibration;
 //   calibrated    the default unit with the factory calibration (sim/calibration/factory.json, from
 //                 four reference headings).
-// Prints per cell the RMS error with its 95 % interval, the mean sigma, RMS(error/sigma) and runs
+// Prints per cell the RMS error with its 95 % interval, the RMS of the sigmas, RMS(error/sigma) and runs
 // that gave no heading; and calibrated / perfect. Exit status 1 when a run of the perfect or the
 // calibrated unit gave no heading.
 //   calibration_campaign [--runs N] [--mode 2pos|4pos] [--dwell-s T] [--threads N] [--seed S] [--json]
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     const double n = std::max<double>(1.0, static_cast<double>(e.size()));
     out["cells"][cells[c].name] = {{"rms_arcsec", st.rms},       {"rms_low_arcsec", st.rms_low},
                                    {"rms_high_arcsec", st.rms_high}, {"mean_arcsec", st.mean},
-                                   {"mean_sigma_arcsec", std::sqrt(s2 / n)}, {"rms_error_over_sigma", std::sqrt(z2 / n)},
+                                   {"rms_sigma_arcsec", std::sqrt(s2 / n)}, {"rms_error_over_sigma", std::sqrt(z2 / n)},
                                    {"failures", cells[c].failures}};
     if (c == 0) rms_perfect = st.rms;
     if (c == 2) rms_calibrated = st.rms;
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     if (!json)
       for (const std::string& why : cells[c].reasons) std::printf("  %s: %s\n", cells[c].name, why.c_str());
     if (!json)
-      std::printf("%-13s RMS %9.1f\" [%.1f, %.1f]  mean %+9.1f\"  sigma %6.1f\"  RMS(error/sigma) %7.2f  no heading %d\n",
+      std::printf("%-13s RMS %9.1f\" [%.1f, %.1f]  mean %+9.1f\"  RMS sigma %6.1f\"  RMS(error/sigma) %7.2f  no heading %d\n",
                   cells[c].name, st.rms, st.rms_low, st.rms_high, st.mean, std::sqrt(s2 / n), std::sqrt(z2 / n),
                   cells[c].failures);
   }

@@ -23,7 +23,7 @@ enum class FaultCode : std::uint8_t {
   kWatchdog = 13,            // the FPGA watchdog expired, or the PWM watchdog tripped
   kMotorOverCurrent = 14,    // the power stage's over-current comparator
   kCompassMissing = 15,      // no compass reading for the coarse step
-  kIndexMissing = 16,        // the home found no index mark within limits.home_max_turns
+  kIndexMissing = 16,        // no index mark within the home's search (homing.max_search_rad), or in the index check
   kEncoderSlip = 17,         // an index crossing off its expected count: encoder counts were lost
 };
 inline constexpr FaultCode kLastFaultCode = FaultCode::kEncoderSlip;

@@ -1,6 +1,7 @@
 #include "dsp/app/firmware.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "dsp/protocol/compass_sentence.hpp"
@@ -18,6 +19,12 @@ constexpr double kSweepPeriodS = 0.1;     // every port drained at least this of
 constexpr double kCountersPeriodS = 1.0;  // FOG port counters read this often
 constexpr double kAttachAfterS = 0.001;   // after start: the encoder has converted (20 kS/s) before its reference is taken
 
+// The index latch is sampled with each ADC conversion: the home's scatter is in its period.
+FirmwareConfig with_adc_period(FirmwareConfig c) {
+  c.homing.sample_period_s = static_cast<double>(c.encoder_fpga.adc_period) / hal::kFpgaClockHz;
+  return c;
+}
+
 bool encoder_faulted(std::uint16_t status) {
   return (status & (hal::reg::enc::status::kFaultAmplitude | hal::reg::enc::status::kFaultOverspeed)) != 0;
 }
@@ -25,7 +32,7 @@ bool encoder_faulted(std::uint16_t status) {
 }  // namespace
 
 Firmware::Firmware(hal::Bus& bus, const FirmwareConfig& config)
-    : cfg_(config), fpga_(bus), workflow_(config), angle_(config.encoder) {
+    : cfg_(with_adc_period(config)), fpga_(bus), workflow_(cfg_), angle_(config.encoder) {
   fpga_.irq_enable(0);
   bus_ok_ = fpga_.id() == hal::reg::sys::kIdReset && fpga_.scratch_test();
   fpga_.configure_tx(115200);  // so that even a bus fault may reach the host
@@ -81,13 +88,14 @@ IndexLatch Firmware::read_index_latch() {
   return l;
 }
 
-// The dial counted from the mark's counter-clockwise edge plus the calibrated index offset; the
-// loop starts again in that frame (released: it only holds the dial passively between turns).
+// The dial counted from the mark's ccw edge plus the calibrated index offset; the loop goes on in
+// that frame (its state, a latched fault included, kept).
 void Firmware::set_reference(const IndexEdges& edges) {
   edges_ = edges;
   angle_ = homed_encoder(cfg_.encoder, edges.ccw, cfg_.calibration.index_offset_rad);
-  loop_.emplace(cfg_.loop, angle_);
-  workflow_.attach_loop(&*loop_);
+  const bool moved = loop_->set_encoder(angle_);
+  assert(moved && "the loop changes frames only at rest");
+  (void)moved;
 }
 
 void Firmware::watch_index(double now) {
@@ -102,10 +110,11 @@ void Firmware::watch_index(double now) {
     if (!homing_) {
       edges_.reset();
       homing_.emplace(cfg_.homing, angle_);
-      homing_->start(*loop_, latch);
+      homing_->start(*loop_, latch, angle_.dial_unwrapped_rad(fpga_.encoder_position()));
     }
     const HomingStatus st = homing_->update(*loop_, latch);
     if (st == HomingStatus::kDone) {
+      run_loop();  // the loop takes the home's release now (it was still moving): its frame may change
       set_reference(homing_->edges());
       last_latch_ = latch;
       homing_.reset();
@@ -118,13 +127,16 @@ void Firmware::watch_index(double now) {
     }
     return;
   }
-  if (!latch.seen || latch.position == last_latch_.position) return;
+  // A new crossing: the latched count changed (a fault clear may have cleared index_seen since).
+  if (latch.position == last_latch_.position) return;
   const CrossingCheck c = check_crossing(*edges_, latch.position, loop_->status().rate_radps, cfg_.homing, angle_);
   last_latch_ = latch;
   ++counters_.index_crossings;
   if (!c.ok) {
     edges_.reset();  // the count is off by whole periods: nothing to check against until homed again
     workflow_.fail(now, FaultCode::kEncoderSlip);
+  } else {
+    workflow_.on_index_crossing();
   }
 }
 
@@ -137,8 +149,10 @@ void Firmware::take_calibration(const protocol::HostCommand& c) {
   cfg_.calibration.id = c.calibration_id;
   cfg_.calibration.index_offset_rad = c.index_offset_rad;
   cfg_.calibration.scale_factor_ppm = c.scale_factor_ppm;
+  cfg_.calibration.sigma_index_offset_rad = c.sigma_index_offset_rad;
+  cfg_.calibration.sigma_scale_factor_ppm = c.sigma_scale_factor_ppm;
   if (edges_) set_reference(*edges_);
-  workflow_.set_calibration(cfg_.calibration);
+  workflow_.set_calibration(time_s(), cfg_.calibration);
 }
 
 void Firmware::engage(bool on) {
@@ -261,6 +275,8 @@ void Firmware::poll() {
 
   if (!loop_ && now >= start_s_ + kAttachAfterS) attach_loop();
   if ((pending & irq::kPwmPeriod) != 0 && engaged_ && loop_) run_loop();
+  // The index latch before the host's lines: a SEEK's fault clear also clears index_seen.
+  if (loop_) watch_index(now);
 
   const bool sweep = now >= next_sweep_s_;
   if (sweep) next_sweep_s_ = now + kSweepPeriodS;
@@ -302,7 +318,6 @@ void Firmware::poll() {
     next_counters_s_ = now + kCountersPeriodS;
     take_counters();
   }
-  if (loop_) watch_index(now);
 
   workflow_.tick(now);
   engage(workflow_.loop_wanted() || (homing_ && homing_->running()));

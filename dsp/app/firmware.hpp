@@ -11,12 +11,13 @@
 // poll():
 //   1. reads the FPGA time and irq_status, acknowledges what it read (before draining, so an
 //      event arriving meanwhile raises the line again);
-//   (HOMING) runs dsp/control's Homing on the loop with the interpolator's index latch, then counts
-//      the dial from the mark plus the calibration's index offset; once homed, checks every later
-//      index crossing against the mark's edges (every poll while the loop runs, every sweep else):
-//      one off by more than its scatter is fault encoder_slip;
 //   2. on the PWM-period interrupt (enabled only while the workflow turns the dial) runs one
 //      PositionLoop::update() on the encoder count and the PWM flags and writes the duty;
+//      then reads the interpolator's index latch (before the host's lines: a SEEK's fault clear
+//      also clears index_seen): in HOMING it runs dsp/control's Homing on the loop, then counts the
+//      dial from the mark plus the calibration's index offset; once homed it checks every later
+//      crossing against the mark's edges (every poll while the loop runs, every sweep else): one
+//      off by more than its scatter is fault encoder_slip;
 //   3. drains the ports whose interrupt is pending (all of them every sweep_period): FOG frames
 //      (decoded, counter gaps counted, the encoder read with each) and inclinometer frames to the
 //      workflow, compass, GPS and host lines to their decoders;

@@ -37,6 +37,7 @@ const char* to_string(State s) {
     case State::kCoarse: return "COARSE";
     case State::kTurning: return "TURNING";
     case State::kDwell: return "DWELL";
+    case State::kIndexCheck: return "INDEX_CHECK";
     case State::kSolving: return "SOLVING";
     case State::kDone: return "DONE";
     case State::kFault: return "FAULT";

@@ -14,12 +14,13 @@ enum class State : std::uint8_t {
   kCoarse,        // the compass's coarse heading (two-position mode)
   kTurning,
   kDwell,
+  kIndexCheck,    // through the index mark and back beside it: no count lost before the solve
   kSolving,
   kDone,
   kFault,
 };
 
-// "POWER_ON", "HOMING", "BIT", "WAIT_POSITION", "READY", "COARSE", "TURNING", "DWELL", "SOLVING", "DONE", "FAULT".
+// "POWER_ON", "HOMING", "BIT", "WAIT_POSITION", "READY", "COARSE", "TURNING", "DWELL", "INDEX_CHECK", "SOLVING", "DONE", "FAULT".
 const char* to_string(State s);
 
 }  // namespace nf::dsp::app

@@ -1,6 +1,7 @@
 #include "dsp/app/workflow.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include "dsp/math/units.hpp"
@@ -65,6 +66,17 @@ void Workflow::on_homed(double t_s) {
   if (state_ == State::kHoming) start_bit(t_s);
 }
 
+void Workflow::set_calibration(double t_s, const InstallationCalibration& c) {
+  cfg_.calibration = c;
+  // A heading made with the old calibration is not reported under the new one.
+  if (state_ == State::kDone) {
+    result_.reset();
+    enter(t_s, latitude_ ? State::kReady : State::kWaitPosition);
+  } else {
+    report_progress(t_s);
+  }
+}
+
 bool Workflow::busy() const {
   return state_ == State::kHoming || state_ == State::kBuiltInTest || seeking() || seek_waiting_ || loop_wanted_;
 }
@@ -85,14 +97,16 @@ void Workflow::enter(double t_s, State s) {
 }
 
 bool Workflow::seeking() const {
-  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell || state_ == State::kSolving;
+  return state_ == State::kCoarse || state_ == State::kTurning || state_ == State::kDwell ||
+         state_ == State::kIndexCheck || state_ == State::kSolving;
 }
 
 void Workflow::fail(double t_s, FaultCode f) {
+  // Counts may have been lost: the dial's reference must be found again before the next seek
+  // (also when the fault comes on top of another one, which stays the one reported).
+  if (f == FaultCode::kIndexMissing || f == FaultCode::kEncoderSlip || f == FaultCode::kEncoderSignal) homed_ = false;
   if (state_ == State::kFault) return;  // the first fault is the one reported
   fault_ = f;
-  // Counts may have been lost: the dial's reference must be found again before the next seek.
-  if (f == FaultCode::kIndexMissing || f == FaultCode::kEncoderSlip || f == FaultCode::kEncoderSignal) homed_ = false;
   release_turntable();
   seek_waiting_ = false;
   run_.recording = false;
@@ -326,6 +340,13 @@ void Workflow::plan(double t_s) {
   const Expected<std::vector<double>> dials = plan_dial_angles(o, run_.coarse_rad);
   if (!dials) return fail(t_s, FaultCode::kSolver);
   run_.dials = *dials;
+  if (homed_) {
+    // Each dial on the turn clockwise of the index mark (the mark's ccw edge is at the index
+    // offset in the homed frame), visited clockwise from it.
+    const double mark = cfg_.calibration.index_offset_rad;
+    for (double& d : run_.dials) d = mark - wrap_two_pi(mark - d);
+    std::sort(run_.dials.begin(), run_.dials.end(), std::greater<>());
+  }
   run_.index = 0;
   start_turn(t_s);
 }
@@ -368,8 +389,9 @@ void Workflow::finish_dwell(double t_s) {
   DwellSpan span;
   span.begin = 0;
   span.end = run_.log.size();
-  const Expected<PositionMeasurement> m = summarize_dwell(run_.log, span, o);
+  Expected<PositionMeasurement> m = summarize_dwell(run_.log, span, o);
   if (!m) return fail(t_s, FaultCode::kSolver);
+  m->dial_rad = wrap_two_pi(m->dial_rad);  // the dial's angle, whichever turn it was on
   // The inclinometer sits on the base, not on the dial: every position must see the base's one
   // tilt. A change between positions (the base knocked during a turn, when the dwell's own check
   // is not watching) would bias the tilt compensation, eq. (15): refuse it like a disturbance.
@@ -384,8 +406,70 @@ void Workflow::finish_dwell(double t_s) {
   ++run_.index;
   if (run_.index < run_.dials.size())
     start_turn(t_s);
+  else if (homed_)
+    start_index_check(t_s);
   else
     solve(t_s);
+}
+
+void Workflow::start_index_check(double t_s) {
+  // Counter-clockwise past the mark (unless the dial is already beyond it), then back clockwise
+  // to rest backoff_rad before it: every path crosses an edge of the mark at least once.
+  const double mark = cfg_.calibration.index_offset_rad;
+  const double beside = cfg_.homing.backoff_rad;
+  check_moves_.clear();
+  if (last_dial_rad_ < mark + beside) check_moves_.push_back(mark + beside);
+  check_moves_.push_back(mark - beside);
+  check_crossings_ = index_crossings_;
+  enter(t_s, State::kIndexCheck);
+  if (loop_ == nullptr || !loop_->turn_to(check_moves_.front())) return fail(t_s, FaultCode::kMotorTimeout);
+  turn_updates_ = loop_->status().updates;
+  turn_start_s_ = t_s;
+  loop_wanted_ = true;
+}
+
+void Workflow::tick_index_check(double t_s) {
+  if (loop_ == nullptr) return;
+  const LoopStatus& st = loop_->status();
+  if (st.state == LoopState::kFault) return fail(t_s, motor_fault_code(st.fault));
+  if (st.updates > turn_updates_ && loop_->settled()) {
+    check_moves_.erase(check_moves_.begin());
+    if (!check_moves_.empty()) {
+      if (!loop_->turn_to(check_moves_.front())) return fail(t_s, FaultCode::kMotorTimeout);
+      turn_updates_ = st.updates;
+      turn_start_s_ = t_s;
+      return;
+    }
+    loop_wanted_ = false;
+    // The dial went through the mark: no checked crossing means the mark went missing.
+    if (index_crossings_ == check_crossings_) return fail(t_s, FaultCode::kIndexMissing);
+    return solve(t_s);
+  }
+  if (t_s - turn_start_s_ > cfg_.limits.turn_timeout_s) fail(t_s, FaultCode::kMotorTimeout);
+}
+
+// The heading's 1-sigma from the calibration's own uncertainty: the heading again with the dials
+// moved by the offset's sigma, and with the rates scaled by the scale factor's (each a 1-sigma
+// error of this unit's calibration, a bias of all its headings), added in quadrature.
+double Workflow::calibration_sigma(const std::vector<PositionMeasurement>& positions, const SolverOptions& o,
+                                   const Solution& s) const {
+  const InstallationCalibration& c = cfg_.calibration;
+  const auto axis = static_cast<std::size_t>(axis_index(cfg_.fog_axis));
+  double var = 0.0;
+  auto moved_by = [&](double dial_rad, double scale) {
+    std::vector<PositionMeasurement> p = positions;
+    for (PositionMeasurement& m : p) {
+      m.dial_rad += dial_rad;
+      if (m.rate_radps[axis]) *m.rate_radps[axis] *= scale;
+    }
+    SolverOptions near = o;
+    near.coarse_heading_rad = s.heading_rad;  // the same solution, not its mirror
+    const Expected<Solution> q = solve_heading(p, near);
+    return q ? wrap_pi(q->heading_rad - s.heading_rad) : 0.0;
+  };
+  if (c.sigma_index_offset_rad > 0.0) var += std::pow(moved_by(c.sigma_index_offset_rad, 1.0), 2);
+  if (c.sigma_scale_factor_ppm > 0.0) var += std::pow(moved_by(0.0, 1.0 + c.sigma_scale_factor_ppm * 1e-6), 2);
+  return std::sqrt(var);
 }
 
 void Workflow::solve(double t_s) {
@@ -402,7 +486,7 @@ void Workflow::solve(double t_s) {
   if (!s) return fail(t_s, FaultCode::kSolver);
   Result r;
   r.heading_rad = s->heading_rad;
-  r.sigma_rad = s->sigma_heading_rad;
+  r.sigma_rad = std::hypot(s->sigma_heading_rad, calibration_sigma(run_.measured, o, *s));
   r.coarse_heading_rad = run_.coarse_rad;
   r.solution = *s;
   r.positions = run_.measured;
@@ -435,6 +519,7 @@ void Workflow::tick(double t_s) {
       }
       break;
     case State::kTurning: tick_turn(t_s); break;
+    case State::kIndexCheck: tick_index_check(t_s); break;
     default: break;
   }
   if (seeking()) {
@@ -510,7 +595,8 @@ double Workflow::next_deadline_s() const {
       consider(state_s_ + L.coarse_s);
       consider(state_s_ + L.compass_timeout_s);
       break;
-    case State::kTurning: consider(turn_start_s_ + L.turn_timeout_s); break;
+    case State::kTurning:
+    case State::kIndexCheck: consider(turn_start_s_ + L.turn_timeout_s); break;
     default: break;
   }
   if (seeking()) {
@@ -533,6 +619,7 @@ double Workflow::seconds_left(double t_s) const {
                                          : run_.dwell_s + cfg_.limits.settle_s - (t_s - state_s_);
       return here + (n - static_cast<double>(run_.index) - 1.0) * per_position;
     }
+    case State::kIndexCheck: return kTurnEstimateS;
     default: return 0.0;
   }
 }
@@ -543,7 +630,7 @@ void Workflow::report_progress(double t_s) {
   p.positions = static_cast<int>(run_.dials.size());
   if (state_ == State::kTurning || state_ == State::kDwell)
     p.position = static_cast<int>(run_.index) + 1;
-  else if (state_ == State::kSolving || state_ == State::kDone)
+  else if (state_ == State::kIndexCheck || state_ == State::kSolving || state_ == State::kDone)
     p.position = p.positions;
   p.seconds_left = seconds_left(t_s);
   p.calibration = cfg_.calibration.id;

@@ -12,8 +12,14 @@
 //                    turns the dial out by bit_turn_rad and back.
 //            -> WAIT_POSITION until a GPS fix or the host's POS gives the latitude -> READY.
 //   SEEK:    2POS: COARSE (compass mean, the +-10 deg rule of plan_dial_angles), then
-//            TURNING -> DWELL at each planned dial -> SOLVING -> DONE; 4POS / NPOS skip the coarse
-//            step (and solve without a latitude when none is known: the solver estimates it).
+//            TURNING -> DWELL at each planned dial -> INDEX_CHECK -> SOLVING -> DONE; 4POS / NPOS
+//            skip the coarse step (and solve without a latitude when none is known: the solver
+//            estimates it). Homed, the planned dials are taken to the turn clockwise of the index
+//            mark (the dial never ends a run counter-clockwise of it, so the next home finds the
+//            same mark and the cable never winds up) and visited clockwise from the mark;
+//            INDEX_CHECK turns counter-clockwise through the mark and back clockwise to rest beside
+//            it (the firmware checks each crossing: a count lost in any turn is encoder_slip before
+//            a heading is given; no crossing seen is index_missing; the next home starts there).
 //   Any failure -> FAULT with its FaultCode; a new SEEK starts again (the fault cleared), ABORT
 //   releases the turntable and returns to READY (or WAIT_POSITION).
 //
@@ -83,8 +89,11 @@ class Workflow {
   void start(double t_s, bool bus_ok);
   // The firmware found the index mark: the BIT starts.
   void on_homed(double t_s);
-  // The calibration the firmware now applies (a $PNSKCAL): reported from the next $PNSKPRG on.
-  void set_calibration(const InstallationCalibration& c) { cfg_.calibration = c; }
+  // The firmware checked a crossing of the index mark against its edges, and it passed.
+  void on_index_crossing() { ++index_crossings_; }
+  // The calibration the firmware now applies (a $PNSKCAL): reported in a $PNSKPRG at once; a DONE
+  // heading made with the old one is dropped (READY again).
+  void set_calibration(double t_s, const InstallationCalibration& c);
   const InstallationCalibration& calibration() const { return cfg_.calibration; }
 
   void on_gyro(const GyroSample& s);
@@ -165,7 +174,11 @@ class Workflow {
   void start_turn(double t_s);
   void start_dwell(double t_s);
   void finish_dwell(double t_s);
+  void start_index_check(double t_s);
+  void tick_index_check(double t_s);
   void solve(double t_s);
+  double calibration_sigma(const std::vector<PositionMeasurement>& positions, const SolverOptions& o,
+                           const Solution& s) const;
   void release_turntable();
   void tick_bit(double t_s);
   void tick_turn(double t_s);
@@ -205,6 +218,10 @@ class Workflow {
   int bit_gyro_ok_ = 0, bit_gyro_bad_ = 0, bit_tilt_ = 0;
   bool bit_passed_ = false;
   bool homed_ = false;  // the dial's reference is the index mark (home_to_index)
+  unsigned long index_crossings_ = 0;
+  // INDEX_CHECK: the moves left, the crossings counted when it began.
+  std::vector<double> check_moves_;
+  unsigned long check_crossings_ = 0;
   double bit_dial0_ = 0;
   double last_dial_rad_ = 0;
   double turn_start_s_ = 0;

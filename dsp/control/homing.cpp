@@ -25,13 +25,12 @@ Homing::Homing(const HomingSpec& spec, const EncoderAngle& encoder) : spec_(spec
   assert(spec.search_rate_radps > 0 && spec.approach_rate_radps > 0 && spec.backoff_rad > 0 && spec.max_search_rad > 0);
 }
 
-void Homing::start(PositionLoop& loop, const IndexLatch& latch) {
+void Homing::start(PositionLoop& loop, const IndexLatch& latch, double dial_rad) {
   last_ = latch;
   edges_ = IndexEdges{};
   phase_ = Phase::kSearch;
   status_ = HomingStatus::kRunning;
-  if (!command(loop, loop.status().angle_rad + spec_.max_search_rad, spec_.search_rate_radps))
-    status_ = HomingStatus::kLoopFault;
+  if (!command(loop, dial_rad + spec_.max_search_rad, spec_.search_rate_radps)) status_ = HomingStatus::kLoopFault;
 }
 
 bool Homing::command(PositionLoop& loop, double target_rad, double rate_radps) {
@@ -58,9 +57,10 @@ HomingStatus Homing::finish(PositionLoop& loop, HomingStatus s) {
 HomingStatus Homing::update(PositionLoop& loop, const IndexLatch& latch) {
   if (status_ != HomingStatus::kRunning) return status_;
   if (loop.status().state == LoopState::kFault) return finish(loop, HomingStatus::kLoopFault);
-  // A new rising edge: the latch changed (or came for the first time).
-  const bool edge = latch.seen && (!last_.seen || latch.position != last_.position);
-  if (latch.seen) last_ = latch;
+  // A new rising edge: the latched count changed, or a latch came for the first time.
+  const bool edge = latch.position != last_.position || (latch.seen && !last_.seen);
+  last_.position = latch.position;
+  last_.seen = last_.seen || latch.seen;
   const double rate = loop.status().rate_radps;
 
   switch (phase_) {
@@ -121,7 +121,11 @@ CrossingCheck check_crossing(const IndexEdges& e, std::int32_t latched, double r
   const double here = std::abs(rate_radps) * spec.sample_period_s / encoder.count_rad() + 1.0;
   CrossingCheck c;
   bool first = true;
-  // The edge the latch fits best (the smallest excess over its tolerance).
+  // The edge the latch fits best (the smallest excess over its tolerance), of those its direction
+  // allows: turning counter-clockwise the dial enters the mark at its ccw edge, clockwise at its cw
+  // edge (when known); barely moving, either.
+  const bool ccw_allowed = rate_radps > -spec.direction_rate_radps || !e.cw;
+  const bool cw_allowed = rate_radps < spec.direction_rate_radps;
   auto consider = [&](std::int32_t edge, double scatter) {
     const double off = off_whole_turns(count_diff(latched, edge), rev);
     const double tol = here + scatter + spec.slip_margin_counts;
@@ -132,8 +136,8 @@ CrossingCheck check_crossing(const IndexEdges& e, std::int32_t latched, double r
     }
     first = false;
   };
-  consider(e.ccw, e.ccw_scatter_counts);
-  if (e.cw) consider(*e.cw, e.cw_scatter_counts);
+  if (ccw_allowed) consider(e.ccw, e.ccw_scatter_counts);
+  if (e.cw && cw_allowed) consider(*e.cw, e.cw_scatter_counts);
   return c;
 }
 

@@ -79,6 +79,21 @@ void PositionLoop::clear_fault() {
   clear_pending_ = true;
 }
 
+bool PositionLoop::set_encoder(const EncoderAngle& encoder) {
+  if (st_.state == LoopState::kMoving || st_.state == LoopState::kSettling) return false;
+  // The old frame's zero, in the new frame: the shift of every angle.
+  const double shift = encoder.dial_unwrapped_rad(encoder_.reference());
+  encoder_ = encoder;
+  st_.angle_rad += shift;
+  prev_angle_ += shift;
+  st_.target_rad += shift;
+  st_.reference_rad += shift;
+  profile_ = MotionProfile(st_.target_rad, 0.0, st_.target_rad, spec_.limits);
+  profile_t_ = 0;
+  if (pending_ && pending_->cmd == Cmd::kTurnTo) pending_->angle += shift;
+  return true;
+}
+
 void PositionLoop::enter(LoopState s) {
   if (s != LoopState::kMoving && s != LoopState::kSettling) stall_t_ = 0;
   st_.state = s;

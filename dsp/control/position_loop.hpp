@@ -155,6 +155,10 @@ class PositionLoop {
   bool release();
   // Clears a latched fault (and the FPGA's, with fault_clear_i at the next update): released.
   void clear_fault();
+  // Counts the dial in another frame from now on (the home found the index mark, a calibration
+  // moved the offset): every angle the loop holds moves with it, its state (a latched fault, a
+  // passive hold) stays. Refused (false) while it moves or settles.
+  bool set_encoder(const EncoderAngle& encoder);
 
   // The PWM period interrupt.
   LoopOutput update(const LoopInput& in);

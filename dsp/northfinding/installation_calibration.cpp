@@ -148,9 +148,15 @@ Expected<CalibrationEstimate> estimate_installation_calibration(const std::vecto
   e.sigma_scale = std::max(1.0, std::sqrt(e.chi2 / e.dof));
   e.residual_rms_radps = std::sqrt(sum_r2 / static_cast<double>(obs.size()));
   e.calibration.index_offset_rad = wrap_two_pi(offset);
+  if (e.calibration.index_offset_rad >= kTwoPi) e.calibration.index_offset_rad = 0.0;  // rounding at the wrap
   e.calibration.scale_factor_ppm = (fit.x(0) - 1.0) * 1e6;
+  if (!(std::abs(e.calibration.scale_factor_ppm) <= kMaxScaleFactorPpm))
+    return make_error("runs", "a scale factor of " + std::to_string(e.calibration.scale_factor_ppm) +
+                                  " ppm: beyond +-5000 ppm, not a FOG's (wrong reference headings or latitude?)");
   e.sigma_index_offset_rad = e.sigma_scale * std::sqrt(cov(0, 0));
   e.sigma_scale_factor_ppm = e.sigma_scale * std::sqrt(cov(1, 1)) * 1e6;
+  e.calibration.sigma_index_offset_rad = e.sigma_index_offset_rad;
+  e.calibration.sigma_scale_factor_ppm = e.sigma_scale_factor_ppm;
   e.correlation = cov(0, 1) / std::sqrt(cov(0, 0) * cov(1, 1));
   for (std::size_t r = 0; r < runs.size(); ++r) e.bias_radps.push_back(fit.x(1 + static_cast<Eigen::Index>(r)));
   return e;

@@ -33,6 +33,10 @@ struct InstallationCalibration {
   std::string id = "NONE";        // what the firmware reports it uses: 1..16 of [A-Za-z0-9._-]
   double index_offset_rad = 0.0;  // dial angle of the index mark from the reference, [0, 2 pi)
   double scale_factor_ppm = 0.0;  // the FOG reads (1 + ppm * 1e-6) times the true rate
+  // Their 1-sigma (0: unknown or exact): a bias of every heading of this unit, which the
+  // firmware adds to each heading's sigma.
+  double sigma_index_offset_rad = 0.0;
+  double sigma_scale_factor_ppm = 0.0;
 };
 
 // The rate the FOG's reading stands for.

@@ -82,17 +82,27 @@ Expected<HostCommand> position(const std::vector<std::string_view>& f) {
 }
 
 Expected<HostCommand> calibration(const std::vector<std::string_view>& f) {
-  if (f.size() != 3) return arity("PNSKCAL", f.size(), "3: <id>,<index offset deg>,<scale factor ppm>");
+  if (f.size() != 3 && f.size() != 5)
+    return arity("PNSKCAL", f.size(),
+                 "3 or 5: <id>,<index offset deg>,<scale factor ppm>[,<offset sigma arcsec>,<scale sigma ppm>]");
   if (!valid_calibration_id(f[0])) return bad("PNSKCAL.id", f[0], "1 to 16 letters, digits, '.', '_' or '-'");
   const std::optional<double> offset = parse_decimal(f[1]);
-  if (!offset || *offset < 0.0 || *offset >= 360.0) return bad("PNSKCAL.index_offset_deg", f[1], "degrees 0 to 360");
+  if (!offset || !valid_index_offset_deg(*offset)) return bad("PNSKCAL.index_offset_deg", f[1], "degrees 0 to 360");
   const std::optional<double> ppm = parse_decimal(f[2]);
-  if (!ppm || std::abs(*ppm) > kMaxScaleFactorPpm) return bad("PNSKCAL.scale_factor_ppm", f[2], "-5000 to 5000 ppm");
+  if (!ppm || !valid_scale_factor_ppm(*ppm)) return bad("PNSKCAL.scale_factor_ppm", f[2], "-5000 to 5000 ppm");
   HostCommand c;
   c.kind = HostCommandKind::Calibration;
   c.calibration_id = std::string(f[0]);
   c.index_offset_rad = deg_to_rad(*offset);
   c.scale_factor_ppm = *ppm;
+  if (f.size() == 5) {
+    const std::optional<double> so = parse_decimal(f[3]);
+    if (!so || *so < 0.0 || *so > 3600.0) return bad("PNSKCAL.sigma_offset_arcsec", f[3], "0 to 3600 arcsec");
+    const std::optional<double> sk = parse_decimal(f[4]);
+    if (!sk || *sk < 0.0 || *sk > kMaxScaleFactorPpm) return bad("PNSKCAL.sigma_scale_factor_ppm", f[4], "0 to 5000 ppm");
+    c.sigma_index_offset_rad = arcsec_to_rad(*so);
+    c.sigma_scale_factor_ppm = *sk;
+  }
   return c;
 }
 

@@ -8,7 +8,7 @@
 //   $PNSKCMD,STATUS*hh                        report state and counters now
 //   $PNSKCMD,TALKER,<XX>*hh                   the heading sentence's talker from now on ($XXHDT):
 //                                             two upper-case letters, not P... (is_heading_talker)
-//   $PNSKCAL,<id>,<index offset deg>,<scale factor ppm>*hh
+//   $PNSKCAL,<id>,<index offset deg>,<scale factor ppm>[,<offset sigma arcsec>,<scale sigma ppm>]*hh
 //                                             the unit's installation calibration (docs/calibration.md)
 
 #include <optional>
@@ -33,6 +33,8 @@ struct HostCommand {
   std::string calibration_id;             // Calibration: 1..16 of [A-Za-z0-9._-]
   double index_offset_rad = 0.0;          // Calibration: [0, 2 pi)
   double scale_factor_ppm = 0.0;          // Calibration: within +-5000 ppm
+  double sigma_index_offset_rad = 0.0;    // Calibration: the 1-sigma, when given (0 otherwise)
+  double sigma_scale_factor_ppm = 0.0;
 };
 
 inline constexpr double kMinDwellS = 1.0;  // short dwells prove the chain at rtl fidelity

@@ -39,8 +39,10 @@ TEST(FirmwareCalibration, PnskcalMovesTheDialFrameBetweenRuns) {
   // The dial has not moved; its angle in the firmware's frame has, by the change of the offset.
   r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,SEEK,2POS,5"));
   ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning; }, r.fake.time_s() + 5.0));
-  r.run([&] { return r.fw.loop()->status().updates > 2; }, r.fake.time_s() + 1.0);
-  EXPECT_NEAR(r.fw.loop()->status().angle_rad - before, deg_to_rad(123.5) - offset, deg_to_rad(1.0));
+  const std::uint64_t updates = r.fw.loop()->status().updates;
+  r.run([&] { return r.fw.loop()->status().updates > updates; }, r.fake.time_s() + 1.0);
+  // The turn began where the dial rested: one update's travel (well under 0.01 deg) from it.
+  EXPECT_NEAR(r.fw.loop()->status().angle_rad - before, deg_to_rad(123.5) - offset, deg_to_rad(0.01));
   r.drain_tx();
   EXPECT_EQ(r.sent("PNSKPRG").back()[4], "unit-7");
 }
@@ -57,6 +59,37 @@ TEST(FirmwareCalibration, PnskcalDuringASeekIsRefusedAndChangesNothing) {
   EXPECT_EQ(nak[0][0], "PNSKCAL");
   EXPECT_EQ(r.fw.calibration().id, "FAKE");
   expect_heading_found(r);
+}
+
+TEST(FirmwareCalibration, PnskcalAfterAHeadingDropsIt) {
+  Rig r;
+  r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+  ASSERT_TRUE(r.run_until_finished(40.0));
+  ASSERT_EQ(r.fw.state(), State::kDone);
+  r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCAL,unit-8,2.0,0,3.0,20"));
+  r.run([] { return false; }, r.fake.time_s() + 0.5);
+  EXPECT_EQ(r.fw.state(), State::kReady);  // the heading was made with the old calibration
+  EXPECT_EQ(r.fw.result(), nullptr);
+  EXPECT_NEAR(r.fw.calibration().sigma_index_offset_rad, arcsec_to_rad(3.0), 1e-15);
+  EXPECT_EQ(r.fw.calibration().sigma_scale_factor_ppm, 20.0);
+}
+
+// The calibration's own sigma goes into the heading's: on a level base a dial offset is a heading
+// offset, so the offset's sigma adds 1:1 (on a tilted one the tilt compensation mixes in).
+TEST(FirmwareCalibration, TheCalibrationsSigmaIsInTheHeadingsSigma) {
+  FakeScenario level;
+  level.pitch_rad = level.roll_rad = 0.0;
+  FirmwareConfig exact = test_config(), loose = test_config();
+  loose.calibration.sigma_index_offset_rad = arcsec_to_rad(300.0);
+  Rig a(level, exact), b(level, loose);
+  for (Rig* r : {&a, &b}) {
+    r->fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
+    ASSERT_TRUE(r->run_until_finished(40.0));
+    ASSERT_EQ(r->fw.state(), State::kDone);
+  }
+  const double s0 = a.fw.result()->sigma_rad, s1 = b.fw.result()->sigma_rad;
+  EXPECT_EQ(a.fw.result()->sigma_rad, a.fw.result()->solution.sigma_heading_rad);
+  EXPECT_NEAR(std::sqrt(s1 * s1 - s0 * s0), arcsec_to_rad(300.0), arcsec_to_rad(3.0));
 }
 
 // The FOG's scale factor 5000 ppm off: a two-position heading (axis 40 deg from east-west) moves by

@@ -88,8 +88,8 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
-  const std::vector<std::string> want{"HOMING", "BIT",     "READY", "COARSE",  "TURNING", "DWELL",
-                                      "TURNING", "DWELL",  "SOLVING", "DONE"};
+  const std::vector<std::string> want{"HOMING", "BIT",   "READY",       "COARSE",  "TURNING", "DWELL",
+                                      "TURNING", "DWELL", "INDEX_CHECK", "SOLVING", "DONE"};
   EXPECT_EQ(o.states, want);
   EXPECT_LE(o.max_progress_gap_s, 1.05);
   EXPECT_FALSE(o.pwm_irq_in_dwell);
@@ -98,8 +98,9 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   EXPECT_NEAR(r.fw.result()->positions[0].dial_rad, 0.0, deg_to_rad(0.01));
   EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, kPi, deg_to_rad(0.01));
   EXPECT_NEAR(r.fw.result()->positions[0].pitch_rad, r.fake.scenario().pitch_rad, 1e-6);
-  // The loop ran only for the home and the turns (about 5.4 s of 20 kHz), not the dwells.
-  EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 7.0 * 20000);
+  // The loop ran only for the home, the turns and the index check (about 8.4 s of 20 kHz), not the
+  // dwells.
+  EXPECT_LT(r.fake.pwm_periods_while_irq_enabled(), 10.0 * 20000);
   EXPECT_GT(r.fake.wdog_kicks(), 100u);
   EXPECT_FALSE(r.fake.wdog_expired());
   // No busy polling: about one poll per interrupt (FOG frames, PWM periods of the turns, the
@@ -130,6 +131,18 @@ TEST(Firmware, TwoPositionNearNorthTurnsFortyFiveFirst) {
   EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, deg_to_rad(225.0), deg_to_rad(0.01));
 }
 
+// The dials measured at each position, in the order visited, to the nearest 0.01 deg (and, as
+// whole degrees, what the plan asked for).
+std::vector<long> measured_dials_deg(const Rig& r) {
+  std::vector<long> v;
+  for (const PositionMeasurement& p : r.fw.result()->positions) {
+    const double deg = rad_to_deg(p.dial_rad);
+    EXPECT_NEAR(deg, std::round(deg), 0.01);
+    v.push_back(std::lround(deg) % 360);
+  }
+  return v;
+}
+
 TEST(Firmware, FourPositionSeekFindsNorth) {
   FakeScenario sc;
   sc.heading_rad = deg_to_rad(250.0);
@@ -140,8 +153,8 @@ TEST(Firmware, FourPositionSeekFindsNorth) {
   EXPECT_EQ(std::count(o.states.begin(), o.states.end(), "DWELL"), 4);
   EXPECT_EQ(std::count(o.states.begin(), o.states.end(), "COARSE"), 0);
   EXPECT_LE(o.max_progress_gap_s, 1.05);
-  ASSERT_EQ(r.fw.result()->positions.size(), 4u);
-  EXPECT_NEAR(r.fw.result()->positions[3].dial_rad, deg_to_rad(270.0), deg_to_rad(0.01));
+  // The four dials, visited clockwise from the index mark: 90, 0, 270, 180 deg.
+  EXPECT_EQ(measured_dials_deg(r), (std::vector<long>{90, 0, 270, 180}));
 }
 
 TEST(Firmware, NPositionSeekFindsNorth) {
@@ -151,8 +164,8 @@ TEST(Firmware, NPositionSeekFindsNorth) {
   seek_to_done(r, "PNSKCMD,SEEK,NPOS,6,5", 80.0);
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
-  ASSERT_EQ(r.fw.result()->positions.size(), 6u);
-  EXPECT_NEAR(r.fw.result()->positions[1].dial_rad, deg_to_rad(60.0), deg_to_rad(0.01));
+  // Every 60 deg, clockwise from the index mark (at 114.6 deg).
+  EXPECT_EQ(measured_dials_deg(r), (std::vector<long>{60, 0, 300, 240, 180, 120}));
 }
 
 TEST(Firmware, FourPositionOnALevelBaseNeedsNoPosition) {
@@ -347,9 +360,10 @@ TEST(Firmware, RecoversFromAnEncoderFault) {
 TEST(Firmware, ANewSeekDuringATurnRestarts) {
   Rig r;
   r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
-  // Into the 180 deg turn to the second position, then a four-position seek.
+  // Into the 180 deg turn to the second position (clockwise, from dial 0 to -180), then a
+  // four-position seek.
   ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fw.workflow().position_index() == 1 &&
-                                 r.fake.dial_rad() > 1.0; },
+                                 r.fake.dial_rad() < -1.0; },
                     30.0));
   r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,SEEK,4POS,5"));
   ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60));

@@ -334,6 +334,23 @@ void FakeFpga::pwm_period() {
   sample_index();
 }
 
+void FakeFpga::power_cycle(std::int32_t encoder_offset) {
+  const dsp::EncoderAngle a;
+  sc_.encoder_offset = static_cast<std::int32_t>(encoder_offset - std::llround(dial_ / a.count_rad()));
+  slipped_ = 0;
+  index_seen_ = false;
+  index_position_ = 0;
+  in_index_ = false;
+  regs_.fill(0);
+  regs_[0x382] = 2500;
+  irq_status_ = 0;
+  pwm_status_ = enc_fault_ = wdog_status_ = 0;
+  rate_ = 0;
+  tx_fifo_.clear();
+  for (Port& p : ports_) p = Port{};
+  sample_index();
+}
+
 void FakeFpga::advance_us(std::uint64_t us) {
   const std::uint64_t end = now_us_ + us;
   for (std::uint64_t t = next_event_us(); t <= end; t = next_event_us()) run_event(t);

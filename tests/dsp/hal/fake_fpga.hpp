@@ -42,7 +42,7 @@ struct FakeScenario {
   bool scratch_ok = true;
   std::int32_t encoder_offset = 123456;  // the count at dial 0
   double initial_dial_rad = 1.7;         // where the dial rests at power-on
-  double index_dial_rad = 2.0;           // where the index mark begins (its counter-clockwise end)
+  double index_dial_rad = 2.0;           // where the index mark begins (high from there counter-clockwise)
   double index_width_rad = 0.5 * 6.283185307179586 / 2048;  // half a signal period
   bool index_missing = false;            // no index mark
   double slip_s = -1;                    // from then, the first PWM period that turns the dial ...
@@ -86,6 +86,9 @@ class FakeFpga final : public dsp::hal::Bus {
   bool wdog_expired() const { return (wdog_status_ & 1u) != 0; }
   void push_rx_bytes(int port, const std::string& bytes);
   void set_time_us(std::uint64_t t) { now_us_ = t; }
+  // The board's power cycled: the FPGA restarts (the interpolator's count from `encoder_offset` at
+  // the dial where it rests, no index latch, registers at reset), the dial stays where it is.
+  void power_cycle(std::int32_t encoder_offset);
   bool irq_line() const;
 
   // What the tests check.

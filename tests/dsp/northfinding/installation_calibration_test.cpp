@@ -107,6 +107,20 @@ TEST(InstallationCalibration, SigmasAreHonestOnNoisyRuns) {
   EXPECT_LT(rms_s, 1.18);
 }
 
+// Two positions per run (the paper's mode), at headings that differ: the joint fit tells the offset
+// from its mirror, which one two-position run alone cannot.
+TEST(InstallationCalibration, TwoPositionRunsAtSeveralHeadingsSuffice) {
+  std::mt19937_64 rng(5);
+  const Truth t;
+  auto two = runs(t, {20, 110, 200, 290}, 0.0, rng);
+  for (CalibrationRun& r : two) r.positions = {r.positions[0], r.positions[2]};  // dials 10 and 190
+  const Expected<CalibrationEstimate> e = estimate_installation_calibration(two);
+  ASSERT_TRUE(e) << e.error().message;
+  EXPECT_NEAR(wrap_pi(e->calibration.index_offset_rad - t.offset_rad), 0.0, 1e-9);
+  EXPECT_NEAR(e->calibration.scale_factor_ppm, t.scale_ppm, 1e-3);
+  EXPECT_EQ(e->dof, 2);
+}
+
 TEST(InstallationCalibration, RefusesWhatCannotGiveAnEstimate) {
   std::mt19937_64 rng(4);
   const Truth t;
@@ -125,6 +139,16 @@ TEST(InstallationCalibration, RefusesWhatCannotGiveAnEstimate) {
   auto nan = runs(t, {0, 90}, 0.0, rng);
   nan[0].positions[0].rate_radps[1] = std::nan("");
   EXPECT_EQ(estimate_installation_calibration(nan).error().field, "runs[0].positions[0]");
+  // Every position at one dial angle: the scale factor and the biases cannot be told apart.
+  auto one_dial = runs(t, {0, 90, 180}, 0.0, rng);
+  for (CalibrationRun& r : one_dial)
+    for (PositionMeasurement& p : r.positions) p.dial_rad = 0.3;
+  EXPECT_EQ(estimate_installation_calibration(one_dial).error().field, "runs");
+  // A scale factor no FOG has (the rates a hundredth too large): wrong references or latitude.
+  auto wild = runs(t, {0, 90, 180}, 0.0, rng);
+  for (CalibrationRun& r : wild)
+    for (PositionMeasurement& p : r.positions) *p.rate_radps[1] *= 1.01;
+  EXPECT_EQ(estimate_installation_calibration(wild).error().field, "runs");
 }
 
 }  // namespace

@@ -374,6 +374,11 @@ TEST(HostCommand, ParsesEachCommand) {
   EXPECT_EQ(c->calibration_id, "unit-7.a_2");
   EXPECT_NEAR(rad_to_deg(c->index_offset_rad), 41.7125, 1e-12);
   EXPECT_DOUBLE_EQ(c->scale_factor_ppm, -60.5);
+  EXPECT_EQ(c->sigma_index_offset_rad, 0.0);
+  c = parse_host_command(finish_nmea("PNSKCAL,factory,41.7264,113.8,6.4,30.8"));
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_NEAR(rad_to_arcsec(c->sigma_index_offset_rad), 6.4, 1e-9);
+  EXPECT_DOUBLE_EQ(c->sigma_scale_factor_ppm, 30.8);
   c = parse_host_command(finish_nmea("PNSKCMD,TALKER,HC"));
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->kind, HostCommandKind::Talker);
@@ -407,6 +412,9 @@ TEST(HostCommand, RefusesBadCommandsByName) {
   EXPECT_EQ(field_of("PNSKCAL,unit,-1,0"), "PNSKCAL.index_offset_deg");
   EXPECT_EQ(field_of("PNSKCAL,unit,10,5001"), "PNSKCAL.scale_factor_ppm");
   EXPECT_EQ(field_of("PNSKCAL,unit,10,ppm"), "PNSKCAL.scale_factor_ppm");
+  EXPECT_EQ(field_of("PNSKCAL,unit,10,5,1"), "PNSKCAL");
+  EXPECT_EQ(field_of("PNSKCAL,unit,10,5,-1,2"), "PNSKCAL.sigma_offset_arcsec");
+  EXPECT_EQ(field_of("PNSKCAL,unit,10,5,1,x"), "PNSKCAL.sigma_scale_factor_ppm");
   EXPECT_EQ(field_of("PNSKCMD,TALKER"), "TALKER");
   EXPECT_EQ(field_of("PNSKCMD,TALKER,HC,GP"), "TALKER");
   EXPECT_EQ(field_of("PNSKCMD,TALKER,hc"), "TALKER.talker");
