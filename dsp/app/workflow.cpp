@@ -432,7 +432,9 @@ void Workflow::tick_index_check(double t_s) {
   if (loop_ == nullptr) return;
   const LoopStatus& st = loop_->status();
   if (st.state == LoopState::kFault) return fail(t_s, motor_fault_code(st.fault));
-  if (st.updates > turn_updates_ && loop_->settled()) {
+  // Each move ends with its profile (the loop then holds the last one by itself): the check needs
+  // the crossings, not the dial settled to arcseconds.
+  if (st.updates > turn_updates_ && st.state != LoopState::kMoving) {
     check_moves_.erase(check_moves_.begin());
     if (!check_moves_.empty()) {
       if (!loop_->turn_to(check_moves_.front())) return fail(t_s, FaultCode::kMotorTimeout);
