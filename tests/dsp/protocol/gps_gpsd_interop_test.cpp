@@ -4,7 +4,10 @@
 // gpsd 3.22 differs (gpsd=none in the corpus: a talker it does not know, GQ or GI; a GGA with 0
 // satellites, which it takes for no fix, dead reckoning and manual input included) it must give no
 // latitude, so that the difference is known and docs/protocols.md stays true.
-// gpsfake needs about 2 s per log, mostly waiting: the logs run 8 at a time.
+// gpsfake needs about 2 s per log, mostly waiting: the logs run 8 at a time, each gpsd on a port
+// of its own (gpsfake's own choice of a free port races between instances started together: a
+// clash lost one in about a hundred runs); a log that got no answer from gpsd at all is run again
+// alone.
 
 #include <unistd.h>
 
@@ -36,6 +39,27 @@ struct GpsdRun {
   std::string output;
 };
 
+// A port per log, away from gpsd's 2947 and from another process's run of this test.
+int port(std::size_t i) {
+  return 20000 + static_cast<int>((static_cast<unsigned>(::getpid()) % 900u) * 16u) + static_cast<int>(i % kAtOnce);
+}
+
+FILE* start_gpsfake(const std::string& log, int port) {
+  // gpsd is in /usr/sbin, which a user's PATH may lack.
+  const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout 60 gpsfake -1 -q -P " + std::to_string(port) + " -p '" +
+                          log + "' 2>&1";
+  return ::popen(cmd.c_str(), "r");
+}
+
+std::string finish(FILE* pipe) {
+  std::string out;
+  if (pipe == nullptr) return out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  ::pclose(pipe);
+  return out;
+}
+
 // For each sentence, the last TPV latitude gpsd reports for a log holding it alone, or nothing.
 std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>& sentences) {
   const std::filesystem::path dir =
@@ -48,17 +72,14 @@ std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>
       GpsdRun r;
       r.log = (dir / ("line" + std::to_string(i) + ".log")).string();
       std::ofstream(r.log) << sentences[i] << "\r\n";
-      // gpsd is in /usr/sbin, which a user's PATH may lack.
-      const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout 60 gpsfake -1 -q -p '" + r.log + "' 2>&1";
-      r.pipe = ::popen(cmd.c_str(), "r");
+      r.pipe = start_gpsfake(r.log, port(i));
       runs.push_back(r);
     }
     for (std::size_t k = 0; k < runs.size(); ++k) {
       GpsdRun& r = runs[k];
-      if (r.pipe == nullptr) continue;
-      char buf[4096];
-      while (std::fgets(buf, sizeof buf, r.pipe) != nullptr) r.output += buf;
-      ::pclose(r.pipe);
+      r.output = finish(r.pipe);
+      if (r.output.find("{\"class\":\"VERSION\"") == std::string::npos)  // gpsd never answered: again, alone
+        r.output = finish(start_gpsfake(r.log, port(first + k)));
       for (std::size_t at = 0; (at = r.output.find("{\"class\":\"TPV\"", at)) != std::string::npos; ++at) {
         const std::size_t end = r.output.find('\n', at);
         const std::string tpv = r.output.substr(at, end == std::string::npos ? std::string::npos : end - at);
