@@ -39,6 +39,20 @@
 #     It also registers `rtl.tb.<name>.selfcheck`: the same program with --inject-mismatch, which
 #     must report a mismatch (proof that the scoreboard can fail).
 #
+#   nf_rtl_formal(<name> TOP <module> SOURCES <file.sv>... [PARAMS <P=V>...] [MAXSTEPS <k>]
+#                 [SELFCHECKS <define>...] [REPORT_ONLY] [TIMEOUT <s>])
+#     A formal proof of the asserts under `ifdef FORMAL in SOURCES (and their assumes), by
+#     formal/nf_formal.py: Yosys `sat -tempinduct`, a bounded check from reset and k-induction up to
+#     MAXSTEPS (default 20) steps (docs/formal.md). PARAMS override the top's parameters. It creates:
+#       - CTest `formal.<name>`: the proof must close (labels formal, rtl);
+#       - CTest `formal.<name>.selfcheck.<tag>` per SELFCHECKS define (tag: the define without
+#         NF_SELFCHECK_, lower case): the same proof with a deliberately broken property or block,
+#         which must give a counterexample from reset;
+#       - CTest `formal.<name>.lint`: verilator --lint-only -Wall -DFORMAL of the same sources (the
+#         properties must lint as the RTL does; Icarus and Yosys synthesis never see them);
+#       - an entry in the `formal-report` target, which runs every proof and writes docs/formal.md.
+#     REPORT_ONLY: only the report entry (a proof too slow for CI's budget; the report says so).
+#
 #   nf_hls_csim(<kernel> SOURCES <k.cpp> <test.cpp>... [LIBS <lib>...] [LABELS <label>...])
 #     The HLS kernel's C-simulation test built on the host with hls/include types, and a CTest test
 #     `hls.csim.<kernel>` (labels hls + LABELS). Exit code 0 means the kernel matched its refmodel.
@@ -194,6 +208,102 @@ function(nf_hls_csim kernel)
   set_tests_properties(hls.csim.${kernel} PROPERTIES LABELS "hls;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+set(NF_FORMAL_SCRIPT ${PROJECT_SOURCE_DIR}/formal/nf_formal.py)
+
+function(nf_rtl_formal name)
+  cmake_parse_arguments(ARG "REPORT_ONLY" "TOP;MAXSTEPS;TIMEOUT" "SOURCES;PARAMS;SELFCHECKS" ${ARGN})
+  if(NOT ARG_TOP OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "nf_rtl_formal(${name}): TOP and SOURCES are required")
+  endif()
+  if(NOT ARG_MAXSTEPS)
+    set(ARG_MAXSTEPS 20)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  set(sources "")
+  set(dirs "")
+  foreach(src IN LISTS ARG_SOURCES)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND sources "${abs}")
+    get_filename_component(dir "${abs}" DIRECTORY)
+    list(APPEND dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES dirs)
+  set(ydirs "")
+  foreach(dir IN LISTS dirs)
+    list(APPEND ydirs -y "${dir}")
+  endforeach()
+  set(params "")
+  set(vparams "")
+  foreach(p IN LISTS ARG_PARAMS)
+    list(APPEND params --param ${p})
+    list(APPEND vparams -G${p})
+  endforeach()
+  set(work ${PROJECT_BINARY_DIR}/formal/${name})
+  set(prove ${Python3_EXECUTABLE} ${NF_FORMAL_SCRIPT} prove --top ${ARG_TOP} --maxsteps ${ARG_MAXSTEPS} ${params}
+            --workdir ${work})
+  set(json ${PROJECT_BINARY_DIR}/formal/${name}.json)
+  set_property(GLOBAL APPEND PROPERTY NF_FORMAL_PROOFS ${name})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_COMMAND ${prove} --name ${name} --json ${json} ${sources})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_JSON ${json})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_SOURCES ${sources})
+  set(checks "")
+  foreach(def IN LISTS ARG_SELFCHECKS)
+    string(REPLACE "NF_SELFCHECK_" "" tag "${def}")
+    string(TOLOWER "${tag}" tag)
+    set(sjson ${PROJECT_BINARY_DIR}/formal/${name}.selfcheck.${tag}.json)
+    set_property(GLOBAL APPEND PROPERTY NF_FORMAL_PROOFS ${name}.selfcheck.${tag})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_COMMAND
+                 ${prove} --name ${name}.selfcheck.${tag} --expect-fail --define ${def} --json ${sjson} ${sources})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_JSON ${sjson})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_SOURCES ${sources})
+    list(APPEND checks ${tag})
+  endforeach()
+  if(ARG_REPORT_ONLY OR NOT NF_BUILD_TESTS)
+    return()
+  endif()
+  get_property(cmd GLOBAL PROPERTY NF_FORMAL_${name}_COMMAND)
+  add_test(NAME formal.${name} COMMAND ${cmd})
+  set_tests_properties(formal.${name} PROPERTIES LABELS "formal;rtl" TIMEOUT ${ARG_TIMEOUT}
+                       PASS_REGULAR_EXPRESSION "^PASS: ${name} proven for all time")
+  foreach(tag IN LISTS checks)
+    get_property(cmd GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_COMMAND)
+    add_test(NAME formal.${name}.selfcheck.${tag} COMMAND ${cmd})
+    set_tests_properties(formal.${name}.selfcheck.${tag} PROPERTIES LABELS "formal;rtl" TIMEOUT ${ARG_TIMEOUT}
+                         PASS_REGULAR_EXPRESSION "^PASS: ${name}.selfcheck.${tag} fails as it must")
+  endforeach()
+  add_test(NAME formal.${name}.lint
+           COMMAND ${VERILATOR_BIN} --lint-only -Wall -DFORMAL --top-module ${ARG_TOP} ${vparams} ${ydirs} ${sources})
+  set_tests_properties(formal.${name}.lint PROPERTIES LABELS "formal;rtl;lint" TIMEOUT 60
+                       FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ee]rror")
+endfunction()
+
+# The `formal-report` target: every proof (REPORT_ONLY ones too) with its selfchecks, one after
+# the other, then docs/formal.md from their figures.
+function(_nf_formal_report_target)
+  get_property(proofs GLOBAL PROPERTY NF_FORMAL_PROOFS)
+  if(NOT proofs)
+    return()
+  endif()
+  set(jsons "")
+  set(steps "")
+  foreach(p IN LISTS proofs)
+    get_property(cmd GLOBAL PROPERTY NF_FORMAL_${p}_COMMAND)
+    get_property(json GLOBAL PROPERTY NF_FORMAL_${p}_JSON)
+    get_property(sources GLOBAL PROPERTY NF_FORMAL_${p}_SOURCES)
+    # --report: a proof that fails still writes its figures and exits 0; the report shows its verdict.
+    add_custom_command(OUTPUT ${json} COMMAND ${cmd} --report DEPENDS ${sources} ${NF_FORMAL_SCRIPT}
+                       COMMENT "Formal: ${p}" VERBATIM)
+    list(APPEND jsons ${json})
+  endforeach()
+  add_custom_target(formal-report
+    COMMAND ${Python3_EXECUTABLE} ${NF_FORMAL_SCRIPT} doc --out ${PROJECT_SOURCE_DIR}/docs/formal.md
+            --root ${PROJECT_SOURCE_DIR} --header ${PROJECT_SOURCE_DIR}/formal/formal_header.md ${jsons}
+    DEPENDS ${jsons} ${NF_FORMAL_SCRIPT} ${PROJECT_SOURCE_DIR}/formal/formal_header.md
+    COMMENT "Writing docs/formal.md" VERBATIM)
+endfunction()
+
 # Called once at the end of the top-level CMakeLists.txt (deferred), when every block is registered.
 function(_nf_rtl_resources_target)
   if(NF_BUILD_RTL AND NOT TARGET lint)
@@ -225,3 +335,4 @@ function(_nf_rtl_resources_target)
     COMMENT "Writing docs/resources.md" VERBATIM)
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _nf_rtl_resources_target)
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _nf_formal_report_target)

@@ -1,8 +1,9 @@
 # The motor PWM generator (DESIGN.md "Block contracts", docs/motor.md). The Verilated model is
-# built with its simulation-only assertions (NF_PWM_ASSERT): a failed one stops the testbench.
+# built with its properties (the asserts under `ifdef FORMAL, proven by formal.pwm, docs/formal.md):
+# a failed one stops the testbench.
 set(pwm_sources
   ../common/nf_sync2.sv
   nf_pwm_leg.sv
   nf_pwm.sv
 )
-nf_rtl_block(pwm TOP nf_pwm SOURCES ${pwm_sources} VERILATOR_ARGS --assert -DNF_PWM_ASSERT)
+nf_rtl_block(pwm TOP nf_pwm SOURCES ${pwm_sources} VERILATOR_ARGS --assert -DFORMAL)

@@ -188,18 +188,80 @@ module nf_pwm (
   assign period_start_o = pstart_q;
   assign watchdog_o = wd_q;
 
-`ifdef NF_PWM_ASSERT
-  // Simulation only (Verilator --assert, testbench/motor): a turn-off at an edge shows on every
-  // gate after it.
-  logic kill_seen_q;
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.pwm (Yosys, k-induction, with the
+  // legs' own: never both switches of a leg on, the dead time), and checked every clock by tb_pwm
+  // (Verilator --assert). The monitors look at the ports: f_fault_q holds fault_ni of the
+  // last three clocks (bit 0 the last), f_en_q enable_i and f_clear_q fault_clear_i of the last
+  // clock, f_seen the period starts seen on period_start_o since the last duty write or clear,
+  // this clock's included (saturating at 255; a start in the clock after a write is the write's
+  // own period). NF_SELFCHECK_PWM asks the fault turn-off one clock sooner, which must fail.
+  logic [2:0]  f_fault_q;
+  logic        f_en_q, f_clear_q, f_write_q, f_gates, f_write, f_latched_q, f_wd_q, f_kill_q;
+  logic [7:0]  f_starts_q, f_seen;
+  logic [16:0] f_mag;
+
+  assign f_gates = ah_o || al_o || bh_o || bl_o;
+  assign f_write = duty_valid_i || fault_clear_i;
+  assign f_mag = duty_in[15] ? 17'd0 - {1'b1, duty_in} : {1'b0, duty_in};
+  assign f_seen = (period_start_o && !f_write_q && f_starts_q != 8'hFF) ? f_starts_q + 8'd1 : f_starts_q;
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      kill_seen_q <= 1'b0;
+      f_fault_q <= 3'b111;
+      f_en_q <= 1'b0;
+      f_clear_q <= 1'b0;
+      f_write_q <= 1'b0;
+      f_starts_q <= 8'd0;
+      f_latched_q <= 1'b0;
+      f_wd_q <= 1'b0;
+      f_kill_q <= 1'b1;
     end else begin
-      kill_seen_q <= kill;
-      if (kill_seen_q) begin
-        assert (!(ah_o || al_o || bh_o || bl_o)) else $error("nf_pwm: a gate on after a turn-off");
-      end
+      f_fault_q <= {f_fault_q[1:0], fault_ni};
+      f_en_q <= enable_i;
+      f_clear_q <= fault_clear_i;
+      f_write_q <= f_write;
+      f_starts_q <= f_write ? 8'd0 : f_seen;
+      f_latched_q <= fault_latched_o;
+      f_wd_q <= watchdog_o;
+      f_kill_q <= kill;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // fault_ni low: every gate off within 3 clocks (from the third clock after the one it was
+      // low in) and fault_latched_o high; latched, the gates stay off; the latch falls only after
+      // fault_clear_i with the line high (synchronized: three clocks before the clear took effect).
+`ifdef NF_SELFCHECK_PWM
+      if (!f_fault_q[1]) assert (!f_gates);
+`else
+      if (!f_fault_q[2]) assert (!f_gates && fault_latched_o);
+`endif
+      if (fault_latched_o) assert (!f_gates);
+      if (f_latched_q && !fault_latched_o) assert (f_clear_q && f_fault_q[2]);
+      // enable_i low: every gate off from the next clock.
+      if (!f_en_q) assert (!f_gates);
+      // Watchdog: tripped, the gates are off; it trips only at a period start with cfg_watchdog_i
+      // (of that edge) starts already counted since the last write and no write in it, and it does
+      // trip then; it falls only after fault_clear_i.
+      if (watchdog_o) assert (!f_gates);
+      if (!watchdog_o && wrap && !duty_valid_i && cfg_watchdog_i != 8'd0
+          && f_seen >= cfg_watchdog_i) assert (wd_trip);
+      if (wd_trip) assert (cfg_watchdog_i != 8'd0 && !duty_valid_i && wrap && f_seen >= cfg_watchdog_i);
+      if (f_wd_q && !watchdog_o) assert (f_clear_q);
+      // A turn-off at one edge shows on every gate after it.
+      if (f_kill_q) assert (!f_gates);
+      // Duty clamp: the period's |duty| never exceeds its top (top at least 1), taken at the
+      // period's first edge as min(|duty|, top).
+      assert (top_q != 16'd0 && cmp_q <= top_q);
+      if (wrap) assert (top_d == top_new && cmp_d == ((f_mag > {1'b0, top_new}) ? top_new : f_mag[15:0])
+                        && neg_d == duty_in[15]);
+      // Induction strengthening: the counter stays below the period's top, and the watchdog's
+      // count is the monitor's.
+      assert (cnt_q < top_q);
+      assert (wd_cnt_q == f_seen);
+      if (wrap) assert (!period_start_o);
     end
   end
 `endif

@@ -58,14 +58,43 @@ module nf_pwm_leg (
   assign high_o = (state_q == LegHigh);
   assign low_o = (state_q == LegLow);
 
-`ifdef NF_PWM_ASSERT
-  // Simulation only (Verilator --assert, testbench/motor): the leg's own invariants.
-  always_ff @(posedge clk_i) begin
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.pwm (Yosys, k-induction), and
+  // checked every clock under Verilator --assert by tb_pwm. Written from the gates alone:
+  // f_off_q counts the clocks this leg has shown both gates off, up to the last one (saturating),
+  // f_dead_q is the last clock's max(cfg_deadtime_i, 1).
+  logic [7:0] f_off_q, f_off_d, f_dead_q;
+  logic       f_on;
+
+  assign f_on = high_o || low_o;
+  assign f_off_d = f_on ? 8'd0 : ((f_off_q == 8'hFF) ? 8'hFF : f_off_q + 8'd1);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_off_q <= 8'd0;
+      f_dead_q <= 8'd1;
+    end else begin
+      f_off_q <= f_off_d;
+      f_dead_q <= dead;
+    end
+  end
+
+  always @(posedge clk_i) begin
     if (rst_ni) begin
-      assert (!(high_o && low_o)) else $error("nf_pwm_leg: both switches on");
-      if (state_q == LegOff && state_d != LegOff) begin
-        assert (off_q >= dead) else $error("nf_pwm_leg: switch on after %0d clocks off", off_q);
-      end
+      // Never both switches of the leg on.
+      assert (!(high_o && low_o));
+      // A switch turns on only after at least max(cfg_deadtime_i, 1) clocks with both off (the
+      // value of the turn-on edge). NF_SELFCHECK_PWM_LEG asks one clock more, which must fail.
+`ifdef NF_SELFCHECK_PWM_LEG
+      if (f_on && f_off_q != 8'd0) assert (f_off_q > f_dead_q);
+`else
+      if (f_on && f_off_q != 8'd0) assert (f_off_q >= f_dead_q);
+`endif
+      // Induction strengthening: the state is one of the three, and the leg's own count of
+      // clocks off never runs ahead of the one seen on the gates.
+      assert (state_q != 2'b11);
+      if (state_q != LegOff) assert (off_q == 8'd0);
+      if (state_q == LegOff) assert (off_q <= f_off_q + 8'd1 || f_off_q == 8'hFF);
     end
   end
 `endif

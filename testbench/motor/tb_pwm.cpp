@@ -11,8 +11,8 @@
 //     write or clear, and no write in it, raises watchdog_o until fault_clear_i; gates off meanwhile;
 //   - every period lasts 2 max(top, 1) clocks, top taken at its start.
 // The safety checks go to their own scoreboard ("nf_pwm safety"); both verdicts must pass.
-// The Verilated model also carries the RTL's own assertions (NF_PWM_ASSERT): one failing stops the
-// run with an error.
+// The Verilated model also carries the RTL's properties (the asserts under `ifdef FORMAL that
+// formal.pwm proves, docs/formal.md): one failing stops the run with an error.
 //
 // Stimulus: directed cases (steady duties at 20 kHz around every edge case of the modulation,
 // fault pulses at every phase, clears with the line low and high, enable toggles, watchdog trips,
