@@ -9,3 +9,30 @@ set(rtl ${PROJECT_SOURCE_DIR}/rtl)
 nf_rtl_formal(pwm TOP nf_pwm MAXSTEPS 12
               SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/motor/nf_pwm_leg.sv ${rtl}/motor/nf_pwm.sv
               SELFCHECKS NF_SELFCHECK_PWM NF_SELFCHECK_PWM_LEG)
+# nf_fifo with its default parameters (8-bit words, 16 deep; the properties do not look at the data,
+# and the frame FIFO's proof has it 64 deep): occupancy, no read from empty, losses flagged.
+nf_rtl_formal(fifo TOP nf_fifo MAXSTEPS 24 SOURCES ${rtl}/serial/nf_fifo.sv SELFCHECKS NF_SELFCHECK_FIFO)
+# The frame FIFO with its two nf_fifo (64 words, 8 times): the same for both, frames dropped whole.
+nf_rtl_formal(frame_fifo TOP nf_frame_fifo MAXSTEPS 8
+              SOURCES ${rtl}/serial/nf_fifo.sv ${rtl}/top/nf_frame_fifo.sv SELFCHECKS NF_SELFCHECK_FRAME_FIFO)
+# The watchdog: a prescaler of 4 us per ms in CI (the same logic; the 1000 of the board in the
+# report-only proof below, about 40 s).
+nf_rtl_formal(watchdog TOP nf_watchdog PARAMS UsPerMs=4 MAXSTEPS 16
+              SOURCES ${rtl}/top/nf_watchdog.sv SELFCHECKS NF_SELFCHECK_WATCHDOG)
+nf_rtl_formal(watchdog_1000 TOP nf_watchdog MAXSTEPS 4 SOURCES ${rtl}/top/nf_watchdog.sv REPORT_ONLY)
+# Interrupts: the events and edges that set the status bits, irq_o; the w1c bits in nf_regs.
+nf_rtl_formal(irq TOP nf_irq MAXSTEPS 6 SOURCES ${rtl}/top/nf_irq.sv SELFCHECKS NF_SELFCHECK_IRQ)
+nf_rtl_formal(regs TOP nf_regs MAXSTEPS 6 SOURCES ${NF_REGS_SV} SELFCHECKS NF_SELFCHECK_REGS)
+# The UART receiver with its synchronizer and baud generator: no byte from an idle line, a byte
+# only at its last stop bit's sample.
+nf_rtl_formal(uart_rx TOP nf_uart_rx MAXSTEPS 24
+              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/serial/nf_baud_gen.sv ${rtl}/serial/nf_uart_rx.sv
+              SELFCHECKS NF_SELFCHECK_UART_RX)
+# The EMIF bridge: under the pin contract (the harness's assumptions), exactly one register strobe
+# per bus access, of its kind, with its address and data, and a read's data on the pins; with no
+# assumption at all, never a strobe without an access and never two in one.
+nf_rtl_formal(emif_bridge TOP nf_emif_bridge_fv MAXSTEPS 16
+              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/top/nf_emif_bridge.sv nf_emif_bridge_fv.sv
+              SELFCHECKS NF_SELFCHECK_EMIF_BRIDGE)
+nf_rtl_formal(emif_bridge_pins TOP nf_emif_bridge MAXSTEPS 16
+              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/top/nf_emif_bridge.sv SELFCHECKS NF_SELFCHECK_EMIF_PINS)

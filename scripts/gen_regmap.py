@@ -348,6 +348,42 @@ def gen_pkg(m):
     return "\n".join(o) + "\n"
 
 
+def w1c_properties(regs):
+    """The w1c registers' properties under `ifdef FORMAL (formal.regs, docs/formal.md): f_<reg>_q
+    is the last clock's value, f_<reg>_clr the bits written 1 to its address then, f_<reg>_set its
+    set input then (within the mask)."""
+    o = ["", "`ifdef FORMAL",
+         "  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction), and",
+         "  // checked every clock under Verilator --assert by the top's testbenches. For each w1c",
+         "  // register: f_*_q its value in the last clock, f_*_clr the bits written 1 to its address",
+         "  // then, f_*_set its set input then (within its mask).",
+         "  // NF_SELFCHECK_REGS claims no bit is ever cleared, which must fail."]
+    for n, _, _ in regs:
+        o.append(f"  logic [15:0] f_{n}_q, f_{n}_clr, f_{n}_set;")
+    o += ["", "  always_ff @(posedge clk_i or negedge rst_ni) begin", "    if (!rst_ni) begin"]
+    for n, _, _ in regs:
+        o += [f"      f_{n}_q <= 16'h0;", f"      f_{n}_clr <= 16'h0;", f"      f_{n}_set <= 16'h0;"]
+    o += ["    end else begin"]
+    for n, a, hx in regs:
+        o += [f"      f_{n}_q <= {n}_q;",
+              f"      f_{n}_clr <= (reg_we_i && reg_addr_i == {a}) ? reg_wdata_i : 16'h0;",
+              f"      f_{n}_set <= {n}_set_i & {hx};"]
+    o += ["    end", "  end", "", "  always @(posedge clk_i) begin", "    if (rst_ni) begin",
+          "      // A pending bit stays until written back with a 1 (a set in that clock wins); a bit",
+          "      // rises only with its set input, and always then; bits outside the mask stay 0."]
+    for n, _, hx in regs:
+        o += ["`ifdef NF_SELFCHECK_REGS",
+              f"      assert ((f_{n}_q & ~{n}_q) == 16'h0);",
+              "`else",
+              f"      assert ((f_{n}_q & ~f_{n}_clr & ~{n}_q) == 16'h0);",
+              "`endif",
+              f"      assert (({n}_q & ~f_{n}_q & ~f_{n}_set) == 16'h0);",
+              f"      assert ((f_{n}_set & ~{n}_q) == 16'h0);",
+              f"      assert (({n}_q & ~{hx}) == 16'h0);"]
+    o += ["    end", "  end", "`endif"]
+    return o
+
+
 def gen_regs(m):
     aw = m["address_width"]
     ports = []      # (direction, width, name, comment)
@@ -363,6 +399,7 @@ def gen_regs(m):
     read_items = []  # (addr const, expression)
     assigns = []
     unused = []     # input bits the map does not use (fields leave them out)
+    w1c = []        # (name, address, mask) of the w1c registers, for their properties
 
     def vec(w):
         return f"[{w - 1}:0]"
@@ -461,6 +498,7 @@ def gen_regs(m):
                     comb_set.append(f"    {n}_d = ({n}_d | {n}_set_i) & {hx};")
                     assigns.append(f"  assign {n}_q_o = {n}_q;")
                     read_items.append((A_ADDR, f"{n}_q"))
+                    w1c.append((n, A_ADDR, hx))
                     if mask != 0xFFFF:
                         unused.append(f"{n}_set_i")
     flop("rdata", 16, "16'h0")
@@ -526,6 +564,8 @@ def gen_regs(m):
         o.append("  // Input bits outside every field are not stored or read (Verilator ignores unused_*).")
         o.append("  logic unused_bits;")
         o.append(f"  assign unused_bits = ^{{{', '.join(unused)}}};")
+    if w1c:
+        o.extend(w1c_properties(w1c))
     o.append("")
     o.append("endmodule")
     o.append("")

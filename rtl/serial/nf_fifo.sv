@@ -94,5 +94,71 @@ module nf_fifo #(
   assign overrun_o       = overrun_q;
   assign overrun_count_o = ovr_count_q;
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.fifo and, in the frame FIFO's two
+  // instances, by formal.frame_fifo (Yosys, k-induction); checked every clock under Verilator
+  // --assert by tb_fifo. The monitor sees the ports only: f_count_q = words accepted - words read,
+  // where a read is rd_valid_o && rd_ready_i and a write is accepted unless it comes while the
+  // monitor counts Depth words and nothing is read (then the word is lost); f_*_q hold the last
+  // clock's loss, clear, acceptance, flag and counter. NF_SELFCHECK_FIFO breaks the monitor.
+  localparam logic [AddrWidth:0] FDepth = (AddrWidth + 1)'(Depth);
+  logic [AddrWidth:0]    f_count_q, f_count_d;
+  logic                  f_read, f_lost, f_accept, f_lost_q, f_clear_q, f_accept_q, f_gap_q, f_overrun_q;
+  logic [CountWidth-1:0] f_ovr_count_q;
+
+  assign f_read = rd_valid_o && rd_ready_i;
+`ifdef NF_SELFCHECK_FIFO
+  assign f_lost = 1'b0;  // the selfcheck: a monitor that forgets the loss must fail
+`else
+  assign f_lost = wr_valid_i && (f_count_q == FDepth) && !f_read;
+`endif
+  assign f_accept = wr_valid_i && !f_lost;
+  assign f_count_d = f_count_q + {{AddrWidth{1'b0}}, f_accept} - {{AddrWidth{1'b0}}, f_read};
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_count_q <= '0;
+      f_lost_q <= 1'b0;
+      f_clear_q <= 1'b0;
+      f_accept_q <= 1'b0;
+      f_gap_q <= 1'b0;
+      f_overrun_q <= 1'b0;
+      f_ovr_count_q <= '0;
+    end else begin
+      f_count_q <= f_count_d;
+      f_lost_q <= f_lost;
+      f_clear_q <= clear_overrun_i;
+      f_accept_q <= f_accept;
+      f_gap_q <= f_lost || (f_gap_q && !f_accept);
+      f_ovr_count_q <= overrun_count_o;
+      f_overrun_q <= overrun_o;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // Occupancy: count_o = words accepted - words read, never above Depth; full_o says Depth.
+      assert (count_o == f_count_q);
+      assert (f_count_q <= FDepth);
+      assert (full_o == (f_count_q == FDepth));
+      // No word is read from an empty FIFO; a word is readable from the second clock after it was
+      // written (at once if older words are there).
+      if (rd_valid_o) assert (f_count_q != '0);
+      assert (rd_valid_o == (f_count_q != '0 && !(f_accept_q && f_count_q == (AddrWidth + 1)'(1))));
+      // A word is lost only with overrun_o and overrun_count_o raised at the same edge (seen in the
+      // next clock); the count moves only by one lost word; overrun_o falls only after
+      // clear_overrun_i in a clock that lost nothing and rises only with a loss; the next word
+      // stored carries rd_gap_o.
+      if (f_lost_q) assert (overrun_o);
+      assert (overrun_count_o == f_ovr_count_q + {{(CountWidth - 1){1'b0}}, f_lost_q});
+      if (overrun_o && !f_lost_q) assert (f_overrun_q && !f_clear_q);
+      if (!overrun_o) assert (!f_lost_q && (f_clear_q || !f_overrun_q));
+      assert (gap_q == f_gap_q);
+      // Induction strengthening: the pointers agree with the occupancy.
+      assert (pushed_q == f_accept_q);
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

@@ -123,7 +123,9 @@ module nf_uart_rx #(
           if (phase_d == 4'd8) begin
             noise_d = noise_q | disagree;
             if (bit_q == 4'd0) begin
+`ifndef NF_SELFCHECK_UART_RX  // formal.uart_rx's selfcheck: a receiver that never sees a false start
               if (value) state_d = StIdle;  // false start
+`endif
             end else if (bit_q <= 4'd8) begin
               data_d     = data_shifted;
               parity_d   = parity_q ^ value;
@@ -199,6 +201,57 @@ module nf_uart_rx #(
   assign m_break_o      = brk_q;
   assign m_noise_o      = noise_out_q;
   assign m_time_o       = time_q;
+
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.uart_rx (Yosys, k-induction), and
+  // checked every clock by tb_uart_rx (Verilator --assert). f_low_q: the line (after its
+  // synchronizer) was low in some clock since the last byte out (or reset); f_ticks_q: 16x ticks
+  // since the start bit was detected (8 bits, wrapping), f_last_q: the stop bit the frame ends
+  // with (the configuration of the last clock), f_pe_q: parity on in the last clock.
+  // NF_SELFCHECK_UART_RX breaks the receiver (no start-bit check: a glitch on an idle line starts a
+  // byte), which the proof must catch.
+  logic       f_low_q, f_pe_q;
+  logic [7:0] f_ticks_q;
+  logic [3:0] f_last_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_low_q <= 1'b0;
+      f_ticks_q <= 8'd0;
+      f_last_q <= 4'd9;
+      f_pe_q <= 1'b0;
+    end else begin
+      f_low_q <= !m_valid_o && (f_low_q || !line);
+      if (tick && state_q == StIdle && !line) f_ticks_q <= 8'd0;
+      else if (tick) f_ticks_q <= f_ticks_q + 8'd1;
+      f_last_q <= last_bit;
+      f_pe_q <= pe;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // No byte out while the line stays idle: every byte follows a low line since the last one.
+      if (m_valid_o) assert (f_low_q);
+      // A byte out only after the sample of its last stop bit: tick 9 of bit 9 + parity + stop2
+      // (bit 0 the start bit), counted in ticks from the start bit's detection.
+      if (m_valid_o) assert (f_ticks_q == {f_last_q, 4'd8} && f_last_q >= 4'd9);
+      // A parity error only with parity on.
+      if (m_valid_o && m_parity_err_o) assert (f_pe_q);
+      // Induction strengthening: the state is one of the three; receiving, the bit and phase
+      // counters are the monitor's tick count; a byte out leaves the receiver not receiving; past
+      // the start bit's check (and from a low tick-7 or tick-8 sample on) the line was low; a
+      // start bit that passed its check had a low tick-7 or tick-8 sample.
+      assert (state_q != 2'd3);
+      if (state_q == StReceive) assert (f_ticks_q == {bit_q, phase_q});
+      if (m_valid_o) assert (state_q != StReceive);
+      if (state_q == StReceive && (bit_q != 4'd0 || phase_q >= 4'd9)) assert (f_low_q);
+      if (state_q == StReceive && bit_q == 4'd0 && phase_q >= 4'd6 && !s7_q) assert (f_low_q);
+      if (state_q == StReceive && bit_q == 4'd0 && phase_q >= 4'd7 && !s8_q) assert (f_low_q);
+      if (state_q == StReceive && bit_q == 4'd0 && phase_q >= 4'd8) assert (!(s7_q && s8_q));
+    end
+  end
+`endif
 
 endmodule
 `default_nettype wire

@@ -151,5 +151,49 @@ module nf_emif_bridge (
   assign emif_d_oe_o = drive_q && !emif_oe_ni && !emif_ce_ni;
   assign emif_wait_o = wait_q;
 
+`ifdef FORMAL
+  // Properties that hold whatever the pins do (docs/formal.md): proven for all time by
+  // formal.emif_bridge (Yosys, k-induction, with the pin contract's in formal/nf_emif_bridge_fv.sv:
+  // exactly one strobe per bus access), and checked every clock by tb_emif_bridge (Verilator
+  // --assert). The pins as the bridge sees them are the synchronizer's outputs (two clocks late).
+  // f_start_q: in the last clock the bridge was idle and they showed a read (bit 1) or write
+  // (bit 0) starting; f_done_q: a strobe was given and the pins have not ended the access since.
+  // NF_SELFCHECK_EMIF_PINS claims a read strobe follows a write's start too, which must fail.
+  logic [1:0] f_start_q;
+  logic       f_done_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_start_q <= 2'b00;
+      f_done_q <= 1'b0;
+    end else begin
+      f_start_q <= {state_q == StIdle && read_start, state_q == StIdle && !read_start && write_start};
+      f_done_q <= (reg_re_o || reg_we_o) || (f_done_q && !strobe_end);
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // Never a register strobe without an access: a read strobe only in the clock after the pins
+      // began a read, a write strobe likewise; never both; never a second one before the pins
+      // have ended the access.
+      assert (!(reg_re_o && reg_we_o));
+`ifdef NF_SELFCHECK_EMIF_PINS
+      if (reg_re_o) assert (f_start_q[0]);
+`else
+      if (reg_re_o) assert (f_start_q[1]);
+`endif
+      if (reg_we_o) assert (f_start_q[0]);
+      if (reg_re_o || reg_we_o) assert (!f_done_q);
+      // Induction strengthening: the state is one of the six; wait_o is high from the access's
+      // start until its strobe (write) or its data (read) is done; the bus is driven only after
+      // a read's data was taken.
+      assert (state_q <= StHold);
+      if (state_q == StRead || state_q == StRData || state_q == StReady || state_q == StWrite) assert (wait_q);
+      if (state_q == StIdle || state_q == StRead || state_q == StRData || state_q == StWrite) assert (!drive_q);
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

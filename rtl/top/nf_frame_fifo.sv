@@ -153,5 +153,79 @@ module nf_frame_fifo #(
   logic unused;
   assign unused = ^{d_gap, d_overrun, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.frame_fifo (Yosys, k-induction,
+  // with nf_fifo's own for both FIFOs: occupancy, no read from empty, losses flagged and counted);
+  // checked every clock under Verilator --assert by tb_frame_fifo. f_*_q hold the last clock's
+  // ports: f_count_q count_o, f_drops_q drop_count_o, f_overflow_q overflow_o; f_in_q: a word came
+  // in, f_first_q: it was a first word, f_read_q: a word was popped, f_clear_q: clear_overflow_i;
+  // f_dropping_q: the frame coming in is being dropped whole (its first word did not fit);
+  // f_orphan_q: no first word since reset (the rest of a frame cut by a reset is dropped, uncounted).
+  logic [CountW-1:0] f_count_q;
+  logic [15:0]       f_drops_q;
+  logic              f_in_q, f_first_q, f_read_q, f_clear_q, f_overflow_q, f_dropping_q, f_orphan_q, f_stored;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_count_q <= '0;
+      f_drops_q <= '0;
+      f_in_q <= 1'b0;
+      f_first_q <= 1'b0;
+      f_read_q <= 1'b0;
+      f_clear_q <= 1'b0;
+      f_overflow_q <= 1'b0;
+      f_dropping_q <= 1'b1;
+      f_orphan_q <= 1'b1;
+    end else begin
+      f_count_q <= count_o;
+      f_drops_q <= drop_count_o;
+      f_in_q <= s_valid_i;
+      f_first_q <= s_valid_i && s_first_i;
+      f_read_q <= rd_i && rd_word_o[15];
+      f_clear_q <= clear_overflow_i;
+      f_overflow_q <= overflow_o;
+      if (s_valid_i && s_first_i) f_dropping_q <= !fits;
+      if (s_valid_i && s_first_i) f_orphan_q <= 1'b0;
+    end
+  end
+
+  // The word of the last clock went into the data FIFO (count_o moved by it).
+  assign f_stored = (count_o == f_count_q + {{(CountW - 1){1'b0}}, 1'b1} - {{(CountW - 1){1'b0}}, f_read_q});
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // No word read from an empty FIFO: rd_word_o says valid only with a word in it, and a read
+      // of an empty FIFO moves nothing.
+      if (rd_word_o[15]) assert (count_o != '0);
+      if (!f_in_q) assert (count_o == f_count_q - {{(CountW - 1){1'b0}}, f_read_q});
+      // Nothing lost silently: a word that came in and was not stored is a first word that did
+      // not fit (overflow_o raised and drop_count_o counted at that edge), a later word of a frame
+      // dropped whole (counted at its first word), or a word of a kept frame lost on a full data
+      // FIFO (a frame longer than cfg_frame_len_i: overflow_o raised at that edge, and nf_fifo's
+      // overrun count).
+      // NF_SELFCHECK_FRAME_FIFO claims every word after the first first word is stored, which
+      // must fail.
+`ifdef NF_SELFCHECK_FRAME_FIFO
+      if (f_in_q && !f_orphan_q) assert (f_stored);
+`else
+      if (f_in_q && !f_stored && !f_orphan_q && (f_first_q || !f_dropping_q)) assert (overflow_o);
+`endif
+      if (f_first_q && !f_stored) assert (drop_count_o == f_drops_q + 16'd1 && f_dropping_q);
+      if (f_in_q && f_dropping_q) assert (!f_stored);
+      // drop_count_o moves only by one dropped frame at its first word.
+      if (!(f_first_q && f_dropping_q)) assert (drop_count_o == f_drops_q);
+      // overflow_o is sticky: it falls only after clear_overflow_i in a clock with no loss.
+      if (f_overflow_q && !overflow_o) assert (f_clear_q);
+      if (!f_overflow_q && overflow_o) assert (f_in_q && !f_stored && !f_orphan_q && (f_first_q || !f_dropping_q));
+      // The time FIFO never overruns (a frame is kept only with a free time entry).
+      assert (!t_overrun);
+      // Induction strengthening: the decision register is the monitor's; no frame is kept
+      // before a first word.
+      assert (keep_q == !f_dropping_q);
+      if (f_orphan_q) assert (f_dropping_q);
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

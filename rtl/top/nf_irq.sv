@@ -42,5 +42,40 @@ module nf_irq #(
   assign raw_o        = {{(16 - N){1'b0}}, level_i};
   assign irq_o        = irq_q;
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.irq (Yosys, k-induction; the
+  // pending bits themselves, w1c in nf_regs, by formal.regs), and checked every clock by tb_irq
+  // (Verilator --assert). f_level_q: edge_i of the last clock (all ones after reset), f_pending_q:
+  // status_q_i & enable_q_i was non-zero in the last clock.
+  // NF_SELFCHECK_IRQ claims a level source sets its bit every clock it is high, which must fail.
+  logic [N-1:0] f_level_q;
+  logic         f_pending_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_level_q <= '1;
+      f_pending_q <= 1'b0;
+    end else begin
+      f_level_q <= edge_i;
+      f_pending_q <= (status_q_i & enable_q_i) != 16'h0;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // A status bit is set by its source's event, or by a rising edge of its level (a level high
+      // since before reset ended sets nothing); no other bit is ever set.
+`ifdef NF_SELFCHECK_IRQ
+      assert (status_set_o == {{(16 - N){1'b0}}, event_i | edge_i});
+`else
+      assert (status_set_o == {{(16 - N){1'b0}}, event_i | (edge_i & ~f_level_q)});
+`endif
+      // irq_o is high exactly in the clock after one with an enabled pending bit.
+      assert (irq_o == f_pending_q);
+      assert (raw_o == {{(16 - N){1'b0}}, level_i});
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

@@ -62,5 +62,53 @@ module nf_watchdog #(
 
   assign expired_o = expired_q;
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.watchdog (Yosys, k-induction) with
+  // the real UsPerMs, and checked every clock under Verilator --assert by tb_watchdog. The monitor
+  // counts us_tick_i since the last valid kick (a write of 0xA5C3), reset or clock with the watchdog
+  // off: f_us_q up to the last clock, f_us this clock's included (saturating at 2^27 - 1).
+  // NF_SELFCHECK_WATCHDOG asks for one tick more before the expiry, which must fail.
+  localparam logic [26:0] FSat = 27'h7FF_FFFF;
+  logic [26:0] f_us_q, f_us, f_need;
+  logic        f_restart, f_expired_q, f_kick_q;
+
+  assign f_restart = (kick_i && kick_data_i == 16'hA5C3) || (cfg_timeout_i == 16'd0);
+  assign f_us = (f_us_q == FSat) ? FSat : f_us_q + {26'd0, us_tick_i};
+  assign f_need = 27'(UsPerMs) * {11'd0, cfg_timeout_i};
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_us_q <= 27'd0;
+      f_expired_q <= 1'b0;
+      f_kick_q <= 1'b0;
+    end else begin
+      f_us_q <= f_restart ? 27'd0 : f_us;
+      f_expired_q <= expired_o;
+      f_kick_q <= kick_i && kick_data_i == 16'hA5C3;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // Expiry only after the programmed time without a kick: cfg_timeout_i ms of us_tick_i (the
+      // timeout of the expiring clock) since the last kick; and always then, at the tick that
+      // completes it. A kick wins over the expiry in the same clock.
+      if (!expired_q && expired_d) begin
+`ifdef NF_SELFCHECK_WATCHDOG
+        assert (!f_restart && f_us > f_need);
+`else
+        assert (!f_restart && f_us >= f_need);
+`endif
+      end
+      if (!expired_q && !f_restart && f_us >= f_need) assert (expired_d);
+      // The expiry is sticky until a kick.
+      if (f_expired_q && !expired_o) assert (f_kick_q);
+      // Induction strengthening: running, the counters are the monitor's count of ticks.
+      assert ({1'b0, us_q} < (UsWidth + 1)'(UsPerMs));
+      if (!expired_q) assert (f_us_q == 27'(UsPerMs) * {11'd0, ms_q} + {{(27 - UsWidth){1'b0}}, us_q});
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

@@ -1234,6 +1234,57 @@ module nf_regs (
   logic unused_bits;
   assign unused_bits = ^{sys_irq_status_set_i, sys_wdog_status_set_i, uart_fog_status_i, uart_fog_rx_data_i, uart_fog_frame_data_i, uart_incl_status_i, uart_incl_rx_data_i, uart_incl_frame_data_i, uart_compass_status_i, uart_compass_rx_data_i, uart_compass_frame_data_i, uart_gps_status_i, uart_gps_rx_data_i, uart_gps_frame_data_i, uart_spare_status_i, uart_spare_rx_data_i, uart_spare_frame_data_i, uart_host_status_i, uart_host_rx_data_i, uart_host_frame_data_i, tx_status_i, enc_status_i, pwm_status_i};
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction), and
+  // checked every clock under Verilator --assert by the top's testbenches. For each w1c
+  // register: f_*_q its value in the last clock, f_*_clr the bits written 1 to its address
+  // then, f_*_set its set input then (within its mask).
+  // NF_SELFCHECK_REGS claims no bit is ever cleared, which must fail.
+  logic [15:0] f_sys_irq_status_q, f_sys_irq_status_clr, f_sys_irq_status_set;
+  logic [15:0] f_sys_wdog_status_q, f_sys_wdog_status_clr, f_sys_wdog_status_set;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_sys_irq_status_q <= 16'h0;
+      f_sys_irq_status_clr <= 16'h0;
+      f_sys_irq_status_set <= 16'h0;
+      f_sys_wdog_status_q <= 16'h0;
+      f_sys_wdog_status_clr <= 16'h0;
+      f_sys_wdog_status_set <= 16'h0;
+    end else begin
+      f_sys_irq_status_q <= sys_irq_status_q;
+      f_sys_irq_status_clr <= (reg_we_i && reg_addr_i == 12'h005) ? reg_wdata_i : 16'h0;
+      f_sys_irq_status_set <= sys_irq_status_set_i & 16'h01FF;
+      f_sys_wdog_status_q <= sys_wdog_status_q;
+      f_sys_wdog_status_clr <= (reg_we_i && reg_addr_i == 12'h00A) ? reg_wdata_i : 16'h0;
+      f_sys_wdog_status_set <= sys_wdog_status_set_i & 16'h0001;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // A pending bit stays until written back with a 1 (a set in that clock wins); a bit
+      // rises only with its set input, and always then; bits outside the mask stay 0.
+`ifdef NF_SELFCHECK_REGS
+      assert ((f_sys_irq_status_q & ~sys_irq_status_q) == 16'h0);
+`else
+      assert ((f_sys_irq_status_q & ~f_sys_irq_status_clr & ~sys_irq_status_q) == 16'h0);
+`endif
+      assert ((sys_irq_status_q & ~f_sys_irq_status_q & ~f_sys_irq_status_set) == 16'h0);
+      assert ((f_sys_irq_status_set & ~sys_irq_status_q) == 16'h0);
+      assert ((sys_irq_status_q & ~16'h01FF) == 16'h0);
+`ifdef NF_SELFCHECK_REGS
+      assert ((f_sys_wdog_status_q & ~sys_wdog_status_q) == 16'h0);
+`else
+      assert ((f_sys_wdog_status_q & ~f_sys_wdog_status_clr & ~sys_wdog_status_q) == 16'h0);
+`endif
+      assert ((sys_wdog_status_q & ~f_sys_wdog_status_q & ~f_sys_wdog_status_set) == 16'h0);
+      assert ((f_sys_wdog_status_set & ~sys_wdog_status_q) == 16'h0);
+      assert ((sys_wdog_status_q & ~16'h0001) == 16'h0);
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire
