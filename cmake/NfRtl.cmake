@@ -40,10 +40,11 @@
 #     must report a mismatch (proof that the scoreboard can fail).
 #
 #   nf_rtl_formal(<name> TOP <module> SOURCES <file.sv>... [PARAMS <P=V>...] [MAXSTEPS <k>]
-#                 [SELFCHECKS <define>...] [REPORT_ONLY] [TIMEOUT <s>])
+#                 [ENGINE sat|smtbmc] [SELFCHECKS <define>...] [REPORT_ONLY] [TIMEOUT <s>])
 #     A formal proof of the asserts under `ifdef FORMAL in SOURCES (and their assumes), by
-#     formal/nf_formal.py: Yosys `sat -tempinduct`, a bounded check from reset and k-induction up to
-#     MAXSTEPS (default 20) steps (docs/formal.md). PARAMS override the top's parameters. It creates:
+#     formal/nf_formal.py: Yosys `sat -tempinduct` (ENGINE sat, the default; smtbmc: yosys-smtbmc
+#     with z3), a bounded check from reset and k-induction up to MAXSTEPS (default 20) steps
+#     (docs/formal.md). PARAMS override the top's parameters. It creates:
 #       - CTest `formal.<name>`: the proof must close (labels formal, rtl);
 #       - CTest `formal.<name>.selfcheck.<tag>` per SELFCHECKS define (tag: the define without
 #         NF_SELFCHECK_, lower case): the same proof with a deliberately broken property or block,
@@ -71,6 +72,9 @@ if(NF_BUILD_RTL)
   find_program(NF_IVERILOG iverilog REQUIRED)
   find_program(NF_YOSYS yosys REQUIRED)
   find_program(NF_NEXTPNR_ICE40 nextpnr-ice40 REQUIRED)
+  # The formal proofs' second engine (formal/nf_formal.py --engine smtbmc).
+  find_program(NF_YOSYS_SMTBMC yosys-smtbmc REQUIRED)
+  find_program(NF_Z3 z3 REQUIRED)
 endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
@@ -211,7 +215,7 @@ endfunction()
 set(NF_FORMAL_SCRIPT ${PROJECT_SOURCE_DIR}/formal/nf_formal.py)
 
 function(nf_rtl_formal name)
-  cmake_parse_arguments(ARG "REPORT_ONLY" "TOP;MAXSTEPS;TIMEOUT" "SOURCES;PARAMS;SELFCHECKS" ${ARGN})
+  cmake_parse_arguments(ARG "REPORT_ONLY" "TOP;MAXSTEPS;TIMEOUT;ENGINE" "SOURCES;PARAMS;SELFCHECKS" ${ARGN})
   if(NOT ARG_TOP OR NOT ARG_SOURCES)
     message(FATAL_ERROR "nf_rtl_formal(${name}): TOP and SOURCES are required")
   endif()
@@ -220,6 +224,9 @@ function(nf_rtl_formal name)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
+  endif()
+  if(NOT ARG_ENGINE)
+    set(ARG_ENGINE sat)
   endif()
   set(sources "")
   set(dirs "")
@@ -242,7 +249,7 @@ function(nf_rtl_formal name)
   endforeach()
   set(work ${PROJECT_BINARY_DIR}/formal/${name})
   set(prove ${Python3_EXECUTABLE} ${NF_FORMAL_SCRIPT} prove --top ${ARG_TOP} --maxsteps ${ARG_MAXSTEPS} ${params}
-            --workdir ${work})
+            --engine ${ARG_ENGINE} --workdir ${work})
   set(json ${PROJECT_BINARY_DIR}/formal/${name}.json)
   set_property(GLOBAL APPEND PROPERTY NF_FORMAL_PROOFS ${name})
   set_property(GLOBAL PROPERTY NF_FORMAL_${name}_COMMAND ${prove} --name ${name} --json ${json} ${sources})

@@ -36,3 +36,8 @@ nf_rtl_formal(emif_bridge TOP nf_emif_bridge_fv MAXSTEPS 16
               SELFCHECKS NF_SELFCHECK_EMIF_BRIDGE)
 nf_rtl_formal(emif_bridge_pins TOP nf_emif_bridge MAXSTEPS 16
               SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/top/nf_emif_bridge.sv SELFCHECKS NF_SELFCHECK_EMIF_PINS)
+# The same irq proof by the second engine, yosys-smtbmc with z3: a cross-check of the flow on a
+# block small enough for it (z3 4.8.12 did not finish step 0 of nf_fifo, nf_watchdog, nf_regs or
+# nf_pwm within 100 s, which sat proves in a second or two: docs/formal.md).
+nf_rtl_formal(irq_smtbmc TOP nf_irq ENGINE smtbmc MAXSTEPS 6 SOURCES ${rtl}/top/nf_irq.sv
+              SELFCHECKS NF_SELFCHECK_IRQ)

@@ -124,27 +124,27 @@ def prove_smtbmc(args, work):
     if rc != 0:
         res["verdict"] = "error"
         return res
-    # Reset in step 0 of the BMC (yosys-smtbmc --constr: an SMT assumption file).
+    # Reset in step 0 of the BMC (yosys-smtbmc --smtc: a constraints file).
     constr = work / f"{args.name}.constr"
     constr.write_text("initial\nassume (not [rst_ni])\n")
     k = str(args.maxsteps)
-    rc, out, w, c = run(["yosys-smtbmc", "-s", "z3", "--presat", "-t", k, "--smtc", str(constr), str(smt2)],
+    rc, out, w, c = run(["yosys-smtbmc", "-s", "z3", "-t", k, "--smtc", str(constr), str(smt2)],
                         work / f"{args.name}.bmc.log")
     res["wall_s"] += w
     res["cpu_s"] += c
-    res["asserts"] = len(set(re.findall(r"\$assert\b|assert", "")))
+    res["asserts"] = len(re.findall(r"^; yosys-smt2-assert ", smt2.read_text(), flags=re.M))
     if "Assert failed" in out or "BMC failed" in out:
         res["verdict"] = "counterexample"
-        m = re.search(r"failed in step (\d+)|Checking assertions in step (\d+)", out)
         steps = re.findall(r"Checking assertions in step (\d+)", out)
         res["depth"] = int(steps[-1]) if steps else 0
-        res["detail"] = "; ".join(re.findall(r"Assert failed in [^\n]*", out))[:400]
+        res["detail"] = ", ".join(sorted({f"{pathlib.Path(f).name}:{n}" for f, n in
+                                          re.findall(r"Assert failed in \S+ (\S+?\.sv):(\d+)\.", out)}))
         return res
     if rc != 0 or "PASSED" not in out:
         res["verdict"] = "error"
         return res
     res["depth"] = args.maxsteps
-    rc, out, w, c = run(["yosys-smtbmc", "-s", "z3", "--presat", "-i", "-t", k, str(smt2)],
+    rc, out, w, c = run(["yosys-smtbmc", "-s", "z3", "-i", "-t", k, str(smt2)],
                         work / f"{args.name}.ind.log")
     res["wall_s"] += w
     res["cpu_s"] += c
@@ -197,34 +197,43 @@ ASSERT = re.compile(r"\bassert\s*\(")
 
 
 def properties(path):
-    """Every assert of a FORMAL section with the comment lines that precede it (the property's text)."""
+    """Every assert of a FORMAL section with the comment lines that precede it (the property's
+    text); asserts under one comment share it; a selfcheck's variant (`ifdef NF_SELFCHECK_...) is
+    left out."""
     lines = pathlib.Path(path).read_text().splitlines()
-    props, comment, in_formal, depth = [], [], False, 0
+    props, comment, used = [], [], False
+    in_formal, depth, selfcheck = False, 0, False
     for n, line in enumerate(lines, 1):
         s = line.strip()
         if s.startswith("`ifdef FORMAL"):
-            in_formal, depth = True, 0
+            in_formal, depth, comment = True, 0, []
             continue
         if not in_formal:
             continue
         if s.startswith("`ifdef") or s.startswith("`ifndef"):
             depth += 1
-        elif s.startswith("`endif"):
+            selfcheck = "NF_SELFCHECK" in s and s.startswith("`ifdef")
+            continue
+        if s.startswith("`else"):
+            selfcheck = False
+            continue
+        if s.startswith("`endif"):
             if depth == 0:
                 in_formal = False
-                continue
-            depth -= 1
+            else:
+                depth -= 1
+                selfcheck = False
+            continue
         if s.startswith("//"):
-            text = s[2:].strip()
-            if comment and comment[-1] is None:
-                comment = []
-            comment.append(text)
+            if used:
+                comment, used = [], False
+            comment.append(s[2:].strip())
         elif ASSERT.search(s):
-            if comment and comment[-1] is not None:
+            if comment and not selfcheck:
                 props.append((n, " ".join(comment)))
-                comment.append(None)  # later asserts under the same comment share it
-        elif s and comment and comment[-1] is None and not s.startswith("`"):
-            pass
+                used = True
+        elif re.search(r"<=|\bassign\b|\blogic\b|\balways|\blocalparam\b", s):
+            comment, used = [], False
     return props
 
 
@@ -232,21 +241,26 @@ def cmd_doc(args):
     results = [json.loads(pathlib.Path(p).read_text()) for p in args.results]
     root = pathlib.Path(args.root).resolve()
     proofs = [r for r in results if not r["expect_fail"]]
-    checks = {r["name"].removesuffix(".selfcheck"): r for r in results if r["expect_fail"]}
+    checks = {}
+    for r in results:
+        if r["expect_fail"]:
+            checks.setdefault(r["name"].split(".selfcheck.")[0], []).append(r)
     out = [pathlib.Path(args.header).read_text().rstrip() + "\n"]
     out.append("\n## Figures\n")
     out.append("Measured by `cmake --build --preset ci --target formal-report` (this file is its output); "
-               "time is wall and CPU of yosys (and yosys-smtbmc) on this machine.\n")
-    out.append("| proof (CTest `formal.<name>`) | top | asserts | engine | base case (BMC depth from reset) | induction length | wall / CPU s | selfcheck: counterexample at step |")
+               "time is wall and CPU of yosys (and yosys-smtbmc, z3) on this machine, 2 cores shared with "
+               "other builds (wall times vary with the load; CPU less).\n")
+    out.append("| proof (CTest `formal.<name>`) | top | asserts | engine | base case (BMC depth from reset) | induction length | wall / CPU s | selfchecks: counterexample at step (failing assert, CPU) |")
     out.append("|---|---|---|---|---|---|---|---|")
     total_wall = total_cpu = 0.0
     for r in results:
         total_wall += r["wall_s"]
         total_cpu += r["cpu_s"]
     for r in proofs:
-        c = checks.get(r["name"])
-        cs = (f"{c['depth']} ({c['wall_s']:.1f} s)" if c and c["verdict"] == "counterexample"
-              else ("NOT FAILING" if c else "none"))
+        cs = "; ".join(
+            (f"{c['name'].split('.selfcheck.')[1]}: {c['depth']} ({c.get('detail', '')}, {c['cpu_s']:.1f} s)"
+             if c["verdict"] == "counterexample" else f"{c['name']}: NOT FAILING")
+            for c in checks.get(r["name"], [])) or "none"
         ind = r.get("induction", "not closed") if r["verdict"] == "proven" else r["verdict"]
         params = f" ({', '.join(r['params'])})" if r["params"] else ""
         out.append(f"| {r['name']} | `{r['top']}`{params} | {r['asserts']} | {r['engine']} | {r['depth']} | {ind} | "
@@ -261,14 +275,22 @@ def cmd_doc(args):
         out.append(f"### {r['name']} (`{r['top']}`)\n")
         for src in r["sources"]:
             p = pathlib.Path(src).resolve()
-            if p in seen and not r.get("harness"):
-                pass
+            rel = p.relative_to(root) if p.is_relative_to(root) else p.name
             props = properties(p)
             if not props:
                 continue
-            rel = p.relative_to(root) if p.is_relative_to(root) else p.name
+            if p in seen:
+                out.append(f"- `{rel}`: its properties, listed above, are part of this proof too\n")
+                continue
+            seen.add(p)
+            groups = []  # (lines, text): consecutive asserts under one comment
             for n, text in props:
-                out.append(f"- `{rel}:{n}`: {text}")
+                if groups and groups[-1][1] == text:
+                    groups[-1][0].append(n)
+                else:
+                    groups.append(([n], text))
+            for ns, text in groups:
+                out.append(f"- `{rel}:{', '.join(map(str, ns))}`: {text}")
             out.append("")
     pathlib.Path(args.out).write_text("\n".join(out).rstrip() + "\n")
     return 0

@@ -353,10 +353,10 @@ def w1c_properties(regs):
     is the last clock's value, f_<reg>_clr the bits written 1 to its address then, f_<reg>_set its
     set input then (within the mask)."""
     o = ["", "`ifdef FORMAL",
-         "  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction), and",
-         "  // checked every clock under Verilator --assert by the top's testbenches. For each w1c",
-         "  // register: f_*_q its value in the last clock, f_*_clr the bits written 1 to its address",
-         "  // then, f_*_set its set input then (within its mask).",
+         "  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction; the",
+         "  // top is Verilated without them, for the virtual platform's speed). For each w1c register:",
+         "  // f_*_q its value in the last clock, f_*_clr the bits written 1 to its address then,",
+         "  // f_*_set its set input then (within its mask).",
          "  // NF_SELFCHECK_REGS claims no bit is ever cleared, which must fail."]
     for n, _, _ in regs:
         o.append(f"  logic [15:0] f_{n}_q, f_{n}_clr, f_{n}_set;")

@@ -1235,10 +1235,10 @@ module nf_regs (
   assign unused_bits = ^{sys_irq_status_set_i, sys_wdog_status_set_i, uart_fog_status_i, uart_fog_rx_data_i, uart_fog_frame_data_i, uart_incl_status_i, uart_incl_rx_data_i, uart_incl_frame_data_i, uart_compass_status_i, uart_compass_rx_data_i, uart_compass_frame_data_i, uart_gps_status_i, uart_gps_rx_data_i, uart_gps_frame_data_i, uart_spare_status_i, uart_spare_rx_data_i, uart_spare_frame_data_i, uart_host_status_i, uart_host_rx_data_i, uart_host_frame_data_i, tx_status_i, enc_status_i, pwm_status_i};
 
 `ifdef FORMAL
-  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction), and
-  // checked every clock under Verilator --assert by the top's testbenches. For each w1c
-  // register: f_*_q its value in the last clock, f_*_clr the bits written 1 to its address
-  // then, f_*_set its set input then (within its mask).
+  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction; the
+  // top is Verilated without them, for the virtual platform's speed). For each w1c register:
+  // f_*_q its value in the last clock, f_*_clr the bits written 1 to its address then,
+  // f_*_set its set input then (within its mask).
   // NF_SELFCHECK_REGS claims no bit is ever cleared, which must fail.
   logic [15:0] f_sys_irq_status_q, f_sys_irq_status_clr, f_sys_irq_status_set;
   logic [15:0] f_sys_wdog_status_q, f_sys_wdog_status_clr, f_sys_wdog_status_set;
