@@ -41,3 +41,9 @@ nf_rtl_formal(emif_bridge_pins TOP nf_emif_bridge MAXSTEPS 16
 # nf_pwm within 100 s, which sat proves in a second or two: docs/formal.md).
 nf_rtl_formal(irq_smtbmc TOP nf_irq ENGINE smtbmc MAXSTEPS 6 SOURCES ${rtl}/top/nf_irq.sv
               SELFCHECKS NF_SELFCHECK_IRQ)
+# The timebase: time_o moves by one every ClkPerUs clocks, the 32-bit wrap included (4.3x10^11
+# clocks, out of any simulation's reach: docs/coverage.md). With the board's 100 and, for the
+# selfcheck's counterexample to be shallow, with 4.
+nf_rtl_formal(timebase TOP nf_timebase MAXSTEPS 8 SOURCES ${rtl}/top/nf_timebase.sv)
+nf_rtl_formal(timebase_4 TOP nf_timebase PARAMS ClkPerUs=4 MAXSTEPS 12 SOURCES ${rtl}/top/nf_timebase.sv
+              SELFCHECKS NF_SELFCHECK_TIMEBASE)

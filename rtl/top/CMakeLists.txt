@@ -14,9 +14,9 @@ set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_
 # The top's own blocks, checked on their own (lint, Icarus, Yosys; Verilated for their testbenches in
 # testbench/top/, CHECKS_ONLY where there is none yet); tb_top exercises them in place.
 nf_rtl_block(reset_sync TOP nf_reset_sync SOURCES ../common/nf_reset_sync.sv CHECKS_ONLY NO_RESOURCES)
-nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv NO_RESOURCES)
 # Blocks with properties (docs/formal.md) are Verilated with them (--assert -DFORMAL): their
 # testbenches check every assert every clock, beside the proofs of formal/.
+nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
 nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
 nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
 nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv VERILATOR_ARGS --assert -DFORMAL)

@@ -41,5 +41,44 @@ module nf_timebase #(
   assign time_o    = time_q;
   assign us_tick_o = tick_q;
 
+`ifdef FORMAL
+  // Properties (docs/formal.md): proven for all time by formal.timebase (Yosys, k-induction), the
+  // 32-bit wrap included, which no simulation reaches (4.3x10^11 clocks); checked every clock by
+  // tb_timebase (Verilator --assert). f_time_q: time_o in the last clock; f_since_q: clocks since
+  // time_o last moved (or since reset), up to ClkPerUs.
+  // NF_SELFCHECK_TIMEBASE claims one clock more between increments, which must fail.
+  logic [31:0] f_time_q;
+  logic [7:0]  f_since_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_time_q <= 32'd0;
+      f_since_q <= 8'd0;
+    end else begin
+      f_time_q <= time_o;
+      f_since_q <= (time_o != f_time_q) ? 8'd1 : f_since_q + 8'd1;
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (rst_ni) begin
+      // time_o only ever moves by one (modulo 2^32: 0xFFFFFFFF is followed by 0), ClkPerUs clocks
+      // after its last move (after reset: ClkPerUs clocks after it); us_tick_o is high exactly in
+      // the clock of each move.
+      assert (time_o == f_time_q || time_o == f_time_q + 32'd1);
+      assert (us_tick_o == (time_o != f_time_q));
+`ifdef NF_SELFCHECK_TIMEBASE
+      if (us_tick_o) assert ({24'd0, f_since_q} == ClkPerUs + 1);
+`else
+      if (us_tick_o) assert ({24'd0, f_since_q} == ClkPerUs);
+`endif
+      // Induction strengthening: the prescaler stays below ClkPerUs and counts the clocks since the
+      // last move.
+      assert ({1'b0, pre_q} < (PreWidth + 1)'(ClkPerUs));
+      assert ({24'd0, f_since_q} == {{(32 - PreWidth){1'b0}}, pre_q} + (us_tick_o ? ClkPerUs : 0));
+    end
+  end
+`endif
+
 endmodule
 `default_nettype wire

@@ -79,7 +79,7 @@ class PortBench {
     for (const char* p : {"frame_mode", "byte_mode", "profile_fog", "profile_inclinometer", "profile_crc16",
                           "profile_crc32", "profile_sum256", "profile_long64", "good_frame", "checksum_error",
                           "skipped", "line_error", "overrun", "fifo_full_no_overrun", "back_to_back_frames", "glitches", "bit_errors", "truth_frames",
-                          "truth_bytes"}) {
+                          "truth_bytes", "gap_mid_frame"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -509,6 +509,42 @@ void print_stats(const std::string& what, const FrameStats& st) {
             << st.lost << " lost, " << st.false_frames << " false\n";
 }
 
+// A gap in the middle of a frame candidate (found by the coverage report, docs/coverage.md: nf_frame_asm's
+// "b_gap && k != 0" branch was never reached through the port, only in tb_frame_asm): in byte mode the
+// DSP does not read while a FOG header and 14 more bytes fill the 16-word FIFO and one more byte is lost;
+// then frame mode: the assembler takes the 16 bytes as the start of a frame, and the next byte arrives
+// with the gap bit, in the middle of that candidate. The scan must restart at it, counting the 16 bytes
+// before it as skipped, and then the byte itself, which is no header: 17 (every output is also
+// compared with the model every clock).
+void gap_mid_frame(PortBench& b) {
+  SerialPortConfig c;
+  c.uart = UartConfig{nf::ref::serial::baud_increment(921600, kClock), 0, false};
+  c.frame_en = false;
+  c.frame = FrameAsmConfig::from(nf::ref::kFogProfile);
+  b.configure(c);
+  for (int i = 0; i < 50; ++i) b.cycle(true, true, i == 0);  // empty, overrun flag cleared
+  UartLineConfig lc;
+  lc.baud = 921600;
+  lc.start_clock = 5;
+  UartLine line(lc, 2);
+  const unsigned depth = 1u << nf::ref::serial::kPortFifoDepthLog2;
+  for (unsigned i = 0; i <= depth; ++i) line.send(i == 0 ? 0xEB : i == 1 ? 0x90 : static_cast<std::uint8_t>(i));
+  while (static_cast<double>(line.clock()) < line.queued_until() + 30 * line.bit_clocks()) b.cycle(line.next(), false);
+  b.sb().check(b.cycle_count(), 0, [&] { return "FIFO full, one byte lost"; },
+               {{"directed.gap.overrun_o", b.model().output().overrun, 1}});
+  const std::uint32_t skipped0 = b.model().output().frame.skipped;
+  c.frame_en = true;
+  b.configure(c);
+  for (int i = 0; i < 200; ++i) b.cycle(true, false);  // the assembler takes the 16 bytes
+  line.send(0x55);                                     // stored with the gap bit
+  while (static_cast<double>(line.clock()) < line.queued_until() + 30 * line.bit_clocks()) b.cycle(line.next(), false);
+  const std::uint32_t skipped = b.model().output().frame.skipped - skipped0;
+  b.sb().cover("gap_mid_frame", skipped == depth + 1);
+  b.sb().check(b.cycle_count(), 0, [&] { return "a gap after 16 bytes of a frame candidate"; },
+               {{"directed.gap.skipped", skipped, depth + 1}});
+  b.count_bytes(depth + 2);
+}
+
 void directed(PortBench& b) {
   SegmentSpec s;
   s.name = "fog_921600_back_to_back";
@@ -561,6 +597,7 @@ void directed(PortBench& b) {
   print_stats(s.name, run_frames(b, s));
 
   fifo_full_of_errors(b);
+  gap_mid_frame(b);
   run_bytes(b, 921600, 0, false, 400, 1.0, 0, 0, false, "dsp_always_ready");
   run_bytes(b, 2e6, 2, true, 600, 0.01, 100, 40, true, "dsp_stalls_with_errors");
 
