@@ -13,6 +13,7 @@ endif()
 
 option(NF_WERROR "Treat compiler warnings as errors (the ci preset sets it)" OFF)
 option(NF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NF_COVERAGE "gcov counts and Verilator line/toggle coverage (the coverage preset, docs/coverage.md)" OFF)
 option(NF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(NF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(NF_FUZZ "Build the libFuzzer targets (clang; the fuzz preset, scripts/fuzz)" OFF)
@@ -67,6 +68,18 @@ if(NF_BUILD_RTL)
 endif()
 if(NF_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(NF_COVERAGE AND NF_BUILD_TESTS)
+  # `cmake --build --preset coverage --target coverage`: every test but the lint, formal, virtual
+  # platform (its top has no coverage), slow and selfcheck ones (a selfcheck's short run proves the
+  # checker, it adds no coverage), then docs/coverage.md (docs/coverage.md says how).
+  add_custom_target(coverage
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/coverage_report.py --build ${PROJECT_BINARY_DIR}
+            --root ${PROJECT_SOURCE_DIR} --header ${PROJECT_SOURCE_DIR}/tests/coverage/coverage_header.md
+            --out ${PROJECT_SOURCE_DIR}/docs/coverage.md
+            "--ctest=-j 2 -LE lint|formal|systemc|slow|interop|browser -E selfcheck"
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    COMMENT "Running the tests with coverage and writing docs/coverage.md" VERBATIM)
 endif()
 if(NF_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -11,6 +11,12 @@ if(NF_WERROR)
   target_compile_options(nf_options INTERFACE -Werror)
 endif()
 
+if(NF_COVERAGE)
+  # gcov counts of every first-party object (the coverage preset, docs/coverage.md).
+  target_compile_options(nf_options INTERFACE --coverage)
+  target_link_options(nf_options INTERFACE --coverage)
+endif()
+
 if(NF_SANITIZE)
   set(_nf_san -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_compile_options(nf_options INTERFACE ${_nf_san})

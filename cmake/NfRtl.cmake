@@ -37,7 +37,8 @@
 #     test `rtl.tb.<name>` running it (labels rtl + LABELS). The seed comes from NF_SEED in the
 #     environment (scripts/test exports a new one per run) or from --seed in ARGS.
 #     It also registers `rtl.tb.<name>.selfcheck`: the same program with --inject-mismatch, which
-#     must report a mismatch (proof that the scoreboard can fail).
+#     must report a mismatch (proof that the scoreboard can fail). With NF_COVERAGE (the coverage
+#     preset) the block is Verilated with --coverage and the run writes <name>.coverage.dat.
 #
 #   nf_rtl_formal(<name> TOP <module> SOURCES <file.sv>... [PARAMS <P=V>...] [MAXSTEPS <k>]
 #                 [ENGINE sat|smtbmc] [SELFCHECKS <define>...] [REPORT_ONLY] [TIMEOUT <s>])
@@ -79,6 +80,25 @@ endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
 
+# The absolute paths of an RTL file list, and the `-y <dir>` arguments of their folders.
+function(_nf_rtl_sources out_sources out_ydirs)
+  set(sources "")
+  set(dirs "")
+  foreach(src IN LISTS ARGN)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND sources "${abs}")
+    get_filename_component(dir "${abs}" DIRECTORY)
+    list(APPEND dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES dirs)
+  set(ydirs "")
+  foreach(dir IN LISTS dirs)
+    list(APPEND ydirs -y "${dir}")
+  endforeach()
+  set(${out_sources} ${sources} PARENT_SCOPE)
+  set(${out_ydirs} ${ydirs} PARENT_SCOPE)
+endfunction()
+
 function(nf_rtl_block name)
   cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS;OPT_FAST" ${ARGN})
   set(opt_fast "")
@@ -91,23 +111,11 @@ function(nf_rtl_block name)
   if(NOT NF_BUILD_RTL)
     message(FATAL_ERROR "nf_rtl_block(${name}) needs NF_BUILD_RTL=ON")
   endif()
-  set(sources "")
-  set(dirs "")
-  foreach(src IN LISTS ARG_SOURCES)
-    get_filename_component(abs "${src}" ABSOLUTE)
-    list(APPEND sources "${abs}")
-    get_filename_component(dir "${abs}" DIRECTORY)
-    list(APPEND dirs "${dir}")
-  endforeach()
-  list(REMOVE_DUPLICATES dirs)
+  _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
   set(pkgs "")
   foreach(src IN LISTS ARG_PACKAGES)
     get_filename_component(abs "${src}" ABSOLUTE)
     list(APPEND pkgs "${abs}")
-  endforeach()
-  set(ydirs "")
-  foreach(dir IN LISTS dirs)
-    list(APPEND ydirs -y "${dir}")
   endforeach()
 
   # The Verilated model, as its own library so the testbench (which gets nf::options) links it.
@@ -115,7 +123,13 @@ function(nf_rtl_block name)
     set(lib nf_rtl_${name})
     add_library(${lib} STATIC)
     add_library(nf::rtl_${name} ALIAS ${lib})
-    verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
+    # The coverage build (docs/coverage.md): line and toggle counts in every block's model but the
+    # top's (the virtual platform runs it for 10^8 clocks; its blocks have testbenches of their own).
+    set(coverage "")
+    if(NF_COVERAGE AND NOT name STREQUAL "top")
+      set(coverage COVERAGE)
+    endif()
+    verilate(${lib} TRACE_FST ${coverage} PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
              VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
              ${opt_fast})
     # verilate() lists the generated C++ files at configure time: re-configure when the RTL changes,
@@ -187,8 +201,15 @@ function(nf_rtl_testbench name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  if(NF_COVERAGE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")  # instrumented at -O1: several times slower
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE nf::rtl_${ARG_BLOCK} nf::tb ${ARG_LIBS} nf::options)
+  if(NF_COVERAGE AND NOT ARG_BLOCK STREQUAL "top")
+    # testbench.hpp writes <name>.coverage.dat (docs/coverage.md).
+    target_compile_definitions(${name} PRIVATE NF_VERILATOR_COVERAGE=1)
+  endif()
   add_test(NAME rtl.tb.${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(rtl.tb.${name} PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
   # The scoreboard must be able to fail: with one prediction corrupted on purpose (check 1000), the
@@ -228,19 +249,7 @@ function(nf_rtl_formal name)
   if(NOT ARG_ENGINE)
     set(ARG_ENGINE sat)
   endif()
-  set(sources "")
-  set(dirs "")
-  foreach(src IN LISTS ARG_SOURCES)
-    get_filename_component(abs "${src}" ABSOLUTE)
-    list(APPEND sources "${abs}")
-    get_filename_component(dir "${abs}" DIRECTORY)
-    list(APPEND dirs "${dir}")
-  endforeach()
-  list(REMOVE_DUPLICATES dirs)
-  set(ydirs "")
-  foreach(dir IN LISTS dirs)
-    list(APPEND ydirs -y "${dir}")
-  endforeach()
+  _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
   set(params "")
   set(vparams "")
   foreach(p IN LISTS ARG_PARAMS)

@@ -9,9 +9,20 @@
 // After tick() the outputs show the registers after that edge. In the waveform, cycle n's inputs
 // are at 10n + 8, its rising edge at 10n + 10, the falling edge at 10n + 15 (time unit 1 ns: a
 // 100 MHz clock).
+//
+// In the coverage build (NF_COVERAGE: the block Verilated with --coverage, docs/coverage.md) the
+// destructor writes the run's line and toggle counts to <program>.coverage.dat in the working
+// directory, unless the run is a selfcheck (--inject-mismatch), whose short run would replace it.
+// The counts start when the first reset is asserted: the registers' random initial values
+// (--x-initial unique) going to their reset values are no toggle the design made.
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
+#if NF_VERILATOR_COVERAGE
+#include <verilated_cov.h>
+
+#include <string>
+#endif
 
 #include <chrono>
 #include <cstdint>
@@ -27,6 +38,10 @@ class Testbench {
  public:
   Testbench(const Options& opt, int argc, char** argv) : opt_(opt), ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->commandArgs(argc, argv);
+#if NF_VERILATOR_COVERAGE
+    const std::string prog = argc > 0 ? argv[0] : "tb";
+    coverage_path_ = prog.substr(prog.find_last_of('/') + 1) + ".coverage.dat";
+#endif
     // Registers without reset start with random bits (--x-initial unique), from the run's seed:
     // a design that depends on them shows it as a seed-dependent mismatch.
     ctx_->randReset(2);
@@ -50,6 +65,9 @@ class Testbench {
   ~Testbench() {
     if (trace_) trace_->close();
     dut_->final();
+#if NF_VERILATOR_COVERAGE
+    if (opt_.inject_mismatch == 0) ctx_->coveragep()->write(coverage_path_.c_str());
+#endif
   }
 
   Testbench(const Testbench&) = delete;
@@ -78,6 +96,10 @@ class Testbench {
   void reset(unsigned cycles = 3) {
     dut_->rst_ni = 0;
     dut_->eval();
+#if NF_VERILATOR_COVERAGE
+    if (!coverage_started_) ctx_->coveragep()->zero();
+    coverage_started_ = true;
+#endif
     for (unsigned i = 0; i < cycles; ++i) tick();
     dut_->rst_ni = 1;
     dut_->eval();
@@ -98,6 +120,10 @@ class Testbench {
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<V> dut_;
   std::unique_ptr<VerilatedFstC> trace_;
+#if NF_VERILATOR_COVERAGE
+  std::string coverage_path_;
+  bool coverage_started_ = false;
+#endif
   std::uint64_t cycle_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
