@@ -454,17 +454,24 @@ void run_bytes(PortBench& b, double baud, std::uint8_t parity, bool stop2, std::
 // The field failure mode: the FIFO filled to the top by bytes with parity errors, framing errors
 // and a break (the DSP not reading): no overrun; the next byte finds no room: one overrun; then the
 // DSP reads everything and the byte after the loss carries the gap bit.
-void fifo_full_of_errors(PortBench& b) {
+// The directed FIFO cases' start: byte mode at 921600 (parity as given), the FOG profile, the FIFO
+// read empty and the overrun flag cleared; the line that feeds it.
+SerialPortConfig start_byte_mode(PortBench& b, std::uint8_t parity, UartLineConfig& lc) {
   SerialPortConfig c;
-  c.uart = UartConfig{nf::ref::serial::baud_increment(921600, kClock), 1, false};
+  c.uart = UartConfig{nf::ref::serial::baud_increment(921600, kClock), parity, false};
   c.frame_en = false;
   c.frame = FrameAsmConfig::from(nf::ref::kFogProfile);
   b.configure(c);
   for (int i = 0; i < 50; ++i) b.cycle(true, true, i == 0);  // empty, overrun flag cleared
-  UartLineConfig lc;
   lc.baud = 921600;
-  lc.parity = 1;
+  lc.parity = parity;
   lc.start_clock = 5;
+  return c;
+}
+
+void fifo_full_of_errors(PortBench& b) {
+  UartLineConfig lc;
+  start_byte_mode(b, 1, lc);
   UartLine line(lc, 1);
   const std::uint32_t ovr0 = b.model().output().overrun_count;
   const unsigned depth = 1u << nf::ref::serial::kPortFifoDepthLog2;
@@ -517,15 +524,8 @@ void print_stats(const std::string& what, const FrameStats& st) {
 // before it as skipped, and then the byte itself, which is no header: 17 (every output is also
 // compared with the model every clock).
 void gap_mid_frame(PortBench& b) {
-  SerialPortConfig c;
-  c.uart = UartConfig{nf::ref::serial::baud_increment(921600, kClock), 0, false};
-  c.frame_en = false;
-  c.frame = FrameAsmConfig::from(nf::ref::kFogProfile);
-  b.configure(c);
-  for (int i = 0; i < 50; ++i) b.cycle(true, true, i == 0);  // empty, overrun flag cleared
   UartLineConfig lc;
-  lc.baud = 921600;
-  lc.start_clock = 5;
+  SerialPortConfig c = start_byte_mode(b, 0, lc);
   UartLine line(lc, 2);
   const unsigned depth = 1u << nf::ref::serial::kPortFifoDepthLog2;
   for (unsigned i = 0; i <= depth; ++i) line.send(i == 0 ? 0xEB : i == 1 ? 0x90 : static_cast<std::uint8_t>(i));
