@@ -38,7 +38,23 @@
 #     test `rtl.tb.<name>` running it (labels rtl + LABELS). The seed comes from NF_SEED in the
 #     environment (scripts/test exports a new one per run) or from --seed in ARGS.
 #     It also registers `rtl.tb.<name>.selfcheck`: the same program with --inject-mismatch, which
-#     must report a mismatch (proof that the scoreboard can fail).
+#     must report a mismatch (proof that the scoreboard can fail). With NF_COVERAGE (the coverage
+#     preset) the block is Verilated with --coverage and the run writes <name>.coverage.dat.
+#
+#   nf_rtl_formal(<name> TOP <module> SOURCES <file.sv>... [PARAMS <P=V>...] [MAXSTEPS <k>]
+#                 [ENGINE sat|smtbmc] [SELFCHECKS <define>...] [REPORT_ONLY] [TIMEOUT <s>])
+#     A formal proof of the asserts under `ifdef FORMAL in SOURCES (and their assumes), by
+#     formal/nf_formal.py: Yosys `sat -tempinduct` (ENGINE sat, the default; smtbmc: yosys-smtbmc
+#     with z3), a bounded check from reset and k-induction up to MAXSTEPS (default 20) steps
+#     (docs/formal.md). PARAMS override the top's parameters. It creates:
+#       - CTest `formal.<name>`: the proof must close (labels formal, rtl);
+#       - CTest `formal.<name>.selfcheck.<tag>` per SELFCHECKS define (tag: the define without
+#         NF_SELFCHECK_, lower case): the same proof with a deliberately broken property or block,
+#         which must give a counterexample from reset;
+#       - CTest `formal.<name>.lint`: verilator --lint-only -Wall -DFORMAL of the same sources (the
+#         properties must lint as the RTL does; Icarus and Yosys synthesis never see them);
+#       - an entry in the `formal-report` target, which runs every proof and writes docs/formal.md.
+#     REPORT_ONLY: only the report entry (a proof too slow for CI's budget; the report says so).
 #
 #   nf_hls_csim(<kernel> SOURCES <k.cpp> <test.cpp>... [LIBS <lib>...] [LABELS <label>...])
 #     The HLS kernel's C-simulation test built on the host with hls/include types, and a CTest test
@@ -58,6 +74,9 @@ if(NF_BUILD_RTL)
   find_program(NF_IVERILOG iverilog REQUIRED)
   find_program(NF_YOSYS yosys REQUIRED)
   find_program(NF_NEXTPNR_ICE40 nextpnr-ice40 REQUIRED)
+  # The formal proofs' second engine (formal/nf_formal.py --engine smtbmc).
+  find_program(NF_YOSYS_SMTBMC yosys-smtbmc REQUIRED)
+  find_program(NF_Z3 z3 REQUIRED)
 endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
@@ -87,6 +106,25 @@ function(nf_share_verilator_runtime lib)
   target_link_libraries(${lib} PUBLIC nf_verilated_runtime)
 endfunction()
 
+# The absolute paths of an RTL file list, and the `-y <dir>` arguments of their folders.
+function(_nf_rtl_sources out_sources out_ydirs)
+  set(sources "")
+  set(dirs "")
+  foreach(src IN LISTS ARGN)
+    get_filename_component(abs "${src}" ABSOLUTE)
+    list(APPEND sources "${abs}")
+    get_filename_component(dir "${abs}" DIRECTORY)
+    list(APPEND dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES dirs)
+  set(ydirs "")
+  foreach(dir IN LISTS dirs)
+    list(APPEND ydirs -y "${dir}")
+  endforeach()
+  set(${out_sources} ${sources} PARENT_SCOPE)
+  set(${out_ydirs} ${ydirs} PARENT_SCOPE)
+endfunction()
+
 function(nf_rtl_block name)
   cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS;OPT_FAST" ${ARGN})
   set(opt_fast "")
@@ -99,23 +137,11 @@ function(nf_rtl_block name)
   if(NOT NF_BUILD_RTL)
     message(FATAL_ERROR "nf_rtl_block(${name}) needs NF_BUILD_RTL=ON")
   endif()
-  set(sources "")
-  set(dirs "")
-  foreach(src IN LISTS ARG_SOURCES)
-    get_filename_component(abs "${src}" ABSOLUTE)
-    list(APPEND sources "${abs}")
-    get_filename_component(dir "${abs}" DIRECTORY)
-    list(APPEND dirs "${dir}")
-  endforeach()
-  list(REMOVE_DUPLICATES dirs)
+  _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
   set(pkgs "")
   foreach(src IN LISTS ARG_PACKAGES)
     get_filename_component(abs "${src}" ABSOLUTE)
     list(APPEND pkgs "${abs}")
-  endforeach()
-  set(ydirs "")
-  foreach(dir IN LISTS dirs)
-    list(APPEND ydirs -y "${dir}")
   endforeach()
 
   # The Verilated model, as its own library so the testbench (which gets nf::options) links it.
@@ -123,7 +149,13 @@ function(nf_rtl_block name)
     set(lib nf_rtl_${name})
     add_library(${lib} STATIC)
     add_library(nf::rtl_${name} ALIAS ${lib})
-    verilate(${lib} TRACE_FST PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
+    # The coverage build (docs/coverage.md): line and toggle counts in every block's model but the
+    # top's (the virtual platform runs it for 10^8 clocks; its blocks have testbenches of their own).
+    set(coverage "")
+    if(NF_COVERAGE AND NOT name STREQUAL "top")
+      set(coverage COVERAGE)
+    endif()
+    verilate(${lib} TRACE_FST ${coverage} PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
              VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
              ${opt_fast})
     # verilate() lists the generated C++ files at configure time: re-configure when the RTL changes,
@@ -196,8 +228,15 @@ function(nf_rtl_testbench name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  if(NF_COVERAGE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")  # instrumented at -O1: several times slower
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE nf::rtl_${ARG_BLOCK} nf::tb ${ARG_LIBS} nf::options)
+  if(NF_COVERAGE AND NOT ARG_BLOCK STREQUAL "top")
+    # testbench.hpp writes <name>.coverage.dat (docs/coverage.md).
+    target_compile_definitions(${name} PRIVATE NF_VERILATOR_COVERAGE=1)
+  endif()
   add_test(NAME rtl.tb.${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(rtl.tb.${name} PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
   # The scoreboard must be able to fail: with one prediction corrupted on purpose (check 1000), the
@@ -219,6 +258,93 @@ function(nf_hls_csim kernel)
   target_compile_options(${exe} PRIVATE -Wno-unknown-pragmas -Wno-unused-label)
   add_test(NAME hls.csim.${kernel} COMMAND ${exe})
   set_tests_properties(hls.csim.${kernel} PROPERTIES LABELS "hls;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+set(NF_FORMAL_SCRIPT ${PROJECT_SOURCE_DIR}/formal/nf_formal.py)
+
+function(nf_rtl_formal name)
+  cmake_parse_arguments(ARG "REPORT_ONLY" "TOP;MAXSTEPS;TIMEOUT;ENGINE" "SOURCES;PARAMS;SELFCHECKS" ${ARGN})
+  if(NOT ARG_TOP OR NOT ARG_SOURCES)
+    message(FATAL_ERROR "nf_rtl_formal(${name}): TOP and SOURCES are required")
+  endif()
+  if(NOT ARG_MAXSTEPS)
+    set(ARG_MAXSTEPS 20)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  if(NOT ARG_ENGINE)
+    set(ARG_ENGINE sat)
+  endif()
+  _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
+  set(params "")
+  set(vparams "")
+  foreach(p IN LISTS ARG_PARAMS)
+    list(APPEND params --param ${p})
+    list(APPEND vparams -G${p})
+  endforeach()
+  set(work ${PROJECT_BINARY_DIR}/formal/${name})
+  set(prove ${Python3_EXECUTABLE} ${NF_FORMAL_SCRIPT} prove --top ${ARG_TOP} --maxsteps ${ARG_MAXSTEPS} ${params}
+            --engine ${ARG_ENGINE} --workdir ${work})
+  set(json ${PROJECT_BINARY_DIR}/formal/${name}.json)
+  set_property(GLOBAL APPEND PROPERTY NF_FORMAL_PROOFS ${name})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_COMMAND ${prove} --name ${name} --json ${json} ${sources})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_JSON ${json})
+  set_property(GLOBAL PROPERTY NF_FORMAL_${name}_SOURCES ${sources})
+  set(checks "")
+  foreach(def IN LISTS ARG_SELFCHECKS)
+    string(REPLACE "NF_SELFCHECK_" "" tag "${def}")
+    string(TOLOWER "${tag}" tag)
+    set(sjson ${PROJECT_BINARY_DIR}/formal/${name}.selfcheck.${tag}.json)
+    set_property(GLOBAL APPEND PROPERTY NF_FORMAL_PROOFS ${name}.selfcheck.${tag})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_COMMAND
+                 ${prove} --name ${name}.selfcheck.${tag} --expect-fail --define ${def} --json ${sjson} ${sources})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_JSON ${sjson})
+    set_property(GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_SOURCES ${sources})
+    list(APPEND checks ${tag})
+  endforeach()
+  if(ARG_REPORT_ONLY OR NOT NF_BUILD_TESTS)
+    return()
+  endif()
+  get_property(cmd GLOBAL PROPERTY NF_FORMAL_${name}_COMMAND)
+  add_test(NAME formal.${name} COMMAND ${cmd})
+  set_tests_properties(formal.${name} PROPERTIES LABELS "formal;rtl" TIMEOUT ${ARG_TIMEOUT}
+                       PASS_REGULAR_EXPRESSION "^PASS: ${name} proven for all time")
+  foreach(tag IN LISTS checks)
+    get_property(cmd GLOBAL PROPERTY NF_FORMAL_${name}.selfcheck.${tag}_COMMAND)
+    add_test(NAME formal.${name}.selfcheck.${tag} COMMAND ${cmd})
+    set_tests_properties(formal.${name}.selfcheck.${tag} PROPERTIES LABELS "formal;rtl" TIMEOUT ${ARG_TIMEOUT}
+                         PASS_REGULAR_EXPRESSION "^PASS: ${name}.selfcheck.${tag} fails as it must")
+  endforeach()
+  add_test(NAME formal.${name}.lint
+           COMMAND ${VERILATOR_BIN} --lint-only -Wall -DFORMAL --top-module ${ARG_TOP} ${vparams} ${ydirs} ${sources})
+  set_tests_properties(formal.${name}.lint PROPERTIES LABELS "formal;rtl;lint" TIMEOUT 60
+                       FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ee]rror")
+endfunction()
+
+# The `formal-report` target: every proof (REPORT_ONLY ones too) with its selfchecks, one after
+# the other, then docs/formal.md from their figures.
+function(_nf_formal_report_target)
+  get_property(proofs GLOBAL PROPERTY NF_FORMAL_PROOFS)
+  if(NOT proofs)
+    return()
+  endif()
+  set(jsons "")
+  set(steps "")
+  foreach(p IN LISTS proofs)
+    get_property(cmd GLOBAL PROPERTY NF_FORMAL_${p}_COMMAND)
+    get_property(json GLOBAL PROPERTY NF_FORMAL_${p}_JSON)
+    get_property(sources GLOBAL PROPERTY NF_FORMAL_${p}_SOURCES)
+    # --report: a proof that fails still writes its figures and exits 0; the report shows its verdict.
+    add_custom_command(OUTPUT ${json} COMMAND ${cmd} --report DEPENDS ${sources} ${NF_FORMAL_SCRIPT}
+                       COMMENT "Formal: ${p}" VERBATIM)
+    list(APPEND jsons ${json})
+  endforeach()
+  add_custom_target(formal-report
+    COMMAND ${Python3_EXECUTABLE} ${NF_FORMAL_SCRIPT} doc --out ${PROJECT_SOURCE_DIR}/docs/formal.md
+            --root ${PROJECT_SOURCE_DIR} --header ${PROJECT_SOURCE_DIR}/formal/formal_header.md ${jsons}
+    DEPENDS ${jsons} ${NF_FORMAL_SCRIPT} ${PROJECT_SOURCE_DIR}/formal/formal_header.md
+    COMMENT "Writing docs/formal.md" VERBATIM)
 endfunction()
 
 # Called once at the end of the top-level CMakeLists.txt (deferred), when every block is registered.
@@ -252,3 +378,4 @@ function(_nf_rtl_resources_target)
     COMMENT "Writing docs/resources.md" VERBATIM)
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _nf_rtl_resources_target)
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _nf_formal_report_target)
