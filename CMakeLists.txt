@@ -51,10 +51,13 @@ add_subdirectory(refmodel)
 add_subdirectory(hls)
 add_subdirectory(dsp)
 add_subdirectory(sim)
-add_subdirectory(apps)
 if(NF_BUILD_RTL)
   add_subdirectory(rtl)
+  # The SystemC virtual platform (rtl fidelity of the northfinder command, docs/vp.md): built with
+  # the RTL, before the app that links it.
+  add_subdirectory(vp)
 endif()
+add_subdirectory(apps)
 
 if(NF_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,9 +1,8 @@
 #pragma once
-// Runs a firmware main loop against the FPGA model:
-//   for (;;) { poll(); bus.wait_for_interrupt(next_timeout_us()); }
-// until `done()` says so or `max_sim_s` of FPGA time have passed. The firmware is anything with
-// poll() and next_timeout_us() (nf::dsp::app::Firmware, or a test's scripted stand-in); a host
-// hook runs after every wait (a host model that sends commands at given times, say).
+// Runs the firmware's main program (dsp/app/main_loop.hpp, the same loop as on the board) against
+// the FPGA model until `done()` says so or `max_sim_s` of FPGA time have passed. The firmware is
+// anything with poll() and next_timeout_us() (nf::dsp::app::Firmware, or a test's scripted
+// stand-in); a host hook runs after every wait (a host model that sends commands at given times).
 
 #include <chrono>
 #include <cstdint>
@@ -11,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "dsp/app/main_loop.hpp"
 #include "sim/fpga_model.hpp"
 
 namespace nf::sim {
@@ -22,31 +22,19 @@ struct RunResult {
   bool done = false;      // done() ended it (not the time limit)
 };
 
-template <class Poll, class Timeout, class Done, class Host>
-RunResult run_main_loop(FpgaModel& bus, Poll&& poll, Timeout&& next_timeout_us, Done&& done, Host&& host,
-                        double max_sim_s) {
+template <class Firmware, class Done, class Host>
+RunResult run_firmware(FpgaModel& bus, Firmware& fw, Done&& done, Host&& host, double max_sim_s) {
   RunResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  while (!(r.done = done()) && bus.time_s() < max_sim_s) {
-    poll();
-    ++r.polls;
-    const double left_us = (max_sim_s - bus.time_s()) * 1e6;
-    std::uint32_t timeout = next_timeout_us();
-    if (static_cast<double>(timeout) > left_us) timeout = static_cast<std::uint32_t>(left_us) + 1;
-    bus.wait_for_interrupt(timeout);
-    host(bus);
-  }
+  r.polls = dsp::app::run_main_loop(
+      fw, bus, [&] { return (r.done = done()) || bus.time_s() >= max_sim_s; }, [&] { host(bus); },
+      [&](std::uint32_t timeout) {  // no sleep past the time limit
+        const double left_us = (max_sim_s - bus.time_s()) * 1e6;
+        return static_cast<double>(timeout) > left_us ? static_cast<std::uint32_t>(left_us) + 1 : timeout;
+      });
   r.sim_s = bus.time_s();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-// The same for a firmware object with poll() and next_timeout_us().
-template <class Firmware, class Done, class Host>
-RunResult run_firmware(FpgaModel& bus, Firmware& fw, Done&& done, Host&& host, double max_sim_s) {
-  return run_main_loop(
-      bus, [&] { fw.poll(); }, [&] { return static_cast<std::uint32_t>(fw.next_timeout_us()); },
-      std::forward<Done>(done), std::forward<Host>(host), max_sim_s);
 }
 
 // Everything the firmware has sent is on the host's side of the output port: nothing left in the

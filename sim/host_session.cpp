@@ -73,6 +73,8 @@ void HostSession::take_line(const std::string& line, double now_s) {
 }
 
 std::optional<std::string> HostSession::pending(double now_s) {
+  if (script_next_ < cfg_.script.size() && now_s >= cfg_.script[script_next_].at_s)
+    return dsp::protocol::finish_nmea(cfg_.script[script_next_++].body);
   if (cfg_.send_talker && !talker_sent_ && now_s >= cfg_.position_at_s) {
     talker_sent_ = true;
     return dsp::protocol::finish_nmea("PNSKCMD,TALKER," + cfg_.heading_talker);
@@ -84,7 +86,7 @@ std::optional<std::string> HostSession::pending(double now_s) {
                                                   std::abs(lon), lon < 0 ? 'W' : 'E'));
   }
   const bool position_first = (cfg_.send_position && !position_sent_) || (cfg_.send_talker && !talker_sent_);
-  if (!seek_sent_at_ && !position_first && (ready_seen_ || now_s >= cfg_.seek_latest_s)) {
+  if (!seek_sent_at_ && !cfg_.seek_command.empty() && !position_first && (ready_seen_ || now_s >= cfg_.seek_latest_s)) {
     seek_sent_at_ = now_s;
     return dsp::protocol::finish_nmea("PNSKCMD," + cfg_.seek_command);
   }

@@ -18,8 +18,14 @@
 
 namespace nf::sim {
 
+// A line the host sends at a given time whatever it has heard (body without $ and checksum).
+struct TimedLine {
+  double at_s = 0.0;
+  std::string body;
+};
+
 struct HostSessionConfig {
-  std::string seek_command = "SEEK,2POS";  // after $PNSKCMD, (mode and dwell: host_command.hpp)
+  std::string seek_command = "SEEK,2POS";  // after $PNSKCMD, (mode and dwell: host_command.hpp); empty: none
   std::string heading_talker{dsp::protocol::kDefaultHeadingTalker};  // the talker it reads the HDT from
   bool send_talker = false;                // TALKER,<heading_talker> once, at position_at_s, first
   bool send_position = false;              // POS once, at position_at_s
@@ -29,6 +35,7 @@ struct HostSessionConfig {
   // failed BIT or home: the seek retries it), or at this time at the latest (a firmware that never
   // reports its state still gets asked).
   double seek_latest_s = 20.0;
+  std::vector<TimedLine> script;  // besides, these lines at their times, in order (a test's commands)
 };
 
 // The last $PNSKHDG the host received.
@@ -80,6 +87,7 @@ class HostSession {
   std::optional<HostHdt> hdt_;
   std::optional<double> seek_sent_at_;
   bool talker_sent_ = false;
+  std::size_t script_next_ = 0;
   bool position_sent_ = false;
   bool ready_seen_ = false;
   int bad_lines_ = 0;

@@ -144,7 +144,7 @@ class Plant {
   // The gates off until t_s (>= motor_time_s()): the dial rests, or coasts to rest if it moves.
   void rest_until(double t_s);
   // The gates as a platform watched them clock by clock over [motor_time_s(), until_s) (the
-  // virtual platform's H-bridge, testbench/vp): the motor integrated under the window's average
+  // virtual platform's H-bridge, vp): the motor integrated under the window's average
   // bridge voltage. A window of no whole clock only moves the time.
   void drive(const BridgeWindow& window, double until_s);
   // No current, no motion: nothing changes until the gates switch again.

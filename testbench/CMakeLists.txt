@@ -1,9 +1,7 @@
 # Verilator testbenches, one per RTL block (each against its refmodel, bit for bit), on the shared
-# base in common/.
+# base in common/. The SystemC virtual platform, a product feature, is vp/ at the top.
 # common/ (nf::tb) is added from the top, before hls/ whose C-simulation tests use it too.
 add_subdirectory(encoder)
 add_subdirectory(motor)
 add_subdirectory(serial)
 add_subdirectory(top)
-# The SystemC virtual platform (RTL fidelity).
-add_subdirectory(vp)

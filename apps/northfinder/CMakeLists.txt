@@ -18,8 +18,10 @@ target_link_libraries(nf_northfinder_core
 add_executable(northfinder main.cpp)
 target_link_libraries(northfinder PRIVATE nf_northfinder_core nf::options)
 
-# --fidelity rtl: the virtual platform (testbench/vp, configured later) adds rtl_fidelity.cpp and
-# links itself in; a build without it (NF_BUILD_RTL or NF_BUILD_TESTS off) says so.
-if(NOT (NF_BUILD_RTL AND NF_BUILD_TESTS))
+# --fidelity rtl: the virtual platform (vp/, configured before this directory) when the RTL is built.
+if(TARGET nf::vp_rtl)
+  target_sources(nf_northfinder_core PRIVATE rtl_fidelity.cpp)
+  target_link_libraries(nf_northfinder_core PRIVATE nf::vp_rtl)
+else()
   target_sources(nf_northfinder_core PRIVATE rtl_fidelity_off.cpp)
 endif()

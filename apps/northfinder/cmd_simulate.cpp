@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <unistd.h>
 
@@ -36,6 +37,7 @@ struct SimulateFlags {
   std::string summary_path;
   std::string calibration;
   std::string host_log_path;
+  std::optional<double> rtl_dwell_s;
 };
 
 std::ofstream open_output(const std::string& path, const char* flag) {
@@ -66,6 +68,11 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
       throw InputError(e.file(), e.line(), e.field().empty() ? "--calibration" : e.field(), e.what());
     }
     s.calibration_source = f.calibration;
+  }
+  if (f.rtl_dwell_s) {  // beside a scenario too: the one way to a long rtl run from the command line
+    if (!(*f.rtl_dwell_s > 0.0 && *f.rtl_dwell_s <= 60.0))
+      throw InputError("", 0, "--rtl-dwell-s", "expected 0 < dwell <= 60 s");
+    s.rtl_dwell_s = f.rtl_dwell_s;
   }
   const bool show_progress = !f.quiet && isatty(STDERR_FILENO);
   const ProgressLine progress = [&](const std::string& line) {
@@ -154,6 +161,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--calibration", flags->calibration,
                   "the installation calibration the firmware loads: factory (the default unit's, the default), "
                   "none, or CAL.json (northfinder calibrate); beside --scenario it replaces the file's");
+  cmd->add_option("--rtl-dwell-s", flags->rtl_dwell_s,
+                  "the dwell per position at rtl fidelity and --rtl-timing (default: the scenario's rtl_dwell_s, "
+                  "else 0.5 s; a second of instrument time costs about 100 s of CPU at rtl fidelity)");
   cmd->add_option("--trace", flags->trace_path, "rtl fidelity: write an FST waveform of the FPGA top (GTKWave)");
   cmd->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", flags->json, "print one JSON object");

@@ -10,8 +10,8 @@
 #include "dsp/math/units.hpp"
 #include "dsp/protocol/host_command.hpp"
 #include "dsp/protocol/nmea.hpp"
-#include "sim/firmware_run.hpp"
-#include "sim/fpga_model.hpp"
+#include "dsp/hal/fpga.hpp"
+#include "sim/model_run.hpp"
 
 namespace nf::app {
 namespace {
@@ -32,7 +32,7 @@ int positions(const ScenarioFile& s) {
 }  // namespace
 
 double dwell_s(const ScenarioFile& s, Fidelity fidelity) {
-  return fidelity == Fidelity::kRtl && s.rtl_dwell_s ? *s.rtl_dwell_s : s.flags.dwell_s;
+  return fidelity == Fidelity::kRtl ? s.rtl_dwell_s.value_or(kDefaultRtlDwellS) : s.flags.dwell_s;
 }
 
 sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
@@ -247,41 +247,43 @@ void judge(const ScenarioFile& s, FirmwareRun& r) {
   }
 }
 
-FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
-  sim::Plant plant(plant_config(s, timing));
-  sim::FpgaModel fpga(plant);
-  dsp::app::Firmware fw(fpga, firmware_config(s, timing));
-  sim::HostSession host(host_config(s, timing));
+sim::RunSetup run_setup(const ScenarioFile& s, Fidelity timing) {
+  sim::RunSetup setup;
+  setup.plant = plant_config(s, timing);
+  setup.host = host_config(s, timing);
+  setup.max_time_s = time_limit_s(s, timing);
+  return setup;
+}
 
-  FirmwareRun r;
-  r.fidelity = Fidelity::kModel;
+FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progress, Fidelity timing) {
+  sim::RunSetup setup = run_setup(s, timing);
   std::string shown_state;
   double shown_at = -1e9;
-  auto on_host = [&](sim::FpgaModel& bus) {
-    const double now = bus.time_s();
-    host.feed(bus.take_host_received(), now);
-    if (auto line = host.pending(now)) bus.host_send(*line);
-    if (progress && !host.lines().empty()) {
-      const std::string& state = host.last_state();
-      if (state != shown_state || now - shown_at >= 10.0) {
-        progress(fmt::format("{:7.1f} s  {}", now, host.lines().back()));
-        shown_state = state;
+  if (progress) {  // each state change, and every 10 s of instrument time
+    setup.on_host_line = [&](double now, const std::string& line) {
+      const auto p = dsp::protocol::split_nmea(line);
+      const std::string state = p && p->address == "PNSKPRG" && !p->fields.empty() ? std::string(p->fields[0]) : "";
+      if ((!state.empty() && state != shown_state) || now - shown_at >= 10.0) {
+        progress(fmt::format("{:7.1f} s  {}", now, line));
+        if (!state.empty()) shown_state = state;
         shown_at = now;
       }
-    }
-  };
-  // The run ends once the host has the answer and every sentence the firmware sent is in: the
-  // $HEHDT after the answer's $PNSKHDG included.
-  const auto done = [&] { return host.finished() && sim::output_drained(fw, fpga) && !host.mid_line(); };
-  const sim::RunResult loop = sim::run_firmware(fpga, fw, done, on_host, time_limit_s(s, timing));
-  r.sim_s = loop.sim_s;
-  r.wall_s = loop.wall_s;
-  r.cycles_per_s = loop.wall_s > 0 ? loop.sim_s * 100e6 / loop.wall_s : 0.0;
-  r.answered = host.finished();
-  r.sentences = host.lines();
-  r.truth_rad = plant.true_heading_rad(r.sim_s);
-  r.initial_dial_rad = plant.config().initial_dial_rad;
-  if (const auto& h = host.last_heading()) {
+    };
+  }
+  FirmwareRun r;
+  r.fidelity = Fidelity::kModel;
+  const sim::ModelRun m = sim::run_on_model<dsp::app::Firmware>(
+      setup, firmware_config(s, timing), [&](const dsp::app::Firmware& fw, sim::FpgaModel&, sim::Plant&) {
+        if (const dsp::app::Result* res = fw.result()) r.result = *res;
+      });
+  r.sim_s = m.run.sim_s;
+  r.wall_s = m.run.wall_s;
+  r.cycles_per_s = m.run.wall_s > 0 ? m.run.sim_s * dsp::hal::kFpgaClockHz / m.run.wall_s : 0.0;
+  r.answered = m.finished;
+  r.sentences = m.host_lines;
+  r.truth_rad = m.truth_heading_rad;
+  r.initial_dial_rad = setup.plant.initial_dial_rad;
+  if (const auto& h = m.last_heading) {
     r.state = h->state;
     r.fault_code = h->fault_code;
     if (h->heading_deg && h->sigma_deg) {
@@ -289,8 +291,7 @@ FirmwareRun run_model_fidelity(const ScenarioFile& s, const ProgressLine& progre
       r.sigma_rad = dsp::deg_to_rad(*h->sigma_deg);
     }
   }
-  r.hdt = host.hdt_after_heading();
-  if (const dsp::app::Result* res = fw.result()) r.result = *res;
+  r.hdt = m.hdt;
   judge(s, r);
   return r;
 }

@@ -2,7 +2,7 @@
 // A scenario run the way the instrument runs: the real firmware (nf::dsp::app::Firmware) on the
 // simulated FPGA and plant, a host on the output port asking for the seek and reading the answer.
 // Model fidelity: the transaction-level FPGA (sim/fpga_model). The same scenario, firmware and host
-// run at rtl fidelity in the SystemC virtual platform (testbench/vp).
+// run at rtl fidelity in the SystemC virtual platform (vp).
 
 #include <functional>
 #include <optional>
@@ -17,6 +17,7 @@
 #include "dsp/app/workflow.hpp"
 #include "sim/host_session.hpp"
 #include "sim/plant.hpp"
+#include "sim/run_setup.hpp"
 
 namespace nf::app {
 
@@ -30,13 +31,18 @@ class ScenarioMismatch : public std::runtime_error {
 
 // What the scenario asks of each part (throws InputError for what the firmware cannot run).
 // At rtl fidelity (cycle-accurate time is slow) the run has short-run timing (docs/vp.md): the
-// firmware the scenario's rtl_dwell_s, 0.1 s of settling, 0.4 s of compass averaging, turns (and the
+// firmware the scenario's rtl_dwell_s (kDefaultRtlDwellS without one), 0.1 s of settling, 0.4 s of compass averaging, turns (and the
 // home's search) at 480 deg/s and 2880 deg/s^2, the home's approach at 10 deg/s; the plant the
 // faults' rtl_at_s and a GPS fix from its first sentences.
 sim::PlantConfig plant_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
 double dwell_s(const ScenarioFile& scenario, Fidelity fidelity);
+// The plant, host and time limit of the scenario's run, for either FPGA back-end (sim/run_setup.hpp).
+sim::RunSetup run_setup(const ScenarioFile& scenario, Fidelity timing);
+// The dwell at rtl fidelity when the scenario names none (a run from flags): a longer one costs
+// minutes of CPU per second (docs/vp.md) and is asked for (rtl_dwell_s, simulate --rtl-dwell-s).
+inline constexpr double kDefaultRtlDwellS = 0.5;
 // Instrument time after which a run that has not answered is stopped (a firmware hang is a failure).
 double time_limit_s(const ScenarioFile& scenario, Fidelity fidelity);
 

@@ -1,22 +1,25 @@
-// run_rtl_fidelity(): the scenario in the SystemC virtual platform (testbench/vp, docs/vp.md) with
+// run_rtl_fidelity(): the scenario in the SystemC virtual platform (vp, docs/vp.md) with
 // the firmware's short-run timing (firmware_config(..., kRtl)).
 
 #include "apps/northfinder/rtl_fidelity.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "dsp/hal/fpga.hpp"
 #include "dsp/math/units.hpp"
-#include "testbench/vp/platform.hpp"
+#include "vp/platform.hpp"
 
 namespace nf::app {
 namespace {
 
-// The twin's run (a fraction of a second) and the comparison: a difference beyond kTwinSigmas, or
-// another end, makes the run not as expected, whatever the truth says.
-void compare_with_model_twin(const ScenarioFile& s, FirmwareRun& r) {
-  const FirmwareRun m = run_model_fidelity(s, {}, Fidelity::kRtl);
+// The twin's comparison: a difference beyond kTwinSigmas, or another end, makes the run not as
+// expected, whatever the truth says.
+void compare_with_model_twin(const FirmwareRun& m, FirmwareRun& r) {
   ModelTwin t;
   t.state = m.state;
   t.fault_code = m.fault_code;
@@ -38,20 +41,44 @@ void compare_with_model_twin(const ScenarioFile& s, FirmwareRun& r) {
   }
 }
 
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+std::string minutes(double cpu_s) {
+  if (cpu_s < 90.0) return fmt::format("{:.0f} s", cpu_s);
+  return cpu_s < 600.0 ? fmt::format("{:.1f} min", cpu_s / 60.0) : fmt::format("{:.0f} min", cpu_s / 60.0);
+}
+
 }  // namespace
 
 FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const ProgressLine& progress) {
   // The model fidelity's plant, host and firmware settings with the rtl fidelity's short-run timing.
   vp::RtlScenario sc;
-  sc.plant = plant_config(s, Fidelity::kRtl);
-  sc.host = host_config(s, Fidelity::kRtl);
+  static_cast<sim::RunSetup&>(sc) = run_setup(s, Fidelity::kRtl);
   sc.firmware = firmware_config(s, Fidelity::kRtl);
-  sc.max_time_s = time_limit_s(s, Fidelity::kRtl);
   sc.fst_path = o.trace_path;
+  // The twin first (a fraction of a second): the same run at model fidelity, whose instrument time
+  // is what this run will simulate (the fidelities differ only in the FPGA), so the run's length
+  // and cost are known before it starts.
+  const FirmwareRun twin = run_model_fidelity(s, {}, Fidelity::kRtl);
+  const double expected_s = twin.sim_s;
   if (progress) {
-    progress("rtl fidelity: about a microsecond of CPU per FPGA clock; a short run takes minutes");
-    sc.on_host_line = [&progress](double t_s, const std::string& line) {
-      progress(fmt::format("{:7.3f} s  {}", t_s, line));
+    progress(fmt::format("rtl fidelity: {:.2f} s of instrument time (its model twin's), {:.2g} FPGA clocks: "
+                         "about {} of CPU here at {:.1g} clocks per CPU second",
+                         expected_s, expected_s * dsp::hal::kFpgaClockHz,
+                         minutes(expected_s * dsp::hal::kFpgaClockHz / kRtlClocksPerCpuS), kRtlClocksPerCpuS));
+    const double cpu0 = cpu_seconds();
+    const auto done_part = [expected_s](double t_s) { return expected_s > 0 ? std::min(t_s / expected_s, 1.0) : 1.0; };
+    sc.on_host_line = [&progress, done_part](double t_s, const std::string& line) {
+      progress(fmt::format("{:7.3f} s {:3.0f} %  {}", t_s, 100.0 * done_part(t_s), line));
+    };
+    // Between sentences (a dwell sends one a second: minutes of CPU apart), the share done and the
+    // CPU time left at the rate so far.
+    sc.tick_s = std::max(expected_s / 20.0, 0.01);
+    sc.on_tick = [&progress, done_part, cpu0, expected_s](double t_s) {
+      const double used = cpu_seconds() - cpu0;
+      const double left = t_s > 0 ? used * (expected_s - t_s) / t_s : 0.0;
+      progress(fmt::format("{:7.3f} s {:3.0f} %  ({} of CPU so far, about {} left)", t_s, 100.0 * done_part(t_s),
+                           minutes(used), minutes(std::max(left, 0.0))));
     };
   }
 
@@ -74,7 +101,7 @@ FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const P
   r.sentences = v.host_lines;
   r.hdt = v.hdt;
   judge(s, r);
-  compare_with_model_twin(s, r);
+  compare_with_model_twin(twin, r);
   if (v.bus_errors != 0 || v.shoot_through_clocks != 0) {
     r.as_expected = false;
     r.verdict += "; but the platform saw " + std::to_string(v.bus_errors) + " bus errors and " +

@@ -1,6 +1,6 @@
 // The model-fidelity side of the comparison between the two fidelities: the rtl-fidelity run's
 // scenario (short-run timing and dwells) on the FPGA model over many seeds. The rtl-fidelity runs
-// (testbench/vp) must fall inside this distribution: same firmware, same plant, statistically the
+// (vp) must fall inside this distribution: same firmware, same plant, statistically the
 // same answer. Prints RMS error, mean reported sigma, their ratio and the share within 3 sigma.
 //   fidelity_consistency [SCENARIO.json] [--runs N]      (default: heading 30, 2POS, 0.5 s dwells)
 

@@ -13,7 +13,7 @@
 
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
-#include "sim/firmware_scenario.hpp"
+#include "sim/model_run.hpp"
 
 namespace {
 
@@ -45,11 +45,12 @@ int main(int argc, char** argv) {
         pc.seed = static_cast<std::uint64_t>(s) * 1000 + static_cast<std::uint64_t>(heading);
         double h = 0, sigma = 0;
         bool ok = false;
-        const std::string body = std::string("PNSKCMD,SEEK,") + mode + "," + std::to_string(static_cast<int>(dwell));
-        const nf::sim::SeekRun r = nf::sim::run_seek<Firmware>(
-            pc, FirmwareConfig{}, body, 0.5, 20.0 + 6.0 * dwell,
-            [](const Firmware& fw) { return fw.state() == State::kDone || fw.state() == State::kFault; },
-            [&](const Firmware& fw, nf::sim::FpgaModel&, nf::sim::Plant&) {
+        nf::sim::RunSetup setup;
+        setup.plant = pc;
+        setup.host.seek_command = std::string("SEEK,") + mode + "," + std::to_string(static_cast<int>(dwell));
+        setup.max_time_s = 20.0 + 6.0 * dwell;
+        const nf::sim::ModelRun r = nf::sim::run_on_model<Firmware>(
+            setup, FirmwareConfig{}, [&](const Firmware& fw, nf::sim::FpgaModel&, nf::sim::Plant&) {
               ok = fw.state() == State::kDone && fw.result() != nullptr;
               if (ok) {
                 h = fw.result()->heading_rad;

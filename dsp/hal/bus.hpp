@@ -4,7 +4,7 @@
 //
 // One implementation per platform, the firmware never knows which it runs on:
 //   - the model FPGA (sim/fpga_model): the transaction-level model of the top behind the same map;
-//   - the Verilated FPGA (testbench/vp): the bus cycles driven on the Verilated top's EMIF pins;
+//   - the Verilated FPGA (vp): the bus cycles driven on the Verilated top's EMIF pins;
 //   - the board (dsp/hal/mmio_bus.hpp): volatile loads and stores in the EMIF chip-select window.
 // Register addresses and fields come from the generated header "dsp/hal/registers.hpp" (built from
 // rtl/top/regmap.json: one source of truth).

@@ -10,7 +10,7 @@
 
 #include "dsp/app/firmware.hpp"
 #include "dsp/math/units.hpp"
-#include "sim/firmware_scenario.hpp"
+#include "sim/model_run.hpp"
 #include "sim/fpga_regs.hpp"
 #include "sim/sensor_frames.hpp"
 
@@ -41,13 +41,17 @@ struct Outcome {
   FaultCode fault = FaultCode::kNone;
   double heading_rad = 0, sigma_rad = 0;
   bool has_result = false;
-  SeekRun run;
+  ModelRun run;
 };
 
-Outcome seek(const PlantConfig& pc, const std::string& body, double max_s, FirmwareConfig fc = {}) {
+// The host asks for `seek` (after $PNSKCMD,) once the firmware reports READY.
+Outcome seek(const PlantConfig& pc, const std::string& seek, double max_s, FirmwareConfig fc = {}) {
   Outcome o;
-  auto finished = [](const Firmware& fw) { return fw.state() == State::kDone || fw.state() == State::kFault; };
-  o.run = run_seek<Firmware>(pc, fc, body, 0.5, max_s, finished, [&](const Firmware& fw, FpgaModel&, Plant&) {
+  RunSetup setup;
+  setup.plant = pc;
+  setup.host.seek_command = seek;
+  setup.max_time_s = max_s;
+  o.run = run_on_model<Firmware>(setup, fc, [&](const Firmware& fw, FpgaModel&, Plant&) {
     o.state = fw.state();
     o.fault = fw.fault();
     if (fw.result() != nullptr) {
@@ -63,7 +67,7 @@ Outcome seek(const PlantConfig& pc, const std::string& body, double max_s, Firmw
 // the same heading field (empty at FAULT). The run ends when the output has drained, so the
 // $HEHDT is in, and nothing after it.
 void expect_answer_last(const Outcome& o) {
-  EXPECT_TRUE(o.run.drained);
+  EXPECT_TRUE(o.run.run.done);  // ended by the answer with the output drained, not the limit
   std::vector<std::string> lines;
   std::size_t at = 0;
   for (std::size_t nl; (nl = o.run.host_text.find("\r\n", at)) != std::string::npos; at = nl + 2)
@@ -95,7 +99,7 @@ void print(const char* what, const Outcome& o) {
 }
 
 TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
-  const Outcome o = seek(paper_plant(45, 1), "PNSKCMD,SEEK,2POS,60", 400.0);
+  const Outcome o = seek(paper_plant(45, 1), "SEEK,2POS,60", 400.0);
   print("2POS 60 s, heading 45", o);
   ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
   ASSERT_TRUE(o.has_result);
@@ -105,7 +109,7 @@ TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
 }
 
 TEST(FirmwareRun, FourPositionSixtySecondDwellsAtHeading90) {
-  const Outcome o = seek(paper_plant(90, 2), "PNSKCMD,SEEK,4POS,60", 500.0);
+  const Outcome o = seek(paper_plant(90, 2), "SEEK,4POS,60", 500.0);
   print("4POS 60 s, heading 90", o);
   ASSERT_EQ(o.state, State::kDone) << dsp::app::to_string(o.fault);
   EXPECT_LT(std::abs(error_rad(o)), 5 * o.sigma_rad);
@@ -126,9 +130,13 @@ TEST(FirmwareRun, PositionFromTheLongestGgaAndNoneFromALongerOne) {
     State state = State::kPowerOn;
     dsp::app::FirmwareCounters counters;
     std::uint16_t overruns = 1;
-    run_seek<Firmware>(
-        pc, FirmwareConfig{}, "PNSKCMD,STATUS", 0.5, 6.0, [](const Firmware& fw) { return fw.time_s() >= 5.5; },
-        [&](Firmware& fw, FpgaModel& bus, Plant&) {
+    RunSetup setup;  // no seek: a status request at 0.5 s, then 5.5 s of listening
+    setup.plant = pc;
+    setup.host.seek_command.clear();
+    setup.host.script = {{0.5, "PNSKCMD,STATUS"}};
+    setup.max_time_s = 5.5;
+    run_on_model<Firmware>(
+        setup, FirmwareConfig{}, [&](Firmware& fw, FpgaModel& bus, Plant&) {
           state = fw.state();
           counters = fw.counters();
           overruns = bus.read(fpga_regs::uart::addr(fpga_regs::uart::kGps, fpga_regs::uart::kOverrunCount));
@@ -162,7 +170,7 @@ class FirmwareFault : public ::testing::TestWithParam<FaultCase> {};
 TEST_P(FirmwareFault, EndsInItsNamedFault) {
   PlantConfig pc = paper_plant(30, 3);
   GetParam().inject(pc);
-  const Outcome o = seek(pc, "PNSKCMD,SEEK,2POS,20", 120.0);
+  const Outcome o = seek(pc, "SEEK,2POS,20", 120.0);
   print(GetParam().name, o);
   EXPECT_EQ(o.state, State::kFault);
   EXPECT_EQ(o.fault, GetParam().expected) << dsp::app::to_string(o.fault);

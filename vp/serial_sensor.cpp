@@ -1,8 +1,8 @@
-#include "testbench/vp/serial_sensor.hpp"
+#include "vp/serial_sensor.hpp"
 
 #include <utility>
 
-#include "testbench/vp/uart_wave.hpp"
+#include "vp/uart_wave.hpp"
 
 namespace nf::vp {
 

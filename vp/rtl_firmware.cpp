@@ -1,12 +1,13 @@
-// run_rtl_scenario() with the project's firmware: nf::dsp::app::Firmware on VerilatedBus, its main
-// loop exactly as on the board.
+// run_rtl_scenario() with the project's firmware: nf::dsp::app::Firmware on VerilatedBus, in the
+// board's main loop (dsp/app/main_loop.hpp).
 #include <cstdio>
 
 #include <fmt/core.h>
 #include <systemc>
 
 #include "dsp/app/firmware.hpp"
-#include "testbench/vp/platform.hpp"
+#include "dsp/app/main_loop.hpp"
+#include "vp/platform.hpp"
 
 namespace nf::vp {
 
@@ -59,11 +60,12 @@ RtlResult run_rtl_scenario(const RtlScenario& sc) {
   return run_rtl_scenario(with_queue, [cfg, verbose, &running](dsp::hal::Bus& bus) {
     dsp::app::Firmware fw(bus, cfg);
     running = &fw;
-    for (;;) {
-      fw.poll();
-      if (verbose) trace_state(fw);
-      bus.wait_for_interrupt(fw.next_timeout_us());
-    }
+    // The board's main loop (dsp/app/main_loop.hpp); the simulation's end stops this thread.
+    dsp::app::run_main_loop(
+        fw, bus, [] { return false; },
+        [&fw, verbose] {
+          if (verbose) trace_state(fw);
+        });
   });
 }
 

@@ -12,8 +12,8 @@
 #include "Vnf_serial_port_sc.h"
 #include "refmodel/serial/baud_gen.hpp"
 #include "sim/plant.hpp"
-#include "testbench/vp/serial_sensor.hpp"
-#include "testbench/vp/top_pins.hpp"
+#include "vp/serial_sensor.hpp"
+#include "vp/top_pins.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include <memory>
 #include <string>
 
-#include "testbench/vp/top_pins.hpp"
+#include "vp/top_pins.hpp"
 
 namespace nf::vp {
 

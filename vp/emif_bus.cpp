@@ -1,6 +1,6 @@
-#include "testbench/vp/emif_bus.hpp"
+#include "vp/emif_bus.hpp"
 
-#include "testbench/vp/top_pins.hpp"
+#include "vp/top_pins.hpp"
 
 namespace nf::vp {
 

@@ -1,4 +1,4 @@
-#include "testbench/vp/dual_adc.hpp"
+#include "vp/dual_adc.hpp"
 
 #include <utility>
 

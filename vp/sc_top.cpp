@@ -11,7 +11,7 @@
 
 #include <systemc>
 
-#include "testbench/vp/top_engine.hpp"
+#include "vp/top_engine.hpp"
 
 namespace nf::vp {
 namespace {

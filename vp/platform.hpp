@@ -22,20 +22,21 @@
 #include "dsp/hal/bus.hpp"
 #include "sim/host_session.hpp"
 #include "sim/plant.hpp"
+#include "sim/run_setup.hpp"
 
 namespace nf::vp {
 
-struct RtlScenario {
-  sim::PlantConfig plant;
-  sim::HostSessionConfig host;
+// The scenario's run (sim/run_setup.hpp: plant, host, time limit, host-line callback, the same
+// for the FPGA model) and what the platform adds.
+struct RtlScenario : sim::RunSetup {
   // The firmware's settings (run_rtl_scenario(scenario) runs the project's firmware with them):
   // short-run timing, because a second of instrument time costs minutes of CPU here.
   dsp::app::FirmwareConfig firmware;
-  double max_time_s = 30.0;      // simulated-time limit
   std::string fst_path;          // non-empty: FST waveform of the top (large: use on short runs)
   bool verbose = false;          // print every host line with its time
-  // Called with every line the host receives and its time (progress for a caller).
-  std::function<void(double t_s, const std::string& line)> on_host_line;
+  // Called every tick_s of simulated time (progress on a long run); tick_s 0: never.
+  std::function<void(double t_s)> on_tick;
+  double tick_s = 0.0;
   // Bytes the firmware still holds for the output port (its driver's queue): the run ends only when
   // none are left. run_rtl_scenario(scenario) sets it for the project's firmware; empty: none.
   std::function<std::size_t()> firmware_output_queued;

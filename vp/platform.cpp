@@ -1,9 +1,10 @@
-#include "testbench/vp/platform.hpp"
+#include "vp/platform.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <ctime>
 #include <functional>
 #include <memory>
@@ -13,12 +14,12 @@
 #include <fmt/core.h>
 #include <systemc>
 
-#include "testbench/vp/dual_adc.hpp"
-#include "testbench/vp/emif_bus.hpp"
-#include "testbench/vp/hbridge_motor.hpp"
-#include "testbench/vp/host_port.hpp"
-#include "testbench/vp/serial_sensor.hpp"
-#include "testbench/vp/top_engine.hpp"
+#include "vp/dual_adc.hpp"
+#include "vp/emif_bus.hpp"
+#include "vp/hbridge_motor.hpp"
+#include "vp/host_port.hpp"
+#include "vp/serial_sensor.hpp"
+#include "vp/top_engine.hpp"
 
 namespace nf::vp {
 namespace {
@@ -104,13 +105,29 @@ struct EndWatch : sc_module {
   bool drained = false;
 };
 
+// The caller's progress: on_tick every tick_s of simulated time.
+struct ProgressTicker : sc_module {
+  SC_HAS_PROCESS(ProgressTicker);
+  ProgressTicker(sc_module_name n, std::function<void(double)> tick, double every_s)
+      : sc_module(n), tick_(std::move(tick)), every_(every_s, SC_SEC) {
+    if (tick_ && every_s > 0.0) SC_THREAD(run);
+  }
+  void run() {
+    for (;;) {
+      wait(every_);
+      tick_(sc_time_stamp().to_seconds());
+    }
+  }
+  std::function<void(double)> tick_;
+  sc_time every_;
+};
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
 
-RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) {
-  // No SystemC banner on stdout (a caller's --json output), unless the caller asked for it.
-  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+// The platform built and run: the body of this process's sc_main (below).
+RtlResult run_platform(const RtlScenario& sc, const FirmwareMain& firmware) {
   // Nor the kernel's "Simulation stopped by user" info when the run ends (sc_stop).
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   RtlResult r;
@@ -159,6 +176,7 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   FirmwareCpu cpu("dsp", bus, firmware);
   HostDriver host_driver("host_driver", host, session);
   EndWatch end_watch("end_watch", host, session, sc.firmware_output_queued);
+  ProgressTicker ticker("progress", sc.on_tick, sc.tick_s);
 
   host.on_line([&](const std::string& line) {
     const double now = sc_time_stamp().to_seconds();
@@ -214,8 +232,34 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   return r;
 }
 
+// SystemC's way in for a program with a main() of its own: sc_elab_and_sim() runs sc_main, which
+// runs the platform asked for here. An exception from the run (a bad input found late) leaves
+// SystemC as an exception, not as a report SystemC prints and swallows.
+std::function<int()> elaboration;
+
+RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) {
+  RtlResult r;
+  std::exception_ptr failure;
+  elaboration = [&] {
+    try {
+      r = run_platform(sc, firmware);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    return 0;
+  };
+  // No SystemC banner on stdout (a caller's --json output; sc_elab_and_sim prints it), unless the
+  // caller asked for it.
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  char program[] = "northfinder";
+  char* argv[] = {program, nullptr};
+  sc_core::sc_elab_and_sim(1, argv);
+  elaboration = nullptr;
+  if (failure) std::rethrow_exception(failure);
+  return r;
+}
+
 }  // namespace nf::vp
 
-// libsystemc's main() calls sc_main; a program with its own main() (the northfinder app) that
-// only calls run_rtl_scenario() still needs the symbol to link. vp_main.cpp's definition wins.
-int __attribute__((weak)) sc_main(int /*argc*/, char** /*argv*/) { return 1; }
+// The process's one sc_main (libsystemc references it): the platform run_rtl_scenario() asked for.
+int sc_main(int /*argc*/, char** /*argv*/) { return nf::vp::elaboration ? nf::vp::elaboration() : 1; }

@@ -1,4 +1,4 @@
-#include "testbench/vp/bus_check.hpp"
+#include "vp/bus_check.hpp"
 
 #include <fmt/core.h>
 #include <systemc>

@@ -1,8 +1,8 @@
-#include "testbench/vp/hbridge_motor.hpp"
+#include "vp/hbridge_motor.hpp"
 
 #include <cmath>
 
-#include "testbench/vp/top_pins.hpp"
+#include "vp/top_pins.hpp"
 
 namespace nf::vp {
 

@@ -1,4 +1,4 @@
-#include "testbench/vp/uart_wave.hpp"
+#include "vp/uart_wave.hpp"
 
 namespace nf::vp {
 

@@ -4,12 +4,12 @@
 #include <cstdio>
 
 #include <fmt/core.h>
-#include <systemc>  // declares sc_main extern "C"
+#include <systemc>
 
-#include "testbench/vp/bus_check.hpp"
-#include "testbench/vp/platform.hpp"
+#include "vp/bus_check.hpp"
+#include "vp/platform.hpp"
 
-int sc_main(int /*argc*/, char** /*argv*/) {
+int main() {
   nf::vp::RtlScenario sc;
   sc.host.seek_latest_s = 1e9;  // the plumbing check sends no command
   sc.max_time_s = 0.009;

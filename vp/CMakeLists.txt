@@ -17,38 +17,31 @@ verilator_link_systemc(nf_vp)
 target_include_directories(nf_vp PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol PRIVATE nf::options)
 
-# ---- The platform on the FPGA top (rtl/top).
+# ---- The platform on the FPGA top (rtl/top): a product feature (`northfinder simulate --fidelity
+# rtl`), built whenever the RTL is, tests or not. platform.cpp holds the process's one sc_main.
 add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp rtl_firmware.cpp)
 target_link_libraries(nf_vp_platform PUBLIC nf::vp nf::regmap nf::dsp_app fmt::fmt PRIVATE nf::options)
 
 # The fast engine: the top's one Verilated model (nf::rtl_top, rtl/top/CMakeLists.txt: C++ mode,
-# compiled -O3, FST tracing compiled in and opened only with --fst) clocked inside SystemC.
-if(TARGET nf_rtl_top)
-  add_library(nf_vp_top_fast STATIC fast_top.cpp)
-  target_link_libraries(nf_vp_top_fast PUBLIC nf::vp nf::rtl_top)
-  # What a program links for run_rtl_scenario(): the platform, then the engine it calls.
-  add_library(nf_vp_rtl INTERFACE)
-  target_link_libraries(nf_vp_rtl INTERFACE nf_vp_platform nf_vp_top_fast)
-  add_library(nf::vp_rtl ALIAS nf_vp_rtl)
+# compiled -O3, FST tracing compiled in and opened only with --trace) clocked inside SystemC.
+add_library(nf_vp_top_fast STATIC fast_top.cpp)
+target_link_libraries(nf_vp_top_fast PUBLIC nf::vp nf::rtl_top)
+# What a program links for run_rtl_scenario(): the platform, then the engine it calls.
+add_library(nf_vp_rtl INTERFACE)
+target_link_libraries(nf_vp_rtl INTERFACE nf_vp_platform nf_vp_top_fast)
+add_library(nf::vp_rtl ALIAS nf_vp_rtl)
 
+if(NF_BUILD_TESTS)
   add_executable(vp_bus_test vp_bus_test.cpp)
   target_link_libraries(vp_bus_test PRIVATE nf::vp_rtl nf::options)
   add_test(NAME systemc.vp_bus COMMAND vp_bus_test)
   set_tests_properties(systemc.vp_bus PROPERTIES LABELS "systemc" TIMEOUT 120)
 
-  # northfinder simulate --fidelity rtl (apps/northfinder/rtl_fidelity.cpp).
-  target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity.cpp)
-  target_link_libraries(nf_northfinder_core PRIVATE nf::vp_rtl)
-
-  # vp_run: one scenario, the verdict as exit code (docs/vp.md).
-  add_executable(vp_run vp_main.cpp)
-  target_link_libraries(vp_run PRIVATE nf::vp_rtl CLI11::CLI11 nf::options)
   # The whole 2-position workflow on the RTL through the app, one shipped scenario at rtl fidelity
   # (the home to the index mark, BIT, GPS position from the RTK rover's long GGA, host SEEK, coarse
   # heading, two dwells of 0.5 s after 0.1 s of settling, a 180 deg turn at 480 deg/s between): the
   # exit status says north was found as the scenario expects, the heading with its sigma and the
-  # HDT agreeing. About 4.1 s of instrument time, 4e8 clocks: about 5-6 min of CPU (docs/vp.md).
-  # vp_run runs the same platform from its own flags.
+  # HDT agreeing. About 4.7 s of instrument time, 4.7e8 clocks: about 5-6 min of CPU (docs/vp.md).
   add_test(NAME systemc.scenario.rtl.paper_table2_heading45_1min
            COMMAND northfinder simulate --fidelity rtl --quiet --json
                    --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/paper_table2_heading45_1min.json)
@@ -63,13 +56,10 @@ if(TARGET nf_rtl_top)
                    --scenario ${PROJECT_SOURCE_DIR}/sim/scenarios/fault_tilt_range.json)
   set_tests_properties(systemc.scenario.rtl.fault_tilt_range PROPERTIES LABELS "systemc;slow;scenario"
                        TIMEOUT 1800 COST 5000)
-else()
-  message(STATUS "testbench/vp: no nf_top block registered yet (rtl/top): the platform's top engines are not built")
-  target_sources(nf_northfinder_core PRIVATE ${PROJECT_SOURCE_DIR}/apps/northfinder/rtl_fidelity_off.cpp)
 endif()
 
 # The SystemC engine: the top helper's SystemC-mode model (nf_rtl_top_sc, PREFIX Vnf_top_sc).
-if(TARGET nf_rtl_top_sc)
+if(TARGET nf_rtl_top_sc AND NF_BUILD_TESTS)
   add_library(nf_vp_top_sc STATIC sc_top.cpp)
   target_link_libraries(nf_vp_top_sc PUBLIC nf::vp nf_rtl_top_sc PRIVATE nf::options)
   add_executable(vp_bus_test_sc vp_bus_test.cpp)
@@ -81,7 +71,7 @@ endif()
 # Verilator's SystemC mode on an existing block (nf_serial_port with sc_in/sc_out ports and an
 # sc_clock, its line driven by the FOG module): with the sc engine only (-DNF_VP_SC_ENGINE=ON), as
 # the platform's default engine does not use SystemC-mode models.
-if(NF_VP_SC_ENGINE)
+if(NF_VP_SC_ENGINE AND NF_BUILD_TESTS)
   add_library(nf_vp_serial_port_sc STATIC)
   verilate(nf_vp_serial_port_sc SYSTEMC PREFIX Vnf_serial_port_sc TOP_MODULE nf_serial_port
            SOURCES ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv

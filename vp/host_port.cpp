@@ -1,6 +1,6 @@
-#include "testbench/vp/host_port.hpp"
+#include "vp/host_port.hpp"
 
-#include "testbench/vp/uart_wave.hpp"
+#include "vp/uart_wave.hpp"
 
 namespace nf::vp {
 
