@@ -81,6 +81,14 @@ endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
 
+# Verilated C++ without debug information (-g0 after the build type's -g): generated code nobody
+# steps through, whose debug information is most of its compile time (the top's FST trace file:
+# 70 s of CPU with -g, 4.7 s without; its evaluation files 20 % less). A model to debug is
+# Verilated with --debug by hand.
+function(nf_verilated_no_debug_info lib)
+  target_compile_options(${lib} PRIVATE -g0)
+endfunction()
+
 # The Verilator run-time (verilated.cpp, verilated_fst_c.cpp, verilated_threads.cpp) that verilate()
 # adds to every library it makes, compiled once for all the C++-mode models: they are all Verilated
 # with the same switches (FST tracing, no coverage, no SystemC, one thread), which the definitions
@@ -99,6 +107,7 @@ function(nf_share_verilator_runtime lib)
     target_compile_definitions(nf_verilated_runtime PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0
                                                             VM_TRACE_FST=1)
     target_link_libraries(nf_verilated_runtime PUBLIC Threads::Threads z)
+    nf_verilated_no_debug_info(nf_verilated_runtime)
   endif()
   get_target_property(srcs ${lib} SOURCES)
   list(FILTER srcs EXCLUDE REGEX "^${inc}/verilated(_fst_c|_threads)?\\.cpp$")
@@ -162,6 +171,7 @@ function(nf_rtl_block name)
     # or an edit that adds a generated file (a constant pool, a split) fails to link incrementally.
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sources})
     target_link_libraries(${lib} PUBLIC Threads::Threads)
+    nf_verilated_no_debug_info(${lib})
     nf_share_verilator_runtime(${lib})
     get_target_property(vinc ${lib} INCLUDE_DIRECTORIES)
     target_include_directories(${lib} SYSTEM INTERFACE ${vinc})
@@ -175,6 +185,7 @@ function(nf_rtl_block name)
              ${opt_fast})
     verilator_link_systemc(${sclib})
     target_link_libraries(${sclib} PUBLIC Threads::Threads)
+    nf_verilated_no_debug_info(${sclib})
     get_target_property(vinc ${sclib} INCLUDE_DIRECTORIES)
     target_include_directories(${sclib} SYSTEM INTERFACE ${vinc})
   endif()
