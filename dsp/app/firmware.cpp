@@ -94,7 +94,7 @@ void Firmware::set_reference(const IndexEdges& edges) {
   edges_ = edges;
   angle_ = homed_encoder(cfg_.encoder, edges.ccw, cfg_.calibration.index_offset_rad);
   const bool moved = loop_->set_encoder(angle_);
-  assert(moved && "the loop changes frames only at rest");
+  assert(moved && "the loop changes frames only when no profile is under way");
   (void)moved;
 }
 

@@ -80,7 +80,9 @@ void PositionLoop::clear_fault() {
 }
 
 bool PositionLoop::set_encoder(const EncoderAngle& encoder) {
-  if (st_.state == LoopState::kMoving || st_.state == LoopState::kSettling) return false;
+  // Settling, the profile has ended at its target: the target, the angle and the reference move
+  // together, the error stays (the firmware leaves the loop settling when it disengages at DONE).
+  if (st_.state == LoopState::kMoving) return false;
   // The old frame's zero, in the new frame: the shift of every angle.
   const double shift = encoder.dial_unwrapped_rad(encoder_.reference());
   encoder_ = encoder;

@@ -157,7 +157,7 @@ class PositionLoop {
   void clear_fault();
   // Counts the dial in another frame from now on (the home found the index mark, a calibration
   // moved the offset): every angle the loop holds moves with it, its state (a latched fault, a
-  // passive hold) stays. Refused (false) while it moves or settles.
+  // passive hold) stays. Refused (false) while it moves (a profile under way).
   bool set_encoder(const EncoderAngle& encoder);
 
   // The PWM period interrupt.

@@ -66,8 +66,15 @@ TEST(FirmwareCalibration, PnskcalAfterAHeadingDropsIt) {
   r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
   ASSERT_TRUE(r.run_until_finished(40.0));
   ASSERT_EQ(r.fw.state(), State::kDone);
+  // The loop, disengaged at DONE, may still be settling from the last move: the new offset moves
+  // its frame all the same (the dial's angle by the change of offset, to within its noise).
+  ASSERT_TRUE(r.fw.loop().has_value());
+  EXPECT_NE(r.fw.loop()->status().state, nf::dsp::LoopState::kMoving);
+  const double before_rad = r.fw.loop()->status().angle_rad;
+  const double offset_before_rad = r.fw.calibration().index_offset_rad;
   r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCAL,unit-8,2.0,0,3.0,20"));
   r.run([] { return false; }, r.fake.time_s() + 0.5);
+  EXPECT_NEAR(r.fw.loop()->status().angle_rad - before_rad, deg_to_rad(2.0) - offset_before_rad, deg_to_rad(0.01));
   EXPECT_EQ(r.fw.state(), State::kReady);  // the heading was made with the old calibration
   EXPECT_EQ(r.fw.result(), nullptr);
   EXPECT_NEAR(r.fw.calibration().sigma_index_offset_rad, arcsec_to_rad(3.0), 1e-15);
