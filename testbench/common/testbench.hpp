@@ -13,8 +13,9 @@
 // In the coverage build (NF_COVERAGE: the block Verilated with --coverage, docs/coverage.md) the
 // destructor writes the run's line and toggle counts to <program>.coverage.dat in the working
 // directory, unless the run is a selfcheck (--inject-mismatch), whose short run would replace it.
-// The counts start when the first reset is asserted: the registers' random initial values
-// (--x-initial unique) going to their reset values are no toggle the design made.
+// The counts start when the first reset is asserted: the registers' initial values going to their
+// reset values are no toggle the design made; and the registers start at 0 there, not random, so
+// that the first load of a register without reset is no toggle of its constant bits either.
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
@@ -43,8 +44,14 @@ class Testbench {
     coverage_path_ = prog.substr(prog.find_last_of('/') + 1) + ".coverage.dat";
 #endif
     // Registers without reset start with random bits (--x-initial unique), from the run's seed:
-    // a design that depends on them shows it as a seed-dependent mismatch.
+    // a design that depends on them shows it as a seed-dependent mismatch. In the coverage build
+    // they start at 0: a pipeline register without reset would otherwise count a toggle of every
+    // random 1 it starts with on its first load, constant bits included (docs/coverage.md).
+#if NF_VERILATOR_COVERAGE
+    ctx_->randReset(0);
+#else
     ctx_->randReset(2);
+#endif
     ctx_->randSeed(static_cast<int>(opt.seed % 2147483647U) + 1);
     if (!opt.trace_path.empty()) ctx_->traceEverOn(true);
     dut_ = std::make_unique<V>(ctx_.get(), "dut");
