@@ -15,8 +15,11 @@ rtl_merged.dat, whose figures per file say what every testbench together reaches
 counts Verilator's line and branch points, toggle coverage its toggle points (one per bit). Points
 inside `ifdef FORMAL` (the properties' monitors, docs/formal.md) are not the design: left out.
 C++: gcovr over the gcov counts of refmodel/, dsp/ and sim/.
---check: exit 1 when a figure is below its target (RTL 95 % line, 90 % toggle per block; dsp/ and
-refmodel/ 90 % line).
+Toggle points that cannot move (TOGGLE_WAIVERS: constant by design, or counter bits beyond any
+run's reach whose behaviour a proof or a directed case covers) are left out of the after-waiver
+toggle figures; the report gives each block's raw figure beside it and lists every waived group.
+--check: exit 1 when a figure is below its target (RTL 95 % line, 90 % toggle after waivers per
+block; dsp/ and refmodel/ 90 % line).
 """
 import argparse
 import collections
@@ -58,6 +61,144 @@ WAIVERS = [
 ]
 
 
+# Toggle points left out of the after-waiver toggle figures (the report lists them, with the raw
+# figures beside): (file name, regex searched in the signal's hierarchical name below the testbench's
+# `dut`, bits as "hi:lo,b,..." or None for every bit, why). A bit is waived only when it cannot
+# toggle in a run: constant by design, or a counter bit that needs more events than a run can give
+# (say how many, and what proves or tests the counter instead).
+COUNTER32_WHY = ("a 32-bit event counter (+1 per event, wrapping at 2^32): bit k first rises after 2^k events "
+                 "of one kind, so bits 31:17 need 1.3x10^5 to 2.1x10^9 of them; tb_frame_asm's directed bursts "
+                 "take every counter through bit 16 at a byte a clock, the same adder for every bit")
+TOGGLE_WAIVERS = [
+    # nf_encoder_interp: the CORDIC (nf_cordic_vector, nf_cordic_stage) and the tracker.
+    ("nf_cordic_stage.sv", r"\.[xyz]_cin$", "31:1",
+     "the carry-in vector of the one-adder form a + (b ^ {W{s}}) + cin is the one-bit carry s "
+     "zero-extended, {0..0, s}: bits W-1:1 are 0 for every operand (bit 0, the direction, toggles in "
+     "every iteration)"),
+    ("nf_cordic_stage.sv", r"g_stage\[[0-4]\]\.u_stage\.z_(i|d|q|o)$", None,
+     "not the design: iterations 0 to 4 take no z (z_i tied to 0: their angle comes from the direction "
+     "table at iteration 5), so their z adder only ever holds +-atan(2^-i), and synthesis removes it "
+     "(its bits that differ between the two values toggle)"),
+    ("nf_cordic_vector.sv", r"u_cordic\.z0$", "18:0",
+     "z0 is 0 or 2^19 (the fold), and the table replaces it"),
+    ("nf_cordic_vector.sv", r"u_cordic\.x0$", "23:21",
+     "the folded input has 0 <= x0 < 2^21 (|cos| of 17 bits, times 2^5)"),
+    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.x_(i|shift|shift_low)$|g_stage\[1\]\.u_stage\.x_(shift|shift_low)$",
+     "23:21",
+     "x0 < 2^21, and after iteration 0 x1 = x0 + |y0| < 2^22, so x >>> 1 into iteration 1 is below 2^21"),
+    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.x_(d|q|o)$|g_stage\[1\]\.u_stage\.x_(i|d|q|o)$|"
+     r"g_stage\[2\]\.u_stage\.x_i$", "23:22",
+     "x stays below 2^22 through iteration 1 (x1 = x0 + |y0|, x2 = x1 + |y1|/2 <= 1.5 max(x0, |y0|) + "
+     "0.5 min(x0, |y0|), with x0 < 2^21 and |y0| <= 2^21); bit 22 is first reached by iteration 2's sum, "
+     "and is there"),
+    ("nf_cordic_stage.sv|nf_cordic_vector.sv|nf_encoder_interp.sv|nf_encoder_track.sv",
+     r"\.u_stage\.x_(i|d|q|o)$|^nf_encoder_interp\.(cordic_x|u_cordic\.x_o|u_track\.x_i)$", "23",
+     "x >= 0 and x < K sqrt(2) 2^21 < 2^23 in every iteration (the 24-bit width bound of "
+     "nf_cordic_vector.sv): the sign bit is 0"),
+    ("nf_cordic_stage.sv", r"g_stage\[(?P<i>[2-9]|1[0-5])\]\.u_stage\.x_shift(_low)?$",
+     ("23:23-i (23:20 in iteration 2)", lambda m: set(range(20 if int(m["i"]) == 2 else 23 - int(m["i"]), 24))),
+     "x < 2^23 (2^22 into iteration 2), so x >>> i has its bits 23-i and up (22-i into iteration 2) at 0"),
+    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.[xy]_(d|q|o)$|g_stage\[1\]\.u_stage\.([xy]_i|y_low)$", "0",
+     "x0 and y0 have the same five guard bits (all 0, or all 1 when folded), so iteration 0's sum and "
+     "difference always have bit 0 = 0"),
+    ("nf_cordic_vector.sv", r"u_cordic\.zb_(d|q)$", "23,17:16,11:9,5:2",
+     "slice k of the direction bits holds the fold and the directions of iterations 0..k (bits 0..k+1): "
+     "its bits k+2..5 are 0"),
+    ("nf_cordic_(vector|stage).sv", r"u_cordic\.z_table_(d|q)$|g_stage\[([5-9]|1[0-5])\]\.u_stage\.z_(i|d|q|o)$", "0",
+     "bit 0 of z is a constant from the table on: every table entry is even (of atan(2^-i), i = 0..4, "
+     "only 20753 and 10417 are odd), and each iteration adds an atan of fixed parity (where the constant "
+     "is 1 it changes a few times while the pipeline fills from its initial zeros)"),
+    ("nf_encoder_track.sv", r"\.mag_p_(d|q)$", "0",
+     "the magnitude product x * 79594 (1/K, Q0.17) has bit 0 = 0: 79594 is even"),
+    ("nf_encoder_track.sv", r"\.mag_p_(d|q)$", "41:39",
+     "the magnitude product is >= 0 and below 2^39 (x < K sqrt(2) 2^21 = 4.9x10^6, times 79594)"),
+    ("nf_encoder_track.sv", r"\.mag_r$", "41:17",
+     "the rounded magnitude, product / 2^22, is below 2^17 (before its saturation to 16 bits)"),
+    # nf_frame_asm (also inside nf_serial_port).
+    ("nf_frame_asm.sv", r"\.cs_shifted$", "7:0", "cs_shifted = {cs_in[23:0], 8'd0}: its low byte is 0"),
+    ("nf_frame_asm.sv", r"\.cs_size$", "6:3", "the checksum's size is 1, 2 or 4 bytes"),
+    ("nf_frame_asm.sv", r"\.k_count$", "31:6", "k_count is the 6-bit offset k_q zero-extended to the counters' width"),
+    ("nf_frame_asm.sv", r"\.((good|cks|skip|ovr|lerr)_[dq]|cnt_(good|checksum|skipped|overrun|line_err)_o)$", "31:17",
+     COUNTER32_WHY),
+    ("nf_serial_port.sv", r"^nf_serial_port\.cnt_(good|checksum|skipped|overrun|line_err)_o$", "31:17",
+     COUNTER32_WHY + " (the port's outputs are nf_frame_asm's counters)"),
+    # The UARTs (also inside the ports).
+    ("nf_uart_(rx|tx).sv", r"\.last_bit$", "3:2",
+     "last_bit = 9 + parity + stop2 is 9, 10 or 11: bit 3 is always 1, bit 2 always 0"),
+    ("nf_baud_gen.sv", r"u_rx\.u_baud\.clear_i$|^nf_uart_rx\.u_baud\.clear_i$", None,
+     "the receiver ties its baud generator's clear_i to 0"),
+    ("nf_uart_tx.sv", r"\.load$", "10:9", "the character's two top bits are stop bits, the constant 1"),
+    ("nf_uart_tx.sv", r"\.shifted$", "10", "the shift register fills with stop bits, the constant 1"),
+    # nf_frame_fifo.
+    ("nf_frame_fifo.sv", r"^nf_frame_fifo\.rd_word_o$", "14:10", "rd_word_o is {valid, 5'b0, last, first, data}"),
+    ("nf_frame_fifo.sv|nf_fifo.sv", r"^nf_frame_fifo\.(d_overrun_count|u_data\.(ovr_count_[dq]|overrun_count_o))$", None,
+     "not the design: nf_frame_fifo leaves the data FIFO's own overrun count unconnected (`unused`: overflow_o "
+     "and drop_count_o say what is lost), so synthesis removes it; tb_fifo takes the same counter through all "
+     "16 bits and its wrap"),
+    ("nf_frame_fifo.sv", r"^nf_frame_fifo\.t_overrun(_count)?$", None,
+     "the time FIFO never overruns: a frame is kept only with a free time entry (formal.frame_fifo proves "
+     "it, nf_frame_fifo.sv: \"The time FIFO never overruns\")"),
+    ("nf_fifo.sv|nf_frame_fifo.sv",
+     r"^nf_frame_fifo\.(u_time\.(overrun_[dqo]|overrun_count_o|ovr_count_[dq]|drop|gap_[dq]|rd_gap_o)|t_gap)$", None,
+     "the time FIFO never overruns (formal.frame_fifo), so its overrun flag, count, drop and gap stay 0"),
+    ("nf_fifo.sv", r"^nf_frame_fifo\.u_time\.(wr_word|rd_word_q)$", "32",
+     "the time FIFO's stored gap bit: it never overruns (formal.frame_fifo)"),
+    ("nf_fifo.sv", r"^nf_frame_fifo\.u_time\.clear_overrun_i$", None, "tied to 0: the time FIFO never overruns"),
+    # nf_timebase, nf_watchdog, nf_irq, nf_pwm.
+    ("nf_timebase.sv", r"^nf_timebase\.time_[dqo]$", "31:17",
+     "bit k of the microsecond count first rises after 2^k us = 100 x 2^k clocks: bits 31:17 need 1.3x10^7 "
+     "to 2.1x10^11 clocks (the wrap 4.3x10^11); formal.timebase proves time_o + 1 modulo 2^32 from every "
+     "value, the wrap included"),
+    ("nf_watchdog.sv", r"^nf_watchdog\.ms_[dq]$", "15:12",
+     "bit k of the millisecond count needs 2^k ms without a kick, 1000 x 2^k clocks at a tick every clock: "
+     "bits 15:12 need 4.1x10^6 to 3.3x10^7 clocks; formal.watchdog_1000 proves the expiry for every timeout "
+     "with the real 1000 us per ms"),
+    ("nf_irq.sv", r"^nf_irq\.(raw_o|status_set_o)$", "15:9", "tied to 0 above the 9 sources ({(16 - N){1'b0}, ...})"),
+    ("nf_irq.sv", r"^nf_irq\.status_q_i$", "15:9",
+     "nf_regs holds sys.irq_status bits 15:9 at 0 (no source; formal.regs proves bits outside the mask stay 0)"),
+    ("nf_pwm.sv", r"^nf_pwm\.mag$", "16", "the magnitude of a 16-bit signed duty is at most 2^15"),
+]
+
+
+def parse_bits(spec):
+    """The bit numbers of "hi:lo,b,..." (None: every bit; a (text, function of the signal's regex
+    match) pair: bits that depend on the signal, e.g. on a stage number)."""
+    if spec is None or isinstance(spec, tuple):
+        return spec
+    out = set()
+    for part in spec.split(","):
+        hi, _, lo = part.partition(":")
+        out.update(range(int(lo or hi), int(hi) + 1))
+    return out
+
+
+TOGGLE_WAIVER_BITS = [parse_bits(w[2]) for w in TOGGLE_WAIVERS]
+
+
+def split_signal(sig):
+    """'dut.a.b[3]' -> ('a.b', 3); a one-bit signal has bit None."""
+    m = re.match(r"^(?:dut\.)?(.*?)(?:\[(\d+)\])?$", sig)
+    return m.group(1), (int(m.group(2)) if m.group(2) is not None else None)
+
+
+def toggle_waiver(path, sig):
+    """The index in TOGGLE_WAIVERS of the waiver of a toggle point, or None."""
+    name = pathlib.Path(path).name
+    signal, bit = split_signal(sig)
+    for i, (f, rx, _, _) in enumerate(TOGGLE_WAIVERS):
+        if not re.fullmatch(f, name):
+            continue
+        m = re.search(rx, signal)
+        if not m:
+            continue
+        bits = TOGGLE_WAIVER_BITS[i]
+        if isinstance(bits, tuple):
+            bits = bits[1](m)
+        if bits is None or (bit if bit is not None else 0) in bits:
+            return i
+    return None
+
+
 def waiver(path, line):
     name = pathlib.Path(path).name
     text = source_line(path, line)
@@ -96,8 +237,9 @@ def formal_lines(path, cache={}):
 
 
 def read_dat(path):
-    """[(file, line, kind, count, signal)] of a Verilator coverage.dat; kind is 'line', 'toggle' or
-    'waived' (a line point of WAIVERS); signal is the toggle point's hierarchy.signal[bit]."""
+    """[(file, line, kind, count, signal)] of a Verilator coverage.dat; kind is 'line', 'toggle',
+    'waived' (a line point of WAIVERS) or 'twaived<i>' (a toggle point of TOGGLE_WAIVERS[i]); signal is
+    the toggle point's hierarchy.signal[bit]."""
     points = []
     for raw in pathlib.Path(path).read_text(errors="replace").splitlines():
         m = re.match(r"^C '(.*)' (\d+)$", raw)
@@ -112,19 +254,30 @@ def read_dat(path):
         line = int(fields.get("l", "0"))
         if line in formal_lines(fields["f"]):
             continue
+        sig = f"{fields.get('h', '')}.{fields.get('o', '')}"
         if kind == "line" and waiver(fields["f"], line):
             kind = "waived"
-        points.append((fields["f"], line, kind, int(m.group(2)), f"{fields.get('h', '')}.{fields.get('o', '')}"))
+        elif kind == "toggle":
+            w = toggle_waiver(fields["f"], sig)
+            if w is not None:
+                kind = f"twaived{w}"
+        points.append((fields["f"], line, kind, int(m.group(2)), sig))
     return points
 
 
 def figures(points):
+    """pct, tot, hit by kind: 'line', 'toggle' (after waivers), 'toggle_raw' (every toggle point),
+    'waived' (line points waived), 'twaived' (toggle points waived)."""
     tot = collections.Counter()
     hit = collections.Counter()
     for _, _, kind, count, _ in points:
+        if kind.startswith("twaived"):
+            kind = "twaived"
         tot[kind] += 1
         hit[kind] += count > 0
-    pct = {k: (100.0 * hit[k] / tot[k] if tot[k] else 100.0) for k in ("line", "toggle")}
+    tot["toggle_raw"] = tot["toggle"] + tot["twaived"]
+    hit["toggle_raw"] = hit["toggle"] + hit["twaived"]
+    pct = {k: (100.0 * hit[k] / tot[k] if tot[k] else 100.0) for k in ("line", "toggle", "toggle_raw")}
     return pct, tot, hit
 
 
@@ -168,28 +321,45 @@ def rel(path, root):
         return p.name
 
 
+def signal_list(points):
+    """'`a.b`[7:0], `c`' for toggle points (the testbench's `dut.` prefix dropped)."""
+    bits = collections.defaultdict(list)
+    for _, _, _, _, sig in points:
+        name, bit = split_signal(sig)
+        bits[name].append(bit if bit is not None else -1)
+    items = []
+    for name in sorted(bits):
+        b = sorted(x for x in bits[name] if x >= 0)
+        items.append(f"`{name}`" + (f"[{bit_ranges(b)}]" if b else ""))
+    return ", ".join(items)
+
+
 def rtl_section(build, root, out, failures):
     dats = {p.name.removesuffix(".coverage.dat"): p for p in build.rglob("*.coverage.dat")}
     out.append("## RTL blocks (Verilator line and toggle coverage)\n")
-    out.append(f"Targets: {LINE_TARGET:.0f} % line, {TOGGLE_TARGET:.0f} % toggle per block, from its own "
-               "testbench (`rtl.tb.<tb>`, every file of the block's model).\n")
-    out.append("| block | testbench | line | toggle | line points | toggle points | line points waived |")
-    out.append("|---|---|---|---|---|---|---|")
-    allpoints = []
+    out.append(f"Targets: {LINE_TARGET:.0f} % line, {TOGGLE_TARGET:.0f} % toggle per block after waivers, from its "
+               "own testbench (`rtl.tb.<tb>`, every file of the block's model). \"toggle, raw\" counts every "
+               "toggle point; \"toggle\" leaves out the waived ones (listed below), in both the points reached "
+               "and the points there are.\n")
+    out.append("| block | testbench | line | toggle, raw | toggle | line points | toggle points, raw | "
+               "toggle points | line points waived | toggle points waived |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|")
+    tb_points = {}
     for tb, block in BLOCKS.items():
         if tb not in dats:
-            out.append(f"| `{block}` | {tb} | not run | | | | |")
+            out.append(f"| `{block}` | {tb} | not run | | | | | | | |")
             failures.append(f"{block}: no coverage data from {tb}")
             continue
-        pts = read_dat(dats[tb])
-        allpoints += pts
+        pts = tb_points[tb] = read_dat(dats[tb])
         pct, tot, hit = figures(pts)
-        out.append(f"| `{block}` | {tb} | {pct['line']:.1f} % | {pct['toggle']:.1f} % | "
-                   f"{hit['line']}/{tot['line']} | {hit['toggle']}/{tot['toggle']} | {tot['waived']} |")
+        out.append(f"| `{block}` | {tb} | {pct['line']:.1f} % | {pct['toggle_raw']:.1f} % | {pct['toggle']:.1f} % | "
+                   f"{hit['line']}/{tot['line']} | {hit['toggle_raw']}/{tot['toggle_raw']} | "
+                   f"{hit['toggle']}/{tot['toggle']} | {tot['waived']} | {tot['twaived']} |")
         if pct["line"] < LINE_TARGET:
             failures.append(f"{block}: line {pct['line']:.1f} % < {LINE_TARGET} %")
         if pct["toggle"] < TOGGLE_TARGET:
-            failures.append(f"{block}: toggle {pct['toggle']:.1f} % < {TOGGLE_TARGET} %")
+            failures.append(f"{block}: toggle {pct['toggle']:.1f} % (after waivers; raw {pct['toggle_raw']:.1f} %) "
+                            f"< {TOGGLE_TARGET} %")
     # Merged with verilator_coverage: what all testbenches together reach, per file.
     merged = build / "rtl_merged.dat"
     if dats:
@@ -200,20 +370,20 @@ def rtl_section(build, root, out, failures):
         for p in mpts:
             byfile[p[0]].append(p)
         out.append("\nEvery testbench together (`verilator_coverage -write rtl_merged.dat`), per file:\n")
-        out.append("| file | line | toggle | lines never reached |")
-        out.append("|---|---|---|---|")
+        out.append("| file | line | toggle, raw | toggle | lines never reached |")
+        out.append("|---|---|---|---|---|")
         miss = missed_lines(mpts)
         for f in sorted(byfile, key=lambda x: rel(x, root)):
             pct, _, _ = figures(byfile[f])
             m = miss.get(f, [])
-            out.append(f"| `{rel(f, root)}` | {pct['line']:.1f} % | {pct['toggle']:.1f} % | "
+            out.append(f"| `{rel(f, root)}` | {pct['line']:.1f} % | {pct['toggle_raw']:.1f} % | {pct['toggle']:.1f} % | "
                        f"{', '.join(map(str, m)) if m else 'none'} |")
         out.append("\nLines not reached by their own block's testbench (source text as it is now):\n")
         any_missed = False
         for tb, block in BLOCKS.items():
-            if tb not in dats:
+            if tb not in tb_points:
                 continue
-            miss = missed_lines(read_dat(dats[tb]))
+            miss = missed_lines(tb_points[tb])
             for f in sorted(miss, key=lambda x: rel(x, root)):
                 for n in miss[f]:
                     out.append(f"- {tb}: `{rel(f, root)}:{n}` `{source_line(f, n)}`")
@@ -225,22 +395,33 @@ def rtl_section(build, root, out, failures):
         for f, n in waived:
             path = root / f
             out.append(f"- `{f}:{n}` `{source_line(path, n)}`: {waiver(path, n)}")
-        out.append("\nSignal bits that never toggled in their own block's testbench:\n")
+        out.append("\nToggle points waived (left out of the after-waiver toggle figures), each group with the "
+                   "signals it takes in each block's own testbench; a waived bit that toggled all the same "
+                   "is named (for a bit waived as constant that would say the waiver is wrong):\n")
+        for i, (f, rx, spec, why) in enumerate(TOGGLE_WAIVERS):
+            text = spec[0] if isinstance(spec, tuple) else spec
+            out.append(f"- `{f}` `{rx}`" + (f" bits {text}" if text else " every bit") + f": {why}.")
+            used = False
+            for tb in BLOCKS:
+                pts = [p for p in tb_points.get(tb, []) if p[2] == f"twaived{i}"]
+                if not pts:
+                    continue
+                used = True
+                moved = [p for p in pts if p[3] > 0]
+                out.append(f"  - {tb}: {len(pts)} point{'' if len(pts) == 1 else 's'}: {signal_list(pts)}"
+                           + (f"; toggled all the same: {signal_list(moved)}" if moved else ""))
+            if not used:
+                out.append("  - no point in any testbench")
+        out.append("\nSignal bits that never toggled in their own block's testbench, not waived (they count in "
+                   "the after-waiver figures):\n")
+        any_left = False
         for tb, block in BLOCKS.items():
-            if tb not in dats:
-                continue
-            bits = collections.defaultdict(list)
-            for _, _, kind, count, sig in read_dat(dats[tb]):
-                if kind == "toggle" and count == 0:
-                    m = re.match(r"^dut\.(.*?)(?:\[(\d+)\])?$", sig)
-                    name, bit = (m.group(1), m.group(2)) if m else (sig, None)
-                    bits[name].append(int(bit) if bit is not None else -1)
-            if bits:
-                items = []
-                for name in sorted(bits):
-                    b = sorted(x for x in bits[name] if x >= 0)
-                    items.append(f"`{name}`" + (f"[{bit_ranges(b)}]" if b else ""))
-                out.append(f"- {tb}: " + ", ".join(items))
+            left = [p for p in tb_points.get(tb, []) if p[2] == "toggle" and p[3] == 0]
+            if left:
+                any_left = True
+                out.append(f"- {tb}: {signal_list(left)}")
+        if not any_left:
+            out.append("none")
         out.append("")
 
 
@@ -308,6 +489,7 @@ def main():
     ap.add_argument("--header", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--rtl-only", action="store_true", help="the RTL section only (no gcovr): a quick look")
     ap.add_argument("--ctest", help="run ctest with these arguments first (after deleting old counts)")
     ap.add_argument("--rerun", action="append", default=[],
                     help="then run ctest with these arguments too, adding to the counts (e.g. tests that "
@@ -342,7 +524,8 @@ def main():
                    + (f" ({', '.join(failed)})" if failed else "") + ".\n")
     failures += [f"test {t} failed in the coverage build" for t in sorted(still_failing)]
     rtl_section(build, root, out, failures)
-    cpp_section(build, root, out, failures)
+    if not args.rtl_only:
+        cpp_section(build, root, out, failures)
     out.append("## Below target\n")
     out += [f"- {f}" for f in failures] if failures else ["none"]
     pathlib.Path(args.out).write_text("\n".join(out).rstrip() + "\n")
