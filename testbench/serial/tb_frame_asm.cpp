@@ -3,9 +3,11 @@
 // so re-scans fill the ring and stall the input) down to sparse; and at the end of each segment
 // the frames and counters against refmodel/serial/frame_scan.hpp over the bytes offered.
 // Profiles: the FOG's, the inclinometer's, and test profiles of every checksum kind, 1 to 4 sync
-// bytes, repeated header bytes and the longest frame (64 bytes). Streams: good frames, corrupted
-// frames, false headers with a good frame inside their extent, junk, bytes with line errors, bytes
-// with the gap bit. --samples N bytes (default 10^6).
+// bytes, repeated header bytes, a checksum that starts late (byte 60 of 63) and the longest frame
+// (64 bytes). Streams: good frames, corrupted frames, false headers with a good frame inside their
+// extent, junk, bytes with line errors, bytes with the gap bit: one segment of every profile at
+// three rates, then random segments, --samples N bytes in all (default 10^6); then every counter
+// through bit 16 (66000 events of each kind at a byte a clock).
 //
 //   tb_frame_asm [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -40,8 +42,15 @@ constexpr FrameProfile kCrc32Profile{"crc32", {0x7E, 0x81, 0x7E, 0x42}, 4, 64, C
 constexpr FrameProfile kSum256Profile{"sum256", {0x24, 0, 0, 0}, 1, 8, ChecksumKind::Sum256, 1, 921600};
 constexpr FrameProfile kRepeatProfile{"repeat", {0xAA, 0xAA, 0xAB, 0}, 3, 10, ChecksumKind::Xor8, 0, 921600};
 constexpr FrameProfile kShortProfile{"short", {0x81, 0, 0, 0}, 1, 2, ChecksumKind::Sum255, 0, 921600};
+// The checksum starting late (byte 60 of 63: cfg_checksum_from_i bits 5:2, cfg_frame_len_i bits 5:0)
+// and a fourth sync byte 0xBD (cfg_sync_i bits 31:24 but the two the CRC-32 profile's 0x42 sets): the
+// profile registers' bits the other profiles leave at 0.
+constexpr FrameProfile kLateSumProfile{"late_sum", {0x3C, 0xA5, 0x5A, 0xBD}, 4, 63, ChecksumKind::Crc16Ccitt, 60,
+                                       921600};
+static_assert(nf::ref::profile_is_valid(kLateSumProfile));
 const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kCrc16Profile,
-                                         &kCrc32Profile, &kSum256Profile, &kRepeatProfile, &kShortProfile};
+                                         &kCrc32Profile, &kSum256Profile, &kRepeatProfile, &kShortProfile,
+                                         &kLateSumProfile};
 
 struct InByte {
   std::uint8_t data = 0;
@@ -146,6 +155,12 @@ class AsmBench {
 
   nf::tb::Rng& rng() { return rng_; }
   std::uint64_t bytes() const { return bytes_; }
+  const FrameAsmOutput& counts() const { return model_.output(); }
+  // A count the model (which the RTL matched every clock) must have reached.
+  void expect_at_least(const std::string& what, std::int64_t got, std::int64_t least) {
+    sb_.check(tb_.cycle(), 0, [&] { return what + " >= " + std::to_string(least) + " (got " + std::to_string(got) + ")"; },
+              {{what.c_str(), got >= least, 1}});
+  }
   int finish() {
     std::cout << "tb_frame_asm: " << tb_.cycle() << " cycles, " << bytes_ << " bytes in, " << frames_total_
               << " frames out, " << static_cast<std::uint64_t>(tb_.cycles_per_second()) << " cycles/s\n";
@@ -197,6 +212,16 @@ std::vector<InByte> stream(const FrameProfile& p, std::size_t frames, nf::tb::Rn
   return s;
 }
 
+// A stream of n repetitions of `pattern`, every byte with the given line-error and gap flags.
+std::vector<InByte> repeated(std::size_t n, std::initializer_list<std::uint8_t> pattern, bool err, bool gap) {
+  std::vector<InByte> s;
+  std::uint32_t t = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint8_t d : pattern) s.push_back(InByte{d, err, gap, t += 9});
+  }
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -216,5 +241,21 @@ int main(int argc, char** argv) {
     const double busy = b.rng().chance(0.5) ? 1.0 : b.rng().uniform();
     b.run(stream(*p, static_cast<std::size_t>(b.rng().range(50, 800)), b.rng()), busy);
   }
+  // The counters through bit 16, at a byte a clock on the 2-byte profile (bits 31:17 need 2^17
+  // events and more of one kind: docs/coverage.md waives them): 66000 good frames (81 81: the sum of
+  // 81 is 81); 66000 candidates with a wrong checksum (81 00); 66000 bytes with a line error and the
+  // gap bit (the overrun, line-error and skip counters). Every output against the model every
+  // clock, the counts against frame_scan at the end of each.
+  b.start(kShortProfile);
+  b.run(repeated(66000, {0x81, 0x81}, false, false), 1.0);
+  b.expect_at_least("burst.cnt_good_o", b.counts().good, 1 << 16);
+  b.start(kShortProfile);
+  b.run(repeated(66000, {0x81, 0x00}, false, false), 1.0);
+  b.expect_at_least("burst.cnt_checksum_o", b.counts().checksum_errors, 1 << 16);
+  b.start(kShortProfile);
+  b.run(repeated(66000, {0x81}, true, true), 1.0);
+  b.expect_at_least("burst.cnt_overrun_o", b.counts().overruns, 1 << 16);
+  b.expect_at_least("burst.cnt_line_err_o", b.counts().line_errors, 1 << 16);
+  b.expect_at_least("burst.cnt_skipped_o", b.counts().skipped, 1 << 16);
   return b.finish();
 }
