@@ -6,12 +6,13 @@
 // FIFO reported as overruns, with the gap bit exactly after each loss.
 //
 // Directed: FOG frames (sim's encoder) at 921600 back to back, inclinometer frames at 115200, a
-// false header before a good frame, frames split by a noise burst, a FIFO filled with bytes carrying
-// parity and framing errors and breaks (no overrun until a byte finds no room: the field failure
-// mode), BER 1e-3 on FOG frames and on a CRC-32 profile (no false frame may pass the CRC).
+// false header before a good frame, frames split by a noise burst, a profile whose checksum starts
+// late with four sync bytes, a FIFO filled with bytes carrying parity and framing errors and breaks
+// (no overrun until a byte finds no room: the field failure mode), BER 1e-3 on FOG frames and on a
+// CRC-32 profile (no false frame may pass the CRC).
 // Randomised: --samples N bytes (default 350000) in segments of random profile, rate (mostly
 // 2 Mbaud and 921600), rate error, junk, corruption, glitches, bit errors, byte mode with a DSP
-// that stalls.
+// that stalls. time_us_i starts 4096 us below 2^31, so every timestamp bit moves.
 //
 //   tb_serial_port [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -53,12 +54,20 @@ using nf::sim::UartLineConfig;
 
 constexpr double kClock = 100e6;
 constexpr std::uint64_t kClocksPerUs = 100;
+// time_us_i = kTimeBase + clock / 100: the count crosses 2^31 4096 us into the run (in the first
+// directed segment), so every bit of the timestamps (line, FIFO, assembler, frame out) moves.
+constexpr std::uint32_t kTimeBase = 0x8000'0000u - 4096u;
 
 constexpr FrameProfile kCrc16Profile{"crc16", {0xA5, 0x5A, 0xC3, 0}, 3, 24, nf::ref::ChecksumKind::Crc16Ccitt, 3, 921600};
 constexpr FrameProfile kCrc32Profile{"crc32", {0x7E, 0x81, 0x7E, 0x42}, 4, 40, nf::ref::ChecksumKind::Crc32Mpeg2, 0,
                                      921600};
 constexpr FrameProfile kSum256Profile{"sum256", {0x24, 0, 0, 0}, 1, 8, nf::ref::ChecksumKind::Sum256, 1, 921600};
 constexpr FrameProfile kLongProfile{"long64", {0x5A, 0xA5, 0, 0}, 2, 64, nf::ref::ChecksumKind::Crc16Ccitt, 2, 921600};
+// The checksum starting late (byte 60 of 63) and a fourth sync byte 0xBD (with the CRC-32
+// profile's 0x42, every bit of cfg_sync_i[31:24]): the profile registers' bits the other profiles
+// leave at 0, in a directed segment.
+constexpr FrameProfile kLateSumProfile{"late_sum", {0x3C, 0xA5, 0x5A, 0xBD}, 4, 63, nf::ref::ChecksumKind::Crc16Ccitt,
+                                       60, 921600};
 const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kCrc16Profile,
                                          &kCrc32Profile, &kSum256Profile, &kLongProfile};
 
@@ -77,8 +86,8 @@ class PortBench {
   PortBench(const nf::tb::Options& opt, int argc, char** argv)
       : opt_(opt), tb_(opt, argc, argv), sb_("nf_serial_port", opt.inject_mismatch), rng_(opt.seed) {
     for (const char* p : {"frame_mode", "byte_mode", "profile_fog", "profile_inclinometer", "profile_crc16",
-                          "profile_crc32", "profile_sum256", "profile_long64", "good_frame", "checksum_error",
-                          "skipped", "line_error", "overrun", "fifo_full_no_overrun", "back_to_back_frames", "glitches", "bit_errors", "truth_frames",
+                          "profile_crc32", "profile_sum256", "profile_long64", "profile_late_sum", "good_frame",
+                          "checksum_error", "skipped", "line_error", "overrun", "fifo_full_no_overrun", "back_to_back_frames", "glitches", "bit_errors", "truth_frames",
                           "truth_bytes", "gap_mid_frame"}) {
       sb_.declare(p);
     }
@@ -95,7 +104,7 @@ class PortBench {
     const std::uint64_t cyc = tb_.cycle();
     SerialPortInput in;
     in.rxd = rxd;
-    in.time_us = static_cast<std::uint32_t>(cyc / kClocksPerUs);
+    in.time_us = kTimeBase + static_cast<std::uint32_t>(cyc / kClocksPerUs);
     in.byte_ready = byte_ready;
     in.clear_overrun = clear_overrun;
     d.rxd_i = rxd;
@@ -362,8 +371,8 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
       // and up to one tick after the edge.
       const double edge = static_cast<double>(base) + sent_starts[at];
       const double tick = (1 << 24) / static_cast<double>(b.config().uart.baud_inc);
-      const auto lo = static_cast<std::uint32_t>(std::floor((edge + 1) / kClocksPerUs));
-      const auto hi = static_cast<std::uint32_t>(std::floor((edge + 4 + tick) / kClocksPerUs));
+      const auto lo = kTimeBase + static_cast<std::uint32_t>(std::floor((edge + 1) / kClocksPerUs));
+      const auto hi = kTimeBase + static_cast<std::uint32_t>(std::floor((edge + 4 + tick) / kClocksPerUs));
       b.sb().check(b.cycle_count(), i, [&] { return "segment " + s.name + ": frame " + std::to_string(i) + " vs the line"; },
                    {{"truth.frame_bytes", same, 1}, {"truth.frame_time_in_window", fr.time >= lo && fr.time <= hi, 1}});
       b.sb().cover("truth_frames");
@@ -586,6 +595,15 @@ void directed(PortBench& b) {
                  {{"directed.lost_at_most_2_per_burst", st.lost <= 2 * (s.frames / 10), 1},
                   {"directed.no_false_frame_behind_crc", crc ? static_cast<std::int64_t>(st.false_frames) : 0, 0}});
   }
+
+  s = SegmentSpec{};
+  s.profile = &kLateSumProfile;
+  s.baud = 2e6;
+  s.frames = 30;
+  s.false_header = 0.3;
+  s.corrupt = 0.2;
+  s.name = "late_sum_sync4";
+  print_stats(s.name, run_frames(b, s));
 
   s = SegmentSpec{};
   s.baud = 2e6;
