@@ -6,14 +6,16 @@
 // the model: the sample is the pair the ADC took and the index level (synchronized, at the start);
 // 16 rising edges of sclk with cs_n low, cs_n low for 64 clocks, sclk low while cs_n is high;
 // starts exactly max(cfg_period_i, 68) clocks apart while cfg_en_i stays high.
-// Stimulus: --samples N clocks (default 4*10^6) in phases: periods below the minimum (taken as 68),
-// 68..300 and up to 2000, changed mid-phase; cfg_en_i dropped (mid-conversion too) and raised;
+// Stimulus: --samples N clocks (default 4*10^6): first three conversions at the longest period,
+// 65535 clocks (the timer through all its bits); then phases: periods below the minimum (taken as
+// 68), 68..300 and up to 2000, changed mid-phase; cfg_en_i dropped (mid-conversion too) and raised;
 // the index toggling slowly and in glitches; resets now and then (mid-conversion too).
 //
 //   tb_adc_dual [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
 #include <Vnf_adc_dual.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <iostream>
@@ -46,7 +48,7 @@ class AdcBench {
   AdcBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_adc_dual", opt.inject_mismatch), rng_(opt.seed) {
     for (const char* p : {"conversion", "period_clamped", "period_above_min", "spacing_checked", "en_off_mid_conversion",
-                          "period_changed", "index_1", "index_0", "sdo_late", "reset_mid_conversion"}) {
+                          "period_changed", "index_1", "index_0", "sdo_late", "reset_mid_conversion", "period_65535"}) {
       sb_.declare(p);
     }
     reset();
@@ -187,6 +189,12 @@ int main(int argc, char** argv) {
   auto& rng = b.rng();
   auto& in = b.in();
   const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 4'000'000;
+  // Directed first: the longest period, 65535 clocks (the timer through all 16 bits; the random
+  // phases stay below 2000): three conversions, the spacing of the last two checked.
+  in.period = 0xFFFF;
+  in.en = true;
+  while (b.cycles() < std::min<std::uint64_t>(clocks, 3 * 0xFFFFull + 200)) b.cycle();
+  b.sb().cover("period_65535");
   while (b.cycles() < clocks) {
     const int kind = static_cast<int>(rng.range(0, 3));
     const auto period = [&] {

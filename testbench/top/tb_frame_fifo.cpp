@@ -6,7 +6,8 @@
 // puts that frame's own start time on frame_time_o.
 // Directed first: a word lost in the data FIFO (a 70-word frame with cfg_frame_len_i 64), then one
 // clear_overflow_i clock must clear overflow_o (the RTL used to need two: it followed nf_fifo's own
-// sticky overrun flag one clock late, which the same clear resets only at that edge).
+// sticky overrun flag one clock late, which the same clear resets only at that edge); then 65546
+// one-word frames with nothing read: all but 8 dropped, drop_count_o wraps past 65535.
 // The random phases include cfg_frame_len_i = 0 (frames of 1..80 words come anyway): the
 // first word itself must fit, or the frame is dropped (the RTL used to keep the frame, lose its
 // first word on a full FIFO and queue its time: every later frame_time was the previous frame's).
@@ -168,12 +169,26 @@ void directed(FrameFifoBench& b) {
   b.reset();
 }
 
+// The drop count through all 16 bits and its wrap: nothing is read, 8 one-word frames fill the
+// time FIFO, and each of the next 65538 frames is dropped at its first word, counted modulo 2^16
+// (every output against the model every clock).
+void drop_count_wraps(FrameFifoBench& b) {
+  constexpr std::uint32_t kFrames = 8 + 65536 + 2;
+  for (std::uint32_t i = 0; i < kFrames; ++i) {
+    b.cycle(FrameFifoInput{true, static_cast<std::uint8_t>(i), true, true, i, 1});
+  }
+  b.sb().check(b.cycles(), 0, [] { return "8 frames kept, 65538 dropped"; },
+               {{"directed.drop_count_wrapped", b.out().drop_count, 2}});
+  b.reset();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "tb_frame_fifo");
   FrameFifoBench b(opt, argc, argv);
   directed(b);
+  drop_count_wraps(b);
   auto& rng = b.rng();
   const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 4'000'000;
   while (b.cycles() < clocks) {

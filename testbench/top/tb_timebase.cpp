@@ -1,9 +1,10 @@
 // Verilator testbench of nf_timebase (ClkPerUs 100, as nf_top): the RTL against the cycle model
 // nf::ref::top::Timebase, time_o and us_tick_o every clock, and against the closed form of the
 // contract (n edges after reset: time_o = n / 100, us_tick_o high when n is a non-zero multiple
-// of 100). --samples N clocks (default 10^7), with a reset of 1..5 clocks at random times
-// (about every 10^5 clocks, so in every phase of the prescaler). Not covered: the 32-bit wrap
-// (2^32 microseconds, 4.3*10^11 clocks).
+// of 100). --samples N clocks (default 10^7): no reset until the count has passed 2^16 us (the
+// first 6.6*10^6 clocks: the carry into bit 16), then a reset of 1..5 clocks at random times
+// (about every 10^5 clocks, so in every phase of the prescaler). Not covered: bits 31:17 and the
+// 32-bit wrap (2^32 microseconds, 4.3*10^11 clocks); formal.timebase proves them.
 //
 //   tb_timebase [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -21,6 +22,7 @@
 
 namespace {
 constexpr std::uint64_t kClkPerUs = 100;  // as rtl/top/CMakeLists.txt verilates it (the default)
+constexpr std::uint32_t kLongRunUs = 1u << 16;
 }
 
 int main(int argc, char** argv) {
@@ -29,13 +31,15 @@ int main(int argc, char** argv) {
   nf::tb::Scoreboard sb("nf_timebase", opt.inject_mismatch);
   nf::tb::Rng rng(opt.seed);
   nf::ref::top::Timebase model(kClkPerUs);
-  for (const char* p : {"us_tick", "reset", "reset_mid_us", "time_1000"}) sb.declare(p);
+  for (const char* p : {"us_tick", "reset", "reset_mid_us", "time_1000", "time_65536"}) sb.declare(p);
   tb.reset();
   std::uint64_t since_reset = 0, resets = 0;
   const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 10'000'000;
   auto& d = tb.dut();
   while (tb.cycle() < clocks) {
-    if (rng.chance(1e-5)) {
+    // No reset until the count has passed 2^16 us (6.6*10^6 clocks: bits 15:0 carry into bit 16).
+    const bool long_run = resets == 0 && model.time() <= kLongRunUs;
+    if (!long_run && rng.chance(1e-5)) {
       sb.cover("reset");
       sb.cover("reset_mid_us", since_reset % kClkPerUs != 0);
       tb.reset(static_cast<unsigned>(rng.range(1, 5)));
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
               {"closed_form.us_tick_o", d.us_tick_o, since_reset % kClkPerUs == 0}});
     sb.cover("us_tick", model.us_tick());
     sb.cover("time_1000", model.time() >= 1000);
+    sb.cover("time_65536", model.time() >= kLongRunUs);
   }
   std::cout << "tb_timebase: " << tb.cycle() << " cycles, " << resets << " resets, "
             << static_cast<std::uint64_t>(tb.cycles_per_second()) << " cycles/s\n";

@@ -1,7 +1,9 @@
 // Verilator testbench of nf_watchdog (UsPerMs 1000, as nf_top): the RTL against
 // nf::ref::top::Watchdog, expired_o every clock. The model states the contract as microseconds
 // since the last restart (kick or off), not as the RTL's prescaler and millisecond counter.
-// Stimulus: --samples N clocks (default 4*10^6) in phases of random settings: us_tick_i every clock,
+// Stimulus: first a 2049 ms timeout run out with a tick every clock (2.05*10^6 clocks: the
+// millisecond count into bit 11; expiry at tick 2049000 exactly); then --samples N clocks (default
+// 4*10^6; they bound the directed case too) in phases of random settings: us_tick_i every clock,
 // at 1 in 100 (the top's timebase) or in random bursts; timeouts of 1..4 ms mostly (0 = off, and up
 // to 65535), changed mid-count (lowered below the count: expiry at once; raised); kicks with the key
 // at random intervals around the timeout, kick_i with another value (ignored), the key on
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   nf::tb::Rng rng(opt.seed);
   Watchdog model(1000);
   for (const char* p : {"expired", "kick_clears", "kick_before_expiry", "wrong_value_ignored", "key_without_strobe",
-                        "off", "off_while_expired", "lowered_expires_at_once", "raised_mid_count", "reset"}) {
+                        "off", "off_while_expired", "lowered_expires_at_once", "raised_mid_count", "reset", "long_timeout"}) {
     sb.declare(p);
   }
   auto& d = tb.dut();
@@ -57,7 +59,35 @@ int main(int argc, char** argv) {
   tb.reset();
   const std::uint64_t clocks = opt.samples != 0 ? opt.samples : 4'000'000;
   std::uint64_t phase = 0;
-  while (tb.cycle() < clocks) {
+  {
+    // Directed first: a long timeout, 2049 ms, with a tick every clock and no kick after the first
+    // clock's: the millisecond count crosses 0x7FF -> 0x800 (bits 10:0 carry into bit 11, which the
+    // timeouts below, mostly 1..4 ms, never reach) and the expiry comes at tick 2049000 exactly.
+    constexpr std::uint16_t kLong = 2049;
+    std::uint64_t ticks = 0;
+    bool first = true;
+    while (!d.expired_o && tb.cycle() < clocks) {
+      WatchdogInput in;
+      in.us_tick = true;
+      in.timeout = kLong;
+      in.kick = first;
+      in.kick_data = Watchdog::kKickValue;
+      drive(in);
+      const std::uint64_t cyc = tb.cycle();
+      tb.tick();
+      model.tick(in);
+      sb.check(cyc, phase, [&] { return describe(in); }, {{"expired_o", d.expired_o, model.expired()}});
+      if (!first) ++ticks;
+      first = false;
+    }
+    if (d.expired_o) {
+      sb.check(tb.cycle(), phase, [] { return "2049 ms without a kick"; },
+               {{"directed.ticks_to_expiry", static_cast<std::int64_t>(ticks), std::int64_t{kLong} * 1000}});
+      sb.cover("long_timeout");
+    }
+  }
+  const std::uint64_t random_end = tb.cycle() + clocks;
+  while (tb.cycle() < random_end) {
     ++phase;
     const int tick_kind = static_cast<int>(rng.range(0, 2));
     const double p_tick = tick_kind == 0 ? 1.0 : tick_kind == 1 ? 0.01 : rng.uniform();
