@@ -16,7 +16,8 @@
 //
 // Stimulus: directed cases (steady duties at 20 kHz around every edge case of the modulation,
 // fault pulses at every phase, clears with the line low and high, enable toggles, watchdog trips,
-// dead time changed while a leg is off), then the randomised part: --samples N clock cycles
+// the longest watchdog settings (208 and 255 periods), dead time changed while a leg is off, the
+// longest period with the largest magnitude), then the randomised part: --samples N clock cycles
 // (default 2 x 10^7) of random top, dead time, duty (written once per period like the firmware, at
 // random, or not at all), enable toggles, fault pulses and clears, watchdog settings, from the
 // seed (--seed or NF_SEED, printed at start).
@@ -78,7 +79,7 @@ class PwmBench {
                           "sign_change", "pulse_shorter_than_deadtime", "deadtime_0", "deadtime_above_100",
                           "deadtime_changed_while_off", "write_in_period_start_edge", "fault_one_clock",
                           "fault_while_on", "fault_cleared", "clear_while_line_low", "enable_low_while_on",
-                          "watchdog_trip", "watchdog_cleared", "trip_and_clear_same_edge"}) {
+                          "watchdog_trip", "watchdog_cleared", "trip_and_clear_same_edge", "watchdog_long"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -121,6 +122,7 @@ class PwmBench {
   nf::tb::Rng& rng() { return rng_; }
   bool failed() const { return !sb_.ok() || !safety_.ok(); }
   std::uint64_t cycles() const { return tb_.cycle(); }
+  void cover(const std::string& point, bool hit) { sb_.cover(point, hit); }
 
   int finish() {
     std::cout << "tb_pwm: " << tb_.cycle() << " cycles, " << periods_ << " periods, " << turn_ons_
@@ -378,6 +380,35 @@ void watchdog(PwmBench& b) {
   run(b, dr, 200);
 }
 
+// The longest watchdog settings at a short period (top 4: 8 clocks): 208 (bits 7, 6 and 4, which
+// the short settings above and in the random part leave at 0) and 255 (the 8-bit count of period
+// starts at its top) must trip it, not before n - 1 periods without a write and after n + 2 (the
+// exact period start: the model and the monitor, every clock).
+void watchdog_long(PwmBench& b) {
+  Drive dr;
+  dr.in.top = 4;
+  dr.in.deadtime = 1;
+  dr.in.enable = true;
+  dr.duty = 2;
+  dr.offset = 0;
+  for (const int n : {208, 255}) {
+    dr.in.watchdog = static_cast<std::uint8_t>(n);
+    dr.write_each_period = true;
+    run(b, dr, 200);
+    dr.write_each_period = false;  // the firmware stops
+    run(b, dr, static_cast<std::uint64_t>(8 * (n - 1)));
+    const bool early = b.last().watchdog;
+    run(b, dr, 8 * 3);
+    b.cover("watchdog_long", !early && b.last().watchdog);
+    dr.in.fault_clear = true;
+    run(b, dr, 1);
+    dr.in.fault_clear = false;
+  }
+  dr.in.watchdog = 0;
+  dr.write_each_period = true;
+  run(b, dr, 200);
+}
+
 void deadtime_changes(PwmBench& b) {
   Drive dr;
   dr.in.top = 100;
@@ -393,6 +424,8 @@ void deadtime_changes(PwmBench& b) {
   dr.in.top = 65535;  // one longest period, both states
   dr.duty = 30000;
   run(b, dr, 3 * 131070);
+  dr.duty = -32768;  // and the largest magnitude: |duty| = 2^15 below the top (the compare's bit 15)
+  run(b, dr, 2 * 131070);
 }
 
 // ---- Randomised part ---------------------------------------------------------------------------
@@ -464,6 +497,7 @@ int main(int argc, char** argv) {
   fault_pulses(b);
   enable_toggles(b);
   watchdog(b);
+  watchdog_long(b);
   deadtime_changes(b);
   const std::uint64_t directed = b.cycles();
   const std::uint64_t samples = opt.samples != 0 ? opt.samples : 20'000'000;
