@@ -3,10 +3,10 @@
 //
 // Stimulus: directed cases (each octant boundary and zero crossing, full turns both ways, a
 // direction reversal, standstill with noise, index pulses, offset/gain/quadrature settings changed
-// while samples flow, amplitude faults (loss and clipping), overspeed, clears, a spin through the
-// 32-bit position wrap), then the randomised part: --samples N (default 10^6) samples of random
-// trajectories, amplitudes, noise, configurations, gaps, clears, index marks and raw random words,
-// from the seed (--seed or NF_SEED, printed at start).
+// while samples flow, amplitude faults (loss and clipping; a window in the upper half), overspeed,
+// clears, a spin through the 32-bit position wrap), then the randomised part: --samples N (default
+// 10^6) samples of random trajectories, amplitudes, noise, configurations, gaps, clears, index
+// marks and raw random words, from the seed (--seed or NF_SEED, printed at start).
 //
 //   tb_encoder [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -374,6 +374,17 @@ void amplitude_faults(EncoderBench& b) {
   b.cfg() = neutral();
   b.drain();
   b.idle(1, true);
+  // A window in the upper half (cfg_amp_min_i bit 15, which the other windows leave at 0): the
+  // clipped magnitude (~48800) inside [40960, 65535], the neutral one (20000) below it.
+  b.cfg().amp_min = 40960;
+  b.cfg().amp_max = 65535;
+  b.cfg().sin_gain = b.cfg().cos_gain = 40000;
+  for (int i = 0; i < 30; ++i) b.sample_at(angle += 0.01, 20000);
+  b.cfg().sin_gain = b.cfg().cos_gain = neutral().sin_gain;
+  for (int i = 0; i < 30; ++i) b.sample_at(angle += 0.01, 20000);
+  b.cfg() = neutral();
+  b.drain();
+  b.idle(1, true);
 }
 
 void overspeed(EncoderBench& b) {
@@ -421,10 +432,12 @@ void clears_and_gaps(EncoderBench& b) {
 }
 
 // 2^32 counts = 65536 periods: at just under a quarter period per sample, 262 k samples.
+// With an index mark every 25000 samples: positions latched on both sides of the sign change
+// (m_index_position_o's bit 31 both ways).
 void spin_through_position_wrap(EncoderBench& b) {
   b.cfg() = neutral();
   double angle = 0;
-  for (int i = 0; i < 275000; ++i) b.sample_at(angle += 0.2495, 25000);
+  for (int i = 0; i < 275000; ++i) b.sample_at(angle += 0.2495, 25000, i % 25000 == 12500);
   b.drain();
 }
 
