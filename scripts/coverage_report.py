@@ -500,7 +500,10 @@ def main():
     failures = []
     runs = []  # (ctest arguments, its output)
     if args.ctest is not None:
-        for p in list(build.rglob("*.gcda")) + list(build.rglob("*.coverage.dat")):
+        # The counts of an earlier run go, and the log of its reruns with them (a report written
+        # later from the counts on disk would list that rerun as part of this run).
+        for p in list(build.rglob("*.gcda")) + list(build.rglob("*.coverage.dat")) + \
+                list(build.glob("coverage_rerun.log")):
             p.unlink()
     else:  # the counts on disk come from the runs logged there
         for log in ["coverage_ctest.log"] + ([] if args.rerun else ["coverage_rerun.log"]):
