@@ -42,6 +42,8 @@ endif()
 include(NfRtl)
 # The register map generated from rtl/top/regmap.json (nf::regmap, NF_REGMAP_PKG_SV, NF_REGS_SV).
 include(NfRegmap)
+# The pin table rtl/top/pins.json (nf::pins, the committed nf_top ports, nf_board, XDC and docs table).
+include(NfPins)
 
 if(NF_BUILD_TESTS)
   # nf::tb, the testbench base: the Verilator testbenches and the HLS C-simulation tests use it.

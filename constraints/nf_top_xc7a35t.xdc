@@ -1,4 +1,6 @@
-## Core board constraints for nf_board (rtl/top/nf_board.sv) on an xc7a35t (FGG484 package assumed).
+## Core board constraints for nf_board (rtl/top/generated/nf_board.sv) on an xc7a35t (FGG484 package
+## assumed). The "BEGIN pins" block is generated from rtl/top/pins.json (docs/fpga-flow.md "The top");
+## the timing below it is written by hand, and every port it names must be in the table.
 ##
 ## THE PACKAGE PINS BELOW ARE A PLACEHOLDER until the core board's pinout is fixed: they are
 ## plausible (the clock on a clock-capable MRCC pin, each interface kept within one bank) but were
@@ -8,19 +10,16 @@
 ## The I/O standards, the clock, the false paths and the bus timing are the design's and hold
 ## whatever pins are chosen.
 
-## ---- Clock: 100 MHz oscillator -------------------------------------------------------------------
+## BEGIN pins: generated from rtl/top/pins.json by scripts/gen_pins.py (target pins_files): do not edit
+## ---- Clock (100 MHz oscillator), reset (board supervisor, active low, asynchronous) --------------
 set_property -dict {PACKAGE_PIN R4 IOSTANDARD LVCMOS33} [get_ports clk_i]
-create_clock -name clk100 -period 10.000 -waveform {0.000 5.000} [get_ports clk_i]
-
-## ---- Reset (board supervisor, active low, asynchronous; nf_reset_sync releases it) ---------------
 set_property -dict {PACKAGE_PIN T3 IOSTANDARD LVCMOS33} [get_ports rst_ni]
+create_clock -name clk100 -period 10.000 -waveform {0.000 5.000} [get_ports clk_i]
 
 ## ---- DSP EMIF (C6748-class EMIFA, asynchronous mode, 16 bits, word addresses) --------------------
 set_property -dict {PACKAGE_PIN AA1 IOSTANDARD LVCMOS33} [get_ports emif_ce_ni]
 set_property -dict {PACKAGE_PIN AB1 IOSTANDARD LVCMOS33} [get_ports emif_oe_ni]
 set_property -dict {PACKAGE_PIN AB2 IOSTANDARD LVCMOS33} [get_ports emif_we_ni]
-set_property -dict {PACKAGE_PIN AA3 IOSTANDARD LVCMOS33} [get_ports emif_wait_o]
-set_property -dict {PACKAGE_PIN AB3 IOSTANDARD LVCMOS33} [get_ports irq_o]
 set_property -dict {PACKAGE_PIN Y3  IOSTANDARD LVCMOS33} [get_ports {emif_a_i[0]}]
 set_property -dict {PACKAGE_PIN Y2  IOSTANDARD LVCMOS33} [get_ports {emif_a_i[1]}]
 set_property -dict {PACKAGE_PIN W2  IOSTANDARD LVCMOS33} [get_ports {emif_a_i[2]}]
@@ -49,8 +48,10 @@ set_property -dict {PACKAGE_PIN U5  IOSTANDARD LVCMOS33} [get_ports {emif_d_io[1
 set_property -dict {PACKAGE_PIN U6  IOSTANDARD LVCMOS33} [get_ports {emif_d_io[13]}]
 set_property -dict {PACKAGE_PIN T5  IOSTANDARD LVCMOS33} [get_ports {emif_d_io[14]}]
 set_property -dict {PACKAGE_PIN T6  IOSTANDARD LVCMOS33} [get_ports {emif_d_io[15]}]
+set_property -dict {PACKAGE_PIN AA3 IOSTANDARD LVCMOS33} [get_ports emif_wait_o]
+set_property -dict {PACKAGE_PIN AB3 IOSTANDARD LVCMOS33} [get_ports irq_o]
 
-## ---- Serial lines (3.3 V UART transceivers) -------------------------------------------------------
+## ---- Serial lines (3.3 V UART transceivers) ------------------------------------------------------
 set_property -dict {PACKAGE_PIN H13 IOSTANDARD LVCMOS33} [get_ports fog_rxd_i]
 set_property -dict {PACKAGE_PIN G13 IOSTANDARD LVCMOS33} [get_ports incl_rxd_i]
 set_property -dict {PACKAGE_PIN J14 IOSTANDARD LVCMOS33} [get_ports compass_rxd_i]
@@ -61,30 +62,35 @@ set_property -dict {PACKAGE_PIN G15 IOSTANDARD LVCMOS33} [get_ports host_txd_o]
 ## An idle UART line is high: keep an unconnected receiver quiet.
 set_property PULLUP true [get_ports {fog_rxd_i incl_rxd_i compass_rxd_i gps_rxd_i spare_rxd_i host_rxd_i}]
 
-## ---- Encoder: dual SPI ADC and the index mark ---------------------------------------------------
+## ---- Encoder: dual SPI ADC and the index mark ----------------------------------------------------
 set_property -dict {PACKAGE_PIN K13 IOSTANDARD LVCMOS33} [get_ports adc_cs_no]
 set_property -dict {PACKAGE_PIN K14 IOSTANDARD LVCMOS33} [get_ports adc_sclk_o]
 set_property -dict {PACKAGE_PIN L13 IOSTANDARD LVCMOS33} [get_ports adc_sdo_a_i]
 set_property -dict {PACKAGE_PIN L14 IOSTANDARD LVCMOS33} [get_ports adc_sdo_b_i]
 set_property -dict {PACKAGE_PIN M13 IOSTANDARD LVCMOS33} [get_ports enc_index_i]
 
-## ---- H-bridge gates, over-current comparator, watchdog ----------------------------------------------
+## ---- H-bridge gates, over-current comparator -----------------------------------------------------
 set_property -dict {PACKAGE_PIN M15 IOSTANDARD LVCMOS33} [get_ports pwm_ah_o]
 set_property -dict {PACKAGE_PIN M16 IOSTANDARD LVCMOS33} [get_ports pwm_al_o]
 set_property -dict {PACKAGE_PIN N13 IOSTANDARD LVCMOS33} [get_ports pwm_bh_o]
 set_property -dict {PACKAGE_PIN N14 IOSTANDARD LVCMOS33} [get_ports pwm_bl_o]
 set_property -dict {PACKAGE_PIN P14 IOSTANDARD LVCMOS33} [get_ports motor_fault_ni]
-set_property -dict {PACKAGE_PIN P15 IOSTANDARD LVCMOS33} [get_ports wdog_expired_o]
-## Gate drivers must see "off" while the FPGA is unconfigured: the board has pull-downs on the
-## gate lines; the comparator's open-drain output needs a pull-up (a missing one reads as a fault).
-set_property PULLDOWN true [get_ports {pwm_ah_o pwm_al_o pwm_bh_o pwm_bl_o}]
+## Gate drivers must see "off" while the FPGA is unconfigured: the board has pull-downs on the gate
+## lines; the comparator's open-drain output needs a pull-up (a missing one reads as a fault).
 set_property PULLUP true [get_ports motor_fault_ni]
+set_property PULLDOWN true [get_ports {pwm_ah_o pwm_al_o pwm_bh_o pwm_bl_o}]
+
+## ---- Watchdog ------------------------------------------------------------------------------------
+set_property -dict {PACKAGE_PIN P15 IOSTANDARD LVCMOS33} [get_ports wdog_expired_o]
 
 ## ---- Asynchronous inputs: each goes into a 2-flop synchronizer (nf_sync2) or the reset synchronizer;
 ## there is no timing relation to clk100 to meet.
-set_false_path -from [get_ports {fog_rxd_i incl_rxd_i compass_rxd_i gps_rxd_i spare_rxd_i host_rxd_i}]
-set_false_path -from [get_ports {enc_index_i motor_fault_ni rst_ni}]
+set_false_path -from [get_ports rst_ni]
 set_false_path -from [get_ports {emif_ce_ni emif_oe_ni emif_we_ni}]
+set_false_path -from [get_ports {fog_rxd_i incl_rxd_i compass_rxd_i gps_rxd_i spare_rxd_i host_rxd_i}]
+set_false_path -from [get_ports enc_index_i]
+set_false_path -from [get_ports motor_fault_ni]
+## END pins
 ## The synchronizer flops carry (* ASYNC_REG = "TRUE" *) in the RTL (nf_sync2, nf_reset_sync), which
 ## keeps each pair together and out of SRLs.
 

@@ -17,6 +17,8 @@
 module nf_top #(
   parameter int ClkPerUs = 100  // clocks per microsecond: 100 at 100 MHz
 ) (
+  // BEGIN pins: generated from rtl/top/pins.json by scripts/gen_pins.py (target pins_files): do not edit
+  // Clock and reset.
   input  logic        clk_i,
   input  logic        rst_ni,
   // DSP EMIF.
@@ -51,6 +53,7 @@ module nf_top #(
   input  logic        motor_fault_ni,
   // Supervisor.
   output logic        wdog_expired_o
+  // END pins
 );
 
   // ---- Reset, time ----------------------------------------------------------------------------

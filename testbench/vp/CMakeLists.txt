@@ -15,7 +15,8 @@ add_library(nf::vp ALIAS nf_vp)
 # Debian's SystemC (headers and libsystemc.so, no CMake package): Verilator's finder links it PUBLIC.
 verilator_link_systemc(nf_vp)
 target_include_directories(nf_vp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol PRIVATE nf::options)
+# nf::pins: top_pins.hpp and top_bind.hpp, generated from rtl/top/pins.json (cmake/NfPins.cmake).
+target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol nf::pins PRIVATE nf::options)
 
 # ---- The platform on the FPGA top (rtl/top).
 add_library(nf_vp_platform STATIC platform.cpp bus_check.cpp rtl_firmware.cpp)

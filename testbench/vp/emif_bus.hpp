@@ -1,6 +1,7 @@
 #pragma once
-// The DSP's side of nf_top's EMIF (top_pins.md): VerilatedBus is the firmware's hal::Bus on the
-// Verilated top's pins. A read or write is one asynchronous-memory cycle in SystemC time:
+// The DSP's side of nf_top's EMIF (docs/fpga-flow.md "The top"): VerilatedBus is the firmware's
+// hal::Bus on the Verilated top's pins. A read or write is one asynchronous-memory cycle in
+// SystemC time:
 //   drive a (and d), ce_n = 0 and the strobe (oe_n or we_n) = 0; wait 6 FPGA clocks (the DSP's
 //   programmed strobe width: wait_o is up by then); wait until wait_o is low; a read samples d_o
 //   (d_oe_o must be high); strobe and ce_n back to 1; 3 clocks idle.

@@ -13,6 +13,7 @@
 
 #include <systemc>
 
+#include "testbench/vp/top_bind.hpp"
 #include "testbench/vp/top_engine.hpp"
 
 namespace nf::vp {
@@ -47,46 +48,10 @@ class FastTop final : public sc_module, public TopEngine {
   // scheduled at all: only its own outputs could then wake anybody).
   static constexpr std::uint64_t kMaxChunk = 1u << 20;
 
-  void inputs() {
-    m_->rst_ni = p_.rst_n.read();
-    m_->emif_ce_ni = p_.emif_ce_n.read();
-    m_->emif_oe_ni = p_.emif_oe_n.read();
-    m_->emif_we_ni = p_.emif_we_n.read();
-    m_->emif_a_i = static_cast<std::uint16_t>(p_.emif_a.read());
-    m_->emif_d_i = static_cast<std::uint16_t>(p_.emif_d_i.read());
-    m_->fog_rxd_i = p_.fog_rxd.read();
-    m_->incl_rxd_i = p_.incl_rxd.read();
-    m_->compass_rxd_i = p_.compass_rxd.read();
-    m_->gps_rxd_i = p_.gps_rxd.read();
-    m_->spare_rxd_i = p_.spare_rxd.read();
-    m_->host_rxd_i = p_.host_rxd.read();
-    m_->adc_sdo_a_i = p_.adc_sdo_a.read();
-    m_->adc_sdo_b_i = p_.adc_sdo_b.read();
-    m_->enc_index_i = p_.enc_index.read();
-    m_->motor_fault_ni = p_.motor_fault_n.read();
-  }
-  // Every output in one word, to see a change with one compare.
-  std::uint64_t output_word() const {
-    return std::uint64_t{m_->emif_d_o} | std::uint64_t{m_->emif_d_oe_o} << 16 | std::uint64_t{m_->emif_wait_o} << 17 |
-           std::uint64_t{m_->irq_o} << 18 | std::uint64_t{m_->host_txd_o} << 19 | std::uint64_t{m_->adc_cs_no} << 20 |
-           std::uint64_t{m_->adc_sclk_o} << 21 | std::uint64_t{m_->pwm_ah_o} << 22 | std::uint64_t{m_->pwm_al_o} << 23 |
-           std::uint64_t{m_->pwm_bh_o} << 24 | std::uint64_t{m_->pwm_bl_o} << 25 |
-           std::uint64_t{m_->wdog_expired_o} << 26;
-  }
-  void outputs() {
-    p_.emif_d_o.write(m_->emif_d_o);
-    p_.emif_d_oe.write(m_->emif_d_oe_o);
-    p_.emif_wait.write(m_->emif_wait_o);
-    p_.irq.write(m_->irq_o);
-    p_.host_txd.write(m_->host_txd_o);
-    p_.adc_cs_n.write(m_->adc_cs_no);
-    p_.adc_sclk.write(m_->adc_sclk_o);
-    p_.pwm_ah.write(m_->pwm_ah_o);
-    p_.pwm_al.write(m_->pwm_al_o);
-    p_.pwm_bh.write(m_->pwm_bh_o);
-    p_.pwm_bl.write(m_->pwm_bl_o);
-    p_.wdog_expired.write(m_->wdog_expired_o);
-  }
+  // The pin bindings generated from rtl/top/pins.json (top_bind.hpp).
+  void inputs() { top_bind::write_inputs(*m_, p_); }
+  std::uint64_t output_word() const { return top_bind::output_word(*m_); }
+  void outputs() { top_bind::read_outputs(*m_, p_); }
   void tick() {
     m_->clk_i = 1;
     m_->eval();

@@ -18,6 +18,7 @@
 #include "testbench/vp/hbridge_motor.hpp"
 #include "testbench/vp/host_port.hpp"
 #include "testbench/vp/serial_sensor.hpp"
+#include "testbench/vp/top_bind.hpp"
 #include "testbench/vp/top_engine.hpp"
 
 namespace nf::vp {
@@ -120,41 +121,25 @@ RtlResult run_rtl_scenario(const RtlScenario& sc, const FirmwareMain& firmware) 
   std::unique_ptr<TopEngine> fpga = make_top_engine(pins, sc.fst_path);
 
   ResetGen reset("reset");
-  reset.rst_n(pins.rst_n);
   HBridgeMotor motor("motor", plant);
-  motor.ah(pins.pwm_ah);
-  motor.al(pins.pwm_al);
-  motor.bh(pins.pwm_bh);
-  motor.bl(pins.pwm_bl);
-  motor.fault_n(pins.motor_fault_n);
-  motor.index(pins.enc_index);
   auto catch_up = [&motor] { motor.catch_up(); };
   SerialSensor fog("fog", plant_source(plant, sim::SensorPort::kFog, catch_up));
-  fog.txd(pins.fog_rxd);
   SerialSensor incl("inclinometer", plant_source(plant, sim::SensorPort::kInclinometer, catch_up));
-  incl.txd(pins.incl_rxd);
   SerialSensor compass("compass", plant_source(plant, sim::SensorPort::kCompass, catch_up));
-  compass.txd(pins.compass_rxd);
   SerialSensor gps("gps", plant_source(plant, sim::SensorPort::kGps, catch_up));
-  gps.txd(pins.gps_rxd);
   HostPort host("host");
-  host.rxd(pins.host_rxd);
-  host.txd(pins.host_txd);
   DualAdc adc("adc", plant, catch_up);
-  adc.cs_n(pins.adc_cs_n);
-  adc.sclk(pins.adc_sclk);
-  adc.sdo_a(pins.adc_sdo_a);
-  adc.sdo_b(pins.adc_sdo_b);
   EmifMaster emif("emif");
-  emif.ce_n(pins.emif_ce_n);
-  emif.oe_n(pins.emif_oe_n);
-  emif.we_n(pins.emif_we_n);
-  emif.a(pins.emif_a);
-  emif.d(pins.emif_d_i);
-  emif.d_o(pins.emif_d_o);
-  emif.d_oe(pins.emif_d_oe);
-  emif.wait_o(pins.emif_wait);
-  emif.irq(pins.irq);
+  // Each device's ports on the pins rtl/top/pins.json gives them (vp.bind: device.port).
+  struct Devices {
+    ResetGen& reset;
+    HBridgeMotor& motor;
+    SerialSensor &fog, &incl, &compass, &gps;
+    HostPort& host;
+    DualAdc& adc;
+    EmifMaster& emif;
+  } devices{reset, motor, fog, incl, compass, gps, host, adc, emif};
+  top_bind::bind_devices(pins, devices);
   VerilatedBus bus(emif);
   FirmwareCpu cpu("dsp", bus, firmware);
   HostDriver host_driver("host_driver", host, session);

@@ -11,6 +11,7 @@
 
 #include <systemc>
 
+#include "testbench/vp/top_bind.hpp"
 #include "testbench/vp/top_engine.hpp"
 
 namespace nf::vp {
@@ -24,34 +25,7 @@ class ScTop final : public sc_module, public TopEngine {
   ScTop(sc_module_name name, TopPins& p, const std::string& fst_path)
       : sc_module(name), clk_("clk", kClockPeriod), top_("nf_top"), fst_path_(fst_path) {
     top_.clk_i(clk_);
-    top_.rst_ni(p.rst_n);
-    top_.emif_ce_ni(p.emif_ce_n);
-    top_.emif_oe_ni(p.emif_oe_n);
-    top_.emif_we_ni(p.emif_we_n);
-    top_.emif_a_i(p.emif_a);
-    top_.emif_d_i(p.emif_d_i);
-    top_.emif_d_o(p.emif_d_o);
-    top_.emif_d_oe_o(p.emif_d_oe);
-    top_.emif_wait_o(p.emif_wait);
-    top_.irq_o(p.irq);
-    top_.fog_rxd_i(p.fog_rxd);
-    top_.incl_rxd_i(p.incl_rxd);
-    top_.compass_rxd_i(p.compass_rxd);
-    top_.gps_rxd_i(p.gps_rxd);
-    top_.spare_rxd_i(p.spare_rxd);
-    top_.host_rxd_i(p.host_rxd);
-    top_.host_txd_o(p.host_txd);
-    top_.adc_cs_no(p.adc_cs_n);
-    top_.adc_sclk_o(p.adc_sclk);
-    top_.adc_sdo_a_i(p.adc_sdo_a);
-    top_.adc_sdo_b_i(p.adc_sdo_b);
-    top_.enc_index_i(p.enc_index);
-    top_.pwm_ah_o(p.pwm_ah);
-    top_.pwm_al_o(p.pwm_al);
-    top_.pwm_bh_o(p.pwm_bh);
-    top_.pwm_bl_o(p.pwm_bl);
-    top_.motor_fault_ni(p.motor_fault_n);
-    top_.wdog_expired_o(p.wdog_expired);
+    top_bind::bind_ports(top_, p);  // every other pin (top_bind.hpp, from rtl/top/pins.json)
     if (!fst_path_.empty()) Verilated::traceEverOn(true);
   }
   ~ScTop() override {

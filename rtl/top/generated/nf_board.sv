@@ -1,7 +1,9 @@
 `default_nettype none
-// The board wrapper: nf_top with the EMIF data bus as the bidirectional pins it is on the board
-// (constraints/nf_top_xc7a35t.xdc names these ports). The tri-state buffer is the only logic
-// here; synthesis maps it to the IOBUFs of the data pins. Simulation and the virtual platform use
+// Generated from rtl/top/pins.json by scripts/gen_pins.py: do not edit
+// (change the json, then cmake --build --preset ci --target pins_files).
+// The board wrapper: nf_top with its inout pins as the bidirectional pins they are on the board
+// (constraints/nf_top_xc7a35t.xdc names these ports). The tri-state buffers are the only logic
+// here; synthesis maps them to the pins' IOBUFs. Simulation and the virtual platform use
 // nf_top, whose pins have no inout.
 module nf_board (
   input  wire        clk_i,
@@ -33,8 +35,8 @@ module nf_board (
   output wire        wdog_expired_o
 );
 
-  wire [15:0] d_out;
-  wire        d_oe;
+  wire [15:0] emif_d_io_out;
+  wire        emif_d_io_oe;
 
   nf_top u_top (
     .clk_i,
@@ -44,8 +46,8 @@ module nf_board (
     .emif_we_ni,
     .emif_a_i,
     .emif_d_i    (emif_d_io),
-    .emif_d_o    (d_out),
-    .emif_d_oe_o (d_oe),
+    .emif_d_o    (emif_d_io_out),
+    .emif_d_oe_o (emif_d_io_oe),
     .emif_wait_o,
     .irq_o,
     .fog_rxd_i,
@@ -68,7 +70,7 @@ module nf_board (
     .wdog_expired_o
   );
 
-  assign emif_d_io = d_oe ? d_out : 16'hzzzz;
+  assign emif_d_io = emif_d_io_oe ? emif_d_io_out : 16'hzzzz;
 
 endmodule
 `default_nettype wire
