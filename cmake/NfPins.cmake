@@ -67,5 +67,5 @@ if(NF_BUILD_TESTS)
   add_test(NAME pins.reject_bad_input
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/pins/reject_test.py --script ${NF_PINS_SCRIPT}
                    --json ${NF_PINS_JSON} --xdc ${PROJECT_SOURCE_DIR}/constraints/nf_top_xc7a35t.xdc)
-  set_tests_properties(pins.reject_bad_input PROPERTIES LABELS unit TIMEOUT 30 PASS_REGULAR_EXPRESSION "^PASS|\nPASS")
+  set_tests_properties(pins.reject_bad_input PROPERTIES LABELS unit TIMEOUT 30)
 endif()

@@ -7,7 +7,7 @@ set(rtl ${PROJECT_SOURCE_DIR}/rtl)
 # nf_pwm with its legs: never both switches of a leg on, dead time, fault/enable/watchdog turn-off,
 # duty clamp.
 nf_rtl_formal(pwm TOP nf_pwm MAXSTEPS 12
-              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/motor/nf_pwm_leg.sv ${rtl}/motor/nf_pwm.sv
+              SOURCES ${NF_PWM_PKG_SV} ${rtl}/common/nf_sync2.sv ${rtl}/motor/nf_pwm_leg.sv ${rtl}/motor/nf_pwm.sv
               SELFCHECKS NF_SELFCHECK_PWM NF_SELFCHECK_PWM_LEG)
 # nf_fifo with its default parameters (8-bit words, 16 deep; the properties do not look at the data,
 # and the frame FIFO's proof has it 64 deep): occupancy, no read from empty, losses flagged.

@@ -66,10 +66,10 @@ void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::enc
   const int_t<17> cos_d = s_cos - cfg.cos_offset;
   const int_t<33> sin_p = sin_d * cfg.sin_gain;
   const int_t<33> cos_p = cos_d * cfg.cos_gain;
-  const corrected_t sin_g = sat17(int_t<34>(sin_p + 8192) >> Traits::kGainFracBits);
-  const corrected_t cos_g = sat17(int_t<34>(cos_p + 8192) >> Traits::kGainFracBits);
+  const corrected_t sin_g = sat17(int_t<34>(sin_p + (1 << (Traits::kGainFracBits - 1))) >> Traits::kGainFracBits);
+  const corrected_t cos_g = sat17(int_t<34>(cos_p + (1 << (Traits::kGainFracBits - 1))) >> Traits::kGainFracBits);
   const int_t<33> quad_p = cfg.quad * sin_g;
-  const int_t<34> quad_r = int_t<34>(quad_p + 16384) >> Traits::kQuadFracBits;
+  const int_t<34> quad_r = int_t<34>(quad_p + (1 << (Traits::kQuadFracBits - 1))) >> Traits::kQuadFracBits;
   const corrected_t sin_c = sin_g;
   const corrected_t cos_c = sat17(int_t<35>(cos_g - quad_r));
 
@@ -115,7 +115,8 @@ cordic:
   z_r += 1 << (Traits::kAngleFracBits - 1);
   const phase_t phase = phase_t(z_r >> Traits::kAngleFracBits);
   const int_t<42> mag_p = x * uint_t<17>(Traits::kInvGain);
-  const int_t<42> mag_r = int_t<43>(mag_p + (1 << 21)) >> (Traits::kInvGainFracBits + Traits::kGuardBits);
+  constexpr int kMagShift = Traits::kInvGainFracBits + Traits::kGuardBits;
+  const int_t<42> mag_r = int_t<43>(mag_p + (1 << (kMagShift - 1))) >> kMagShift;
   const magnitude_t mag = mag_r > 65535 ? magnitude_t(65535) : (mag_r < 0 ? magnitude_t(0) : magnitude_t(mag_r));
 
   // ---- period counting, index, faults ----

@@ -3,11 +3,12 @@
 namespace nf::hls::pwm {
 namespace {
 
-constexpr unsigned kOff = 0, kHigh = 1, kLow = 2;
+// The leg states and minimum dead time of refmodel/motor/pwm_consts.json (Traits).
+constexpr unsigned kOff = Traits::kLegOff, kHigh = Traits::kLegHigh, kLow = Traits::kLegLow;
 
 // One leg's dead-time state machine at one edge (nf::ref::pwm::leg_next).
 void leg_step(leg_t& state, dead_t& off, leg_t want, dead_t deadtime) {
-  const dead_t dead = deadtime == 0 ? dead_t(1) : deadtime;
+  const dead_t dead = deadtime < Traits::kMinDeadtime ? dead_t(Traits::kMinDeadtime) : deadtime;
   leg_t next = state;
   if (state == want) {
     // holding
@@ -95,7 +96,7 @@ void pwm(const nf::hls::pwm::Config& cfg, nf::hls::pwm::duty_t duty, bool duty_v
 
   // The period's modulation, at its first edge.
   if (wrap) {
-    const top_t top_new = cfg.top == 0 ? top_t(1) : cfg.top;
+    const top_t top_new = cfg.top < Traits::kMinTop ? top_t(Traits::kMinTop) : cfg.top;
     const uint_t<17> mag = duty_in < 0 ? uint_t<17>(-int_t<17>(duty_in)) : uint_t<17>(duty_in);
     top = top_new;
     cmp = mag > top_new ? top_new : top_t(mag);

@@ -119,10 +119,11 @@ class PwmCycle {
 // period (20 k steps per second instead of 100 M). Positions inside a period are edge indices
 // p = 0 .. 2 top - 1: edge 0 is the edge at the end of the period_start_o clock, so the state
 // after edge p is what the gates show in the period's clock p + 1. PwmPeriod::run() is exact
-// (tests/refmodel/pwm_period_test.cpp checks it against PwmCycle) when through the period:
-// cfg_deadtime_i is constant, and the gates are forced off from edge `off_from` on (fault, enable
-// low, watchdog) and not before. For fault_ni falling before edge k of the period, off_from is
-// k + kFaultSyncStages; for enable_i low at edge k, off_from = k.
+// (tests/refmodel/pwm_model_test.cpp, PwmPeriod.EqualsTheCycleModelClockForClock, checks it against
+// PwmCycle) when through the period: cfg_deadtime_i is constant, and the gates are forced off
+// from edge `off_from` on (fault, enable low, watchdog) and not before. For fault_ni falling
+// before edge k of the period, off_from is k + kFaultSyncStages; for enable_i low at edge k,
+// off_from = k.
 
 struct Segment {
   std::uint32_t begin = 0;  // first edge index

@@ -8,9 +8,10 @@ set(encoder_sources
   nf_encoder_track.sv
   nf_encoder_interp.sv
 )
-nf_rtl_block(encoder TOP nf_encoder_interp SOURCES ${encoder_sources})
+# Its constants: the package nf_encoder_pkg, generated from refmodel/encoder/encoder_consts.json.
+nf_rtl_block(encoder TOP nf_encoder_interp PACKAGES ${NF_ENCODER_PKG_SV} SOURCES ${encoder_sources})
 # The CORDIC core alone in the report, for comparison with other pipelined CORDICs.
-nf_rtl_resources(encoder_cordic TOP nf_cordic_vector SOURCES ../common/nf_valid_pipe.sv nf_cordic_stage.sv
+nf_rtl_resources(encoder_cordic TOP nf_cordic_vector SOURCES ${NF_ENCODER_PKG_SV} ../common/nf_valid_pipe.sv nf_cordic_stage.sv
                  nf_cordic_vector.sv)
 # The shared two-flop synchronizer (the FPGA top's index input): lint and compile checks now, its
 # resources are negligible.

@@ -16,11 +16,11 @@
 // exact sums (one 6-input function per z bit, no carry chain) gives the z that enters iteration
 // ZStages. Same z, bit for bit, fewer registers and adders.
 module nf_cordic_vector #(
-  parameter int InWidth    = 17,
-  parameter int GuardBits  = 5,
-  parameter int XyWidth    = 24,
-  parameter int ZWidth     = 20,
-  parameter int Iterations = 16
+  parameter int InWidth    = nf_encoder_pkg::CorrectedBits,
+  parameter int GuardBits  = nf_encoder_pkg::GuardBits,
+  parameter int XyWidth    = nf_encoder_pkg::CordicBits,
+  parameter int ZWidth     = nf_encoder_pkg::AngleBits,
+  parameter int Iterations = nf_encoder_pkg::Iterations
 ) (
   input  logic                      clk_i,
   input  logic                      rst_ni,
@@ -34,19 +34,17 @@ module nf_cordic_vector #(
   output logic        [ZWidth-1:0]  z_o       // angle, 2^ZWidth per period
 );
 
-  // atan(2^-i) / (2 pi) * 2^20, rounded (nf::ref::encoder::Traits::kAtan): entry i in bits
-  // [20i+19 : 20i]. (A table, not a function: Icarus evaluates no constant function that calls
-  // another function, and the z table below needs it.)
-  localparam logic [16*20-1:0] AtanTable = {
-    20'd5,     20'd10,    20'd20,    20'd41,    20'd81,    20'd163,   20'd326,   20'd652,
-    20'd1304,  20'd2607,  20'd5213,  20'd10417, 20'd20753, 20'd40884, 20'd77376, 20'd131072
-  };
+  // atan(2^-i) / (2 pi) * 2^20, rounded: nf_encoder_pkg::Atan (refmodel/encoder/encoder_consts.json),
+  // entry i in bits [20i+19 : 20i]. (A table, not a function: Icarus evaluates no constant function
+  // that calls another function, and the z table below needs it.)
+  localparam logic [nf_encoder_pkg::Iterations*20-1:0] AtanTable = nf_encoder_pkg::Atan;
 
   // Width of y after iteration i: |y| < x * tan(atan(2^-i)) < 2^(23-i) (the residual angle after
-  // iteration i is below atan(2^-i), x < 2^23), plus one bit of margin: 25 - i bits, at most XyWidth
-  // (nf::ref::encoder::Traits::y_bits).
+  // iteration i is below atan(2^-i), x < 2^23), plus one bit of margin: YBitsFirst - i = 25 - i
+  // bits, at most XyWidth (nf::ref::encoder::Traits::y_bits).
+  localparam int YBitsFirst = nf_encoder_pkg::YBitsFirst;
   function automatic int y_width(int i);
-    y_width = (25 - i > XyWidth) ? XyWidth : 25 - i;
+    y_width = (YBitsFirst - i > XyWidth) ? XyWidth : YBitsFirst - i;
   endfunction
 
   // The vector into iteration 0: scaled by 2^GuardBits, folded into the right half-plane.

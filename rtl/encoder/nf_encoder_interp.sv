@@ -53,8 +53,8 @@ module nf_encoder_interp (
   output logic signed [17:0] stat_diff_max_o
 );
 
-  localparam int XyWidth = 24;
-  localparam int ZWidth  = 20;
+  localparam int XyWidth = nf_encoder_pkg::CordicBits;  // refmodel/encoder/encoder_consts.json
+  localparam int ZWidth  = nf_encoder_pkg::AngleBits;
 
   logic               tap_valid;
   logic signed [16:0] tap_sin, tap_cos;

@@ -10,8 +10,8 @@
 // (refmodel/encoder/encoder_interp.cpp). The outputs hold the last sample's values between
 // samples; m_valid_o marks the clock of a new one.
 module nf_encoder_track #(
-  parameter int XyWidth = 24,
-  parameter int ZWidth  = 20
+  parameter int XyWidth = nf_encoder_pkg::CordicBits,
+  parameter int ZWidth  = nf_encoder_pkg::AngleBits
 ) (
   input  logic                      clk_i,
   input  logic                      rst_ni,
@@ -32,7 +32,11 @@ module nf_encoder_track #(
   output logic                      fault_overspeed_o
 );
 
-  localparam logic [17:0] InvGain = 18'd79594;  // round(2^17 / K), Traits::kInvGain
+  // round(2^17 / K), the magnitude's shift and the overspeed step: nf_encoder_pkg
+  // (refmodel/encoder/encoder_consts.json).
+  localparam logic [17:0] InvGain = nf_encoder_pkg::InvGain;
+  localparam int MagShift = nf_encoder_pkg::InvGainFracBits + nf_encoder_pkg::GuardBits;  // 22
+  localparam logic signed [15:0] MaxStep = 16'(nf_encoder_pkg::MaxStep);
 
   // ---- edge 1 ----
   logic [ZWidth-1:0] z_r;
@@ -53,11 +57,11 @@ module nf_encoder_track #(
   logic overspeed2_d, overspeed2_q, index_edge2_d, index_edge2_q;
   logic prev_index_d, prev_index_q, valid2_q;
   always_comb begin
-    mag_r = (mag_p_q + 42'sd2097152) >>> 22;
+    mag_r = (mag_p_q + (42'sd1 <<< (MagShift - 1))) >>> MagShift;
     // x >= 0, so the rounded magnitude is >= 0; saturate to 16 bits.
     mag2_d = (mag_r > 42'sd65535) ? 16'hFFFF : 16'(mag_r);
     step_d = $signed(phase1_q - prev_phase_q);
-    overspeed2_d = step_d > 16'sd16384 || step_d < -16'sd16384;
+    overspeed2_d = step_d > MaxStep || step_d < -MaxStep;
     first2_d = !has_prev_q;
     index_edge2_d = index1_q && !prev_index_q;
     prev_phase_d = prev_phase_q;

@@ -6,4 +6,5 @@ set(pwm_sources
   nf_pwm_leg.sv
   nf_pwm.sv
 )
-nf_rtl_block(pwm TOP nf_pwm SOURCES ${pwm_sources} VERILATOR_ARGS --assert -DFORMAL)
+# Its constants: the package nf_pwm_pkg, generated from refmodel/motor/pwm_consts.json.
+nf_rtl_block(pwm TOP nf_pwm PACKAGES ${NF_PWM_PKG_SV} SOURCES ${pwm_sources} VERILATOR_ARGS --assert -DFORMAL)

@@ -24,28 +24,30 @@
 //
 // Bit-accurate model: nf::ref::pwm::PwmCycle (refmodel/motor/pwm.hpp).
 module nf_pwm (
-  input  logic               clk_i,
-  input  logic               rst_ni,
-  input  logic        [15:0] cfg_top_i,
-  input  logic        [7:0]  cfg_deadtime_i,
-  input  logic signed [15:0] duty_i,
-  input  logic               duty_valid_i,
-  input  logic               enable_i,
-  input  logic               fault_ni,
-  input  logic               fault_clear_i,
-  input  logic        [7:0]  cfg_watchdog_i,
-  output logic               ah_o,
-  output logic               al_o,
-  output logic               bh_o,
-  output logic               bl_o,
-  output logic               fault_latched_o,
-  output logic               period_start_o,
-  output logic               watchdog_o
+  input  logic                                       clk_i,
+  input  logic                                       rst_ni,
+  input  logic        [nf_pwm_pkg::TopBits-1:0]      cfg_top_i,
+  input  logic        [nf_pwm_pkg::DeadtimeBits-1:0] cfg_deadtime_i,
+  input  logic signed [nf_pwm_pkg::DutyBits-1:0]     duty_i,
+  input  logic                                       duty_valid_i,
+  input  logic                                       enable_i,
+  input  logic                                       fault_ni,
+  input  logic                                       fault_clear_i,
+  input  logic        [nf_pwm_pkg::WatchdogBits-1:0] cfg_watchdog_i,
+  output logic                                       ah_o,
+  output logic                                       al_o,
+  output logic                                       bh_o,
+  output logic                                       bl_o,
+  output logic                                       fault_latched_o,
+  output logic                                       period_start_o,
+  output logic                                       watchdog_o
 );
 
-  localparam logic [1:0] LegOff  = 2'b00;
-  localparam logic [1:0] LegHigh = 2'b01;
-  localparam logic [1:0] LegLow  = 2'b10;
+  // Widths, leg states and the minimum top: nf_pwm_pkg (refmodel/motor/pwm_consts.json). The
+  // logic below is written for these widths (16-bit counter and duty, 8-bit dead time and watchdog).
+  localparam logic [1:0] LegOff  = nf_pwm_pkg::LegOff;
+  localparam logic [1:0] LegHigh = nf_pwm_pkg::LegHigh;
+  localparam logic [1:0] LegLow  = nf_pwm_pkg::LegLow;
 
   // ---- fault line ----
   logic fault_sync;
@@ -90,7 +92,7 @@ module nf_pwm (
 
     // The period's modulation, taken at its first edge.
     mag = duty_neg ? 17'(-duty_ext) : 17'(duty_ext);
-    top_new = (cfg_top_i == 16'd0) ? 16'd1 : cfg_top_i;
+    top_new = (cfg_top_i < nf_pwm_pkg::MinTop) ? nf_pwm_pkg::MinTop : cfg_top_i;
     top_d = top_q;
     cmp_d = cmp_q;
     neg_d = neg_q;

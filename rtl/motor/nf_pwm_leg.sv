@@ -7,24 +7,25 @@
 // state register itself (decoded from two flops that never change together: glitch free).
 // Model: nf::ref::pwm::leg_next (refmodel/motor/pwm.cpp).
 module nf_pwm_leg (
-  input  logic       clk_i,
-  input  logic       rst_ni,
-  input  logic [1:0] want_i,          // 2'b00 off, 2'b01 high side, 2'b10 low side
-  input  logic [7:0] cfg_deadtime_i,
-  output logic       high_o,
-  output logic       low_o
+  input  logic                                       clk_i,
+  input  logic                                       rst_ni,
+  input  logic        [1:0]                          want_i,           // LegOff, LegHigh or LegLow
+  input  logic        [nf_pwm_pkg::DeadtimeBits-1:0] cfg_deadtime_i,
+  output logic                                       high_o,
+  output logic                                       low_o
 );
 
-  localparam logic [1:0] LegOff  = 2'b00;
-  localparam logic [1:0] LegHigh = 2'b01;
-  localparam logic [1:0] LegLow  = 2'b10;
+  // The leg states and the minimum dead time: nf_pwm_pkg (refmodel/motor/pwm_consts.json).
+  localparam logic [1:0] LegOff  = nf_pwm_pkg::LegOff;
+  localparam logic [1:0] LegHigh = nf_pwm_pkg::LegHigh;
+  localparam logic [1:0] LegLow  = nf_pwm_pkg::LegLow;
 
   logic [1:0] state_d, state_q;
   logic [7:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
   logic [7:0] dead;
 
   always_comb begin
-    dead = (cfg_deadtime_i == 8'd0) ? 8'd1 : cfg_deadtime_i;
+    dead = (cfg_deadtime_i < nf_pwm_pkg::MinDeadtime) ? nf_pwm_pkg::MinDeadtime : cfg_deadtime_i;
     state_d = state_q;
     // A plain case: Icarus 11 does not take `unique case` ("sorry"); the default covers 2'b11.
     case (state_q)
