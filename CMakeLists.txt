@@ -44,7 +44,7 @@ include(NfRtl)
 include(NfRegmap)
 # The pin table rtl/top/pins.json (nf::pins, the committed nf_top ports, nf_board, XDC and docs table).
 include(NfPins)
-# The blocks' shared constants refmodel/*/*_consts.json (NF_PWM_PKG_SV, NF_ENCODER_PKG_SV).
+# The blocks' shared constants refmodel/*/*_consts.json (NF_*_PKG_SV).
 include(NfConsts)
 
 if(NF_BUILD_TESTS)

@@ -5,8 +5,8 @@
 #                                                   (the HLS kernel takes them through Traits);
 #   rtl/<block>/generated/nf_<block>_pkg.sv         package nf_<block>_pkg, read before the block's
 #                                                   RTL by every tool (nf_rtl_block's PACKAGES).
-# It provides NF_PWM_PKG_SV and NF_ENCODER_PKG_SV, the `consts_files` target (rewrites the outputs)
-# and the CTests consts.generated_current (fails when a committed output is stale) and
+# It provides NF_PWM_PKG_SV, NF_ENCODER_PKG_SV and NF_SERIAL_PKG_SV, the `consts_files` target
+# (rewrites the outputs) and the CTests consts.generated_current (fails when a committed output is stale) and
 # consts.reject_bad_input (tests/consts/reject_test.py).
 
 include_guard(GLOBAL)
@@ -15,9 +15,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(NF_CONSTS_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/gen_consts.py)
 set(NF_CONSTS_JSONS ${PROJECT_SOURCE_DIR}/refmodel/motor/pwm_consts.json
-                    ${PROJECT_SOURCE_DIR}/refmodel/encoder/encoder_consts.json)
+                    ${PROJECT_SOURCE_DIR}/refmodel/encoder/encoder_consts.json
+                    ${PROJECT_SOURCE_DIR}/refmodel/serial/serial_consts.json)
 set(NF_PWM_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/motor/generated/nf_pwm_pkg.sv)
 set(NF_ENCODER_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/encoder/generated/nf_encoder_pkg.sv)
+set(NF_SERIAL_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/serial/generated/nf_serial_pkg.sv)
 
 add_custom_target(consts_files
   COMMAND ${Python3_EXECUTABLE} ${NF_CONSTS_SCRIPT} --json ${NF_CONSTS_JSONS}

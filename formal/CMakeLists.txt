@@ -26,7 +26,7 @@ nf_rtl_formal(regs TOP nf_regs MAXSTEPS 6 SOURCES ${NF_REGS_SV} SELFCHECKS NF_SE
 # The UART receiver with its synchronizer and baud generator: no byte from an idle line, a byte
 # only at its last stop bit's sample.
 nf_rtl_formal(uart_rx TOP nf_uart_rx MAXSTEPS 24
-              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/serial/nf_baud_gen.sv ${rtl}/serial/nf_uart_rx.sv
+              SOURCES ${NF_SERIAL_PKG_SV} ${rtl}/common/nf_sync2.sv ${rtl}/serial/nf_baud_gen.sv ${rtl}/serial/nf_uart_rx.sv
               SELFCHECKS NF_SELFCHECK_UART_RX)
 # The EMIF bridge: under the pin contract (the harness's assumptions), exactly one register strobe
 # per bus access, of its kind, with its address and data, and a read's data on the pins; with no

@@ -12,7 +12,7 @@ differs from what the json gives is named and the exit status is 1. A broken jso
 one line per problem.
 
 A constant: name (lower_snake_case; C++ kCamelCase, SV CamelCase), what, and one of
-  value   an integer;
+  value   an integer (or a "0x..." string: written in hex in both outputs);
   expr    an integer expression (+ - * << and parentheses) of earlier constants' names;
   values  a list of integers with "length" (a number or an earlier constant's name).
 Optional: cpp (its C++ type, default int; std::array element type for values), bits (the SV type
@@ -74,8 +74,11 @@ def validate(doc, src):
             out = {"name": name, "what": c.get("what", ""), "cpp": cpp, "bits": bits, "kind": kinds[0]}
             if "value" in c:
                 v = c["value"]
+                if isinstance(v, str) and re.fullmatch(r"0x[0-9A-Fa-f_]+", v):
+                    out["hex"] = True
+                    v = int(v.replace("_", ""), 16)
                 if not isinstance(v, int) or isinstance(v, bool):
-                    raise ConstError(f"{where}: value {v!r} is not an integer")
+                    raise ConstError(f"{where}: value {v!r} is not an integer (or a \"0x...\" string)")
                 out["value"] = v
             elif "expr" in c:
                 e = c["expr"]
@@ -159,6 +162,12 @@ def cpp_rows(values, indent="      ", width=100):
     return "\n".join(rows)
 
 
+def cpp_literal(c):
+    if c.get("hex"):
+        return f"0x{c['value']:0{((c['bits'] or 32) + 3) // 4}X}" + ("u" if "uint" in c["cpp"] else "")
+    return str(c["value"])
+
+
 def gen_header(m):
     members = []
     arrays = False
@@ -170,12 +179,12 @@ def gen_header(m):
             members.append(CPP_ARRAY.substitute(type=c["cpp"], length=length, name=camel(c["name"]),
                                                 rows=cpp_rows(c["values"])))
         else:
-            value = translate(c["expr"], "cpp") if c["kind"] == "expr" else str(c["value"])
+            value = translate(c["expr"], "cpp") if c["kind"] == "expr" else cpp_literal(c)
             members.append(CPP_SCALAR.substitute(type=c["cpp"], name=camel(c["name"]), value=value))
     includes = ("#include <array>\n" if arrays else "") + "#include <cstdint>\n"
     intro = "\n".join(wrap_comment(
-        f"The constants of {m['what']}: the refmodel's Traits inherit them, the HLS kernel takes them "
-        f"through Traits, and the RTL reads the same numbers from the package {m['package']} ({m['pkg']}).", ""))
+        f"The constants of {m['what']}: the refmodel and, through it, the HLS kernel take them from "
+        f"here, and the RTL reads the same numbers from the package {m['package']} ({m['pkg']}).", ""))
     return HEADER.substitute(src=m["src"], script=SCRIPT, refresh=REFRESH, intro=intro, includes=includes, namespace=m["namespace"], members="\n".join(members))
 
 
@@ -217,6 +226,7 @@ def gen_pkg(m):
             members.append(SV_TABLE.substitute(length=length, bits=c["bits"], name=name, rows=rows))
         elif c["bits"] is not None:
             value = (f"{c['bits']}'({translate(c['expr'], 'sv')})" if c["kind"] == "expr"
+                     else f"{c['bits']}'h{c['value']:0{(c['bits'] + 3) // 4}X}" if c.get("hex")
                      else f"{c['bits']}'d{c['value']}")
             members.append(SV_BITS.substitute(msb=c["bits"] - 1, name=name, value=value))
         else:

@@ -14,11 +14,12 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
 #pragma HLS PIPELINE II=1
   using nf::hls::uint_t;
   using nf::ref::ChecksumKind;
+  constexpr unsigned kRing = nf::ref::serial::Consts::kRingSize;  // refmodel/serial/serial_consts.json
 
   // Registers and the ring memory (no reset: only entries written since reset are read).
-  static uint_t<8> ring_data[64];
-  static uint_t<32> ring_time[64];
-  static bool ring_err[64], ring_gap[64];
+  static uint_t<8> ring_data[kRing];
+  static uint_t<32> ring_time[kRing];
+  static bool ring_err[kRing], ring_gap[kRing];
   static bool emit = false;
   static bool took = false;  // a byte was taken at the last call: not readable by the scanner yet
   static uint_t<7> wr = 0, st = 0;  // write pointer, candidate start
@@ -120,7 +121,7 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
   cs = cs_n;
   cs_ok = cs_ok_n;
   frame_time = frame_time_n;
-  out_n.ready = uint_t<7>(wr - st) != 64;
+  out_n.ready = uint_t<7>(wr - st) != kRing;
   out = out_n;
   m = out;
 }

@@ -1,6 +1,6 @@
 #include "uart_rx.hpp"
 
-void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2,
+void uart_rx(bool rxd, nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2,
              nf::hls::uint_t<32> time, nf::hls::serial::UartRxOut& m) {
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_none port=rxd
@@ -12,18 +12,19 @@ void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
   using nf::hls::uint_t;
+  constexpr int kAcc = nf::ref::serial::Consts::kBaudAccBits;  // the baud accumulator
   constexpr unsigned kIdle = 0, kReceive = 1, kWaitHigh = 2;  // states
 
   // Registers.
   static bool meta = true, line = true;  // the 2-flop synchronizer (reset value: idle line)
-  static uint_t<24> acc = 0;             // baud phase accumulator
+  static uint_t<kAcc> acc = 0;             // baud phase accumulator
   static bool tick = false;              // its carry, registered: the 16x tick
   static uint_t<2> state = kIdle;
   static uint_t<4> phase = 0, bit = 0;
   static bool s7 = false, s8 = false, parity_acc = false, stop_low = false, any_high = false, noise = false;
   static nf::hls::serial::UartRxOut out = {false, 0, false, false, false, false, 0};
 
-  const uint_t<25> sum = uint_t<25>(acc) + cfg_baud_inc;
+  const uint_t<kAcc + 1> sum = uint_t<kAcc + 1>(acc) + cfg_baud_inc;
   const bool pe = cfg_parity == 1 || cfg_parity == 2;
   const bool odd = cfg_parity == 2;
   const uint_t<4> last_bit = uint_t<4>(9 + (pe ? 1 : 0) + (cfg_stop2 ? 1 : 0));
@@ -88,7 +89,7 @@ void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_
   line = meta;
   meta = rxd;
   acc = sum;  // the low 24 bits
-  tick = sum[24];
+  tick = sum[kAcc];
   state = state_n;
   phase = phase_n;
   bit = bit_n;

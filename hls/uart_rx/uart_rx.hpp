@@ -7,8 +7,12 @@
 // C simulation: uart_rx_test.cpp, against the refmodel, every output of every call.
 
 #include "nf_hls/int.hpp"
+#include "refmodel/serial/generated/serial_consts.hpp"
 
 namespace nf::hls::serial {
+
+// cfg_baud_inc: the baud accumulator's width, refmodel/serial/serial_consts.json.
+using baud_inc_t = uint_t<nf::ref::serial::Consts::kBaudAccBits>;
 
 struct UartRxOut {
   bool valid;
@@ -23,5 +27,5 @@ struct UartRxOut {
 }  // namespace nf::hls::serial
 
 // Top function (global name for the vendor flow).
-void uart_rx(bool rxd, nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2,
+void uart_rx(bool rxd, nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2,
              nf::hls::uint_t<32> time, nf::hls::serial::UartRxOut& m);

@@ -1,6 +1,6 @@
 #include "uart_tx.hpp"
 
-void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2, bool s_valid,
+void uart_tx(nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2, bool s_valid,
              nf::hls::uint_t<8> s_data, nf::hls::serial::UartTxOut& m) {
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_stable port=cfg_baud_inc
@@ -12,14 +12,15 @@ void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bo
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
   using nf::hls::uint_t;
+  constexpr int kAcc = nf::ref::serial::Consts::kBaudAccBits;  // the baud accumulator
 
-  static uint_t<24> acc = 0;  // baud accumulator, held at inc while idle
+  static uint_t<kAcc> acc = 0;  // baud accumulator, held at inc while idle
   static bool tick = false;   // its carry, registered
   static bool busy = false, txd = true;
   static uint_t<4> phase = 0, bit = 0;
   static uint_t<11> shift = 0;  // the bits after the current one, next in bit 0
 
-  const uint_t<25> sum = uint_t<25>(acc) + cfg_baud_inc;
+  const uint_t<kAcc + 1> sum = uint_t<kAcc + 1>(acc) + cfg_baud_inc;
   const bool pe = cfg_parity == 1 || cfg_parity == 2;
   const uint_t<4> last_bit = uint_t<4>(9 + (pe ? 1 : 0) + (cfg_stop2 ? 1 : 0));
 
@@ -49,8 +50,8 @@ void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bo
     }
   }
 
-  acc = busy ? uint_t<24>(sum) : cfg_baud_inc;  // held one step ahead while idle
-  tick = busy && sum[24];
+  acc = busy ? uint_t<kAcc>(sum) : cfg_baud_inc;  // held one step ahead while idle
+  tick = busy && sum[kAcc];
   busy = busy_n;
   txd = txd_n;
   phase = phase_n;

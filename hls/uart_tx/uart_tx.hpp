@@ -5,8 +5,12 @@
 // after a call are the registers after that edge. C simulation: uart_tx_test.cpp.
 
 #include "nf_hls/int.hpp"
+#include "refmodel/serial/generated/serial_consts.hpp"
 
 namespace nf::hls::serial {
+
+// cfg_baud_inc: the baud accumulator's width, refmodel/serial/serial_consts.json.
+using baud_inc_t = uint_t<nf::ref::serial::Consts::kBaudAccBits>;
 
 struct UartTxOut {
   bool ready;
@@ -16,5 +20,5 @@ struct UartTxOut {
 
 }  // namespace nf::hls::serial
 
-void uart_tx(nf::hls::uint_t<24> cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2, bool s_valid,
+void uart_tx(nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2, bool s_valid,
              nf::hls::uint_t<8> s_data, nf::hls::serial::UartTxOut& m);

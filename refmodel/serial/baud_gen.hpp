@@ -7,11 +7,14 @@
 #include <cmath>
 #include <cstdint>
 
+#include "refmodel/serial/generated/serial_consts.hpp"
+
 namespace nf::ref::serial {
 
-inline constexpr int kBaudAccBits = 24;
+// From refmodel/serial/serial_consts.json (the RTL's nf_serial_pkg has the same numbers).
+inline constexpr int kBaudAccBits = Consts::kBaudAccBits;
 inline constexpr std::uint32_t kBaudAccMask = (1u << kBaudAccBits) - 1;
-inline constexpr int kOversample = 16;  // ticks per bit
+inline constexpr int kOversample = Consts::kOversample;  // ticks per bit
 
 class BaudGen {
  public:

@@ -6,14 +6,21 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "refmodel/serial/generated/serial_consts.hpp"
+
 namespace nf::ref {
 
+// The codes (cfg_checksum_i), polynomials and initial values: refmodel/serial/serial_consts.json,
+// which the RTL's nf_serial_pkg shares.
+using SerialConsts = serial::Consts;
 enum class ChecksumKind : std::uint8_t {
-  Sum256 = 0,      // sum of the bytes mod 256, one byte
-  Sum255 = 1,      // sum of the bytes mod 255, one byte (0..254)
-  Xor8 = 2,        // XOR of the bytes, one byte
-  Crc16Ccitt = 3,  // CRC-16/CCITT-FALSE: poly 0x1021, init 0xFFFF, no reflection, no final XOR; 2 bytes BE
-  Crc32Mpeg2 = 4,  // CRC-32/MPEG-2: poly 0x04C11DB7, init 0xFFFFFFFF, no reflection, no final XOR; 4 bytes BE
+  Sum256 = SerialConsts::kChecksumSum256,          // sum of the bytes mod 256, one byte
+  Sum255 = SerialConsts::kChecksumSum255,          // sum of the bytes mod 255, one byte (0..254)
+  Xor8 = SerialConsts::kChecksumXor8,              // XOR of the bytes, one byte
+  Crc16Ccitt = SerialConsts::kChecksumCrc16Ccitt,  // CRC-16/CCITT-FALSE: poly 0x1021, init 0xFFFF, no
+                                                   // reflection, no final XOR; 2 bytes BE
+  Crc32Mpeg2 = SerialConsts::kChecksumCrc32Mpeg2,  // CRC-32/MPEG-2: poly 0x04C11DB7, init 0xFFFFFFFF, no
+                                                   // reflection, no final XOR; 4 bytes BE
 };
 
 // Bytes the checksum occupies at the end of the frame.
@@ -29,7 +36,9 @@ constexpr std::size_t checksum_size(ChecksumKind k) {
 // (the way the hardware sees the bytes, one a clock). A kind outside the enum (5..7 in a register)
 // starts at 0 and never changes.
 constexpr std::uint32_t checksum_initial(ChecksumKind k) {
-  return k == ChecksumKind::Crc16Ccitt ? 0xFFFFu : k == ChecksumKind::Crc32Mpeg2 ? 0xFFFFFFFFu : 0u;
+  return k == ChecksumKind::Crc16Ccitt   ? SerialConsts::kCrc16Init
+         : k == ChecksumKind::Crc32Mpeg2 ? SerialConsts::kCrc32Init
+                                         : 0u;
 }
 
 constexpr std::uint32_t checksum_update(ChecksumKind k, std::uint32_t state, std::uint8_t b) {
@@ -39,11 +48,11 @@ constexpr std::uint32_t checksum_update(ChecksumKind k, std::uint32_t state, std
     case ChecksumKind::Xor8: return state ^ b;
     case ChecksumKind::Crc16Ccitt:
       state ^= static_cast<std::uint32_t>(b) << 8;
-      for (int i = 0; i < 8; ++i) state = ((state & 0x8000u) ? (state << 1) ^ 0x1021u : state << 1) & 0xFFFFu;
+      for (int i = 0; i < 8; ++i) state = ((state & 0x8000u) ? (state << 1) ^ SerialConsts::kCrc16Poly : state << 1) & 0xFFFFu;
       return state;
     case ChecksumKind::Crc32Mpeg2:
       state ^= static_cast<std::uint32_t>(b) << 24;
-      for (int i = 0; i < 8; ++i) state = (state & 0x80000000u) ? (state << 1) ^ 0x04C11DB7u : state << 1;
+      for (int i = 0; i < 8; ++i) state = (state & 0x80000000u) ? (state << 1) ^ SerialConsts::kCrc32Poly : state << 1;
       return state;
   }
   return state;

@@ -44,11 +44,12 @@
 
 #include "refmodel/serial/checksum.hpp"
 #include "refmodel/serial/frame_profile.hpp"
+#include "refmodel/serial/generated/serial_consts.hpp"
 
 namespace nf::ref::serial {
 
-inline constexpr int kRingLog2 = 6;
-inline constexpr unsigned kRingSize = 1u << kRingLog2;  // 64 bytes: kMaxFrameLen
+inline constexpr int kRingLog2 = Consts::kRingLog2;  // refmodel/serial/serial_consts.json
+inline constexpr unsigned kRingSize = Consts::kRingSize;  // 64 bytes: kMaxFrameLen
 static_assert(kRingSize == kMaxFrameLen);
 
 struct FrameAsmConfig {

@@ -14,8 +14,9 @@
 
 namespace nf::ref::serial {
 
-inline constexpr unsigned kPortFifoDepthLog2 = 4;  // nf_serial_port FifoDepth = 16
-inline constexpr unsigned kPortWordWidth = 44;
+// From refmodel/serial/serial_consts.json (nf_serial_pkg): nf_serial_port FifoDepth = 16, its word.
+inline constexpr unsigned kPortFifoDepthLog2 = Consts::kPortFifoDepthLog2;
+inline constexpr unsigned kPortWordWidth = Consts::kPortWordWidth;
 
 struct SerialPortConfig {
   UartConfig uart;

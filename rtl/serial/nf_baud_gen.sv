@@ -6,14 +6,14 @@
 // transmitter while idle: its first tick comes ceil(2^24 / inc) clocks after the start bit begins).
 // Model: nf::ref::serial::BaudGen (refmodel/serial/baud_gen.hpp).
 module nf_baud_gen (
-  input  logic        clk_i,
-  input  logic        rst_ni,
-  input  logic [23:0] inc_i,
-  input  logic        clear_i,
-  output logic        tick_o
+  input  logic                                  clk_i,
+  input  logic                                  rst_ni,
+  input  logic [nf_serial_pkg::BaudAccBits-1:0] inc_i,  // nf_serial_pkg (serial_consts.json)
+  input  logic                                  clear_i,
+  output logic                                  tick_o
 );
 
-  logic [23:0] acc_q, acc_d, sum;
+  logic [nf_serial_pkg::BaudAccBits-1:0] acc_q, acc_d, sum;
   logic        carry, tick_q, tick_d;
 
   assign {carry, sum} = {1'b0, acc_q} + {1'b0, inc_i};
@@ -25,7 +25,7 @@ module nf_baud_gen (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      acc_q  <= 24'd0;
+      acc_q  <= '0;
       tick_q <= 1'b0;
     end else begin
       acc_q  <= acc_d;

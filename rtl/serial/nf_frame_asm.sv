@@ -46,12 +46,13 @@ module nf_frame_asm #(
 
   // ---- Checksums, one byte a clock (refmodel/serial/checksum.hpp) ------------------------------
 
+  // Kinds, polynomials and initial values: nf_serial_pkg (refmodel/serial/serial_consts.json).
   function automatic logic [31:0] checksum_initial(logic [2:0] kind);
     logic [31:0] v;
     case (kind)
-      3'd3:    v = 32'h0000_FFFF;
-      3'd4:    v = 32'hFFFF_FFFF;
-      default: v = 32'd0;
+      nf_serial_pkg::ChecksumCrc16Ccitt: v = 32'(nf_serial_pkg::Crc16Init);
+      nf_serial_pkg::ChecksumCrc32Mpeg2: v = nf_serial_pkg::Crc32Init;
+      default:                           v = 32'd0;
     endcase
     checksum_initial = v;
   endfunction
@@ -69,16 +70,16 @@ module nf_frame_asm #(
     c16 = 16'(state) ^ (16'(b) << 8);
     c32 = state ^ (32'(b) << 24);
     for (int i = 0; i < 8; i++) begin
-      c16 = ((c16 & 16'h8000) != 16'd0) ? ((c16 << 1) ^ 16'h1021) : (c16 << 1);
-      c32 = ((c32 & 32'h8000_0000) != 32'd0) ? ((c32 << 1) ^ 32'h04C1_1DB7) : (c32 << 1);
+      c16 = ((c16 & 16'h8000) != 16'd0) ? ((c16 << 1) ^ nf_serial_pkg::Crc16Poly) : (c16 << 1);
+      c32 = ((c32 & 32'h8000_0000) != 32'd0) ? ((c32 << 1) ^ nf_serial_pkg::Crc32Poly) : (c32 << 1);
     end
     case (kind)
-      3'd0:    v = 32'(8'(sum));                                       // sum mod 256
-      3'd1:    v = {24'd0, (sum >= 9'd255) ? sub : 8'(sum)};           // sum mod 255
-      3'd2:    v = state ^ 32'(b);                                     // XOR
-      3'd3:    v = 32'(c16);                                           // CRC-16/CCITT-FALSE
-      3'd4:    v = c32;                                                // CRC-32/MPEG-2
-      default: v = state;
+      nf_serial_pkg::ChecksumSum256:     v = 32'(8'(sum));                              // sum mod 256
+      nf_serial_pkg::ChecksumSum255:     v = {24'd0, (sum >= 9'd255) ? sub : 8'(sum)};  // sum mod 255
+      nf_serial_pkg::ChecksumXor8:       v = state ^ 32'(b);                            // XOR
+      nf_serial_pkg::ChecksumCrc16Ccitt: v = 32'(c16);                                  // CRC-16/CCITT-FALSE
+      nf_serial_pkg::ChecksumCrc32Mpeg2: v = c32;                                       // CRC-32/MPEG-2
+      default:                           v = state;
     endcase
     checksum_update = v;
   endfunction
@@ -107,7 +108,7 @@ module nf_frame_asm #(
   // not in the read register yet: the scanner waits a clock for it (took_q). Its process is the
   // one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p). The scanner reads
   // only entries written since reset.
-  logic [EntryWidth-1:0] ring_q [64];
+  logic [EntryWidth-1:0] ring_q [nf_serial_pkg::RingSize];
   logic                  take, took_q, took_d;
   logic [EntryWidth-1:0] wr_entry, rd_entry, rd_mem_q;
   logic [5:0]            p_next;  // the ring address of the next clock's s + k
@@ -139,7 +140,8 @@ module nf_frame_asm #(
   assign held     = wr_q - s_q;
   assign avail    = (p != wr_q) && !(took_q && (p == wr_q - 7'd1));
 
-  assign cs_size  = (cfg_checksum_i == 3'd3) ? 7'd2 : (cfg_checksum_i == 3'd4) ? 7'd4 : 7'd1;
+  assign cs_size  = (cfg_checksum_i == nf_serial_pkg::ChecksumCrc16Ccitt) ? 7'd2
+                  : (cfg_checksum_i == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 7'd4 : 7'd1;
   assign last_k   = cfg_frame_len_i - 7'd1;
   assign cs_start = cfg_frame_len_i - cs_size;
   assign sync_byte = (k_q >= 6'd4)    ? 8'd0 :
@@ -290,7 +292,7 @@ module nf_frame_asm #(
     end
   end
 
-  assign s_ready_o      = (held != 7'd64);
+  assign s_ready_o      = (held != 7'(nf_serial_pkg::RingSize));
   assign m_valid_o      = valid_q;
   assign m_data_o       = data_q;
   assign m_first_o      = first_q;

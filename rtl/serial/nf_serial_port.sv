@@ -11,7 +11,7 @@
 // parity error or a break is a line error for the frame assembler.
 // Model: nf::ref::serial::SerialPort (refmodel/serial/serial_port.hpp).
 module nf_serial_port #(
-  parameter int FifoDepth = 16
+  parameter int FifoDepth = 2 ** nf_serial_pkg::PortFifoDepthLog2
 ) (
   input  logic                    clk_i,
   input  logic                    rst_ni,
@@ -53,7 +53,7 @@ module nf_serial_port #(
   output logic [31:0]             cnt_line_err_o
 );
 
-  localparam int WordWidth = 44;
+  localparam int WordWidth = nf_serial_pkg::PortWordWidth;  // refmodel/serial/serial_consts.json
 
   logic        rx_valid, rx_ferr, rx_perr, rx_brk, rx_noise;
   logic [7:0]  rx_data;

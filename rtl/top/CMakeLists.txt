@@ -22,9 +22,9 @@ nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv VERILATOR_ARGS --assert -DFORMAL N
 nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv VERILATOR_ARGS --assert -DFORMAL)
 nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv)
 nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv VERILATOR_ARGS --assert -DFORMAL)
-nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
+nf_rtl_block(tx_port TOP nf_tx_port PACKAGES ${NF_SERIAL_PKG_SV} SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
              nf_tx_port.sv NO_RESOURCES)
-nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
+nf_rtl_block(rx_port TOP nf_rx_port PACKAGES ${NF_SERIAL_PKG_SV} SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
 
 # NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since
 # verilate() runs Verilator then, and again by nf_regmap_gen when regmap.json changes).
@@ -36,7 +36,7 @@ nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv
 if(NF_VP_SC_ENGINE)
   set(nf_top_systemc SYSTEMC)
 endif()
-nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV}
+nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
              VERILATOR_ARGS -O3 OPT_FAST -O3)
 # The board wrapper (EMIF data as inout; generated from rtl/top/pins.json, cmake/NfPins.cmake): lint and Icarus as every file; Yosys synth_xilinx with
@@ -50,10 +50,10 @@ set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../
 get_filename_component(regs_dir ${NF_REGS_SV} DIRECTORY)
 add_test(NAME rtl.lint.nf_board
          COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir}
-                 ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_BOARD_SV})
+                 ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_BOARD_SV})
 add_test(NAME rtl.icarus.nf_board
          COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -s nf_board
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_BOARD_SV})
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_BOARD_SV})
 add_test(NAME rtl.yosys.board
          COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${NF_BOARD_SV}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
 set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60

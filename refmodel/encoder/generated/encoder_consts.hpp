@@ -2,9 +2,8 @@
 // Generated from refmodel/encoder/encoder_consts.json by scripts/gen_consts.py: do not edit
 // (change the json, then cmake --build --preset ci --target consts_files).
 // The constants of the sin/cos encoder interpolator nf_encoder_interp (docs/encoder.md says where
-// each comes from): the refmodel's Traits inherit them, the HLS kernel takes them through Traits,
-// and the RTL reads the same numbers from the package nf_encoder_pkg
-// (rtl/encoder/generated/nf_encoder_pkg.sv).
+// each comes from): the refmodel and, through it, the HLS kernel take them from here, and the RTL
+// reads the same numbers from the package nf_encoder_pkg (rtl/encoder/generated/nf_encoder_pkg.sv).
 
 #include <array>
 #include <cstdint>

@@ -1,9 +1,9 @@
 #pragma once
 // Generated from refmodel/motor/pwm_consts.json by scripts/gen_consts.py: do not edit
 // (change the json, then cmake --build --preset ci --target consts_files).
-// The constants of the motor PWM generator nf_pwm (docs/motor.md explains them): the refmodel's
-// Traits inherit them, the HLS kernel takes them through Traits, and the RTL reads the same numbers
-// from the package nf_pwm_pkg (rtl/motor/generated/nf_pwm_pkg.sv).
+// The constants of the motor PWM generator nf_pwm (docs/motor.md explains them): the refmodel and,
+// through it, the HLS kernel take them from here, and the RTL reads the same numbers from the
+// package nf_pwm_pkg (rtl/motor/generated/nf_pwm_pkg.sv).
 
 #include <cstdint>
 
