@@ -7,7 +7,7 @@ set(rtl ${PROJECT_SOURCE_DIR}/rtl)
 # nf_pwm with its legs: never both switches of a leg on, dead time, fault/enable/watchdog turn-off,
 # duty clamp.
 nf_rtl_formal(pwm TOP nf_pwm MAXSTEPS 12
-              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/motor/nf_pwm_leg.sv ${rtl}/motor/nf_pwm.sv
+              SOURCES ${NF_PWM_PKG_SV} ${rtl}/common/nf_sync2.sv ${rtl}/motor/nf_pwm_leg.sv ${rtl}/motor/nf_pwm.sv
               SELFCHECKS NF_SELFCHECK_PWM NF_SELFCHECK_PWM_LEG)
 # nf_fifo with its default parameters (8-bit words, 16 deep; the properties do not look at the data,
 # and the frame FIFO's proof has it 64 deep): occupancy, no read from empty, losses flagged.
@@ -26,7 +26,7 @@ nf_rtl_formal(regs TOP nf_regs MAXSTEPS 6 SOURCES ${NF_REGS_SV} SELFCHECKS NF_SE
 # The UART receiver with its synchronizer and baud generator: no byte from an idle line, a byte
 # only at its last stop bit's sample.
 nf_rtl_formal(uart_rx TOP nf_uart_rx MAXSTEPS 24
-              SOURCES ${rtl}/common/nf_sync2.sv ${rtl}/serial/nf_baud_gen.sv ${rtl}/serial/nf_uart_rx.sv
+              SOURCES ${NF_SERIAL_PKG_SV} ${rtl}/common/nf_sync2.sv ${rtl}/serial/nf_baud_gen.sv ${rtl}/serial/nf_uart_rx.sv
               SELFCHECKS NF_SELFCHECK_UART_RX)
 # The EMIF bridge: under the pin contract (the harness's assumptions), exactly one register strobe
 # per bus access, of its kind, with its address and data, and a read's data on the pins; with no

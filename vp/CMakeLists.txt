@@ -15,7 +15,8 @@ add_library(nf::vp ALIAS nf_vp)
 # Debian's SystemC (headers and libsystemc.so, no CMake package): Verilator's finder links it PUBLIC.
 verilator_link_systemc(nf_vp)
 target_include_directories(nf_vp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol PRIVATE nf::options)
+# nf::pins: top_pins.hpp and top_bind.hpp, generated from rtl/top/pins.json (cmake/NfPins.cmake).
+target_link_libraries(nf_vp PUBLIC nf::sim nf::dsp_protocol nf::pins PRIVATE nf::options)
 
 # ---- The platform on the FPGA top (rtl/top): a product feature (`northfinder simulate --fidelity
 # rtl`), built whenever the RTL is, tests or not. platform.cpp holds the process's one sc_main.
@@ -74,7 +75,7 @@ endif()
 if(NF_VP_SC_ENGINE AND NF_BUILD_TESTS)
   add_library(nf_vp_serial_port_sc STATIC)
   verilate(nf_vp_serial_port_sc SYSTEMC PREFIX Vnf_serial_port_sc TOP_MODULE nf_serial_port
-           SOURCES ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv
+           SOURCES ${NF_SERIAL_PKG_SV} ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv
                    ${PROJECT_SOURCE_DIR}/rtl/serial/nf_uart_rx.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_fifo.sv
                    ${PROJECT_SOURCE_DIR}/rtl/serial/nf_frame_asm.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_serial_port.sv
            VERILATOR_ARGS -y ${PROJECT_SOURCE_DIR}/rtl/common -y ${PROJECT_SOURCE_DIR}/rtl/serial -Wno-fatal
