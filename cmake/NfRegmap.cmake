@@ -3,6 +3,8 @@
 #   dsp/hal/registers.hpp    (C++, namespace nf::dsp::hal::reg)
 #   rtl/nf_regmap_pkg.sv     (package nf_regmap_pkg)  -> NF_REGMAP_PKG_SV
 #   rtl/nf_regs.sv           (module nf_regs)         -> NF_REGS_SV
+#   rtl/nf_regs_wiring.svh   (nf_top's field nets and its nf_regs instance, `included; the folder
+#                            is NF_REGS_INCLUDE_DIR)
 # and it provides
 #   nf::regmap      INTERFACE library: include dir generated/ (#include "dsp/hal/registers.hpp"),
 #                   depends on the generation;
@@ -22,6 +24,9 @@ set(NF_REGMAP_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
 set(NF_REGMAP_HEADER ${NF_REGMAP_GEN_DIR}/dsp/hal/registers.hpp)
 set(NF_REGMAP_PKG_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regmap_pkg.sv)
 set(NF_REGS_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regs.sv)
+set(NF_REGS_WIRING_SVH ${NF_REGMAP_GEN_DIR}/rtl/nf_regs_wiring.svh)
+set(NF_REGS_INCLUDE_DIR ${NF_REGMAP_GEN_DIR}/rtl)
+file(GLOB NF_REGMAP_TEMPLATES ${PROJECT_SOURCE_DIR}/scripts/regmap/*.tpl)
 
 # Also at configure time: verilate() runs Verilator while configuring, so an RTL target that lists
 # NF_REGS_SV needs the file to exist then. A json or script change reconfigures (and a broken map
@@ -29,23 +34,27 @@ set(NF_REGS_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regs.sv)
 execute_process(
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
           --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
+          --wiring ${NF_REGS_WIRING_SVH}
   RESULT_VARIABLE _nf_regmap_rc ERROR_VARIABLE _nf_regmap_err)
 if(NOT _nf_regmap_rc EQUAL 0)
   message(FATAL_ERROR "rtl/top/regmap.json refused by scripts/gen_regmap.py:\n${_nf_regmap_err}")
 endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
+                                                               ${NF_REGMAP_TEMPLATES})
 
 # At build time (the same files; targets in other directories that use them add a dependency on
 # nf_regmap_gen, nf::regmap carries it).
 add_custom_command(
-  OUTPUT ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}
+  OUTPUT ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH}
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
           --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
+          --wiring ${NF_REGS_WIRING_SVH}
   # The script leaves unchanged files alone; touch them so the rule is not rerun every build.
-  COMMAND ${CMAKE_COMMAND} -E touch ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}
-  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
-  COMMENT "Generating the register map (dsp/hal/registers.hpp, nf_regmap_pkg.sv, nf_regs.sv)" VERBATIM)
-add_custom_target(nf_regmap_gen ALL DEPENDS ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
+  COMMAND ${CMAKE_COMMAND} -E touch ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH}
+  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT} ${NF_REGMAP_TEMPLATES}
+  COMMENT "Generating the register map (dsp/hal/registers.hpp, nf_regmap_pkg.sv, nf_regs.sv, nf_regs_wiring.svh)"
+  VERBATIM)
+add_custom_target(nf_regmap_gen ALL DEPENDS ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH})
 
 add_library(nf_regmap INTERFACE)
 add_library(nf::regmap ALIAS nf_regmap)
@@ -56,10 +65,11 @@ add_dependencies(nf_regmap nf_regmap_gen)
 # team's vendor flow (which reads rtl/ without running CMake; the build itself uses its own copies).
 set(NF_REGMAP_COMMITTED_PKG ${PROJECT_SOURCE_DIR}/rtl/top/generated/nf_regmap_pkg.sv)
 set(NF_REGMAP_COMMITTED_REGS ${PROJECT_SOURCE_DIR}/rtl/top/generated/nf_regs.sv)
+set(NF_REGMAP_COMMITTED_WIRING ${PROJECT_SOURCE_DIR}/rtl/top/generated/nf_regs_wiring.svh)
 add_custom_target(registers_doc
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON} --doc ${NF_REGMAP_DOC}
-          --pkg ${NF_REGMAP_COMMITTED_PKG} --regs ${NF_REGMAP_COMMITTED_REGS}
-  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT}
+          --pkg ${NF_REGMAP_COMMITTED_PKG} --regs ${NF_REGMAP_COMMITTED_REGS} --wiring ${NF_REGMAP_COMMITTED_WIRING}
+  DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT} ${NF_REGMAP_TEMPLATES}
   COMMENT "Writing docs/registers.md and rtl/top/generated/ from rtl/top/regmap.json" VERBATIM)
 
 if(NF_BUILD_TESTS)
@@ -67,20 +77,21 @@ if(NF_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${NF_REGMAP_SCRIPT}
                    -DJSON=${NF_REGMAP_JSON} -DDOC=${NF_REGMAP_DOC}
                    -DPKG=${NF_REGMAP_COMMITTED_PKG} -DREGS=${NF_REGMAP_COMMITTED_REGS}
+                   -DWIRING=${NF_REGMAP_COMMITTED_WIRING}
                    -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regmap_docs_check
                    -P ${PROJECT_SOURCE_DIR}/tests/regmap/docs_current.cmake)
   set_tests_properties(regmap.docs_current PROPERTIES LABELS unit TIMEOUT 30)
 
-  # Each broken map must be refused with exit 2 and the message its first line announces
-  # ("// expect: <regex>" is not json, so the message lives in a .expect file beside it).
-  file(GLOB bad_maps ${PROJECT_SOURCE_DIR}/tests/regmap/bad_*.json)
+  # Each broken map is a small patch on the live map (tests/regmap/bad_*.json: {"expect": <regex>,
+  # "patch": [edits]}, gen_regmap.py --patch): it must be refused with exit 2 and that message.
+  file(GLOB bad_maps CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/regmap/bad_*.json)
   foreach(bad IN LISTS bad_maps)
     get_filename_component(stem ${bad} NAME_WE)
-    file(READ ${PROJECT_SOURCE_DIR}/tests/regmap/${stem}.expect expect)
-    string(STRIP "${expect}" expect)
+    file(READ ${bad} bad_text)
+    string(JSON expect GET "${bad_text}" expect)
     add_test(NAME regmap.reject_bad_input.${stem}
              COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${NF_REGMAP_SCRIPT}
-                     -DJSON=${bad} -DEXPECT=${expect}
+                     -DJSON=${NF_REGMAP_JSON} -DPATCH=${bad} -DEXPECT=${expect}
                      -P ${PROJECT_SOURCE_DIR}/tests/regmap/reject.cmake)
     set_tests_properties(regmap.reject_bad_input.${stem} PROPERTIES LABELS unit TIMEOUT 30)
   endforeach()

@@ -17,6 +17,8 @@
 #         unless NO_RESOURCES.
 #     A file shared by several blocks is linted and compiled once. CHECKS_ONLY: only the lint, Icarus
 #     and Yosys tests (a shared module with no testbench of its own yet), no Verilated library.
+#     INCLUDES: folders of `included files (-I for Verilator, Icarus and Yosys; e.g. the generated
+#     nf_regs_wiring.svh's NF_REGS_INCLUDE_DIR).
 #     PACKAGES: SystemVerilog packages the sources import (e.g. the generated nf_regmap_pkg.sv): read
 #     first by every tool, and put before each file of the block in its lint and Icarus tests (the
 #     tools do not find a package through -y); they get no per-file test of their own here.
@@ -126,7 +128,8 @@ function(_nf_rtl_sources out_sources out_ydirs)
 endfunction()
 
 function(nf_rtl_block name)
-  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;VERILATOR_ARGS;OPT_FAST" ${ARGN})
+  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;INCLUDES;VERILATOR_ARGS;OPT_FAST"
+                        ${ARGN})
   set(opt_fast "")
   if(ARG_OPT_FAST)
     set(opt_fast OPT_FAST ${ARG_OPT_FAST})
@@ -138,6 +141,10 @@ function(nf_rtl_block name)
     message(FATAL_ERROR "nf_rtl_block(${name}) needs NF_BUILD_RTL=ON")
   endif()
   _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
+  set(incs "")
+  foreach(dir IN LISTS ARG_INCLUDES)
+    list(APPEND incs "-I${dir}")
+  endforeach()
   set(pkgs "")
   foreach(src IN LISTS ARG_PACKAGES)
     get_filename_component(abs "${src}" ABSOLUTE)
@@ -156,7 +163,7 @@ function(nf_rtl_block name)
       set(coverage COVERAGE)
     endif()
     verilate(${lib} TRACE_FST ${coverage} PREFIX V${ARG_TOP} TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
-             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
+             VERILATOR_ARGS ${ydirs} ${incs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
              ${opt_fast})
     # verilate() lists the generated C++ files at configure time: re-configure when the RTL changes,
     # or an edit that adds a generated file (a constant pool, a split) fails to link incrementally.
@@ -171,7 +178,7 @@ function(nf_rtl_block name)
     add_library(${sclib} STATIC)
     add_library(nf::rtl_${name}_sc ALIAS ${sclib})
     verilate(${sclib} SYSTEMC TRACE_FST PREFIX V${ARG_TOP}_sc TOP_MODULE ${ARG_TOP} SOURCES ${pkgs} ${sources}
-             VERILATOR_ARGS ${ydirs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
+             VERILATOR_ARGS ${ydirs} ${incs} -Wno-fatal --x-assign unique --x-initial unique ${ARG_VERILATOR_ARGS}
              ${opt_fast})
     verilator_link_systemc(${sclib})
     target_link_libraries(${sclib} PUBLIC Threads::Threads)
@@ -188,9 +195,9 @@ function(nf_rtl_block name)
     set_property(GLOBAL APPEND PROPERTY NF_RTL_CHECKED_FILES "${abs}")
     get_filename_component(module "${abs}" NAME_WE)
     add_test(NAME rtl.lint.${module}
-             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${module} ${ydirs} ${pkgs} "${abs}")
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${module} ${ydirs} ${incs} ${pkgs} "${abs}")
     add_test(NAME rtl.icarus.${module}
-             COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${ydirs} -s ${module}
+             COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${ydirs} ${incs} -s ${module}
                      -o ${CMAKE_CURRENT_BINARY_DIR}/${module}.vvp ${pkgs} "${abs}")
     # Icarus prints what it does not support as "sorry: ..." and carries on: that fails too.
     set_tests_properties(rtl.lint.${module} rtl.icarus.${module} PROPERTIES
@@ -200,19 +207,20 @@ function(nf_rtl_block name)
   # Yosys: the subset it reads, and a clean synth_xilinx (no multiple drivers, no loops, no warnings).
   list(JOIN pkgs " " pkg_files)
   list(JOIN sources " " src_files)
-  string(STRIP "${pkg_files} ${src_files}" files)
+  list(JOIN incs " " inc_flags)
+  string(STRIP "${inc_flags} ${pkg_files} ${src_files}" files)
   add_test(NAME rtl.yosys.${name}
            COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${files}; synth_xilinx -family xc7 -flatten -noiopad -top ${ARG_TOP}; check -assert")
   set_tests_properties(rtl.yosys.${name} PROPERTIES LABELS "rtl;lint" TIMEOUT 300
                        FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 
   if(NOT ARG_NO_RESOURCES)
-    nf_rtl_resources(${name} TOP ${ARG_TOP} SOURCES ${pkgs} ${sources})
+    nf_rtl_resources(${name} TOP ${ARG_TOP} SOURCES ${pkgs} ${sources} INCLUDES ${ARG_INCLUDES})
   endif()
 endfunction()
 
 function(nf_rtl_resources name)
-  cmake_parse_arguments(ARG "" "TOP" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TOP" "SOURCES;INCLUDES" ${ARGN})
   set(sources "")
   foreach(src IN LISTS ARG_SOURCES)
     get_filename_component(abs "${src}" ABSOLUTE)
@@ -221,6 +229,7 @@ function(nf_rtl_resources name)
   set_property(GLOBAL APPEND PROPERTY NF_RTL_BLOCKS ${name})
   set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP ${ARG_TOP})
   set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES ${sources})
+  set_property(GLOBAL PROPERTY NF_RTL_BLOCK_${name}_INCLUDES ${ARG_INCLUDES})
 endfunction()
 
 function(nf_rtl_testbench name)
@@ -360,11 +369,16 @@ function(_nf_rtl_resources_target)
   foreach(name IN LISTS blocks)
     get_property(top GLOBAL PROPERTY NF_RTL_BLOCK_${name}_TOP)
     get_property(sources GLOBAL PROPERTY NF_RTL_BLOCK_${name}_SOURCES)
+    get_property(includes GLOBAL PROPERTY NF_RTL_BLOCK_${name}_INCLUDES)
+    set(include_args "")
+    foreach(dir IN LISTS includes)
+      list(APPEND include_args --include ${dir})
+    endforeach()
     set(json ${PROJECT_BINARY_DIR}/resources/${name}.json)
     add_custom_command(OUTPUT ${json}
       COMMAND ${Python3_EXECUTABLE} ${NF_SYNTH_REPORT} block --name ${name} --top ${top}
               --workdir ${PROJECT_BINARY_DIR}/resources/${name} --out ${json}
-              --root ${PROJECT_SOURCE_DIR} ${sources}
+              --root ${PROJECT_SOURCE_DIR} ${include_args} ${sources}
       DEPENDS ${sources} ${NF_SYNTH_REPORT}
       COMMENT "Synthesizing ${name} (Yosys xc7 + iCE40, nextpnr-ice40 HX8K)" VERBATIM)
     list(APPEND jsons ${json})

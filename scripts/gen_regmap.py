@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Register-map generator: rtl/top/regmap.json -> C++ header, SystemVerilog package and decode logic,
-and docs/registers.md. Python 3 standard library only.
+"""Register-map generator: rtl/top/regmap.json -> C++ header, SystemVerilog package, decode logic
+and the top's wiring of it, and docs/registers.md, each from its template in scripts/regmap/.
+Python 3 standard library only.
 
-    gen_regmap.py --json rtl/top/regmap.json [--header H] [--pkg P] [--regs R] [--doc D]
+    gen_regmap.py --json rtl/top/regmap.json [--patch P] [--header H] [--pkg P] [--regs R]
+                  [--wiring W] [--doc D]
 
 With no output given it only validates. A broken map exits 2 with one line per problem, each naming
 the block, register and field and saying what was expected.
@@ -12,6 +14,7 @@ import argparse
 import json
 import os
 import re
+import string
 import sys
 
 SCRIPT = "scripts/gen_regmap.py"
@@ -221,72 +224,77 @@ def validate(doc):
             "wide_registers": doc.get("wide_registers", ""), "blocks": blocks}
 
 
+# ------------------------------------------------------------------------------------- templates
+# Every output is a template file in scripts/regmap/ (string.Template: ${name} placeholders) filled
+# with the lines the map gives; the lines themselves come from the one-line templates below.
+
+TEMPLATES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "regmap")
+
+
+def render(name, **fields):
+    with open(os.path.join(TEMPLATES, name), encoding="utf-8") as f:
+        text = string.Template(f.read()).substitute(source=SOURCE, script=SCRIPT, **fields)
+    return text
+
+
+def lines(items):
+    return "\n".join(items)
+
+
+T = string.Template
+
+
 # ---------------------------------------------------------------------------------------------- C++
 
+CXX_BLOCK = T("\n// $description\nnamespace $name {\nconstexpr std::uint16_t kBase = 0x$base;\n$addr\n$regs\n}  // namespace $name")
+CXX_ADDR_ONE = ("constexpr std::uint16_t addr(std::uint16_t offset) {\n"
+                "  return static_cast<std::uint16_t>(kBase + offset);\n}")
+CXX_ADDR_MANY = T("constexpr std::uint16_t kStride = 0x$stride;\nconstexpr std::uint16_t kCount = $count;\n"
+                  "enum class Port : std::uint8_t { $ports };\n"
+                  "constexpr std::uint16_t addr(Port p, std::uint16_t offset) {\n"
+                  "  return static_cast<std::uint16_t>(kBase + static_cast<std::uint16_t>(p) * kStride + offset);\n}")
+CXX_WIDE = T("constexpr std::uint16_t k${c}Lo = 0x$lo;  // $acc, bits 15:0\n"
+             "constexpr std::uint16_t k${c}Hi = 0x$hi;  // $acc, bits 31:16")
+CXX_WORD = T("constexpr std::uint16_t k$c = 0x$off;  // $acc")
+CXX_RESET = T("constexpr std::uint${w}_t k${c}Reset = 0x$v;")
+CXX_FIELD = T("constexpr unsigned k${fc}Shift = $lsb;\nconstexpr std::uint16_t k${fc}Mask = 0x$mask;")
+CXX_BIT = T("constexpr std::uint16_t k$fc = 1u << $lsb;")
+
+
 def gen_header(m):
-    o = []
-    o.append("#pragma once")
-    o.append(f"// Generated from {SOURCE} by {SCRIPT}: do not edit (change the json and rebuild).")
-    o.append("// Word addresses of the FPGA registers on the DSP's external memory interface, their reset")
-    o.append("// values and field shifts/masks (masks already shifted into place). docs/registers.md")
-    o.append("// describes each register; a 32-bit register is two words, kXLo (bits 15:0) and kXHi")
-    o.append("// (bits 31:16): read Lo first, it captures Hi.")
-    o.append("")
-    o.append("#include <cstdint>")
-    o.append("")
-    o.append("namespace nf::dsp::hal::reg {")
+    blocks = []
     for b in m["blocks"]:
-        o.append("")
-        o.append(f"// {b['description']}")
-        o.append(f"namespace {b['name']} {{")
-        o.append(f"constexpr std::uint16_t kBase = 0x{b['base']:03X};")
         if b["count"] > 1:
-            o.append(f"constexpr std::uint16_t kStride = 0x{b['stride']:02X};")
-            o.append(f"constexpr std::uint16_t kCount = {b['count']};")
             ports = ", ".join(f"k{camel(n)}" + (" = 0" if i == 0 else "") for i, n in enumerate(b["instances"]))
-            o.append(f"enum class Port : std::uint8_t {{ {ports} }};")
-            o.append("constexpr std::uint16_t addr(Port p, std::uint16_t offset) {")
-            o.append("  return static_cast<std::uint16_t>(kBase + static_cast<std::uint16_t>(p) * kStride + offset);")
-            o.append("}")
+            addr = CXX_ADDR_MANY.substitute(stride=f"{b['stride']:02X}", count=b["count"], ports=ports)
         else:
-            o.append("constexpr std::uint16_t addr(std::uint16_t offset) {")
-            o.append("  return static_cast<std::uint16_t>(kBase + offset);")
-            o.append("}")
+            addr = CXX_ADDR_ONE
+        regs = []
         for r in b["registers"]:
             c = camel(r["name"])
             if r["width"] == 32:
-                o.append(f"constexpr std::uint16_t k{c}Lo = 0x{r['offset']:02X};  // {r['access']}, bits 15:0")
-                o.append(f"constexpr std::uint16_t k{c}Hi = 0x{r['offset'] + 1:02X};  // {r['access']}, bits 31:16")
-                if r["reset"] is not None:
-                    o.append(f"constexpr std::uint32_t k{c}Reset = 0x{r['reset']:08X};")
+                regs.append(CXX_WIDE.substitute(c=c, lo=f"{r['offset']:02X}", hi=f"{r['offset'] + 1:02X}", acc=r["access"]))
             else:
-                o.append(f"constexpr std::uint16_t k{c} = 0x{r['offset']:02X};  // {r['access']}")
-                if r["reset"] is not None:
-                    o.append(f"constexpr std::uint16_t k{c}Reset = 0x{r['reset']:04X};")
+                regs.append(CXX_WORD.substitute(c=c, off=f"{r['offset']:02X}", acc=r["access"]))
+            if r["reset"] is not None:
+                regs.append(CXX_RESET.substitute(w=r["width"], c=c, v=f"{r['reset']:0{r['width'] // 4}X}"))
             if r["fields"]:
-                o.append(f"namespace {r['name']} {{")
+                regs.append(f"namespace {r['name']} {{")
                 for f in r["fields"]:
                     fc = camel(f["name"])
-                    o.append(f"constexpr unsigned k{fc}Shift = {f['lsb']};")
-                    o.append(f"constexpr std::uint16_t k{fc}Mask = 0x{f['mask']:04X};")
+                    regs.append(CXX_FIELD.substitute(fc=fc, lsb=f["lsb"], mask=f"{f['mask']:04X}"))
                     if f["width"] == 1:
-                        o.append(f"constexpr std::uint16_t k{fc} = 1u << {f['lsb']};")
-                o.append(f"}}  // namespace {r['name']}")
-        o.append(f"}}  // namespace {b['name']}")
-    o.append("")
-    o.append("}  // namespace nf::dsp::hal::reg")
-    return "\n".join(o) + "\n"
+                        regs.append(CXX_BIT.substitute(fc=fc, lsb=f["lsb"]))
+                regs.append(f"}}  // namespace {r['name']}")
+        blocks.append(CXX_BLOCK.substitute(description=b["description"], name=b["name"], base=f"{b['base']:03X}",
+                                           addr=addr, regs=lines(regs)))
+    return render("registers.hpp.tpl", blocks=lines(blocks))
 
 
 # ---------------------------------------------------------------------------------- SystemVerilog
 
-def sv_header(o, what):
-    o.append("// Generated from rtl/top/regmap.json by scripts/gen_regmap.py: do not edit.")
-    o.append(f"// {what}")
-
-
 def reg_instances(b):
-    """(port prefix, address prefix, full base address) per instance of a block."""
+    """(signal prefix, address prefix, full base address) per instance of a block."""
     if b["count"] > 1:
         return [(f"{b['name']}_{n}", f"{b['name']}_{n}".upper(), b["base"] + i * b["stride"])
                 for i, n in enumerate(b["instances"])]
@@ -297,98 +305,109 @@ def word_suffixes(r):
     return ["_LO", "_HI"] if r["width"] == 32 else [""]
 
 
+def w1c_bits(r):
+    return max(f["msb"] for f in r["fields"]) + 1 if r["fields"] else 16
+
+
+PKG_ADDR = T("  localparam logic [$a:0] $name = $aw'h$v;")
+PKG_INT = T("  localparam int $name = $v;")
+PKG_VEC = T("  localparam logic [$w1:0] $name = $w'h$v;")
+
+
 def gen_pkg(m):
     aw = m["address_width"]
     o = []
-    sv_header(o, "Register map constants: block bases and strides, word offsets and full word addresses,")
-    o.append("// field LSB/width/mask and reset values. A 32-bit register X has X_LO (bits 15:0) and X_HI.")
-    o.append("")
-    o.append("`default_nettype none")
-    o.append("")
-    o.append("package nf_regmap_pkg;")
-    o.append("")
-    o.append("  // A constants package: every user takes a few of them.")
-    o.append("  /* verilator lint_off UNUSEDPARAM */")
-    o.append("")
-    o.append(f"  localparam int REG_ADDR_WIDTH = {aw};")
-    o.append("  localparam int REG_DATA_WIDTH = 16;")
+
+    def addr(name, v):
+        o.append(PKG_ADDR.substitute(a=aw - 1, name=name, aw=aw, v=f"{v:03X}"))
+
     for b in m["blocks"]:
         B = b["name"].upper()
         o.append("")
         o.append(f"  // {b['name']}")
-        o.append(f"  localparam logic [{aw - 1}:0] {B}_BASE = {aw}'h{b['base']:03X};")
+        addr(f"{B}_BASE", b["base"])
         if b["count"] > 1:
-            o.append(f"  localparam logic [{aw - 1}:0] {B}_STRIDE = {aw}'h{b['stride']:03X};")
-            o.append(f"  localparam int {B}_COUNT = {b['count']};")
+            addr(f"{B}_STRIDE", b["stride"])
+        o.append(PKG_INT.substitute(name=f"{B}_COUNT", v=b["count"]))
+        if b["count"] > 1:
             for i, n in enumerate(b["instances"]):
-                o.append(f"  localparam int {B}_{n.upper()}_IDX = {i};")
+                o.append(PKG_INT.substitute(name=f"{B}_{n.upper()}_IDX", v=i))
         for r in b["registers"]:
             R = f"{B}_{r['name'].upper()}"
             for w, suf in enumerate(word_suffixes(r)):
-                o.append(f"  localparam logic [{aw - 1}:0] {R}{suf}_OFFSET = {aw}'h{r['offset'] + w:03X};")
+                addr(f"{R}{suf}_OFFSET", r["offset"] + w)
             for _, P, base in reg_instances(b):
                 for w, suf in enumerate(word_suffixes(r)):
-                    o.append(f"  localparam logic [{aw - 1}:0] {P}_{r['name'].upper()}{suf}_ADDR = "
-                             f"{aw}'h{base + r['offset'] + w:03X};")
+                    addr(f"{P}_{r['name'].upper()}{suf}_ADDR", base + r["offset"] + w)
             rw = r["width"]
-            o.append(f"  localparam logic [{rw - 1}:0] {R}_MASK = {rw}'h{r['mask']:0{rw // 4}X};")
+            o.append(PKG_INT.substitute(name=f"{R}_WIDTH", v=rw))
+            if r["fields"]:
+                o.append(PKG_INT.substitute(name=f"{R}_BITS", v=w1c_bits(r)))
+            o.append(PKG_VEC.substitute(w1=rw - 1, w=rw, name=f"{R}_MASK", v=f"{r['mask']:0{rw // 4}X}"))
             if r["reset"] is not None:
-                o.append(f"  localparam logic [{rw - 1}:0] {R}_RESET = {rw}'h{r['reset']:0{rw // 4}X};")
+                o.append(PKG_VEC.substitute(w1=rw - 1, w=rw, name=f"{R}_RESET", v=f"{r['reset']:0{rw // 4}X}"))
             for f in r["fields"]:
                 F = f"{R}_{f['name'].upper()}"
-                o.append(f"  localparam int {F}_LSB = {f['lsb']};")
-                o.append(f"  localparam int {F}_WIDTH = {f['width']};")
-                o.append(f"  localparam logic [15:0] {F}_MASK = 16'h{f['mask']:04X};")
-    o.append("")
-    o.append("  /* verilator lint_on UNUSEDPARAM */")
-    o.append("")
-    o.append("endpackage")
-    o.append("")
-    o.append("`default_nettype wire")
-    return "\n".join(o) + "\n"
+                o.append(PKG_INT.substitute(name=f"{F}_LSB", v=f["lsb"]))
+                o.append(PKG_INT.substitute(name=f"{F}_WIDTH", v=f["width"]))
+                o.append(PKG_VEC.substitute(w1=15, w=16, name=f"{F}_MASK", v=f"{f['mask']:04X}"))
+    return render("nf_regmap_pkg.sv.tpl", aw=aw, blocks=lines(o))
+
+
+SV_PORT = T("  $dir logic $vec$name$sep$comment")
+W1C_DECL = T("  logic [15:0] f_${n}_q, f_${n}_clr, f_${n}_set;")
+W1C_RESET = T("      f_${n}_q <= 16'h0;\n      f_${n}_clr <= 16'h0;\n      f_${n}_set <= 16'h0;")
+W1C_NEXT = T("      f_${n}_q <= ${n}_q;\n"
+             "      f_${n}_clr <= (reg_we_i && reg_addr_i == $a) ? reg_wdata_i : 16'h0;\n"
+             "      f_${n}_set <= ${n}_set & $hx;")
+W1C_ASSERT = T("`ifdef NF_SELFCHECK_REGS\n"
+               "      assert ((f_${n}_q & ~${n}_q) == 16'h0);\n"
+               "`else\n"
+               "      assert ((f_${n}_q & ~f_${n}_clr & ~${n}_q) == 16'h0);\n"
+               "`endif\n"
+               "      assert ((${n}_q & ~f_${n}_q & ~f_${n}_set) == 16'h0);\n"
+               "      assert ((f_${n}_set & ~${n}_q) == 16'h0);\n"
+               "      assert ((${n}_q & ~$hx) == 16'h0);")
 
 
 def w1c_properties(regs):
-    """The w1c registers' properties under `ifdef FORMAL (formal.regs, docs/formal.md): f_<reg>_q
-    is the last clock's value, f_<reg>_clr the bits written 1 to its address then, f_<reg>_set its
-    set input then (within the mask)."""
-    o = ["", "`ifdef FORMAL",
-         "  // Properties (docs/formal.md): proven for all time by formal.regs (Yosys, k-induction; the",
-         "  // top is Verilated without them, for the virtual platform's speed). For each w1c register:",
-         "  // f_*_q its value in the last clock, f_*_clr the bits written 1 to its address then,",
-         "  // f_*_set its set input then (within its mask).",
-         "  // NF_SELFCHECK_REGS claims no bit is ever cleared, which must fail."]
-    for n, _, _ in regs:
-        o.append(f"  logic [15:0] f_{n}_q, f_{n}_clr, f_{n}_set;")
-    o += ["", "  always_ff @(posedge clk_i or negedge rst_ni) begin", "    if (!rst_ni) begin"]
-    for n, _, _ in regs:
-        o += [f"      f_{n}_q <= 16'h0;", f"      f_{n}_clr <= 16'h0;", f"      f_{n}_set <= 16'h0;"]
-    o += ["    end else begin"]
-    for n, a, hx in regs:
-        o += [f"      f_{n}_q <= {n}_q;",
-              f"      f_{n}_clr <= (reg_we_i && reg_addr_i == {a}) ? reg_wdata_i : 16'h0;",
-              f"      f_{n}_set <= {n}_set_i & {hx};"]
-    o += ["    end", "  end", "", "  always @(posedge clk_i) begin", "    if (rst_ni) begin",
-          "      // A pending bit stays until written back with a 1 (a set in that clock wins); a bit",
-          "      // rises only with its set input, and always then; bits outside the mask stay 0."]
-    for n, _, hx in regs:
-        o += ["`ifdef NF_SELFCHECK_REGS",
-              f"      assert ((f_{n}_q & ~{n}_q) == 16'h0);",
-              "`else",
-              f"      assert ((f_{n}_q & ~f_{n}_clr & ~{n}_q) == 16'h0);",
-              "`endif",
-              f"      assert (({n}_q & ~f_{n}_q & ~f_{n}_set) == 16'h0);",
-              f"      assert ((f_{n}_set & ~{n}_q) == 16'h0);",
-              f"      assert (({n}_q & ~{hx}) == 16'h0);"]
-    o += ["    end", "  end", "`endif"]
-    return o
+    """The w1c registers' properties under `ifdef FORMAL (formal.regs, docs/formal.md)."""
+    return render("w1c_formal.sv.tpl",
+                  decls=lines(W1C_DECL.substitute(n=n) for n, _, _ in regs),
+                  resets=lines(W1C_RESET.substitute(n=n) for n, _, _ in regs),
+                  nexts=lines(W1C_NEXT.substitute(n=n, a=a, hx=hx) for n, a, hx in regs),
+                  asserts=lines(W1C_ASSERT.substitute(n=n, hx=hx) for n, _, hx in regs))
+
+
+def vec(w):
+    return f"[{w - 1}:0]"
+
+
+def concat(parts):
+    """A concatenation of (width, expr) from msb to lsb."""
+    return parts[0][1] if len(parts) == 1 else "{" + ", ".join(e for _, e in parts) + "}"
+
+
+def from_fields(r, field_expr):
+    """The 16-bit word of a register with fields, each field's bits from field_expr(f), zeros between."""
+    parts, bit = [], 16
+    for f in sorted(r["fields"], key=lambda f: -f["msb"]):
+        if f["msb"] + 1 < bit:
+            parts.append((bit - f["msb"] - 1, f"{bit - f['msb'] - 1}'h0"))
+        parts.append((f["width"], field_expr(f)))
+        bit = f["lsb"]
+    if bit > 0:
+        parts.append((bit, f"{bit}'h0"))
+    return concat(parts)
 
 
 def gen_regs(m):
+    """nf_regs and the top's wiring include: returns (nf_regs.sv, nf_regs_wiring.svh)."""
     aw = m["address_width"]
     ports = []      # (direction, width, name, comment)
     decls = []      # internal signals
-    ff = []         # (q, d, reset expression)
+    inputs = []     # the per-instance words assembled from the input ports
+    ff = []         # (q, reset expression)
     comb_def = []   # defaults in always_comb
     # The decode under its strobe, so a clock without a bus access tests no address (the Verilated
     # top runs this every clock): writes, the low-word reads that capture a high-word shadow, then
@@ -398,22 +417,48 @@ def gen_regs(m):
     comb_set = []   # every clock
     read_items = []  # (addr const, expression)
     assigns = []
-    unused = []     # input bits the map does not use (fields leave them out)
     w1c = []        # (name, address, mask) of the w1c registers, for their properties
-
-    def vec(w):
-        return f"[{w - 1}:0]"
 
     def flop(name, w, reset):
         decls.append(f"  logic {vec(w)} {name}_d, {name}_q;" if w > 1 else f"  logic {name}_d, {name}_q;")
         ff.append((name, reset))
         comb_def.append(f"    {name}_d = {name}_q;")
 
+    def out_port(b, name, w, per_inst, comment):
+        """An output of w bits per instance: per_inst[k] is instance k's expression."""
+        ports.append(("output", w * len(per_inst), name, comment))
+        assigns.append(f"  assign {name} = {concat([(w, e) for e in reversed(per_inst)])};")
+
+    def in_port(b, name, w, comment):
+        """An input of w bits per instance; returns instance k's slice of it."""
+        n = b["count"]
+        ports.append(("input", w * n, name, comment))
+        if n == 1:
+            return [name]
+        return [f"{name}[{(k + 1) * w - 1}:{k * w}]" if w > 1 else f"{name}[{k}]" for k in range(n)]
+
     for b in m["blocks"]:
-        for p, _, ibase in reg_instances(b):
-            for r in b["registers"]:
-                n = f"{p}_{r['name']}"
-                acc, w, mask = r["access"], r["width"], r["mask"]
+        insts = reg_instances(b)
+        for r in b["registers"]:
+            acc, w, mask = r["access"], r["width"], r["mask"]
+            P = f"{b['name']}_{r['name']}"
+            names = [f"{p}_{r['name']}" for p, _, _ in insts]
+            fl = r["fields"]
+            # Field ports (or one for the register without fields) of a register kind.
+            if acc in ("ro", "rc") and not r["constant"]:
+                if fl:
+                    sl = {f["name"]: in_port(b, f"{P}_{f['name']}_i", f["width"], f"{acc}: bits {f['msb']}:{f['lsb']}")
+                          for f in fl}
+                    for k, n in enumerate(names):
+                        decls.append(f"  logic [15:0] {n}_hw;")
+                        inputs.append(f"  assign {n}_hw = {from_fields(r, lambda f: sl[f['name']][k])};")
+                else:
+                    sl = in_port(b, f"{P}_i", w, acc)
+                    for k, n in enumerate(names):
+                        decls.append(f"  logic {vec(w)} {n}_hw;")
+                        inputs.append(f"  assign {n}_hw = {sl[k]};")
+            for k, (p, _, ibase) in enumerate(insts):
+                n = names[k]
                 # Literal addresses and resets (the package holds the same values by name): nf_regs
                 # needs no package, so it lints, simulates and synthesizes as a file on its own.
                 a0 = ibase + r["offset"]
@@ -423,12 +468,10 @@ def gen_regs(m):
                 rv = r["reset"] or 0
                 rst = f"{w}'h{rv:0{w // 4}X}"
                 if acc in ("rw", "rws"):
-                    ports.append(("output", w, f"{n}_q_o", f"{acc}, reset {rst}"))
                     if w == 32:
                         # Two 16-bit halves (Icarus has no constant part-selects in always_*).
                         flop(f"{n}_lo", 16, f"16'h{rv & 0xFFFF:04X}")
                         flop(f"{n}_hi", 16, f"16'h{rv >> 16:04X}")
-                        assigns.append(f"  assign {n}_q_o = {{{n}_hi_q, {n}_lo_q}};")
                         comb_we.append(f"      if (reg_addr_i == {A_LO_ADDR}) "
                                        f"{n}_lo_d = reg_wdata_i & 16'h{mask & 0xFFFF:04X};")
                         comb_we.append(f"      if (reg_addr_i == {A_HI_ADDR}) "
@@ -437,43 +480,32 @@ def gen_regs(m):
                         read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
                         flop(n, w, rst)
-                        assigns.append(f"  assign {n}_q_o = {n}_q;")
                         comb_we.append(f"      if {we} {n}_d = reg_wdata_i & {hx};")
                         read_items.append((A_ADDR, f"{n}_q"))
                     if acc == "rws":
-                        ports.append(("output", 1, f"{n}_we_o", "one clock after the write, with the new q"))
                         flop(f"{n}_we", 1, "1'b0")
                         comb_def.append(f"    {n}_we_d = 1'b0;")
                         comb_we.append(f"      if {we} {n}_we_d = 1'b1;")
-                        assigns.append(f"  assign {n}_we_o = {n}_we_q;")
                 elif acc == "ro" and r["constant"]:
                     read_items.append((A_ADDR, rst))
                 elif acc == "ro":
-                    ports.append(("input", w, f"{n}_i", "ro"))
                     if r["read_strobe"]:
-                        ports.append(("output", 1, f"{n}_re_o", "the (low-word) read, in the clock of the bus read"))
-                        assigns.append(f"  assign {n}_re_o = reg_re_i && reg_addr_i == {A_LO_ADDR};")
+                        decls.append(f"  logic {n}_re;")
+                        assigns.append(f"  assign {n}_re = reg_re_i && reg_addr_i == {A_LO_ADDR};")
                     if w == 32:
                         flop(f"{n}_hi", 16, "16'h0")
                         decls.append(f"  logic [15:0] {n}_lo_w, {n}_hi_w;")
-                        assigns.append(f"  assign {{{n}_hi_w, {n}_lo_w}} = {n}_i;")
+                        assigns.append(f"  assign {{{n}_hi_w, {n}_lo_w}} = {n}_hw;")
                         comb_re.append(f"      if (reg_addr_i == {A_LO_ADDR}) {n}_hi_d = {n}_hi_w;")
                         read_items.append((A_LO_ADDR, f"{n}_lo_w"))
                         read_items.append((A_HI_ADDR, f"{n}_hi_q"))
                     else:
-                        read_items.append((A_ADDR, f"{n}_i & {hx}"))
-                        if mask != 0xFFFF:
-                            unused.append(f"{n}_i")
+                        read_items.append((A_ADDR, f"{n}_hw"))
                 elif acc == "rc":
-                    ports.append(("input", 16, f"{n}_i", "rc: the FIFO's head"))
-                    ports.append(("output", 1, f"{n}_re_o", "pop, in the clock of the bus read"))
-                    assigns.append(f"  assign {n}_re_o = reg_re_i && reg_addr_i == {A_ADDR};")
-                    read_items.append((A_ADDR, f"{n}_i & {hx}"))
-                    if mask != 0xFFFF:
-                        unused.append(f"{n}_i")
+                    decls.append(f"  logic {n}_re;")
+                    assigns.append(f"  assign {n}_re = reg_re_i && reg_addr_i == {A_ADDR};")
+                    read_items.append((A_ADDR, f"{n}_hw"))
                 elif acc == "wo":
-                    ports.append(("output", 16, f"{n}_wdata_o", "wo, valid with we_o"))
-                    ports.append(("output", 1, f"{n}_we_o", "push, one clock after the write"))
                     flop(f"{n}_wdata", 16, "16'h0")
                     flop(f"{n}_we", 1, "1'b0")
                     comb_def.append(f"    {n}_we_d = 1'b0;")
@@ -481,96 +513,76 @@ def gen_regs(m):
                     comb_we.append(f"        {n}_wdata_d = reg_wdata_i & {hx};")
                     comb_we.append(f"        {n}_we_d = 1'b1;")
                     comb_we.append("      end")
-                    assigns.append(f"  assign {n}_wdata_o = {n}_wdata_q;")
-                    assigns.append(f"  assign {n}_we_o = {n}_we_q;")
                 elif acc == "wp":
-                    ports.append(("output", 16, f"{n}_pulse_o", "wp: the bits written 1, one clock after the write"))
                     flop(f"{n}_pulse", 16, "16'h0")
                     comb_def.append(f"    {n}_pulse_d = 16'h0;")
                     comb_we.append(f"      if {we} {n}_pulse_d = reg_wdata_i & {hx};")
-                    assigns.append(f"  assign {n}_pulse_o = {n}_pulse_q;")
                 elif acc == "w1c":
-                    ports.append(("input", 16, f"{n}_set_i", "w1c: bits set by the hardware"))
-                    ports.append(("output", 16, f"{n}_q_o", "w1c: sticky"))
                     flop(n, 16, "16'h0")
+                    decls.append(f"  logic [15:0] {n}_set;")
                     # Clear first, then set: a set in the clock of a clear wins, no event is lost.
                     comb_we.append(f"      if {we} {n}_d = {n}_d & ~reg_wdata_i;")
-                    comb_set.append(f"    {n}_d = ({n}_d | {n}_set_i) & {hx};")
-                    assigns.append(f"  assign {n}_q_o = {n}_q;")
+                    comb_set.append(f"    {n}_d = ({n}_d | {n}_set) & {hx};")
                     read_items.append((A_ADDR, f"{n}_q"))
                     w1c.append((n, A_ADDR, hx))
-                    if mask != 0xFFFF:
-                        unused.append(f"{n}_set_i")
+            # Output ports (and the w1c set inputs), one per field, instances side by side.
+            def q_of(n):
+                return f"{{{n}_hi_q, {n}_lo_q}}" if w == 32 else f"{n}_q"
+
+            def field_outs(suffix, reg_sig, comment):
+                if fl:
+                    for f in fl:
+                        sel = f"[{f['msb']}:{f['lsb']}]" if f["width"] > 1 else f"[{f['lsb']}]"
+                        out_port(b, f"{P}_{f['name']}_{suffix}_o", f["width"], [f"{reg_sig(n)}{sel}" for n in names],
+                                 f"{comment}: bits {f['msb']}:{f['lsb']}")
+                else:
+                    out_port(b, f"{P}_{suffix}_o", w if suffix == "q" else 16, [reg_sig(n) for n in names], comment)
+
+            if acc in ("rw", "rws"):
+                field_outs("q", q_of, f"{acc}, reset {w}'h{(r['reset'] or 0):0{w // 4}X}")
+                if acc == "rws":
+                    out_port(b, f"{P}_we_o", 1, [f"{n}_we_q" for n in names], "one clock after the write, with the new q")
+            elif acc == "ro" and r["read_strobe"]:
+                out_port(b, f"{P}_re_o", 1, [f"{n}_re" for n in names], "the (low-word) read, in the clock of the bus read")
+            elif acc == "rc":
+                out_port(b, f"{P}_re_o", 1, [f"{n}_re" for n in names], "pop, in the clock of the bus read")
+            elif acc == "wo":
+                field_outs("wdata", lambda n: f"{n}_wdata_q", "wo, valid with we_o")
+                out_port(b, f"{P}_we_o", 1, [f"{n}_we_q" for n in names], "push, one clock after the write")
+            elif acc == "wp":
+                field_outs("pulse", lambda n: f"{n}_pulse_q", "wp: the bit written 1, one clock after the write")
+            elif acc == "w1c":
+                sl = in_port(b, f"{P}_set_i", 16, "w1c: bits set by the hardware (fields: nf_regmap_pkg <..>_MASK)")
+                for k, n in enumerate(names):
+                    inputs.append(f"  assign {n}_set = {sl[k]};")
+                out_port(b, f"{P}_q_o", 16, [f"{n}_q" for n in names], "w1c: sticky")
     flop("rdata", 16, "16'h0")
 
-    o = []
-    sv_header(o, "Register decode: the DSP's bus side (one-clock reg_we_i / reg_re_i strobes in this clock")
-    o.append("// domain, word address, 16-bit data) to one port group per register (docs/registers.md).")
-    o.append("// Timing: reg_rdata_o is registered, valid the clock after reg_re_i and held until the next")
-    o.append("// read; rc pops (*_re_o) come in the clock of reg_re_i, so each bus read pops exactly once;")
-    o.append("// write strobes (rws/wo *_we_o, wp *_pulse_o) come the clock after reg_we_i, with the new")
-    o.append("// value on *_q_o / *_wdata_o. Reading a 32-bit ro register's low word captures its high")
-    o.append("// word into a shadow that the high-word read returns. Unmapped addresses read 0; only the")
-    o.append("// bits covered by fields (the whole word without fields) are stored and read back.")
-    o.append("// Addresses and resets are literals (nf_regmap_pkg has them by name): this file stands alone.")
-    o.append("")
-    o.append("`default_nettype none")
-    o.append("")
-    o.append("module nf_regs (")
     allp = [("input", 1, "clk_i", ""), ("input", 1, "rst_ni", ""), ("input", 1, "reg_we_i", ""),
             ("input", 1, "reg_re_i", ""), ("input", aw, "reg_addr_i", "word address"),
             ("input", 16, "reg_wdata_i", ""), ("output", 16, "reg_rdata_o", "registered")] + ports
+    port_lines = []
     for i, (d, w, name, c) in enumerate(allp):
+        port_lines.append(SV_PORT.substitute(dir=f"{d:6}", vec=f"{vec(w)} " if w > 1 else "", name=name,
+                                             sep="," if i + 1 < len(allp) else "", comment=f"  // {c}" if c else ""))
+    regs = render("nf_regs.sv.tpl", ports=lines(port_lines), decls=lines(decls), inputs=lines(inputs),
+                  comb_def=lines(comb_def), comb_we=lines(comb_we), comb_re=lines(comb_re), comb_set=lines(comb_set),
+                  read_items=lines(f"        {a}: rdata_d = {e};" for a, e in read_items),
+                  ff_reset=lines(f"      {n}_q <= {r};" for n, r in ff),
+                  ff_next=lines(f"      {n}_q <= {n}_d;" for n, _ in ff),
+                  assigns=lines(assigns), formal=w1c_properties(w1c) if w1c else "")
+    # The wiring: one net per port, and the instance.
+    bus = {"clk_i": "", "rst_ni": "rst_n", "reg_we_i": "reg_we", "reg_re_i": "reg_re", "reg_addr_i": "reg_addr",
+           "reg_wdata_i": "reg_wdata", "reg_rdata_o": "reg_rdata"}
+    wdecls = [f"  logic {vec(w) + ' ' if w > 1 else ''}{name[:-2]};" for _, w, name, _ in ports]
+    width = max(len(name) for _, _, name, _ in allp)
+    conns = []
+    for i, (_, _, name, _) in enumerate(allp):
+        net = bus.get(name, name[:-2])
         sep = "," if i + 1 < len(allp) else ""
-        v = f"{vec(w)} " if w > 1 else ""
-        cm = f"  // {c}" if c else ""
-        o.append(f"  {d:6} logic {v}{name}{sep}{cm}")
-    o.append(");")
-    o.append("")
-    o.extend(decls)
-    o.append("")
-    o.append("  always_comb begin")
-    o.extend(comb_def)
-    o.append("    if (reg_we_i) begin")
-    o.extend(comb_we)
-    o.append("    end")
-    o.append("    if (reg_re_i) begin")
-    o.extend(comb_re)
-    o.append("    end")
-    o.extend(comb_set)
-    o.append("    if (reg_re_i) begin")
-    o.append("      case (reg_addr_i)  // distinct constant addresses")
-    for a, e in read_items:
-        o.append(f"        {a}: rdata_d = {e};")
-    o.append("        default: rdata_d = 16'h0;")
-    o.append("      endcase")
-    o.append("    end")
-    o.append("  end")
-    o.append("")
-    o.append("  always_ff @(posedge clk_i or negedge rst_ni) begin")
-    o.append("    if (!rst_ni) begin")
-    for name, rst in ff:
-        o.append(f"      {name}_q <= {rst};")
-    o.append("    end else begin")
-    for name, _ in ff:
-        o.append(f"      {name}_q <= {name}_d;")
-    o.append("    end")
-    o.append("  end")
-    o.append("")
-    o.extend(assigns)
-    o.append("  assign reg_rdata_o = rdata_q;")
-    if unused:
-        o.append("")
-        o.append("  // Input bits outside every field are not stored or read (Verilator ignores unused_*).")
-        o.append("  logic unused_bits;")
-        o.append(f"  assign unused_bits = ^{{{', '.join(unused)}}};")
-    if w1c:
-        o.extend(w1c_properties(w1c))
-    o.append("")
-    o.append("endmodule")
-    o.append("")
-    o.append("`default_nettype wire")
-    return "\n".join(o) + "\n"
+        conns.append(f"    .{name}{sep}" if not net else f"    .{name:{width}} ({net}){sep}")
+    wiring = render("nf_regs_wiring.svh.tpl", decls=lines(wdecls), conns=lines(conns))
+    return regs, wiring
 
 
 # ------------------------------------------------------------------------------------------ docs
@@ -579,64 +591,21 @@ def md_escape(s):
     return s.replace("|", "\\|")
 
 
+MD_BLOCK = T("\n\n## $name (base 0x$base)\n\n$description$instances\n\n| Address | Name | Access | Reset | Description |\n"
+             "|---|---|---|---|---|\n$rows$fields")
+MD_ROW = T("| $addr | $name | $acc | $reset | $desc |")
+MD_FIELDS = T("\n\n`$block.$reg` fields:\n\n| Bits | Name | Description |\n|---|---|---|\n$rows")
+
+
 def gen_doc(m):
-    o = []
-    o.append("# Register map")
-    o.append("")
-    o.append(f"Generated from `{SOURCE}` by `{SCRIPT}`: do not edit; change the json and run")
-    o.append("`cmake --build --preset ci --target registers_doc` (CTest `regmap.docs_current` checks it).")
-    o.append("")
-    o.append(md_escape(m["description"]))
-    o.append("")
-    o.append("C++: `dsp/hal/registers.hpp` (namespace `nf::dsp::hal::reg`, e.g. `reg::uart::addr(reg::uart::Port::kIncl, "
-             "reg::uart::kFrameData)`, `reg::uart::ctrl::kFrameEn`). SystemVerilog: package `nf_regmap_pkg` "
-             "and the decode module `nf_regs` (generated into the build tree).")
-    o.append("")
-    o.append("## Access kinds")
-    o.append("")
-    o.append("| Kind | Meaning |")
-    o.append("|---|---|")
-    for k, v in m["access_kinds"].items():
-        o.append(f"| {k} | {md_escape(v)} |")
-    o.append("")
-    o.append("## Wide registers")
-    o.append("")
-    o.append(md_escape(m["wide_registers"]))
-    o.append("")
-    o.append("Unmapped addresses read 0. Bits outside a register's fields read 0 and are not stored.")
-    o.append("")
-    o.append("## Hardware side (`nf_regs`)")
-    o.append("")
-    o.append("The bus side is `reg_we_i` / `reg_re_i` (one-clock strobes in the FPGA clock domain), "
-             "`reg_addr_i[11:0]` (word address), `reg_wdata_i[15:0]`; `reg_rdata_o[15:0]` is registered: "
-             "valid the clock after `reg_re_i`, held until the next read. Per register (`<block>[_<instance>]_<name>`, "
-             "e.g. `uart_fog_ctrl_q_o`):")
-    o.append("")
-    o.append("| Kind | Ports | Timing |")
-    o.append("|---|---|---|")
-    o.append("| rw | `_q_o` (32-bit: `[31:0]`) | each written word takes effect the clock after its write |")
-    o.append("| rws | `_q_o`, `_we_o` | `_we_o` is high for one clock, the first clock `_q_o` holds the new value |")
-    o.append("| ro | `_i` (32-bit: `[31:0]`) | sampled by the read; a low-word read of a 32-bit one captures `[31:16]` for the high-word read |")
-    o.append("| rc | `_i`, `_re_o` | `_re_o` (the pop) is high in the clock of `reg_re_i`, while `_i` (the FIFO's head) is captured: one pop per bus read |")
-    o.append("| wo | `_wdata_o`, `_we_o` | the clock after the write, for one clock |")
-    o.append("| wp | `_pulse_o[15:0]` | the bits written 1, the clock after the write, for one clock |")
-    o.append("| w1c | `_set_i[15:0]`, `_q_o[15:0]` | sticky; a 1 written clears the bit, a set in the same clock wins |")
-    o.append("")
-    o.append("A block that must act on a read itself (enc: the low-word read of `position` also captures phase "
-             "and magnitude) decodes `reg_re_i && reg_addr_i == nf_regmap_pkg::ENC_POSITION_LO_ADDR` in the top.")
+    blocks = []
     for b in m["blocks"]:
-        o.append("")
-        o.append(f"## {b['name']} (base 0x{b['base']:03X})")
-        o.append("")
-        o.append(md_escape(b["description"]))
+        insts = ""
         if b["count"] > 1:
-            insts = ", ".join(f"{i} {n} (0x{b['base'] + i * b['stride']:03X})" for i, n in enumerate(b["instances"]))
-            o.append("")
-            o.append(f"{b['count']} instances, stride 0x{b['stride']:02X}: {insts}. Addresses below are "
+            il = ", ".join(f"{i} {n} (0x{b['base'] + i * b['stride']:03X})" for i, n in enumerate(b["instances"]))
+            insts = (f"\n\n{b['count']} instances, stride 0x{b['stride']:02X}: {il}. Addresses below are "
                      f"offsets from the instance's base.")
-        o.append("")
-        o.append("| Address | Name | Access | Reset | Description |")
-        o.append("|---|---|---|---|---|")
+        rows, fields = [], []
         for r in b["registers"]:
             a = r["offset"] if b["count"] > 1 else b["base"] + r["offset"]
             aw = 2 if b["count"] > 1 else 3
@@ -646,22 +615,62 @@ def gen_doc(m):
             if r["width"] == 32:
                 desc = (desc + " " if desc else "") + "(32-bit)"
             if r["fields"]:
-                fl = "; ".join(f"[{f['msb']}:{f['lsb']}] {f['name']}" if f["width"] > 1 else
-                               f"[{f['lsb']}] {f['name']}" for f in r["fields"])
-                desc = (desc + " " if desc else "") + f"Fields: {fl}."
-            o.append(f"| {addr} | {r['name']} | {r['access']} | {rst} | {desc} |")
-        for r in b["registers"]:
-            if not r["fields"]:
-                continue
-            o.append("")
-            o.append(f"`{b['name']}.{r['name']}` fields:")
-            o.append("")
-            o.append("| Bits | Name | Description |")
-            o.append("|---|---|---|")
-            for f in r["fields"]:
-                bits = f"{f['msb']}:{f['lsb']}" if f["width"] > 1 else f"{f['lsb']}"
-                o.append(f"| {bits} | {f['name']} | {md_escape(f['description'])} |")
-    return "\n".join(o) + "\n"
+                fdesc = "; ".join(f"[{f['msb']}:{f['lsb']}] {f['name']}" if f["width"] > 1 else
+                                  f"[{f['lsb']}] {f['name']}" for f in r["fields"])
+                desc = (desc + " " if desc else "") + f"Fields: {fdesc}."
+                frows = [f"| {f['msb']}:{f['lsb']} | {f['name']} | {md_escape(f['description'])} |" if f["width"] > 1
+                         else f"| {f['lsb']} | {f['name']} | {md_escape(f['description'])} |" for f in r["fields"]]
+                fields.append(MD_FIELDS.substitute(block=b["name"], reg=r["name"], rows=lines(frows)))
+            rows.append(MD_ROW.substitute(addr=addr, name=r["name"], acc=r["access"], reset=rst, desc=desc))
+        blocks.append(MD_BLOCK.substitute(name=b["name"], base=f"{b['base']:03X}", description=md_escape(b["description"]),
+                                          instances=insts, rows=lines(rows), fields="".join(fields)))
+    return render("registers.md.tpl", description=md_escape(m["description"]),
+                  access_kinds=lines(f"| {k} | {md_escape(v)} |" for k, v in m["access_kinds"].items()),
+                  wide_registers=md_escape(m["wide_registers"]), blocks="".join(blocks))
+
+
+# ----------------------------------------------------------------------------------------- patches
+
+def apply_patch(doc, ops):
+    """JSON-patch-like edits on the map: {"op": "replace" | "add" | "remove", "path": "/a/b/...",
+    "value": ...}. A path step into a list is an index, or the name of the element (its "name"
+    key), so a patch reads /blocks/sys/registers/scratch/offset."""
+    for op in ops:
+        steps = [s for s in op["path"].split("/") if s]
+        node = doc
+        for s in steps[:-1]:
+            node = step(node, s, op["path"])
+        last = steps[-1]
+        if isinstance(node, list):
+            i = len(node) if last == "-" else index_of(node, last, op["path"])
+            if op["op"] == "add":
+                node.insert(i, op["value"])
+            elif op["op"] == "remove":
+                del node[i]
+            else:
+                node[i] = op["value"]
+        elif op["op"] == "remove":
+            del node[last]
+        else:
+            node[last] = op["value"]
+    return doc
+
+
+def index_of(lst, s, path):
+    if s.isdigit():
+        return int(s)
+    for i, x in enumerate(lst):
+        if isinstance(x, dict) and x.get("name") == s:
+            return i
+    raise MapError(f"patch: no element '{s}' on the path {path}")
+
+
+def step(node, s, path):
+    if isinstance(node, list):
+        return node[index_of(node, s, path)]
+    if s not in node:
+        raise MapError(f"patch: no key '{s}' on the path {path}")
+    return node[s]
 
 
 def write_if_changed(path, text):
@@ -680,26 +689,35 @@ def write_if_changed(path, text):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", required=True)
+    ap.add_argument("--patch", help="a json file {\"patch\": [ops]} applied to the map first (the tests' broken maps)")
     ap.add_argument("--header")
     ap.add_argument("--pkg")
     ap.add_argument("--regs")
+    ap.add_argument("--wiring")
     ap.add_argument("--doc")
     args = ap.parse_args(argv)
     try:
         with open(args.json, encoding="utf-8") as f:
             doc = json.load(f)
+        if args.patch:
+            with open(args.patch, encoding="utf-8") as f:
+                patch = json.load(f)
     except (OSError, json.JSONDecodeError) as e:
-        print(f"gen_regmap: {args.json}: {e}", file=sys.stderr)
+        print(f"gen_regmap: {e}", file=sys.stderr)
         return 2
     try:
+        if args.patch:
+            doc = apply_patch(doc, patch["patch"])
         m = validate(doc)
     except MapError as e:
         for line in str(e).splitlines():
             print(f"gen_regmap: {args.json}: {line}", file=sys.stderr)
         return 2
-    for path, gen in ((args.header, gen_header), (args.pkg, gen_pkg), (args.regs, gen_regs), (args.doc, gen_doc)):
+    regs, wiring = gen_regs(m)
+    for path, text in ((args.header, lambda: gen_header(m)), (args.pkg, lambda: gen_pkg(m)), (args.regs, lambda: regs),
+                       (args.wiring, lambda: wiring), (args.doc, lambda: gen_doc(m))):
         if path:
-            write_if_changed(path, gen(m))
+            write_if_changed(path, text())
     return 0
 
 

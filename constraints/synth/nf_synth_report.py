@@ -115,7 +115,8 @@ def shell_source(top, ports):
 def block(args):
     work = pathlib.Path(args.workdir)
     work.mkdir(parents=True, exist_ok=True)
-    files = " ".join(str(pathlib.Path(s).resolve()) for s in args.sources)
+    files = " ".join([f"-I{pathlib.Path(d).resolve()}" for d in args.include] +
+                     [str(pathlib.Path(s).resolve()) for s in args.sources])
 
     yosys(f"read_verilog -sv {files}; synth_xilinx -family xc7 -flatten -noiopad -top {args.top}; "
           f"tee -q -o {work}/xc7_stat.json stat -json", work / "xc7.log")
@@ -275,6 +276,7 @@ def main():
     b.add_argument("--workdir", required=True)
     b.add_argument("--out", required=True)
     b.add_argument("--root", required=True, help="source tree root (paths in the report are relative to it)")
+    b.add_argument("--include", action="append", default=[], help="a folder of `included files (-I)")
     b.add_argument("sources", nargs="+")
     d = sub.add_parser("doc")
     d.add_argument("--out", required=True)

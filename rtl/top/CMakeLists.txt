@@ -9,7 +9,7 @@ set(encoder ../common/nf_valid_pipe.sv
             ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
 set(motor ../motor/nf_pwm_leg.sv ../motor/nf_pwm.sv)
 set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_fifo.sv nf_rx_port.sv
-        nf_tx_port.sv nf_irq.sv)
+        nf_tx_port.sv nf_enc_port.sv nf_irq.sv)
 
 # The top's own blocks, checked on their own (lint, Icarus, Yosys; Verilated for their testbenches in
 # testbench/top/, CHECKS_ONLY where there is none yet); tb_top exercises them in place.
@@ -24,10 +24,14 @@ nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.
 nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv VERILATOR_ARGS --assert -DFORMAL)
 nf_rtl_block(tx_port TOP nf_tx_port SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
              nf_tx_port.sv NO_RESOURCES)
-nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
+nf_rtl_block(rx_port TOP nf_rx_port PACKAGES ${NF_REGMAP_PKG_SV}
+             SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
+nf_rtl_block(enc_port TOP nf_enc_port SOURCES ../common/nf_sync2.sv nf_adc_dual.sv ${encoder} nf_enc_port.sv
+             CHECKS_ONLY)
 
-# NF_REGMAP_PKG_SV and NF_REGS_SV: cmake/NfRegmap.cmake (generated at configure time, since
-# verilate() runs Verilator then, and again by nf_regmap_gen when regmap.json changes).
+# NF_REGMAP_PKG_SV, NF_REGS_SV and NF_REGS_INCLUDE_DIR (nf_regs_wiring.svh, which nf_top includes):
+# cmake/NfRegmap.cmake (generated at configure time, since verilate() runs Verilator then, and
+# again by nf_regmap_gen when regmap.json changes).
 
 # The whole top: Verilated (nf::rtl_top for tb_top and the virtual platform's fast engine, the one
 # model of the top, compiled for speed since the platform runs it for 10^8 clocks and more;
@@ -36,7 +40,7 @@ nf_rtl_block(rx_port TOP nf_rx_port SOURCES ${common} ${serial} nf_frame_fifo.sv
 if(NF_VP_SC_ENGINE)
   set(nf_top_systemc SYSTEMC)
 endif()
-nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV}
+nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV} INCLUDES ${NF_REGS_INCLUDE_DIR}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
              VERILATOR_ARGS -O3 OPT_FAST -O3)
 # The board wrapper (EMIF data as inout): lint and Icarus as every file; Yosys synth_xilinx with
@@ -49,13 +53,13 @@ set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../
                -y ${CMAKE_CURRENT_SOURCE_DIR}/../motor)
 get_filename_component(regs_dir ${NF_REGS_SV} DIRECTORY)
 add_test(NAME rtl.lint.nf_board
-         COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir}
+         COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir} -I${regs_dir}
                  ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
 add_test(NAME rtl.icarus.nf_board
-         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -s nf_board
+         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -I${regs_dir} -s nf_board
                  -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv)
 add_test(NAME rtl.yosys.board
-         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
+         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib -I${regs_dir} ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${CMAKE_CURRENT_SOURCE_DIR}/nf_board.sv; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
 set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60
                      FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
 set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")

@@ -1,7 +1,7 @@
 `default_nettype none
 // One serial receive port as the register map shows it (block `uart`, one instance per port):
-// nf_serial_port (UART, receive FIFO, frame assembler) and nf_frame_fifo, with the register
-// fields unpacked and packed here so that nf_top only wires names.
+// nf_serial_port (UART, receive FIFO, frame assembler) and nf_frame_fifo, one port per register
+// field (nf_regs' ports of the field, this instance's slice), so that nf_top only wires names.
 //   - Byte mode (ctrl.frame_en = 0): a read of rx_data pops one byte (rx_data_re_i, in the clock
 //     of the bus read, with rx_data_o showing the FIFO's head in that clock); its start-bit time
 //     moves to byte_time_o.
@@ -17,20 +17,35 @@ module nf_rx_port #(
   input  logic        rst_ni,
   input  logic        rxd_i,
   input  logic [31:0] time_us_i,
-  // Configuration registers.
-  input  logic [15:0] ctrl_i,
+  // Configuration: the fields of ctrl, frame_cfg and cmd, and the registers without fields.
+  input  logic [1:0]  ctrl_parity_i,
+  input  logic        ctrl_stop2_i,
+  input  logic        ctrl_frame_en_i,
   input  logic [31:0] baud_i,
   input  logic [31:0] sync_i,
-  input  logic [15:0] frame_cfg_i,
+  input  logic [2:0]  frame_cfg_sync_len_i,
+  input  logic [6:0]  frame_cfg_frame_len_i,
+  input  logic [2:0]  frame_cfg_checksum_i,
   input  logic [15:0] checksum_from_i,
-  input  logic [15:0] cmd_pulse_i,
-  // Read side.
+  input  logic        cmd_clear_overrun_i,
+  input  logic        cmd_clear_frame_overflow_i,
+  // Read side: the fields of status, rx_data and frame_data, and the registers without fields.
   input  logic        rx_data_re_i,
   input  logic        frame_data_re_i,
-  output logic [15:0] status_o,
-  output logic [15:0] rx_data_o,
+  output logic [5:0]  status_fifo_count_o,
+  output logic        status_overrun_o,
+  output logic        status_byte_valid_o,
+  output logic        status_frame_valid_o,
+  output logic        status_frame_overflow_o,
+  output logic [7:0]  rx_data_data_o,
+  output logic [3:0]  rx_data_flags_o,
+  output logic        rx_data_gap_o,
+  output logic        rx_data_valid_o,
   output logic [31:0] byte_time_o,
-  output logic [15:0] frame_data_o,
+  output logic [7:0]  frame_data_data_o,
+  output logic        frame_data_first_o,
+  output logic        frame_data_last_o,
+  output logic        frame_data_valid_o,
   output logic [31:0] frame_time_o,
   output logic [15:0] overrun_count_o,
   output logic [31:0] cnt_good_o,
@@ -48,22 +63,9 @@ module nf_rx_port #(
   localparam int FifoCountW  = $clog2(FifoDepth) + 1;
   localparam int FrameCountW = $clog2(FrameDepth) + 1;
 
-  // Fields.
-  logic [1:0] parity;
-  logic       stop2, frame_en, clear_overrun, clear_frame_overflow;
-  logic [2:0] sync_len, checksum;
-  logic [6:0] frame_len;
   logic [5:0] checksum_from;
 
-  assign parity               = ctrl_i[1:0];
-  assign stop2                = ctrl_i[2];
-  assign frame_en             = ctrl_i[3];
-  assign sync_len             = frame_cfg_i[2:0];
-  assign frame_len            = frame_cfg_i[9:3];
-  assign checksum             = frame_cfg_i[12:10];
-  assign checksum_from        = checksum_from_i[5:0];
-  assign clear_overrun        = cmd_pulse_i[0];
-  assign clear_frame_overflow = cmd_pulse_i[1];
+  assign checksum_from = checksum_from_i[5:0];  // "bits 5:0" of the register
 
   logic                  byte_valid, byte_gap;
   logic [7:0]            byte_data;
@@ -81,15 +83,15 @@ module nf_rx_port #(
     .rxd_i,
     .time_us_i,
     .cfg_baud_inc_i      (baud_i[23:0]),
-    .cfg_parity_i        (parity),
-    .cfg_stop2_i         (stop2),
-    .cfg_frame_en_i      (frame_en),
+    .cfg_parity_i        (ctrl_parity_i),
+    .cfg_stop2_i         (ctrl_stop2_i),
+    .cfg_frame_en_i      (ctrl_frame_en_i),
     .cfg_sync_i          (sync_i),
-    .cfg_sync_len_i      (sync_len),
-    .cfg_frame_len_i     (frame_len),
-    .cfg_checksum_i      (checksum),
+    .cfg_sync_len_i      (frame_cfg_sync_len_i),
+    .cfg_frame_len_i     (frame_cfg_frame_len_i),
+    .cfg_checksum_i      (frame_cfg_checksum_i),
     .cfg_checksum_from_i (checksum_from),
-    .clear_overrun_i     (clear_overrun),
+    .clear_overrun_i     (cmd_clear_overrun_i),
     .m_byte_valid_o      (byte_valid),
     .m_byte_ready_i      (rx_data_re_i),
     .m_byte_data_o       (byte_data),
@@ -123,9 +125,9 @@ module nf_rx_port #(
     .s_first_i        (fr_first),
     .s_last_i         (fr_last),
     .s_time_i         (fr_time),
-    .cfg_frame_len_i  (frame_len),
+    .cfg_frame_len_i  (frame_cfg_frame_len_i),
     .rd_i             (frame_data_re_i),
-    .clear_overflow_i (clear_frame_overflow),
+    .clear_overflow_i (cmd_clear_frame_overflow_i),
     .rd_word_o        (frame_word),
     .frame_time_o,
     .count_o          (frame_count),
@@ -139,7 +141,7 @@ module nf_rx_port #(
   logic        byte_valid_q, frame_valid;
 
   assign byte_time_d = (rx_data_re_i && byte_valid) ? byte_time : byte_time_q;
-  assign frame_valid = frame_word[15];
+  assign frame_valid = frame_word[nf_regmap_pkg::UART_FRAME_DATA_VALID_LSB];
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -151,20 +153,31 @@ module nf_rx_port #(
     end
   end
 
-  assign rx_data_o          = {byte_valid, 2'b00, byte_valid && byte_gap,
-                               byte_valid ? {byte_flags, byte_data} : 12'd0};
+  // rx_data: the FIFO's head while there is one, else all 0.
+  assign rx_data_valid_o    = byte_valid;
+  assign rx_data_gap_o      = byte_valid && byte_gap;
+  assign rx_data_flags_o    = byte_valid ? byte_flags : 4'd0;
+  assign rx_data_data_o     = byte_valid ? byte_data : 8'd0;
   assign byte_time_o        = byte_time_q;
-  assign frame_data_o       = frame_word;
+  // frame_data: nf_frame_fifo's word is the register's layout; its fields by name.
+  assign frame_data_data_o  = frame_word[nf_regmap_pkg::UART_FRAME_DATA_DATA_LSB +:
+                                         nf_regmap_pkg::UART_FRAME_DATA_DATA_WIDTH];
+  assign frame_data_first_o = frame_word[nf_regmap_pkg::UART_FRAME_DATA_FIRST_LSB];
+  assign frame_data_last_o  = frame_word[nf_regmap_pkg::UART_FRAME_DATA_LAST_LSB];
+  assign frame_data_valid_o = frame_valid;
   assign frame_fifo_count_o = {{(16 - FrameCountW){1'b0}}, frame_count};
-  assign status_o           = {4'b0000, frame_overflow, frame_valid, byte_valid, overrun, 2'b00,
-                               {{(6 - FifoCountW){1'b0}}, fifo_count}};
-  assign irq_event_o        = frame_en ? frame_done : (byte_valid && !byte_valid_q);
-  assign irq_level_o        = frame_en ? frame_valid : byte_valid;
+  assign status_fifo_count_o     = {{(6 - FifoCountW){1'b0}}, fifo_count};
+  assign status_overrun_o        = overrun;
+  assign status_byte_valid_o     = byte_valid;
+  assign status_frame_valid_o    = frame_valid;
+  assign status_frame_overflow_o = frame_overflow;
+  assign irq_event_o        = ctrl_frame_en_i ? frame_done : (byte_valid && !byte_valid_q);
+  assign irq_level_o        = ctrl_frame_en_i ? frame_valid : byte_valid;
 
-  // ctrl, frame_cfg, checksum_from and cmd bits the map leaves reserved.
+  // Register bits the block does not use: baud above the 24-bit increment, checksum_from above
+  // its 6 bits, and the frame word's bits between its fields.
   logic unused;
-  assign unused = ^{ctrl_i[15:4], baud_i[31:24], frame_cfg_i[15:13], checksum_from_i[15:6],
-                    cmd_pulse_i[15:2]};
+  assign unused = ^{baud_i[31:24], checksum_from_i[15:6], frame_word};
 
 endmodule
 `default_nettype wire

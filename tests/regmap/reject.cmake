@@ -1,5 +1,7 @@
-# regmap.reject_bad_input.*: the generator must refuse JSON with exit 2 and a message matching EXPECT.
-execute_process(COMMAND ${PYTHON} ${SCRIPT} --json ${JSON} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+# regmap.reject_bad_input.*: the generator must refuse the live map JSON with the edits of PATCH
+# applied, with exit 2 and a message matching EXPECT.
+execute_process(COMMAND ${PYTHON} ${SCRIPT} --json ${JSON} --patch ${PATCH}
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "expected exit 2, got ${rc}; stderr:\n${err}")
 endif()
