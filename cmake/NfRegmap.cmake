@@ -1,12 +1,15 @@
 # The register map: rtl/top/regmap.json is the one source; scripts/gen_regmap.py generates at build
 # time, into ${CMAKE_BINARY_DIR}/generated/:
 #   dsp/hal/registers.hpp    (C++, namespace nf::dsp::hal::reg)
+#   sim/register_file.hpp    (C++, namespace nf::sim::regfile: the register-file model the FPGA
+#                            models plug their blocks into)
 #   rtl/nf_regmap_pkg.sv     (package nf_regmap_pkg)  -> NF_REGMAP_PKG_SV
 #   rtl/nf_regs.sv           (module nf_regs)         -> NF_REGS_SV
 #   rtl/nf_regs_wiring.svh   (nf_top's field nets and its nf_regs instance, `included; the folder
 #                            is NF_REGS_INCLUDE_DIR)
 # and it provides
-#   nf::regmap      INTERFACE library: include dir generated/ (#include "dsp/hal/registers.hpp"),
+#   nf::regmap      INTERFACE library: include dir generated/ (#include "dsp/hal/registers.hpp",
+#                   "sim/register_file.hpp"),
 #                   depends on the generation;
 #   nf_regmap_gen   the generation target (an RTL target using the .sv files adds a dependency on it:
 #                   add_dependencies(nf_rtl_<name> nf_regmap_gen));
@@ -22,6 +25,7 @@ set(NF_REGMAP_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/gen_regmap.py)
 set(NF_REGMAP_DOC ${PROJECT_SOURCE_DIR}/docs/registers.md)
 set(NF_REGMAP_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
 set(NF_REGMAP_HEADER ${NF_REGMAP_GEN_DIR}/dsp/hal/registers.hpp)
+set(NF_REGMAP_REGFILE ${NF_REGMAP_GEN_DIR}/sim/register_file.hpp)
 set(NF_REGMAP_PKG_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regmap_pkg.sv)
 set(NF_REGS_SV ${NF_REGMAP_GEN_DIR}/rtl/nf_regs.sv)
 set(NF_REGS_WIRING_SVH ${NF_REGMAP_GEN_DIR}/rtl/nf_regs_wiring.svh)
@@ -33,8 +37,8 @@ file(GLOB NF_REGMAP_TEMPLATES ${PROJECT_SOURCE_DIR}/scripts/regmap/*.tpl)
 # stops the configure with the generator's message).
 execute_process(
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
-          --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
-          --wiring ${NF_REGS_WIRING_SVH}
+          --header ${NF_REGMAP_HEADER} --regfile ${NF_REGMAP_REGFILE} --pkg ${NF_REGMAP_PKG_SV}
+          --regs ${NF_REGS_SV} --wiring ${NF_REGS_WIRING_SVH}
   RESULT_VARIABLE _nf_regmap_rc ERROR_VARIABLE _nf_regmap_err)
 if(NOT _nf_regmap_rc EQUAL 0)
   message(FATAL_ERROR "rtl/top/regmap.json refused by scripts/gen_regmap.py:\n${_nf_regmap_err}")
@@ -44,17 +48,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NF_REGMAP_JSON}
 
 # At build time (the same files; targets in other directories that use them add a dependency on
 # nf_regmap_gen, nf::regmap carries it).
+# The script leaves unchanged files alone and the rule's own output is a stamp: a template or json
+# edit rebuilds only what includes a file whose text changed.
+set(NF_REGMAP_STAMP ${NF_REGMAP_GEN_DIR}/regmap.stamp)
 add_custom_command(
-  OUTPUT ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH}
+  OUTPUT ${NF_REGMAP_STAMP}
+  BYPRODUCTS ${NF_REGMAP_HEADER} ${NF_REGMAP_REGFILE} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH}
   COMMAND ${Python3_EXECUTABLE} ${NF_REGMAP_SCRIPT} --json ${NF_REGMAP_JSON}
-          --header ${NF_REGMAP_HEADER} --pkg ${NF_REGMAP_PKG_SV} --regs ${NF_REGS_SV}
-          --wiring ${NF_REGS_WIRING_SVH}
-  # The script leaves unchanged files alone; touch them so the rule is not rerun every build.
-  COMMAND ${CMAKE_COMMAND} -E touch ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH}
+          --header ${NF_REGMAP_HEADER} --regfile ${NF_REGMAP_REGFILE} --pkg ${NF_REGMAP_PKG_SV}
+          --regs ${NF_REGS_SV} --wiring ${NF_REGS_WIRING_SVH}
+  COMMAND ${CMAKE_COMMAND} -E touch ${NF_REGMAP_STAMP}
   DEPENDS ${NF_REGMAP_JSON} ${NF_REGMAP_SCRIPT} ${NF_REGMAP_TEMPLATES}
-  COMMENT "Generating the register map (dsp/hal/registers.hpp, nf_regmap_pkg.sv, nf_regs.sv, nf_regs_wiring.svh)"
+  COMMENT "Generating the register map (registers.hpp, register_file.hpp, nf_regmap_pkg.sv, nf_regs.sv, nf_regs_wiring.svh)"
   VERBATIM)
-add_custom_target(nf_regmap_gen ALL DEPENDS ${NF_REGMAP_HEADER} ${NF_REGMAP_PKG_SV} ${NF_REGS_SV} ${NF_REGS_WIRING_SVH})
+add_custom_target(nf_regmap_gen ALL DEPENDS ${NF_REGMAP_STAMP})
 
 add_library(nf_regmap INTERFACE)
 add_library(nf::regmap ALIAS nf_regmap)

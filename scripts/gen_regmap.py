@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Register-map generator: rtl/top/regmap.json -> C++ header, SystemVerilog package, decode logic
-and the top's wiring of it, and docs/registers.md, each from its template in scripts/regmap/.
-Python 3 standard library only.
+"""Register-map generator: rtl/top/regmap.json -> C++ header and register-file model, SystemVerilog
+package, decode logic and the top's wiring of it, and docs/registers.md, each from its template in
+scripts/regmap/. Python 3 standard library only.
 
-    gen_regmap.py --json rtl/top/regmap.json [--patch P] [--header H] [--pkg P] [--regs R]
-                  [--wiring W] [--doc D]
+    gen_regmap.py --json rtl/top/regmap.json [--patch P] [--header H] [--regfile F] [--pkg P]
+                  [--regs R] [--wiring W] [--doc D]
 
 With no output given it only validates. A broken map exits 2 with one line per problem, each naming
 the block, register and field and saying what was expected.
@@ -289,6 +289,31 @@ def gen_header(m):
         blocks.append(CXX_BLOCK.substitute(description=b["description"], name=b["name"], base=f"{b['base']:03X}",
                                            addr=addr, regs=lines(regs)))
     return render("registers.hpp.tpl", blocks=lines(blocks))
+
+
+# ------------------------------------------------------------------------------- C++ register file
+
+CXX_BLOCK_ROW = T("    {Block::k$b, 0x$base, 0x$stride, $count},")
+CXX_REG_ROW = T("    {Id::k$id, Block::k$b, Access::k$acc, 0x$off, $w, $const, 0x$mask, 0x$reset},")
+
+
+def gen_regfile(m):
+    block_rows, reg_rows, ids = [], [], []
+    for b in m["blocks"]:
+        B = camel(b["name"])
+        block_rows.append(CXX_BLOCK_ROW.substitute(b=B, base=f"{b['base']:03X}", stride=f"{b['stride']:02X}",
+                                                   count=b["count"]))
+        for r in b["registers"]:
+            rid = B + camel(r["name"])
+            ids.append(f"  k{rid},")
+            reg_rows.append(CXX_REG_ROW.substitute(id=rid, b=B, acc=r["access"].capitalize(), off=f"{r['offset']:02X}",
+                                                   w=r["width"], const="true" if r["constant"] else "false",
+                                                   mask=f"{r['mask']:X}", reset=f"{(r['reset'] or 0):X}"))
+    return render("register_file.hpp.tpl", block_ids=", ".join(f"k{camel(b['name'])}" for b in m["blocks"]),
+                  reg_ids=lines(ids), block_count=len(m["blocks"]), block_rows=lines(block_rows),
+                  reg_count=len(reg_rows), reg_rows=lines(reg_rows),
+                  max_instances=max(b["count"] for b in m["blocks"]),
+                  addr_mask=f"0x{(1 << m['address_width']) - 1:X}")
 
 
 # ---------------------------------------------------------------------------------- SystemVerilog
@@ -691,6 +716,7 @@ def main(argv):
     ap.add_argument("--json", required=True)
     ap.add_argument("--patch", help="a json file {\"patch\": [ops]} applied to the map first (the tests' broken maps)")
     ap.add_argument("--header")
+    ap.add_argument("--regfile", help="the C++ register-file model (sim/register_file.hpp)")
     ap.add_argument("--pkg")
     ap.add_argument("--regs")
     ap.add_argument("--wiring")
@@ -714,7 +740,7 @@ def main(argv):
             print(f"gen_regmap: {args.json}: {line}", file=sys.stderr)
         return 2
     regs, wiring = gen_regs(m)
-    for path, text in ((args.header, lambda: gen_header(m)), (args.pkg, lambda: gen_pkg(m)), (args.regs, lambda: regs),
+    for path, text in ((args.header, lambda: gen_header(m)), (args.regfile, lambda: gen_regfile(m)), (args.pkg, lambda: gen_pkg(m)), (args.regs, lambda: regs),
                        (args.wiring, lambda: wiring), (args.doc, lambda: gen_doc(m))):
         if path:
             write_if_changed(path, text())

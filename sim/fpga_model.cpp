@@ -1,38 +1,52 @@
-// The FPGA top at transaction level: the register file of rtl/top/regmap.json over the blocks'
-// behaviour, advanced event by event (sim/fpga_model.hpp).
+// The FPGA top at transaction level: the register file of rtl/top/regmap.json (the generated
+// sim/register_file.hpp) over the blocks' behaviour, advanced event by event (sim/fpga_model.hpp).
 #include "sim/fpga_model.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "refmodel/encoder/encoder_interp.hpp"
-#include "refmodel/serial/checksum.hpp"
-#include "refmodel/serial/frame_profile.hpp"
-#include "sim/fpga_regs.hpp"
+#include "refmodel/serial/frame_scan.hpp"
+#include "refmodel/top/irq.hpp"
+#include "refmodel/top/watchdog.hpp"
+#include "sim/register_file.hpp"
 
 namespace nf::sim {
 
 namespace ref = nf::ref;
-namespace r = fpga_regs;
+namespace reg = nf::dsp::hal::reg;
+using regfile::bit;
+using regfile::field;
+using regfile::Id;
+using regfile::place;
 
 namespace {
 
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
-constexpr int kPorts = 6;
-constexpr int kHostPort = 5;
+constexpr int kPorts = reg::uart::kCount;
+constexpr int kHostPort = static_cast<int>(reg::uart::Port::kHost);
+// Registers without fields whose description names the bits the hardware takes.
+constexpr std::uint32_t kBaudIncMask = 0xFFFFFFu;  // uart.baud, tx.baud: "bits 23:0"
+constexpr std::uint16_t kChecksumFromMask = 0x3F;  // uart.checksum_from: "bits 5:0"
+constexpr std::uint16_t kByteMask = 0xFF;          // pwm.deadtime, pwm.watchdog, tx.data: "bits 7:0"
+// Each receive port's sys.irq_status field, by uart instance.
+namespace irq = reg::sys::irq_status;
+constexpr std::array<std::uint16_t, kPorts> kPortIrq{irq::kFog,  irq::kIncl,  irq::kCompass,
+                                                     irq::kGps,  irq::kSpare, irq::kHost};
+// The line flags as rx_data.flags holds them: {noise, break, parity error, framing error}.
+constexpr std::uint8_t kFramingError = 1u, kParityError = 2u, kLineErrors = 7u;
 
 // Events, in the order they are taken when they fall on the same clock.
 enum class Ev : int { kNone = 0, kPwm, kPwmWatchdog, kTrip, kAdc, kFaultTime, kWdog, kTake, kLine, kTx };
 
 // Receiver and transmitter rate: the 16x oversampling tick is f_clk * inc / 2^24.
-double clocks_per_bit(std::uint32_t inc) { return 16.0 * 16777216.0 / static_cast<double>(inc & 0xFFFFFFu); }
+double clocks_per_bit(std::uint32_t inc) { return 16.0 * 16777216.0 / static_cast<double>(inc & kBaudIncMask); }
 
 struct LineByte {
   std::uint8_t data;
-  std::uint8_t flags;     // {noise, break, parity error, framing error}
+  std::uint8_t flags;     // as rx_data.flags
   std::uint64_t ready;    // readable from this clock (the middle of the stop bit)
   std::uint32_t time_us;  // start-bit time
 };
@@ -48,21 +62,18 @@ struct RxByte {
   std::uint32_t time_us;
 };
 
-struct ScanByte {
+struct ScanByte {  // ref::serial::scan_frames' input, with its time
   std::uint8_t data;
-  std::uint32_t time_us;
   bool err, gap;
+  std::uint32_t time_us;
 };
 
 struct FrameWord {
-  std::uint16_t word;  // data | first << 8 | last << 9
+  std::uint16_t word;  // frame_data's data, first and last fields
   std::uint32_t time_us;
 };
 
 struct Port {
-  // registers
-  std::uint16_t ctrl = 0, frame_cfg = 0, checksum_from = 0;
-  std::uint32_t baud = 0, sync = 0;
   // line
   std::deque<Burst> line;
   std::uint64_t line_free = 0;  // host port: the end of what is queued
@@ -72,21 +83,16 @@ struct Port {
   std::uint16_t overrun_count = 0;
   std::uint32_t byte_time = 0;
   // frame mode
-  std::deque<ScanByte> scan;
+  std::vector<ScanByte> scan;
   std::deque<FrameWord> frames;
   std::size_t frames_waiting = 0;  // frames whose first word is still in `frames` (their times)
   std::uint32_t frame_time = 0;
   bool frame_overflow = false;
   std::uint16_t frame_drop_count = 0;
   std::uint32_t cnt_good = 0, cnt_checksum = 0, cnt_skipped = 0, cnt_overrun = 0, cnt_line_err = 0;
-
-  bool frame_en() const { return (ctrl & r::uart::kCtrlFrameEn) != 0; }
-  bool readable() const { return frame_en() ? !frames.empty() : !rx.empty(); }
 };
 
 struct Tx {
-  std::uint16_t ctrl = 0;
-  std::uint32_t baud = 0;
   std::deque<std::uint8_t> fifo;
   bool busy = false, dropped = false;
   std::uint8_t current = 0;
@@ -94,7 +100,6 @@ struct Tx {
 };
 
 struct Enc {
-  std::uint16_t ctrl = 0, adc_period = 0x1388;
   ref::encoder::Config cfg{};
   ref::encoder::Tracker tracker;
   ref::encoder::StatsTracker stats;
@@ -102,13 +107,9 @@ struct Enc {
   std::uint64_t next = kNever;  // next conversion start
   std::uint16_t cap_phase = 0, cap_magnitude = 0;
   bool amplitude_now = false;
-  bool adc_en() const { return (ctrl & 1u) != 0; }
-  std::uint64_t period() const { return std::max<std::uint64_t>(adc_period, 68); }  // a conversion's length
 };
 
 struct Pwm {
-  std::uint16_t ctrl = 0, top = 0x09C4, deadtime = 0x32, watchdog = 0;
-  std::int16_t duty = 0;  // the shadow register: taken at the next period start
   bool fault_latched = false, wd_tripped = false;
   int wd_count = 0;
   std::uint16_t period_count = 0;
@@ -125,29 +126,23 @@ struct Pwm {
   ref::pwm::PwmPeriod gen_at_start;
   std::shared_ptr<const Plant::MotorSnapshot> snap;
   std::uint64_t trip = kNever;  // the over-current comparator falls here (raises the fault)
-  bool enable() const { return (ctrl & 1u) != 0; }
-  std::uint64_t len() const { return 2u * std::max<std::uint64_t>(top, ref::pwm::Traits::kMinTop); }
 };
 
 }  // namespace
 
-struct FpgaModel::Impl {
-  Impl(Plant& p, const FpgaModelConfig& c) : plant(p), cfg(c) {
-    fault_times = plant.fault_times();
-  }
+struct FpgaModel::Impl final : regfile::Hardware {
+  Impl(Plant& p, const FpgaModelConfig& c) : plant(p), cfg(c), regs(*this) { fault_times = plant.fault_times(); }
 
   Plant& plant;
   FpgaModelConfig cfg;
   FpgaModelStats stats;
+  regfile::RegisterFile regs;
   std::uint64_t now = 0;
-  std::array<std::uint16_t, 4096> shadow{};
-  // sys
-  std::uint16_t scratch = 0, irq_status = 0, irq_enable = 0, wdog_timeout = 0;
-  // The watchdog's expired level (until a valid kick) and the w1c bit it sets (the gates are off
-  // while the bit is set), as rtl/top's nf_watchdog and nf_top.
-  bool wdog_level = false, wdog_expired = false;
+  // The watchdog's expired level (until a valid kick; wdog_status.expired is set while it is, and
+  // the gates are off while that bit is set), as rtl/top's nf_watchdog and nf_top.
+  bool wdog_level = false;
   std::uint64_t wdog_restart = 0;
-  bool fault_was = false;
+  ref::top::Irq irq;  // its edge detector: the fault bit's event is the rising edge of any fault
   std::array<Port, kPorts> ports;
   Tx tx;
   Enc enc;
@@ -162,13 +157,34 @@ struct FpgaModel::Impl {
   std::uint32_t us(std::uint64_t clk) const {
     return static_cast<std::uint32_t>(static_cast<std::uint64_t>(static_cast<double>(clk) * 1e6 / cfg.clock_hz));
   }
-  void raise(std::uint16_t bits) { irq_status = static_cast<std::uint16_t>(irq_status | bits); }
-  bool line() const { return (irq_status & irq_enable) != 0; }
+
+  // ---- the registers' values
+  std::uint32_t get(Id id, int inst = 0) const { return regs.get(id, inst); }
+  void raise(std::uint16_t bits) { regs.raise(Id::kSysIrqStatus, bits); }
+  bool line() const { return (get(Id::kSysIrqStatus) & get(Id::kSysIrqEnable)) != 0; }
+  bool wdog_expired() const { return (get(Id::kSysWdogStatus) & reg::sys::wdog_status::kExpired) != 0; }
+  bool frame_en(int p) const { return (get(Id::kUartCtrl, p) & reg::uart::ctrl::kFrameEn) != 0; }
+  bool readable(int p) const {
+    const Port& pt = ports[static_cast<std::size_t>(p)];
+    return frame_en(p) ? !pt.frames.empty() : !pt.rx.empty();
+  }
+  std::size_t frame_len(int p) const {
+    namespace f = reg::uart::frame_cfg;
+    return field(get(Id::kUartFrameCfg, p), f::kFrameLenMask, f::kFrameLenShift);
+  }
+  bool adc_en() const { return (get(Id::kEncCtrl) & reg::enc::ctrl::kAdcEn) != 0; }
+  std::uint64_t enc_period() const { return std::max<std::uint64_t>(get(Id::kEncAdcPeriod), 68); }  // a conversion's length
+  bool pwm_enable() const { return (get(Id::kPwmCtrl) & reg::pwm::ctrl::kEnable) != 0; }
+  std::uint16_t pwm_top() const { return static_cast<std::uint16_t>(get(Id::kPwmTop)); }
+  std::uint8_t pwm_dead() const { return static_cast<std::uint8_t>(get(Id::kPwmDeadtime) & kByteMask); }
+  int pwm_watchdog() const { return static_cast<int>(get(Id::kPwmWatchdog) & kByteMask); }
+  std::uint64_t pwm_len() const { return 2u * std::max<std::uint64_t>(pwm_top(), ref::pwm::Traits::kMinTop); }
 
   // ---- PWM stepping and the plant's clock
-  bool stepping() const {
-    return pwm.enable() || (irq_enable & r::sys::kIrqPwmPeriod) != 0 || !plant.motor_at_rest();
+  bool stepping_with(std::uint32_t irq_enable) const {
+    return pwm_enable() || (irq_enable & reg::sys::irq_status::kPwmPeriod) != 0 || !plant.motor_at_rest();
   }
+  bool stepping() const { return stepping_with(get(Id::kSysIrqEnable)); }
   // The motor at rest until `clk` (when not stepped, the plant lags behind).
   void sync_plant(std::uint64_t clk) {
     if (plant.motor_time_s() < seconds(clk)) plant.rest_until(seconds(clk));
@@ -176,29 +192,29 @@ struct FpgaModel::Impl {
   // Idle periods on the grid up to now: counted, the watchdog counting, the legs off.
   void pwm_idle_catch_up() {
     if (now < pwm.next) return;
-    const std::uint64_t k = (now - pwm.next) / pwm.len() + 1;
+    const std::uint64_t k = (now - pwm.next) / pwm_len() + 1;
     pwm.period_count = static_cast<std::uint16_t>(pwm.period_count + k);
     pwm.wd_count = static_cast<int>(std::min<std::uint64_t>(static_cast<std::uint64_t>(pwm.wd_count) + k, 255));
-    pwm.gen.run(0, pwm.top, static_cast<std::uint8_t>(pwm.deadtime), 0);
-    pwm.next += k * pwm.len();
+    pwm.gen.run(0, pwm_top(), pwm_dead(), 0);
+    pwm.next += k * pwm_len();
     pwm.have_period = false;
   }
   // The idle PWM watchdog's trip: the period start at which the count reaches cfg_watchdog.
   std::uint64_t pwm_idle_watchdog_clock() const {
-    if (pwm.watchdog == 0 || pwm.wd_tripped) return kNever;
-    const int j = std::max(0, static_cast<int>(pwm.watchdog & 0xFF) - pwm.wd_count);
-    return pwm.next + static_cast<std::uint64_t>(j) * pwm.len();
+    if (pwm_watchdog() == 0 || pwm.wd_tripped) return kNever;
+    const int j = std::max(0, pwm_watchdog() - pwm.wd_count);
+    return pwm.next + static_cast<std::uint64_t>(j) * pwm_len();
   }
-  void pwm_watchdog_trip() { pwm.wd_tripped = true; }
-  // The fault interrupt is the rising edge of any fault source (rtl/top nf_irq: fault_any).
+  // Any fault source (rtl/top: fault_any, the fault bit's level).
   bool fault_any() const {
     const ref::encoder::Output& o = enc.tracker.output();
     return pwm.fault_latched || pwm.wd_tripped || o.fault_amplitude || o.fault_overspeed || wdog_level;
   }
   void fault_edge() {
-    const bool f = fault_any();
-    if (f && !fault_was) raise(r::sys::kIrqFault);
-    fault_was = f;
+    ref::top::IrqInput in;
+    in.edge = bit(fault_any(), reg::sys::irq_status::kFault);
+    raise(irq.outputs(in).status_set);
+    irq.tick(in);
   }
 
   BridgeTiming timing() const { return BridgeTiming{cfg.clock_hz, cfg.bridge_substeps}; }
@@ -207,24 +223,23 @@ struct FpgaModel::Impl {
     const std::uint64_t p = pwm.next;
     sync_plant(p);
     ++stats.pwm_periods;
-    const std::uint8_t wd = static_cast<std::uint8_t>(pwm.watchdog & 0xFF);
-    if (wd != 0 && pwm.wd_count >= wd && !pwm.wd_tripped) pwm_watchdog_trip();
+    if (pwm_watchdog() != 0 && pwm.wd_count >= pwm_watchdog() && !pwm.wd_tripped) pwm.wd_tripped = true;
     pwm.wd_count = std::min(pwm.wd_count + 1, 255);
-    const bool off = !pwm.enable() || pwm.fault_latched || pwm.wd_tripped || wdog_expired;
+    const bool off = !pwm_enable() || pwm.fault_latched || pwm.wd_tripped || wdog_expired();
     pwm.have_period = true;
     pwm.start = p;
-    pwm.end = p + pwm.len();
+    pwm.end = p + pwm_len();
     pwm.off_from = off ? 0 : ref::pwm::PwmPeriod::kNoTurnOff;
-    pwm.run_duty = pwm.duty;
-    pwm.run_top = pwm.top;
-    pwm.run_dead = static_cast<std::uint8_t>(pwm.deadtime);
+    pwm.run_duty = static_cast<std::int16_t>(get(Id::kPwmDuty));  // the duty written last: taken now
+    pwm.run_top = pwm_top();
+    pwm.run_dead = pwm_dead();
     pwm.latched_at_start = pwm.fault_latched;
     pwm.gen_at_start = pwm.gen;
     pwm.snap = off ? nullptr : plant.snapshot();
     run_current_period();
     pwm.period_count = static_cast<std::uint16_t>(pwm.period_count + 1);
     pwm.next = pwm.end;
-    raise(r::sys::kIrqPwmPeriod);
+    raise(reg::sys::irq_status::kPwmPeriod);
   }
   void run_current_period() {
     const BridgePeriod b = plant.pwm_period(pwm.gen, pwm.run_duty, pwm.run_top, pwm.run_dead, pwm.off_from,
@@ -256,11 +271,11 @@ struct FpgaModel::Impl {
   }
   // Lazy conversions: the latest instant sampled once, the others counted.
   void enc_catch_up() {
-    if (!enc.adc_en() || now < enc.next) return;
-    const std::uint64_t n = (now - enc.next) / enc.period() + 1;
+    if (!adc_en() || now < enc.next) return;
+    const std::uint64_t n = (now - enc.next) / enc_period() + 1;
     enc.sample_count += static_cast<std::uint32_t>(n - 1);
-    enc_sample_at(enc.next + (n - 1) * enc.period());
-    enc.next += n * enc.period();
+    enc_sample_at(enc.next + (n - 1) * enc_period());
+    enc.next += n * enc_period();
   }
 
   // ---- serial receive
@@ -268,15 +283,14 @@ struct FpgaModel::Impl {
     const SensorPort sp = static_cast<SensorPort>(port);
     sync_plant(now);
     Transmission t = plant.take(sp);
-    Port& pt = ports[static_cast<std::size_t>(port)];
-    if (!t.sent || (pt.baud & 0xFFFFFFu) == 0) return;
-    queue_bytes(pt, t.bytes.data(), t.bytes.size(), clocks(t.start_s), cfg.clock_hz / t.baud);
+    if (!t.sent || (get(Id::kUartBaud, port) & kBaudIncMask) == 0) return;
+    queue_bytes(port, t.bytes.data(), t.bytes.size(), clocks(t.start_s), cfg.clock_hz / t.baud);
   }
-  void queue_bytes(Port& pt, const std::uint8_t* data, std::size_t n, std::uint64_t start, double bit_clocks) {
+  void queue_bytes(int port, const std::uint8_t* data, std::size_t n, std::uint64_t start, double bit_clocks) {
     std::uint8_t flags = 0;
-    const double rx_bit = clocks_per_bit(pt.baud);
-    if (std::abs(bit_clocks / rx_bit - 1.0) > 0.03) flags |= 1u;         // framing error
-    if ((pt.ctrl & r::uart::kCtrlParityMask) != 0) flags |= 2u;          // the sender has no parity bit
+    const double rx_bit = clocks_per_bit(get(Id::kUartBaud, port));
+    if (std::abs(bit_clocks / rx_bit - 1.0) > 0.03) flags |= kFramingError;
+    if ((get(Id::kUartCtrl, port) & reg::uart::ctrl::kParityMask) != 0) flags |= kParityError;  // the sender has none
     Burst b;
     b.bytes.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -284,28 +298,29 @@ struct FpgaModel::Impl {
       b.bytes.push_back({data[i], flags, static_cast<std::uint64_t>(s + 9.5 * bit_clocks + 0.5),
                          us(static_cast<std::uint64_t>(s + 0.5))});
     }
-    pt.line.push_back(std::move(b));
+    ports[static_cast<std::size_t>(port)].line.push_back(std::move(b));
   }
   // The clock of the port's next line event: its next byte (byte mode) or its burst's last byte and
   // the assembler's latency (frame mode).
-  std::uint64_t line_event(const Port& pt) const {
+  std::uint64_t line_event(int port) const {
+    const Port& pt = ports[static_cast<std::size_t>(port)];
     if (pt.line.empty()) return kNever;
     const Burst& b = pt.line.front();
-    if (!pt.frame_en()) return b.bytes[b.next].ready;
-    return b.bytes.back().ready + (pt.frame_cfg >> 3 & 0x7Fu) + 3;
+    if (!frame_en(port)) return b.bytes[b.next].ready;
+    return b.bytes.back().ready + frame_len(port) + 3;
   }
   void line_deliver(int port) {
     Port& pt = ports[static_cast<std::size_t>(port)];
     Burst& b = pt.line.front();
-    if (!pt.frame_en()) {
+    if (!frame_en(port)) {
       receive_byte(port, b.bytes[b.next]);
       ++b.next;
     } else {
       for (; b.next < b.bytes.size(); ++b.next) {
         const LineByte& lb = b.bytes[b.next];
-        const bool err = (lb.flags & 7u) != 0;
+        const bool err = (lb.flags & kLineErrors) != 0;
         if (err) ++pt.cnt_line_err;
-        pt.scan.push_back({lb.data, lb.time_us, err, false});
+        pt.scan.push_back({lb.data, err, false, lb.time_us});
       }
       scan(port);
     }
@@ -320,81 +335,62 @@ struct FpgaModel::Impl {
       return;
     }
     // rx_data's valid rising is the event (rtl/top/nf_rx_port): a byte into an empty FIFO.
-    if (pt.rx.empty()) raise(static_cast<std::uint16_t>(1u << port));
+    if (pt.rx.empty()) raise(kPortIrq[static_cast<std::size_t>(port)]);
     pt.rx.push_back({lb.data, lb.flags, pt.gap_next, lb.time_us});
     pt.gap_next = false;
   }
-  // nf_frame_asm's rules on whole bytes: header hunt, checksum, re-scan after a failed candidate.
+  // The frame assembler on whole bytes: ref::serial::scan_frames (nf_frame_asm's rules), the good
+  // frames into the frame FIFO whole or dropped whole.
   void scan(int port) {
     Port& pt = ports[static_cast<std::size_t>(port)];
-    const std::size_t sync_len = pt.frame_cfg & 7u;
-    const std::size_t len = pt.frame_cfg >> 3 & 0x7Fu;
-    const unsigned kind_raw = pt.frame_cfg >> 10 & 7u;
-    const std::size_t from = pt.checksum_from & 0x3Fu;
-    const auto kind = static_cast<ref::ChecksumKind>(std::min(kind_raw, 4u));
-    const std::size_t cs = ref::checksum_size(kind);
-    const bool valid = kind_raw <= 4 && sync_len >= 1 && sync_len <= 4 && len <= ref::kMaxFrameLen &&
-                       len >= sync_len + cs && from < len - cs;
-    auto pop = [&](std::size_t k) {
-      pt.cnt_skipped += static_cast<std::uint32_t>(k);
-      pt.scan.erase(pt.scan.begin(), pt.scan.begin() + static_cast<std::ptrdiff_t>(k));
-    };
-    if (!valid) {
-      pop(pt.scan.size());
+    namespace f = reg::uart::frame_cfg;
+    const std::uint32_t fc = get(Id::kUartFrameCfg, port), sync = get(Id::kUartSync, port);
+    const unsigned kind = field(fc, f::kChecksumMask, f::kChecksumShift);
+    const ref::FrameProfile p{"", {static_cast<std::uint8_t>(sync), static_cast<std::uint8_t>(sync >> 8),
+                                   static_cast<std::uint8_t>(sync >> 16), static_cast<std::uint8_t>(sync >> 24)},
+                              static_cast<std::uint8_t>(field(fc, f::kSyncLenMask, f::kSyncLenShift)),
+                              static_cast<std::uint8_t>(frame_len(port)),
+                              static_cast<ref::ChecksumKind>(std::min(kind, 4u)),
+                              static_cast<std::uint8_t>(get(Id::kUartChecksumFrom, port) & kChecksumFromMask), 0};
+    if (kind > 4 || !ref::profile_is_valid(p)) {
+      pt.cnt_skipped += static_cast<std::uint32_t>(pt.scan.size());
+      pt.scan.clear();
       return;
     }
-    while (!pt.scan.empty()) {
-      const std::size_t avail = std::min(pt.scan.size(), len);
-      bool failed = false;
-      for (std::size_t k = 0; k < avail && !failed; ++k) {
-        const ScanByte& b = pt.scan[k];
-        if (b.err) {
-          pop(k + 1);
-          failed = true;
-        } else if (b.gap && k > 0) {
-          pop(k);
-          pt.scan.front().gap = false;
-          failed = true;
-        } else if (k < sync_len && b.data != static_cast<std::uint8_t>(pt.sync >> (8 * k))) {
-          pop(1);
-          failed = true;
-        }
-      }
-      if (failed) continue;
-      if (pt.scan.size() < len) break;
-      std::array<std::uint8_t, ref::kMaxFrameLen> f{};
-      for (std::size_t i = 0; i < len; ++i) f[i] = pt.scan[i].data;
-      const std::uint32_t want = ref::checksum_of(kind, f.data() + from, len - cs - from);
-      if (ref::read_checksum(kind, f.data() + len - cs) != want) {
-        ++pt.cnt_checksum;
-        pop(1);
-        continue;
-      }
+    const ref::serial::ScanResult r = ref::serial::scan_frames(pt.scan, p);
+    const std::size_t len = p.frame_len;
+    for (const std::size_t i : r.frames) {
       ++pt.cnt_good;
       ++stats.frames;
-      const std::uint32_t t = pt.scan.front().time_us;
       if (pt.frames.size() + len > cfg.frame_fifo_words || pt.frames_waiting >= cfg.frame_fifo_frames) {
         pt.frame_overflow = true;
         ++pt.frame_drop_count;
-      } else {
-        for (std::size_t i = 0; i < len; ++i)
-          pt.frames.push_back({static_cast<std::uint16_t>(f[i] | (i == 0 ? 0x100u : 0u) | (i + 1 == len ? 0x200u : 0u)), t});
-        ++pt.frames_waiting;
-        raise(static_cast<std::uint16_t>(1u << port));
+        continue;
       }
-      pt.scan.erase(pt.scan.begin(), pt.scan.begin() + static_cast<std::ptrdiff_t>(len));
+      namespace d = reg::uart::frame_data;
+      for (std::size_t k = 0; k < len; ++k)
+        pt.frames.push_back({static_cast<std::uint16_t>(place(pt.scan[i + k].data, d::kDataMask, d::kDataShift) |
+                                                        bit(k == 0, d::kFirst) | bit(k + 1 == len, d::kLast)),
+                             pt.scan[i].time_us});
+      ++pt.frames_waiting;
+      raise(kPortIrq[static_cast<std::size_t>(port)]);
     }
+    pt.cnt_checksum += r.checksum_errors;
+    pt.cnt_skipped += r.skipped;
+    pt.scan.erase(pt.scan.begin(), pt.scan.end() - static_cast<std::ptrdiff_t>(r.held));
   }
 
   // ---- output UART
   void tx_start_next() {
-    if (tx.busy || tx.fifo.empty() || (tx.baud & 0xFFFFFFu) == 0) return;
+    const std::uint32_t baud = get(Id::kTxBaud);
+    if (tx.busy || tx.fifo.empty() || (baud & kBaudIncMask) == 0) return;
     tx.current = tx.fifo.front();
     tx.fifo.pop_front();
     tx.busy = true;
-    const int bits = 1 + 8 + ((tx.ctrl & 3u) != 0 ? 1 : 0) + ((tx.ctrl & 4u) != 0 ? 2 : 1);
-    tx.end = now + static_cast<std::uint64_t>(std::llround(bits * clocks_per_bit(tx.baud)));
-    if (tx.fifo.empty()) raise(r::sys::kIrqTxEmpty);
+    const std::uint32_t ctrl = get(Id::kTxCtrl);
+    const int bits = 1 + 8 + ((ctrl & reg::tx::ctrl::kParityMask) != 0 ? 1 : 0) + ((ctrl & reg::tx::ctrl::kStop2) != 0 ? 2 : 1);
+    tx.end = now + static_cast<std::uint64_t>(std::llround(bits * clocks_per_bit(baud)));
+    if (tx.fifo.empty()) raise(reg::sys::irq_status::kTxEmpty);
   }
   void tx_done() {
     host_rx.push_back(static_cast<char>(tx.current));
@@ -403,14 +399,15 @@ struct FpgaModel::Impl {
     tx_start_next();
   }
 
-  // ---- watchdog
+  // ---- watchdog (ref::top::Watchdog's contract, event by event)
   std::uint64_t wdog_clock() const {
-    if (wdog_timeout == 0 || wdog_level) return kNever;
-    return wdog_restart + static_cast<std::uint64_t>(wdog_timeout) * clocks(1e-3);
+    const std::uint32_t timeout = get(Id::kSysWdogTimeout);
+    if (timeout == 0 || wdog_level) return kNever;
+    return wdog_restart + static_cast<std::uint64_t>(timeout) * clocks(1e-3);
   }
   void wdog_expire() {
     wdog_level = true;
-    wdog_expired = true;
+    regs.raise(Id::kSysWdogStatus, reg::sys::wdog_status::kExpired);
     pwm_turn_off_at(now);
   }
 
@@ -425,11 +422,10 @@ struct FpgaModel::Impl {
         which = w;
       }
     };
-    const bool step = stepping();
-    if (step) {
+    if (stepping()) {
       if (pwm.next < now) pwm_idle_catch_up();
       consider(pwm.next, Ev::kPwm, 0);
-      if (enc.adc_en()) {
+      if (adc_en()) {
         if (enc.next < now) enc_catch_up();
         consider(enc.next, Ev::kAdc, 0);
       }
@@ -440,7 +436,7 @@ struct FpgaModel::Impl {
     if (next_fault < fault_times.size()) consider(clocks(fault_times[next_fault]), Ev::kFaultTime, 0);
     consider(wdog_clock(), Ev::kWdog, 0);
     for (int p = 0; p < kSensorPorts; ++p) consider(clocks(plant.next_start_s(static_cast<SensorPort>(p))), Ev::kTake, p);
-    for (int p = 0; p < kPorts; ++p) consider(line_event(ports[static_cast<std::size_t>(p)]), Ev::kLine, p);
+    for (int p = 0; p < kPorts; ++p) consider(line_event(p), Ev::kLine, p);
     consider(tx.end, Ev::kTx, 0);
     return best;
   }
@@ -454,7 +450,7 @@ struct FpgaModel::Impl {
       case Ev::kPwm: pwm_period_start(); break;
       case Ev::kPwmWatchdog:
         pwm_idle_catch_up();
-        pwm_watchdog_trip();
+        pwm.wd_tripped = true;
         break;
       case Ev::kTrip:
         pwm.trip = kNever;
@@ -462,7 +458,7 @@ struct FpgaModel::Impl {
         break;
       case Ev::kAdc:
         enc_sample_at(enc.next);
-        enc.next += enc.period();
+        enc.next += enc_period();
         break;
       case Ev::kFaultTime:
         ++next_fault;
@@ -500,306 +496,181 @@ struct FpgaModel::Impl {
     return true;
   }
 
-  // ---- registers
-  std::uint16_t lo_latch(std::uint16_t addr, std::uint32_t v) {
-    shadow[static_cast<std::size_t>(addr + 1) & 0xFFFu] = static_cast<std::uint16_t>(v >> 16);
-    return static_cast<std::uint16_t>(v & 0xFFFFu);
+  // ---- the blocks behind the register file (regfile::Hardware)
+  void before(regfile::Block b) override {
+    if (b == regfile::Block::kEnc) enc_catch_up();
+    if (b == regfile::Block::kPwm && !stepping()) pwm_idle_catch_up();
   }
-  std::uint16_t hi(std::uint16_t addr) const { return shadow[addr & 0xFFFu]; }
-
-  std::uint16_t irq_raw() const {
-    std::uint16_t v = 0;
-    for (int p = 0; p < kPorts; ++p)
-      if (ports[static_cast<std::size_t>(p)].readable()) v = static_cast<std::uint16_t>(v | (1u << p));
-    const ref::encoder::Output& o = enc.tracker.output();
-    if (pwm.fault_latched || pwm.wd_tripped || o.fault_amplitude || o.fault_overspeed || wdog_level) v |= r::sys::kIrqFault;
-    if (tx.fifo.empty()) v |= r::sys::kIrqTxEmpty;
-    return v;
-  }
-
-  std::uint16_t read(std::uint16_t addr);
-  void write(std::uint16_t addr, std::uint16_t v);
-  std::uint16_t read_port(int p, std::uint16_t off, std::uint16_t addr);
-  void write_port(int p, std::uint16_t off, std::uint16_t v);
-  std::uint16_t read_enc(std::uint16_t off, std::uint16_t addr);
-  void write_enc(std::uint16_t off, std::uint16_t v);
-  std::uint16_t read_pwm(std::uint16_t off);
-  void write_pwm(std::uint16_t off, std::uint16_t v);
+  std::uint32_t value(Id id, int p) override;
+  std::uint16_t pop(Id id, int p) override;
+  void push(Id id, int p, std::uint16_t v) override;
+  void pulse(Id id, int p, std::uint16_t bits) override;
+  void written(Id id, int p, std::uint32_t old) override;
 };
 
-std::uint16_t FpgaModel::Impl::read(std::uint16_t addr) {
-  ++stats.reads;
-  addr &= 0xFFFu;
-  if (addr >= r::uart::kBase && addr < r::uart::kBase + kPorts * r::uart::kStride) {
-    const int p = (addr - r::uart::kBase) / r::uart::kStride;
-    return read_port(p, static_cast<std::uint16_t>((addr - r::uart::kBase) % r::uart::kStride), addr);
-  }
-  if (addr >= r::enc::kBase && addr < r::pwm::kBase) return read_enc(static_cast<std::uint16_t>(addr - r::enc::kBase), addr);
-  if (addr >= r::pwm::kBase && addr < r::pwm::kBase + 0x80) return read_pwm(static_cast<std::uint16_t>(addr - r::pwm::kBase));
-  switch (addr) {
-    case r::sys::kId: return 0x4E53;
-    case r::sys::kVersion: return 0x0100;
-    case r::sys::kScratch: return scratch;
-    case r::sys::kTimeLo: return lo_latch(addr, us(now));
-    case r::sys::kTimeHi: return hi(addr);
-    case r::sys::kIrqStatus: return irq_status;
-    case r::sys::kIrqEnable: return irq_enable;
-    case r::sys::kIrqRaw: return irq_raw();
-    case r::sys::kWdogTimeout: return wdog_timeout;
-    case r::sys::kWdogStatus: return wdog_expired ? 1 : 0;
-    case r::tx::kCtrl: return tx.ctrl;
-    case r::tx::kBaudLo: return static_cast<std::uint16_t>(tx.baud);
-    case r::tx::kBaudHi: return static_cast<std::uint16_t>(tx.baud >> 16);
-    case r::tx::kStatus:
-      return static_cast<std::uint16_t>((std::min<std::size_t>(cfg.tx_fifo_bytes - tx.fifo.size(), 255)) |
-                                        (tx.busy ? 0x100u : 0u) | (tx.fifo.empty() ? 0x200u : 0u) |
-                                        (tx.dropped ? 0x400u : 0u));
-    default: return 0;
-  }
-}
-
-void FpgaModel::Impl::write(std::uint16_t addr, std::uint16_t v) {
-  ++stats.writes;
-  addr &= 0xFFFu;
-  if (addr >= r::uart::kBase && addr < r::uart::kBase + kPorts * r::uart::kStride) {
-    const int p = (addr - r::uart::kBase) / r::uart::kStride;
-    write_port(p, static_cast<std::uint16_t>((addr - r::uart::kBase) % r::uart::kStride), v);
-    return;
-  }
-  if (addr >= r::enc::kBase && addr < r::pwm::kBase) {
-    write_enc(static_cast<std::uint16_t>(addr - r::enc::kBase), v);
-    return;
-  }
-  if (addr >= r::pwm::kBase && addr < r::pwm::kBase + 0x80) {
-    write_pwm(static_cast<std::uint16_t>(addr - r::pwm::kBase), v);
-    return;
-  }
-  switch (addr) {
-    case r::sys::kScratch: scratch = v; break;
-    case r::sys::kIrqStatus: irq_status = static_cast<std::uint16_t>(irq_status & ~v); break;
-    case r::sys::kIrqEnable:
-      if ((v & r::sys::kIrqPwmPeriod) && !stepping()) pwm_idle_catch_up();
-      irq_enable = static_cast<std::uint16_t>(v & 0x1FFu);
-      break;
-    case r::sys::kWdogTimeout:
-      if (wdog_timeout == 0) wdog_restart = now;  // the count was held at zero
-      wdog_timeout = v;
-      break;
-    case r::sys::kWdogKick:
-      if (v == 0xA5C3) {
-        wdog_restart = now;
-        wdog_level = false;
-      }
-      break;
-    case r::sys::kWdogStatus:
-      if ((v & 1u) && !wdog_level) wdog_expired = false;  // set again at once while expired
-      break;
-    case r::tx::kCtrl: tx.ctrl = static_cast<std::uint16_t>(v & 7u); break;
-    case r::tx::kBaudLo:
-      tx.baud = (tx.baud & 0xFFFF0000u) | v;
-      tx_start_next();
-      break;
-    case r::tx::kBaudHi:
-      tx.baud = (tx.baud & 0xFFFFu) | (static_cast<std::uint32_t>(v) << 16);
-      tx_start_next();
-      break;
-    case r::tx::kData:
-      if (tx.fifo.size() >= cfg.tx_fifo_bytes) {
-        tx.dropped = true;
-      } else {
-        tx.fifo.push_back(static_cast<std::uint8_t>(v));
-        tx_start_next();
-      }
-      break;
-    case r::tx::kCmd:
-      if (v & 1u) tx.dropped = false;
-      break;
-    default: break;
-  }
-}
-
-std::uint16_t FpgaModel::Impl::read_port(int p, std::uint16_t off, std::uint16_t addr) {
-  Port& pt = ports[static_cast<std::size_t>(p)];
-  namespace u = r::uart;
-  switch (off) {
-    case u::kCtrl: return pt.ctrl;
-    case u::kBaudLo: return static_cast<std::uint16_t>(pt.baud);
-    case u::kBaudHi: return static_cast<std::uint16_t>(pt.baud >> 16);
-    case u::kSyncLo: return static_cast<std::uint16_t>(pt.sync);
-    case u::kSyncHi: return static_cast<std::uint16_t>(pt.sync >> 16);
-    case u::kFrameCfg: return pt.frame_cfg;
-    case u::kChecksumFrom: return pt.checksum_from;
-    case u::kStatus:
-      return static_cast<std::uint16_t>((std::min<std::size_t>(pt.rx.size(), 63)) | (pt.overrun ? 0x100u : 0u) |
-                                        (!pt.rx.empty() ? 0x200u : 0u) | (!pt.frames.empty() ? 0x400u : 0u) |
-                                        (pt.frame_overflow ? 0x800u : 0u));
-    case u::kRxData: {
-      if (pt.rx.empty()) return 0;
-      const RxByte b = pt.rx.front();
-      pt.rx.pop_front();
-      pt.byte_time = b.time_us;
-      return static_cast<std::uint16_t>(0x8000u | b.data | (b.flags & 0xFu) << 8 | (b.gap ? 0x1000u : 0u));
-    }
-    case u::kByteTimeLo: return lo_latch(addr, pt.byte_time);
-    case u::kFrameData: {
-      if (pt.frames.empty()) return 0;
-      const FrameWord w = pt.frames.front();
-      pt.frames.pop_front();
-      if (w.word & 0x100u) {
-        pt.frame_time = w.time_us;
-        --pt.frames_waiting;
-      }
-      return static_cast<std::uint16_t>(0x8000u | w.word);
-    }
-    case u::kFrameTimeLo: return lo_latch(addr, pt.frame_time);
-    case u::kOverrunCount: return pt.overrun_count;
-    case u::kCntGoodLo: return lo_latch(addr, pt.cnt_good);
-    case u::kCntChecksumLo: return lo_latch(addr, pt.cnt_checksum);
-    case u::kCntSkippedLo: return lo_latch(addr, pt.cnt_skipped);
-    case u::kCntOverrunLo: return lo_latch(addr, pt.cnt_overrun);
-    case u::kCntLineErrLo: return lo_latch(addr, pt.cnt_line_err);
-    case u::kByteTimeLo + 1:
-    case u::kFrameTimeLo + 1:
-    case u::kCntGoodLo + 1:
-    case u::kCntChecksumLo + 1:
-    case u::kCntSkippedLo + 1:
-    case u::kCntOverrunLo + 1:
-    case u::kCntLineErrLo + 1: return hi(addr);
-    case u::kFrameFifoCount: return static_cast<std::uint16_t>(pt.frames.size());
-    case u::kFrameDropCount: return pt.frame_drop_count;
-    default: return 0;
-  }
-}
-
-void FpgaModel::Impl::write_port(int p, std::uint16_t off, std::uint16_t v) {
-  Port& pt = ports[static_cast<std::size_t>(p)];
-  namespace u = r::uart;
-  switch (off) {
-    case u::kCtrl: pt.ctrl = static_cast<std::uint16_t>(v & 0xFu); break;
-    case u::kBaudLo: pt.baud = (pt.baud & 0xFFFF0000u) | v; break;
-    case u::kBaudHi: pt.baud = (pt.baud & 0xFFFFu) | (static_cast<std::uint32_t>(v) << 16); break;
-    case u::kSyncLo: pt.sync = (pt.sync & 0xFFFF0000u) | v; break;
-    case u::kSyncHi: pt.sync = (pt.sync & 0xFFFFu) | (static_cast<std::uint32_t>(v) << 16); break;
-    case u::kFrameCfg: pt.frame_cfg = static_cast<std::uint16_t>(v & 0x1FFFu); break;
-    case u::kChecksumFrom: pt.checksum_from = static_cast<std::uint16_t>(v & 0x3Fu); break;
-    case u::kCmd:
-      if (v & 1u) pt.overrun = false;
-      if (v & 2u) pt.frame_overflow = false;
-      break;
-    default: break;
-  }
-}
-
-std::uint16_t FpgaModel::Impl::read_enc(std::uint16_t off, std::uint16_t addr) {
-  namespace e = r::enc;
-  enc_catch_up();
+std::uint32_t FpgaModel::Impl::value(Id id, int p) {
+  const Port& pt = ports[static_cast<std::size_t>(p)];
   const ref::encoder::Output& o = enc.tracker.output();
   const ref::encoder::Stats& s = enc.stats.stats();
-  auto bits = [](std::int32_t v, int shift) { return static_cast<std::uint16_t>(static_cast<std::uint32_t>(v >> shift) & 0xFFFFu); };
-  switch (off) {
-    case e::kCtrl: return enc.ctrl;
-    case e::kAdcPeriod: return enc.adc_period;
-    case e::kSinOffset: return static_cast<std::uint16_t>(enc.cfg.sin_offset);
-    case e::kCosOffset: return static_cast<std::uint16_t>(enc.cfg.cos_offset);
-    case e::kSinGain: return enc.cfg.sin_gain;
-    case e::kCosGain: return enc.cfg.cos_gain;
-    case e::kQuad: return static_cast<std::uint16_t>(enc.cfg.quad);
-    case e::kAmpMin: return enc.cfg.amp_min;
-    case e::kAmpMax: return enc.cfg.amp_max;
-    case e::kPositionLo:
+  auto bits = [](std::int32_t v, int shift) { return static_cast<std::uint32_t>(v >> shift) & 0xFFFFu; };
+  switch (id) {
+    case Id::kSysTime: return us(now);
+    case Id::kSysIrqRaw: {
+      std::uint16_t v = static_cast<std::uint16_t>(bit(fault_any(), irq::kFault) | bit(tx.fifo.empty(), irq::kTxEmpty));
+      for (int k = 0; k < kPorts; ++k)
+        v = static_cast<std::uint16_t>(v | bit(readable(k), kPortIrq[static_cast<std::size_t>(k)]));
+      return v;
+    }
+    case Id::kUartStatus: {
+      namespace f = reg::uart::status;
+      return place(static_cast<unsigned>(std::min<std::size_t>(pt.rx.size(), 63)), f::kFifoCountMask, f::kFifoCountShift) |
+             bit(pt.overrun, f::kOverrun) | bit(!pt.rx.empty(), f::kByteValid) | bit(!pt.frames.empty(), f::kFrameValid) |
+             bit(pt.frame_overflow, f::kFrameOverflow);
+    }
+    case Id::kUartByteTime: return pt.byte_time;
+    case Id::kUartFrameTime: return pt.frame_time;
+    case Id::kUartOverrunCount: return pt.overrun_count;
+    case Id::kUartCntGood: return pt.cnt_good;
+    case Id::kUartCntChecksum: return pt.cnt_checksum;
+    case Id::kUartCntSkipped: return pt.cnt_skipped;
+    case Id::kUartCntOverrun: return pt.cnt_overrun;
+    case Id::kUartCntLineErr: return pt.cnt_line_err;
+    case Id::kUartFrameFifoCount: return static_cast<std::uint32_t>(pt.frames.size());
+    case Id::kUartFrameDropCount: return pt.frame_drop_count;
+    case Id::kTxStatus: {
+      namespace f = reg::tx::status;
+      return place(static_cast<unsigned>(std::min<std::size_t>(cfg.tx_fifo_bytes - tx.fifo.size(), 255)), f::kFreeMask,
+                   f::kFreeShift) |
+             bit(tx.busy, f::kBusy) | bit(tx.fifo.empty(), f::kEmpty) | bit(tx.dropped, f::kDropped);
+    }
+    case Id::kEncPosition:  // its read_strobe: phase and magnitude captured with it
       enc.cap_phase = o.phase;
       enc.cap_magnitude = o.magnitude;
-      return lo_latch(addr, static_cast<std::uint32_t>(o.position));
-    case e::kPositionLo + 1: return hi(addr);
-    case e::kPhase: return enc.cap_phase;
-    case e::kMagnitude: return enc.cap_magnitude;
-    case e::kIndexPositionLo: return lo_latch(addr, static_cast<std::uint32_t>(o.index_position));
-    case e::kIndexPositionLo + 1: return hi(addr);
-    case e::kStatus:
-      return static_cast<std::uint16_t>((o.index_seen ? 1u : 0u) | (o.fault_amplitude ? 2u : 0u) |
-                                        (o.fault_overspeed ? 4u : 0u) | (enc.amplitude_now ? 8u : 0u) |
-                                        (enc.sample_count & 0xFFu) << 8);
-    case e::kStatSinMin: return bits(s.sin.min, 1);
-    case e::kStatSinMax: return bits(s.sin.max, 1);
-    case e::kStatCosMin: return bits(s.cos.min, 1);
-    case e::kStatCosMax: return bits(s.cos.max, 1);
-    case e::kStatSumMin: return bits(s.sum.min, 2);
-    case e::kStatSumMax: return bits(s.sum.max, 2);
-    case e::kStatDiffMin: return bits(s.diff.min, 2);
-    case e::kStatDiffMax: return bits(s.diff.max, 2);
+      return static_cast<std::uint32_t>(o.position);
+    case Id::kEncPhase: return enc.cap_phase;
+    case Id::kEncMagnitude: return enc.cap_magnitude;
+    case Id::kEncIndexPosition: return static_cast<std::uint32_t>(o.index_position);
+    case Id::kEncStatus: {
+      namespace f = reg::enc::status;
+      return bit(o.index_seen, f::kIndexSeen) | bit(o.fault_amplitude, f::kFaultAmplitude) |
+             bit(o.fault_overspeed, f::kFaultOverspeed) | bit(enc.amplitude_now, f::kAmplitudeNow) |
+             place(enc.sample_count, f::kSampleCountMask, f::kSampleCountShift);
+    }
+    // The calibration extremes: bits 16:1 (sin, cos) and 17:2 (sum, diff) of the registers.
+    case Id::kEncStatSinMin: return bits(s.sin.min, 1);
+    case Id::kEncStatSinMax: return bits(s.sin.max, 1);
+    case Id::kEncStatCosMin: return bits(s.cos.min, 1);
+    case Id::kEncStatCosMax: return bits(s.cos.max, 1);
+    case Id::kEncStatSumMin: return bits(s.sum.min, 2);
+    case Id::kEncStatSumMax: return bits(s.sum.max, 2);
+    case Id::kEncStatDiffMin: return bits(s.diff.min, 2);
+    case Id::kEncStatDiffMax: return bits(s.diff.max, 2);
+    case Id::kPwmStatus:
+      return bit(pwm.fault_latched, reg::pwm::status::kFaultLatched) | bit(pwm.wd_tripped, reg::pwm::status::kWatchdog);
+    case Id::kPwmPeriodCount: return pwm.period_count;
     default: return 0;
   }
 }
 
-void FpgaModel::Impl::write_enc(std::uint16_t off, std::uint16_t v) {
-  namespace e = r::enc;
-  enc_catch_up();
-  switch (off) {
-    case e::kCtrl:
-      if ((v & 1u) && !enc.adc_en()) enc.next = now + enc.period();
-      if (!(v & 1u)) enc.next = kNever;
-      enc.ctrl = static_cast<std::uint16_t>(v & 1u);
+std::uint16_t FpgaModel::Impl::pop(Id id, int p) {
+  Port& pt = ports[static_cast<std::size_t>(p)];
+  if (id == Id::kUartRxData) {
+    namespace f = reg::uart::rx_data;
+    if (pt.rx.empty()) return 0;
+    const RxByte b = pt.rx.front();
+    pt.rx.pop_front();
+    pt.byte_time = b.time_us;
+    return static_cast<std::uint16_t>(f::kValid | place(b.data, f::kDataMask, f::kDataShift) |
+                                      place(b.flags, f::kFlagsMask, f::kFlagsShift) | bit(b.gap, f::kGap));
+  }
+  if (id == Id::kUartFrameData) {
+    if (pt.frames.empty()) return 0;
+    const FrameWord w = pt.frames.front();
+    pt.frames.pop_front();
+    if (w.word & reg::uart::frame_data::kFirst) {
+      pt.frame_time = w.time_us;
+      --pt.frames_waiting;
+    }
+    return static_cast<std::uint16_t>(reg::uart::frame_data::kValid | w.word);
+  }
+  return 0;
+}
+
+void FpgaModel::Impl::push(Id id, int, std::uint16_t v) {
+  if (id == Id::kSysWdogKick && v == ref::top::Watchdog::kKickValue) {
+    wdog_restart = now;
+    wdog_level = false;
+  }
+  if (id == Id::kTxData) {
+    if (tx.fifo.size() >= cfg.tx_fifo_bytes) {
+      tx.dropped = true;
+    } else {
+      tx.fifo.push_back(static_cast<std::uint8_t>(v & kByteMask));
+      tx_start_next();
+    }
+  }
+}
+
+void FpgaModel::Impl::pulse(Id id, int p, std::uint16_t v) {
+  Port& pt = ports[static_cast<std::size_t>(p)];
+  switch (id) {
+    case Id::kUartCmd:
+      if (v & reg::uart::cmd::kClearOverrun) pt.overrun = false;
+      if (v & reg::uart::cmd::kClearFrameOverflow) pt.frame_overflow = false;
       break;
-    case e::kCmd:
+    case Id::kTxCmd:
+      if (v & reg::tx::cmd::kClearDropped) tx.dropped = false;
+      break;
+    case Id::kEncCmd: {
       // clear and fault_clear both drive nf_encoder_interp's clear_i (the sticky faults and
       // index_seen; the position keeps counting), as rtl/top wires them; stat_clear the extremes.
-      if (v & 2u) enc.stats.update(false, 0, 0, true);
-      if (v & 5u) enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
-      break;
-    case e::kAdcPeriod:
-      enc.adc_period = v;
-      if (enc.adc_en()) enc.next = now + enc.period();
-      break;
-    case e::kSinOffset: enc.cfg.sin_offset = static_cast<std::int16_t>(v); break;
-    case e::kCosOffset: enc.cfg.cos_offset = static_cast<std::int16_t>(v); break;
-    case e::kSinGain: enc.cfg.sin_gain = v; break;
-    case e::kCosGain: enc.cfg.cos_gain = v; break;
-    case e::kQuad: enc.cfg.quad = static_cast<std::int16_t>(v); break;
-    case e::kAmpMin: enc.cfg.amp_min = v; break;
-    case e::kAmpMax: enc.cfg.amp_max = v; break;
-    default: break;
-  }
-}
-
-std::uint16_t FpgaModel::Impl::read_pwm(std::uint16_t off) {
-  namespace w = r::pwm;
-  if (!stepping()) pwm_idle_catch_up();
-  switch (off) {
-    case w::kCtrl: return pwm.ctrl;
-    case w::kTop: return pwm.top;
-    case w::kDeadtime: return pwm.deadtime;
-    case w::kDuty: return static_cast<std::uint16_t>(pwm.duty);
-    case w::kWatchdog: return pwm.watchdog;
-    case w::kStatus: return static_cast<std::uint16_t>((pwm.fault_latched ? 1u : 0u) | (pwm.wd_tripped ? 2u : 0u));
-    case w::kPeriodCount: return pwm.period_count;
-    default: return 0;
-  }
-}
-
-void FpgaModel::Impl::write_pwm(std::uint16_t off, std::uint16_t v) {
-  namespace w = r::pwm;
-  if (!stepping()) pwm_idle_catch_up();
-  switch (off) {
-    case w::kCtrl: {
-      const bool was = pwm.enable();
-      pwm.ctrl = static_cast<std::uint16_t>(v & 1u);
-      if (was && !pwm.enable()) pwm_turn_off_at(now);
+      namespace f = reg::enc::cmd;
+      if (v & f::kStatClear) enc.stats.update(false, 0, 0, true);
+      if (v & (f::kClear | f::kFaultClear)) enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
       break;
     }
-    case w::kCmd:
-      if (v & 1u) {
+    case Id::kPwmCmd:
+      if (v & reg::pwm::cmd::kFaultClear) {
         if (!plant.over_current()) pwm.fault_latched = false;
         pwm.wd_tripped = false;
         pwm.wd_count = 0;
       }
       break;
-    case w::kTop: pwm.top = v; break;
-    case w::kDeadtime: pwm.deadtime = static_cast<std::uint16_t>(v & 0xFFu); break;
-    case w::kDuty:
-      pwm.duty = static_cast<std::int16_t>(v);
-      pwm.wd_count = 0;
+    default: break;
+  }
+}
+
+void FpgaModel::Impl::written(Id id, int, std::uint32_t old) {
+  const std::uint32_t v = get(id);
+  switch (id) {
+    case Id::kSysIrqEnable:
+      if ((v & reg::sys::irq_status::kPwmPeriod) && !stepping_with(old)) pwm_idle_catch_up();
       break;
-    case w::kWatchdog: pwm.watchdog = static_cast<std::uint16_t>(v & 0xFFu); break;
+    case Id::kSysWdogTimeout:
+      if (old == 0) wdog_restart = now;  // the count was held at zero
+      break;
+    case Id::kSysWdogStatus:
+      if (wdog_level) regs.raise(Id::kSysWdogStatus, reg::sys::wdog_status::kExpired);  // set again at once
+      break;
+    case Id::kTxBaud: tx_start_next(); break;
+    case Id::kEncCtrl:
+      if ((v & reg::enc::ctrl::kAdcEn) && !(old & reg::enc::ctrl::kAdcEn)) enc.next = now + enc_period();
+      if (!(v & reg::enc::ctrl::kAdcEn)) enc.next = kNever;
+      break;
+    case Id::kEncAdcPeriod:
+      if (adc_en()) enc.next = now + enc_period();
+      break;
+    case Id::kEncSinOffset: enc.cfg.sin_offset = static_cast<std::int16_t>(v); break;
+    case Id::kEncCosOffset: enc.cfg.cos_offset = static_cast<std::int16_t>(v); break;
+    case Id::kEncSinGain: enc.cfg.sin_gain = static_cast<std::uint16_t>(v); break;
+    case Id::kEncCosGain: enc.cfg.cos_gain = static_cast<std::uint16_t>(v); break;
+    case Id::kEncQuad: enc.cfg.quad = static_cast<std::int16_t>(v); break;
+    case Id::kEncAmpMin: enc.cfg.amp_min = static_cast<std::uint16_t>(v); break;
+    case Id::kEncAmpMax: enc.cfg.amp_max = static_cast<std::uint16_t>(v); break;
+    case Id::kPwmCtrl:
+      if ((old & reg::pwm::ctrl::kEnable) && !pwm_enable()) pwm_turn_off_at(now);
+      break;
+    case Id::kPwmDuty: pwm.wd_count = 0; break;
     default: break;
   }
 }
@@ -808,12 +679,14 @@ FpgaModel::FpgaModel(Plant& plant, const FpgaModelConfig& config) : impl_(std::m
 FpgaModel::~FpgaModel() = default;
 
 std::uint16_t FpgaModel::read(std::uint16_t addr) {
-  const std::uint16_t v = impl_->read(addr);
+  ++impl_->stats.reads;
+  const std::uint16_t v = impl_->regs.read(addr);
   impl_->fault_edge();  // a read of an enc register may take a (lazy) conversion
   return v;
 }
 void FpgaModel::write(std::uint16_t addr, std::uint16_t value) {
-  impl_->write(addr, value);
+  ++impl_->stats.writes;
+  impl_->regs.write(addr, value);
   impl_->fault_edge();
 }
 
@@ -826,8 +699,8 @@ void FpgaModel::host_send(const std::string& text) {
   Port& pt = m.ports[kHostPort];
   const double bit = m.cfg.clock_hz / m.cfg.host_baud;
   const std::uint64_t start = std::max(m.now, pt.line_free);
-  if ((pt.baud & 0xFFFFFFu) == 0 || text.empty()) return;  // the receiver is stopped: lost
-  m.queue_bytes(pt, reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), start, bit);
+  if ((m.get(Id::kUartBaud, kHostPort) & kBaudIncMask) == 0 || text.empty()) return;  // the receiver is stopped: lost
+  m.queue_bytes(kHostPort, reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), start, bit);
   pt.line_free = start + static_cast<std::uint64_t>(std::llround(10.0 * bit * static_cast<double>(text.size())));
 }
 

@@ -5,7 +5,7 @@ Generated from `${source}` by `${script}`: do not edit; change the json and run
 
 ${description}
 
-C++: `dsp/hal/registers.hpp` (namespace `nf::dsp::hal::reg`, e.g. `reg::uart::addr(reg::uart::Port::kIncl, reg::uart::kFrameData)`, `reg::uart::ctrl::kFrameEn`). SystemVerilog: package `nf_regmap_pkg`, the decode module `nf_regs` and the top's wiring `nf_regs_wiring.svh` (generated into the build tree; committed copies in `rtl/top/generated/` for the vendor flow).
+C++: `dsp/hal/registers.hpp` (namespace `nf::dsp::hal::reg`, e.g. `reg::uart::addr(reg::uart::Port::kIncl, reg::uart::kFrameData)`, `reg::uart::ctrl::kFrameEn`) and the register-file model `sim/register_file.hpp` (namespace `nf::sim::regfile`: what nf_regs keeps, for the FPGA models to plug their blocks into). SystemVerilog: package `nf_regmap_pkg`, the decode module `nf_regs` and the top's wiring `nf_regs_wiring.svh` (generated into the build tree; committed copies in `rtl/top/generated/` for the vendor flow).
 
 ## Access kinds
 

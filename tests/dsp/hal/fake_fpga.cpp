@@ -6,17 +6,21 @@
 
 #include "dsp/control/encoder_angle.hpp"
 #include "dsp/northfinding/general_solver.hpp"
+#include "refmodel/top/watchdog.hpp"
 #include "sim/sensor_frames.hpp"
 
 namespace nf::testing {
 namespace {
 
-// Word addresses of the map (rtl/top/regmap.json), written out here so that the fake checks the
-// driver's use of the generated names against the data file's numbers.
-constexpr std::uint16_t kUartBase = 0x100, kUartStride = 0x20;
-constexpr int kFog = 0, kIncl = 1, kCompass = 2, kGps = 3, kHost = 5;
-constexpr std::uint16_t kIrqFog = 1u << 0, kIrqIncl = 1u << 1, kIrqCompass = 1u << 2, kIrqGps = 1u << 3,
-                        kIrqHost = 1u << 5, kIrqPwm = 1u << 6, kIrqFault = 1u << 7, kIrqTxEmpty = 1u << 8;
+namespace reg = nf::dsp::hal::reg;
+namespace irq = reg::sys::irq_status;
+using sim::regfile::bit;
+using sim::regfile::Id;
+using sim::regfile::place;
+
+constexpr int kFog = static_cast<int>(reg::uart::Port::kFog), kIncl = static_cast<int>(reg::uart::Port::kIncl);
+constexpr int kCompass = static_cast<int>(reg::uart::Port::kCompass), kGps = static_cast<int>(reg::uart::Port::kGps);
+constexpr int kHost = static_cast<int>(reg::uart::Port::kHost);
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
 
 std::uint64_t at_us(double t_s) { return t_s < 0 ? kNever : static_cast<std::uint64_t>(std::llround(t_s * 1e6)); }
@@ -25,7 +29,6 @@ std::uint64_t at_us(double t_s) { return t_s < 0 ? kNever : static_cast<std::uin
 
 FakeFpga::FakeFpga(const FakeScenario& scenario, const dsp::PositionLoopSpec& motor)
     : sc_(scenario), motor_(motor), rng_(scenario.seed), dial_(scenario.initial_dial_rad) {
-  regs_[0x382] = 2500;  // pwm.top reset
   sample_index();
 }
 
@@ -46,123 +49,103 @@ void FakeFpga::sample_index() {
   in_index_ = in;
 }
 
-bool FakeFpga::irq_line() const { return (irq_status_ & regs_[0x006]) != 0; }
+bool FakeFpga::irq_line() const { return (get(Id::kSysIrqStatus) & get(Id::kSysIrqEnable)) != 0; }
+bool FakeFpga::wdog_expired() const { return (get(Id::kSysWdogStatus) & reg::sys::wdog_status::kExpired) != 0; }
+bool FakeFpga::pwm_enabled() const { return (get(Id::kPwmCtrl) & reg::pwm::ctrl::kEnable) != 0; }
 
 double FakeFpga::true_pitch() const {
   return sc_.pitch_rad + (sc_.tilt_step_s >= 0 && time_s() >= sc_.tilt_step_s ? sc_.tilt_step_rad : 0.0);
 }
 
-std::uint32_t FakeFpga::value32(std::uint16_t lo) {
-  if (lo == 0x003) return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
-  if (lo == 0x30A) return static_cast<std::uint32_t>(encoder_count());
-  if (lo == 0x30E) return static_cast<std::uint32_t>(index_position_);
-  if (lo >= kUartBase && lo < kUartBase + 6 * kUartStride) {
-    const int p = (lo - kUartBase) / kUartStride;
-    const std::uint16_t off = (lo - kUartBase) % kUartStride;
-    if (off == 0x0D) return ports_[static_cast<std::size_t>(p)].frame_time;
-    if (off == 0x12) return ports_[static_cast<std::size_t>(p)].checksum_count;
+std::uint16_t FakeFpga::read(std::uint16_t addr) {
+  ++reads_;
+  if (addr == reg::sys::addr(reg::sys::kId)) return sc_.id;  // a wrong id is a scenario
+  return regs_.read(addr);
+}
+
+void FakeFpga::write(std::uint16_t addr, std::uint16_t value) { regs_.write(addr, value); }
+
+std::uint32_t FakeFpga::value(Id id, int port) {
+  Port& p = ports_[static_cast<std::size_t>(port)];
+  switch (id) {
+    case Id::kSysTime: return static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us);
+    case Id::kSysIrqRaw: return get(Id::kSysIrqStatus);
+    case Id::kTxStatus:
+      return place(static_cast<unsigned>(kTxDepth - tx_fifo_.size()), reg::tx::status::kFreeMask,
+                   reg::tx::status::kFreeShift) |
+             bit(tx_fifo_.empty(), reg::tx::status::kEmpty);
+    case Id::kEncPosition: return static_cast<std::uint32_t>(encoder_count());
+    case Id::kEncIndexPosition: return static_cast<std::uint32_t>(index_position_);
+    case Id::kEncPhase: return 0;
+    case Id::kEncMagnitude: return 24000;
+    case Id::kEncStatus: {
+      namespace f = reg::enc::status;
+      if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) enc_fault_ |= f::kFaultAmplitude;
+      return enc_fault_ | bit(enc_fault_ & f::kFaultAmplitude, f::kAmplitudeNow) | bit(index_seen_, f::kIndexSeen);
+    }
+    case Id::kPwmStatus: return pwm_status_;
+    case Id::kUartFrameTime: return p.frame_time;
+    case Id::kUartCntChecksum: return p.checksum_count;
+    case Id::kUartStatus: {
+      namespace f = reg::uart::status;
+      return place(static_cast<unsigned>(std::min<std::size_t>(p.rx.size(), 63)), f::kFifoCountMask, f::kFifoCountShift) |
+             bit(!p.rx.empty(), f::kByteValid) | bit(!p.frame_words.empty(), f::kFrameValid);
+    }
+    default: return 0;
+  }
+}
+
+std::uint16_t FakeFpga::pop(Id id, int port) {
+  Port& p = ports_[static_cast<std::size_t>(port)];
+  if (id == Id::kUartRxData) {
+    if (p.rx.empty()) return 0;
+    const std::uint16_t w = p.rx.front();
+    p.rx.pop_front();
+    return w;
+  }
+  if (id == Id::kUartFrameData) {  // a first word's time goes to frame_time
+    if (p.frame_words.empty()) return 0;
+    const std::uint16_t w = p.frame_words.front();
+    p.frame_words.pop_front();
+    if ((w & reg::uart::frame_data::kFirst) != 0 && !p.frame_times.empty()) {
+      p.frame_time = p.frame_times.front();
+      p.frame_times.pop_front();
+    }
+    return w;
   }
   return 0;
 }
 
-std::uint16_t FakeFpga::read(std::uint16_t addr) {
-  ++reads_;
-  // The low word of a 32-bit register latches its high word.
-  static constexpr std::uint16_t kWide[] = {0x003, 0x30A, 0x30E};
-  for (std::uint16_t w : kWide) {
-    if (addr == w) {
-      const std::uint32_t v = value32(w);
-      shadow_[w + 1] = static_cast<std::uint16_t>(v >> 16);
-      return static_cast<std::uint16_t>(v & 0xFFFF);
-    }
-    if (addr == w + 1) return shadow_[addr];
+void FakeFpga::push(Id id, int, std::uint16_t value) {
+  if (id == Id::kSysWdogKick && value == ref::top::Watchdog::kKickValue) {
+    ++kicks_;
+    last_kick_us_ = now_us_;
   }
-  switch (addr) {
-    case 0x000: return sc_.id;
-    case 0x001: return 0x0100;
-    case 0x002: return sc_.scratch_ok ? regs_[addr] : static_cast<std::uint16_t>(regs_[addr] ^ 0x0100);
-    case 0x005: return irq_status_;
-    case 0x007: return irq_status_;
-    case 0x00A: return wdog_status_;
-    case 0x204: {  // tx.status
-      std::uint16_t st = static_cast<std::uint16_t>(kTxDepth - tx_fifo_.size());
-      if (tx_fifo_.empty()) st = static_cast<std::uint16_t>(st | (1u << 9));
-      return st;
+  if (id == Id::kTxData) {
+    if (tx_fifo_.size() >= kTxDepth) {
+      ++tx_overflows_;
+      return;
     }
-    case 0x30C: return 0;
-    case 0x30D: return 24000;
-    case 0x310:
-      if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) enc_fault_ |= 0x2;
-      return static_cast<std::uint16_t>(enc_fault_ | (enc_fault_ & 0x2 ? 0x8 : 0) | (index_seen_ ? 0x1 : 0));
-    case 0x386: return pwm_status_;
-    default: break;
+    if (tx_fifo_.empty()) next_tx_ = now_us_ + kTxByteUs;
+    tx_fifo_.push_back(static_cast<std::uint8_t>(value & 0xFF));
   }
-  if (addr >= kUartBase && addr < kUartBase + 6 * kUartStride) {
-    Port& p = ports_[static_cast<std::size_t>((addr - kUartBase) / kUartStride)];
-    const std::uint16_t off = (addr - kUartBase) % kUartStride;
-    if (off == 0x09) {  // rx_data: pop
-      if (p.rx.empty()) return 0;
-      const std::uint16_t w = p.rx.front();
-      p.rx.pop_front();
-      return w;
-    }
-    if (off == 0x0C) {  // frame_data: pop; a first word's time goes to frame_time
-      if (p.frame_words.empty()) return 0;
-      const std::uint16_t w = p.frame_words.front();
-      p.frame_words.pop_front();
-      if ((w & 0x100) != 0 && !p.frame_times.empty()) {
-        p.frame_time = p.frame_times.front();
-        p.frame_times.pop_front();
-      }
-      return w;
-    }
-    if (off == 0x0D || off == 0x12) {
-      const std::uint32_t v = value32(addr);
-      shadow_[addr + 1] = static_cast<std::uint16_t>(v >> 16);
-      return static_cast<std::uint16_t>(v & 0xFFFF);
-    }
-    if (off == 0x0E || off == 0x13) return shadow_[addr];
-    if (off == 0x07) {
-      std::uint16_t st = static_cast<std::uint16_t>(std::min<std::size_t>(p.rx.size(), 63));
-      if (!p.rx.empty()) st = static_cast<std::uint16_t>(st | (1u << 9));
-      if (!p.frame_words.empty()) st = static_cast<std::uint16_t>(st | (1u << 10));
-      return st;
-    }
-    return regs_[addr];
-  }
-  return regs_[addr];
 }
 
-void FakeFpga::write(std::uint16_t addr, std::uint16_t value) {
-  switch (addr) {
-    case 0x005: irq_status_ = static_cast<std::uint16_t>(irq_status_ & ~value); return;  // w1c
-    case 0x009:
-      if (value == 0xA5C3) {
-        ++kicks_;
-        last_kick_us_ = now_us_;
-      }
-      return;
-    case 0x00A: wdog_status_ = static_cast<std::uint16_t>(wdog_status_ & ~value); return;
-    case 0x203:  // tx.data
-      if (tx_fifo_.size() >= kTxDepth) {
-        ++tx_overflows_;
-        return;
-      }
-      if (tx_fifo_.empty()) next_tx_ = now_us_ + kTxByteUs;
-      tx_fifo_.push_back(static_cast<std::uint8_t>(value & 0xFF));
-      return;
-    case 0x301:  // enc.cmd: clear and fault_clear both clear index_seen (nf_encoder_interp clear_i)
-      if ((value & 0x5) != 0) index_seen_ = false;
-      if ((value & 0x4) != 0) {
-        enc_fault_ = 0;
-        if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) sc_.encoder_fault_s = -1;  // a fixed wire
-      }
-      return;
-    case 0x381:  // pwm.cmd
-      if ((value & 1) != 0) pwm_status_ = 0;
-      return;
-    default: regs_[addr] = value; return;
+void FakeFpga::pulse(Id id, int, std::uint16_t bits) {
+  if (id == Id::kEncCmd) {  // clear and fault_clear both clear index_seen (nf_encoder_interp clear_i)
+    namespace f = reg::enc::cmd;
+    if ((bits & (f::kClear | f::kFaultClear)) != 0) index_seen_ = false;
+    if ((bits & f::kFaultClear) != 0) {
+      enc_fault_ = 0;
+      if (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s) sc_.encoder_fault_s = -1;  // a fixed wire
+    }
   }
+  if (id == Id::kPwmCmd && (bits & reg::pwm::cmd::kFaultClear) != 0) pwm_status_ = 0;
+}
+
+void FakeFpga::written(Id id, int, std::uint32_t) {
+  // A broken bus: scratch reads back with a bit flipped.
+  if (id == Id::kSysScratch && !sc_.scratch_ok) regs_.load(Id::kSysScratch, get(Id::kSysScratch) ^ 0x0100);
 }
 
 void FakeFpga::host_line_at(double t_s, const std::string& line) { host_script_.emplace(at_us(t_s), line); }
@@ -170,9 +153,9 @@ void FakeFpga::host_line_at(double t_s, const std::string& line) { host_script_.
 void FakeFpga::push_frame(int port, const std::vector<std::uint8_t>& bytes, std::uint32_t time_us) {
   Port& p = ports_[static_cast<std::size_t>(port)];
   for (std::size_t i = 0; i < bytes.size(); ++i) {
-    std::uint16_t w = static_cast<std::uint16_t>(0x8000u | bytes[i]);
-    if (i == 0) w = static_cast<std::uint16_t>(w | 0x100);
-    if (i + 1 == bytes.size()) w = static_cast<std::uint16_t>(w | 0x200);
+    namespace f = reg::uart::frame_data;
+    const std::uint16_t w = static_cast<std::uint16_t>(f::kValid | place(bytes[i], f::kDataMask, f::kDataShift) |
+                                                       bit(i == 0, f::kFirst) | bit(i + 1 == bytes.size(), f::kLast));
     p.frame_words.push_back(w);
   }
   p.frame_times.push_back(time_us);
@@ -187,14 +170,14 @@ void FakeFpga::push_frame_words(int port, const std::vector<std::uint16_t>& word
 void FakeFpga::push_rx_bytes(int port, const std::string& bytes) {
   for (char c : bytes)
     ports_[static_cast<std::size_t>(port)].rx.push_back(
-        static_cast<std::uint16_t>(0x8000u | static_cast<std::uint8_t>(c)));
+        static_cast<std::uint16_t>(reg::uart::rx_data::kValid | static_cast<std::uint8_t>(c)));
 }
 
 std::uint64_t FakeFpga::next_event_us() const {
   std::uint64_t t = std::min({next_fog_, next_incl_, next_compass_, next_gps_});
   if (!host_script_.empty()) t = std::min(t, host_script_.begin()->first);
   if (!tx_fifo_.empty()) t = std::min(t, next_tx_);
-  const bool pwm_active = (regs_[0x380] & 1u) != 0 || (regs_[0x006] & kIrqPwm) != 0;
+  const bool pwm_active = pwm_enabled() || (get(Id::kSysIrqEnable) & irq::kPwmPeriod) != 0;
   if (pwm_active) t = std::min(t, pwm_due());
   return t;
 }
@@ -205,7 +188,7 @@ std::uint64_t FakeFpga::pwm_due() const {
 }
 
 void FakeFpga::run_event(std::uint64_t t) {
-  const bool pwm_active = (regs_[0x380] & 1u) != 0 || (regs_[0x006] & kIrqPwm) != 0;
+  const bool pwm_active = pwm_enabled() || (get(Id::kSysIrqEnable) & irq::kPwmPeriod) != 0;
   const std::uint64_t pwm_at = pwm_due();
   t = std::max(t, now_us_);  // a host line scripted in the past arrives now
   now_us_ = t;
@@ -221,21 +204,21 @@ void FakeFpga::run_event(std::uint64_t t) {
     if (sc_.compass) {
       const double h = dsp::wrap_two_pi(sc_.heading_rad + sc_.compass_error_rad);
       push_rx_bytes(kCompass, sim::encode_compass_sentence(h, sc_.roll_rad, true_pitch()));
-      raise(kIrqCompass);
+      raise(irq::kCompass);
     }
     next_compass_ += 125000;
   }
   if (t == next_gps_) {
     if (sc_.gps) {
       push_rx_bytes(kGps, sim::encode_gga(sc_.latitude_rad, sc_.longitude_rad, 3600.0 + time_s()));
-      raise(kIrqGps);
+      raise(irq::kGps);
     }
     next_gps_ += 1000000;
   }
   while (!host_script_.empty() && host_script_.begin()->first <= t) {
     push_rx_bytes(kHost, host_script_.begin()->second);
     host_script_.erase(host_script_.begin());
-    raise(kIrqHost);
+    raise(irq::kHost);
   }
   if (!tx_fifo_.empty() && t == next_tx_) {
     const char c = static_cast<char>(tx_fifo_.front());
@@ -247,7 +230,7 @@ void FakeFpga::run_event(std::uint64_t t) {
       tx_partial_.clear();
     }
     if (tx_fifo_.empty())
-      raise(kIrqTxEmpty);
+      raise(irq::kTxEmpty);
     else
       next_tx_ = t + kTxByteUs;
   }
@@ -256,16 +239,16 @@ void FakeFpga::run_event(std::uint64_t t) {
     next_pwm_ = pwm_at + kPwmPeriodUs;
   }
   // The FPGA watchdog: expires without a kick for wdog_timeout ms (or when the scenario says).
-  const bool starved = regs_[0x008] != 0 && now_us_ > last_kick_us_ + 1000ull * regs_[0x008];
+  const bool starved = get(Id::kSysWdogTimeout) != 0 && now_us_ > last_kick_us_ + 1000ull * get(Id::kSysWdogTimeout);
   if ((starved || (sc_.watchdog_s >= 0 && time_s() >= sc_.watchdog_s)) && !wdog_raised_) {
     wdog_raised_ = true;
-    wdog_status_ |= 1;
-    raise(kIrqFault);
+    regs_.raise(Id::kSysWdogStatus, reg::sys::wdog_status::kExpired);
+    raise(irq::kFault);
   }
   if ((enc_fault_ != 0 || (sc_.encoder_fault_s >= 0 && time_s() >= sc_.encoder_fault_s)) && !enc_fault_raised_) {
     enc_fault_raised_ = true;
-    enc_fault_ |= 0x2;
-    raise(kIrqFault);
+    enc_fault_ |= reg::enc::status::kFaultAmplitude;
+    raise(irq::kFault);
   }
 }
 
@@ -290,7 +273,7 @@ void FakeFpga::fog_frame() {
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
   const auto f = sim::encode_fog_frame(v);
   push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
-  raise(kIrqFog);
+  raise(irq::kFog);
 }
 
 void FakeFpga::incl_frame() {
@@ -300,16 +283,16 @@ void FakeFpga::incl_frame() {
   v.roll_rad = sc_.roll_rad;
   const auto f = sim::encode_inclinometer_frame(v);
   push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
-  raise(kIrqIncl);
+  raise(irq::kIncl);
 }
 
 void FakeFpga::pwm_period() {
-  if ((regs_[0x006] & kIrqPwm) != 0) ++pwm_irq_periods_;
-  raise(kIrqPwm);
-  const bool enabled = (regs_[0x380] & 1u) != 0 && pwm_status_ == 0;
+  if ((get(Id::kSysIrqEnable) & irq::kPwmPeriod) != 0) ++pwm_irq_periods_;
+  raise(irq::kPwmPeriod);
+  const bool enabled = pwm_enabled() && pwm_status_ == 0;
   if (enabled && sc_.overcurrent_s >= 0 && time_s() >= sc_.overcurrent_s) {
-    pwm_status_ |= 1;  // latched: the gates are off until a clear
-    raise(kIrqFault);
+    pwm_status_ |= reg::pwm::status::kFaultLatched;  // latched: the gates are off until a clear
+    raise(irq::kFault);
     sc_.overcurrent_s = -1;
   }
   const bool jammed = sc_.jam_s >= 0 && time_s() >= sc_.jam_s;
@@ -318,7 +301,7 @@ void FakeFpga::pwm_period() {
     return;
   }
   // J w' = Kt / R (V - Ke w) - b w; V from the duty with the dead time taken off.
-  const auto duty = static_cast<std::int16_t>(regs_[0x384]);
+  const auto duty = static_cast<std::int16_t>(get(Id::kPwmDuty));
   const double eff = std::max(0.0, std::abs(duty) - 0.5 * motor_.deadtime_clocks) * (duty > 0 ? 1 : -1);
   const double volts = motor_.supply_v * eff / motor_.pwm_top;
   const double dt = static_cast<double>(kPwmPeriodUs) * 1e-6;
@@ -341,10 +324,8 @@ void FakeFpga::power_cycle(std::int32_t encoder_offset) {
   index_seen_ = false;
   index_position_ = 0;
   in_index_ = false;
-  regs_.fill(0);
-  regs_[0x382] = 2500;
-  irq_status_ = 0;
-  pwm_status_ = enc_fault_ = wdog_status_ = 0;
+  regs_.reset();
+  pwm_status_ = enc_fault_ = 0;
   rate_ = 0;
   tx_fifo_.clear();
   for (Port& p : ports_) p = Port{};

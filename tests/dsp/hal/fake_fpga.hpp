@@ -9,8 +9,10 @@
 // still by perfect friction while the gates are off), resting at initial_dial_rad at power-on, with
 // the encoder's index mark (latched, like nf_encoder_interp, at each rising edge sampled once per
 // PWM period). Faults are injected at given times. Time
-// advances only in wait_for_interrupt(), event by event. Not the model FPGA (sim/fpga_model on
-// branch fpgamodel, with the full plant): just enough to make the firmware's paths meaningful.
+// advances only in wait_for_interrupt(), event by event. The register semantics are the generated
+// register-file model's (sim/register_file.hpp, from rtl/top/regmap.json), the fake's behaviour
+// plugged into it. Not the model FPGA (sim/fpga_model, with the full plant): just enough to make
+// the firmware's paths meaningful.
 
 #include <array>
 #include <cstdint>
@@ -22,6 +24,7 @@
 
 #include "dsp/control/position_loop.hpp"
 #include "dsp/hal/bus.hpp"
+#include "sim/register_file.hpp"
 
 namespace nf::testing {
 
@@ -67,7 +70,7 @@ struct FakeScenario {
   double watchdog_s = -1;     // the FPGA watchdog expires
 };
 
-class FakeFpga final : public dsp::hal::Bus {
+class FakeFpga final : public dsp::hal::Bus, private sim::regfile::Hardware {
  public:
   explicit FakeFpga(const FakeScenario& scenario = {}, const dsp::PositionLoopSpec& motor = {});
 
@@ -83,7 +86,7 @@ class FakeFpga final : public dsp::hal::Bus {
   void push_frame(int port, const std::vector<std::uint8_t>& bytes, std::uint32_t time_us);
   void push_frame_words(int port, const std::vector<std::uint16_t>& words, std::uint32_t time_us);
   void set_checksum_count(int port, std::uint32_t n) { ports_[static_cast<std::size_t>(port)].checksum_count = n; }
-  bool wdog_expired() const { return (wdog_status_ & 1u) != 0; }
+  bool wdog_expired() const;
   void push_rx_bytes(int port, const std::string& bytes);
   void set_time_us(std::uint64_t t) { now_us_ = t; }
   // The board's power cycled: the FPGA restarts (the interpolator's count from `encoder_offset` at
@@ -103,8 +106,9 @@ class FakeFpga final : public dsp::hal::Bus {
   std::size_t tx_fifo_depth() const { return kTxDepth; }
   double dial_rad() const { return dial_; }
   std::int32_t encoder_count() const;
-  bool pwm_enabled() const { return (reg(0x380) & 1u) != 0; }
-  std::uint16_t reg(std::uint16_t addr) const { return regs_[addr]; }
+  bool pwm_enabled() const;
+  // The stored word of an rw / rws / w1c register at `addr` (what the driver wrote).
+  std::uint16_t reg(std::uint16_t addr) const { return regs_.stored(addr); }
   unsigned long wdog_kicks() const { return kicks_; }
   unsigned long pwm_periods_while_irq_enabled() const { return pwm_irq_periods_; }
   unsigned long reads() const { return reads_; }
@@ -121,8 +125,14 @@ class FakeFpga final : public dsp::hal::Bus {
     std::uint32_t checksum_count = 0;
   };
 
-  std::uint32_t value32(std::uint16_t lo_addr);
-  void raise(std::uint16_t bits) { irq_status_ = static_cast<std::uint16_t>(irq_status_ | bits); }
+  // The fake's blocks behind the register file.
+  std::uint32_t value(sim::regfile::Id id, int port) override;
+  std::uint16_t pop(sim::regfile::Id id, int port) override;
+  void push(sim::regfile::Id id, int port, std::uint16_t v) override;
+  void pulse(sim::regfile::Id id, int port, std::uint16_t bits) override;
+  void written(sim::regfile::Id id, int port, std::uint32_t old) override;
+  std::uint32_t get(sim::regfile::Id id) const { return regs_.get(id); }
+  void raise(std::uint16_t bits) { regs_.raise(sim::regfile::Id::kSysIrqStatus, bits); }
   std::uint64_t next_event_us() const;
   std::uint64_t pwm_due() const;
   void run_event(std::uint64_t t);
@@ -133,11 +143,9 @@ class FakeFpga final : public dsp::hal::Bus {
 
   FakeScenario sc_;
   dsp::PositionLoopSpec motor_;
-  std::array<std::uint16_t, 4096> regs_{};
-  std::map<std::uint16_t, std::uint16_t> shadow_;
+  sim::regfile::RegisterFile regs_{*this};
   std::array<Port, 6> ports_;
   std::uint64_t now_us_ = 0;
-  std::uint16_t irq_status_ = 0;
   std::uint64_t next_fog_ = 1000, next_incl_ = 20000, next_compass_ = 125000, next_gps_ = 500000, next_pwm_ = 0;
   std::uint64_t next_tx_ = 0;
   std::deque<std::uint8_t> tx_fifo_;
@@ -153,7 +161,7 @@ class FakeFpga final : public dsp::hal::Bus {
   std::int32_t slipped_ = 0, index_position_ = 0;
   bool index_seen_ = false, in_index_ = false;
   void sample_index();
-  std::uint16_t pwm_status_ = 0, enc_fault_ = 0, wdog_status_ = 0;
+  std::uint16_t pwm_status_ = 0, enc_fault_ = 0;
   bool enc_fault_raised_ = false, wdog_raised_ = false;
   std::uint64_t last_kick_us_ = 0;
   unsigned long kicks_ = 0, pwm_irq_periods_ = 0, reads_ = 0;
