@@ -13,8 +13,23 @@ const { options, simulate, check } = require('./host_stream');
 const o = options(process.argv);
 const { run, log, lines } = simulate(o);
 // -1 once, -q quiet, -p watch and print to stdout; gpsd's own stderr (no D-Bus here) is dropped.
-const out = execFileSync('gpsfake', ['-1', '-q', '-p', log], { encoding: 'utf8', timeout: 60000,
+// Under load gpsfake now and then never starts its gpsd and waits to its timeout (seen once in a
+// suite run beside two rtl runs; alone it takes 2 s): such an attempt, with no VERSION report, is
+// made again, at most three times, and says so.
+function play() {
+  try {
+    return execFileSync('gpsfake', ['-1', '-q', '-p', log], { encoding: 'utf8', timeout: 60000,
                                                              stdio: ['ignore', 'pipe', 'ignore'] });
+  } catch (e) {
+    return e.stdout || '';
+  }
+}
+let out = '';
+for (let attempt = 1; attempt <= 3; ++attempt) {
+  out = play();
+  if (out.includes('"class":"VERSION"')) break;
+  console.log(`gpsfake attempt ${attempt}: no VERSION report from gpsd${attempt < 3 ? ', again' : ''}`);
+}
 const reports = [];
 const echoed = [];
 for (const l of out.split('\n')) {
