@@ -65,6 +65,9 @@ add_subdirectory(apps)
 
 if(NF_BUILD_TESTS)
   add_subdirectory(tests)
+  # The C++ style: every tracked source follows .clang-format (scripts/check_format).
+  add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format)
+  set_tests_properties(format.clang_format PROPERTIES LABELS "lint" TIMEOUT 120)
   if(NF_BUILD_RTL)
     add_subdirectory(testbench)
   endif()

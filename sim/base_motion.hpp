@@ -45,7 +45,7 @@ class BaseMotion {
   NormalStream normal_;
   double phase_pitch_ = 0.0, phase_roll_ = 0.0;
   double phi_ = 0.0, innovation_ = 0.0;
-  std::uint64_t n_ = 0;                                  // current interval [t_n, t_n+1)
+  std::uint64_t n_ = 0;                                      // current interval [t_n, t_n+1)
   double jm_[2] = {0, 0}, j0_[2] = {0, 0}, j1_[2] = {0, 0};  // jitter at t_n-1, t_n, t_n+1
 };
 

@@ -28,10 +28,9 @@ double EncoderSignal::sin_analog(double dial_rad) const {
 
 double EncoderSignal::cos_analog(double dial_rad) const {
   const double t = electrical_rad(dial_rad) + spec_.quadrature_rad;
-  return spec_.cos_offset_lsb +
-         spec_.amplitude_lsb * (1 + spec_.gain_mismatch) *
-             (std::cos(t) + spec_.harmonic2 * std::cos(2 * t + spec_.harmonic2_phase_rad) +
-              spec_.harmonic3 * std::cos(3 * t + spec_.harmonic3_phase_rad));
+  return spec_.cos_offset_lsb + spec_.amplitude_lsb * (1 + spec_.gain_mismatch) *
+                                    (std::cos(t) + spec_.harmonic2 * std::cos(2 * t + spec_.harmonic2_phase_rad) +
+                                     spec_.harmonic3 * std::cos(3 * t + spec_.harmonic3_phase_rad));
 }
 
 bool EncoderSignal::index_at(double dial_rad) const {
@@ -62,8 +61,6 @@ EncoderSample EncoderSignal::sample_noiseless(double dial_rad) const {
   return EncoderSample{quantize(sin_analog(dial_rad)), quantize(cos_analog(dial_rad)), index_at(dial_rad)};
 }
 
-double EncoderSignal::ideal_counts(double dial_rad) const {
-  return electrical_rad(dial_rad) / kTwoPi * 65536.0;
-}
+double EncoderSignal::ideal_counts(double dial_rad) const { return electrical_rad(dial_rad) / kTwoPi * 65536.0; }
 
 }  // namespace nf::sim

@@ -21,19 +21,19 @@ namespace nf::sim {
 
 struct EncoderSignalSpec {
   int lines_per_rev = 2048;
-  double amplitude_lsb = 24000;   // B: sin channel amplitude
-  double sin_offset_lsb = 0;      // o_s
-  double cos_offset_lsb = 0;      // o_c
-  double gain_mismatch = 0;       // g: cos amplitude is B (1 + g)
-  double quadrature_rad = 0;      // q: cos channel leads by q
-  double harmonic2 = 0;           // h2, relative to the fundamental
-  double harmonic2_phase_rad = 0; // p2
-  double harmonic3 = 0;           // h3
-  double harmonic3_phase_rad = 0; // p3
-  double noise_lsb = 0;           // ADC noise, 1 sigma per channel
-  int adc_bits = 16;              // 8..16: the LSB of the sample is 2^(16 - adc_bits)
-  double phase0_rad = 0;          // electrical angle at dial angle 0
-  double index_dial_rad = 0;      // dial angle where the reference mark starts
+  double amplitude_lsb = 24000;    // B: sin channel amplitude
+  double sin_offset_lsb = 0;       // o_s
+  double cos_offset_lsb = 0;       // o_c
+  double gain_mismatch = 0;        // g: cos amplitude is B (1 + g)
+  double quadrature_rad = 0;       // q: cos channel leads by q
+  double harmonic2 = 0;            // h2, relative to the fundamental
+  double harmonic2_phase_rad = 0;  // p2
+  double harmonic3 = 0;            // h3
+  double harmonic3_phase_rad = 0;  // p3
+  double noise_lsb = 0;            // ADC noise, 1 sigma per channel
+  int adc_bits = 16;               // 8..16: the LSB of the sample is 2^(16 - adc_bits)
+  double phase0_rad = 0;           // electrical angle at dial angle 0
+  double index_dial_rad = 0;       // dial angle where the reference mark starts
   double index_width_periods = 0.5;
 };
 

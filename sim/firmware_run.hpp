@@ -16,10 +16,10 @@
 namespace nf::sim {
 
 struct RunResult {
-  double sim_s = 0.0;     // FPGA time at the end
-  double wall_s = 0.0;    // host time the loop took
+  double sim_s = 0.0;   // FPGA time at the end
+  double wall_s = 0.0;  // host time the loop took
   std::uint64_t polls = 0;
-  bool done = false;      // done() ended it (not the time limit)
+  bool done = false;  // done() ended it (not the time limit)
 };
 
 template <class Firmware, class Done, class Host>

@@ -33,8 +33,8 @@ constexpr std::uint16_t kChecksumFromMask = 0x3F;  // uart.checksum_from: "bits 
 constexpr std::uint16_t kByteMask = 0xFF;          // pwm.deadtime, pwm.watchdog, tx.data: "bits 7:0"
 // Each receive port's sys.irq_status field, by uart instance.
 namespace irq = reg::sys::irq_status;
-constexpr std::array<std::uint16_t, kPorts> kPortIrq{irq::kFog,  irq::kIncl,  irq::kCompass,
-                                                     irq::kGps,  irq::kSpare, irq::kHost};
+constexpr std::array<std::uint16_t, kPorts> kPortIrq{irq::kFog, irq::kIncl,  irq::kCompass,
+                                                     irq::kGps, irq::kSpare, irq::kHost};
 // The line flags as rx_data.flags holds them: {noise, break, parity error, framing error}.
 constexpr std::uint8_t kFramingError = 1u, kParityError = 2u, kLineErrors = 7u;
 
@@ -173,7 +173,9 @@ struct FpgaModel::Impl final : regfile::Hardware {
     return field(get(Id::kUartFrameCfg, p), f::kFrameLenMask, f::kFrameLenShift);
   }
   bool adc_en() const { return (get(Id::kEncCtrl) & reg::enc::ctrl::kAdcEn) != 0; }
-  std::uint64_t enc_period() const { return std::max<std::uint64_t>(get(Id::kEncAdcPeriod), 68); }  // a conversion's length
+  std::uint64_t enc_period() const {
+    return std::max<std::uint64_t>(get(Id::kEncAdcPeriod), 68);
+  }  // a conversion's length
   bool pwm_enable() const { return (get(Id::kPwmCtrl) & reg::pwm::ctrl::kEnable) != 0; }
   std::uint16_t pwm_top() const { return static_cast<std::uint16_t>(get(Id::kPwmTop)); }
   std::uint8_t pwm_dead() const { return static_cast<std::uint8_t>(get(Id::kPwmDeadtime) & kByteMask); }
@@ -346,12 +348,14 @@ struct FpgaModel::Impl final : regfile::Hardware {
     namespace f = reg::uart::frame_cfg;
     const std::uint32_t fc = get(Id::kUartFrameCfg, port), sync = get(Id::kUartSync, port);
     const unsigned kind = field(fc, f::kChecksumMask, f::kChecksumShift);
-    const ref::FrameProfile p{"", {static_cast<std::uint8_t>(sync), static_cast<std::uint8_t>(sync >> 8),
-                                   static_cast<std::uint8_t>(sync >> 16), static_cast<std::uint8_t>(sync >> 24)},
+    const ref::FrameProfile p{"",
+                              {static_cast<std::uint8_t>(sync), static_cast<std::uint8_t>(sync >> 8),
+                               static_cast<std::uint8_t>(sync >> 16), static_cast<std::uint8_t>(sync >> 24)},
                               static_cast<std::uint8_t>(field(fc, f::kSyncLenMask, f::kSyncLenShift)),
                               static_cast<std::uint8_t>(frame_len(port)),
                               static_cast<ref::ChecksumKind>(std::min(kind, 4u)),
-                              static_cast<std::uint8_t>(get(Id::kUartChecksumFrom, port) & kChecksumFromMask), 0};
+                              static_cast<std::uint8_t>(get(Id::kUartChecksumFrom, port) & kChecksumFromMask),
+                              0};
     if (kind > 4 || !ref::profile_is_valid(p)) {
       pt.cnt_skipped += static_cast<std::uint32_t>(pt.scan.size());
       pt.scan.clear();
@@ -388,7 +392,8 @@ struct FpgaModel::Impl final : regfile::Hardware {
     tx.fifo.pop_front();
     tx.busy = true;
     const std::uint32_t ctrl = get(Id::kTxCtrl);
-    const int bits = 1 + 8 + ((ctrl & reg::tx::ctrl::kParityMask) != 0 ? 1 : 0) + ((ctrl & reg::tx::ctrl::kStop2) != 0 ? 2 : 1);
+    const int bits =
+        1 + 8 + ((ctrl & reg::tx::ctrl::kParityMask) != 0 ? 1 : 0) + ((ctrl & reg::tx::ctrl::kStop2) != 0 ? 2 : 1);
     tx.end = now + static_cast<std::uint64_t>(std::llround(bits * clocks_per_bit(baud)));
     if (tx.fifo.empty()) raise(reg::sys::irq_status::kTxEmpty);
   }
@@ -435,7 +440,8 @@ struct FpgaModel::Impl final : regfile::Hardware {
     consider(pwm.trip, Ev::kTrip, 0);
     if (next_fault < fault_times.size()) consider(clocks(fault_times[next_fault]), Ev::kFaultTime, 0);
     consider(wdog_clock(), Ev::kWdog, 0);
-    for (int p = 0; p < kSensorPorts; ++p) consider(clocks(plant.next_start_s(static_cast<SensorPort>(p))), Ev::kTake, p);
+    for (int p = 0; p < kSensorPorts; ++p)
+      consider(clocks(plant.next_start_s(static_cast<SensorPort>(p))), Ev::kTake, p);
     for (int p = 0; p < kPorts; ++p) consider(line_event(p), Ev::kLine, p);
     consider(tx.end, Ev::kTx, 0);
     return best;
@@ -523,9 +529,10 @@ std::uint32_t FpgaModel::Impl::value(Id id, int p) {
     }
     case Id::kUartStatus: {
       namespace f = reg::uart::status;
-      return place(static_cast<unsigned>(std::min<std::size_t>(pt.rx.size(), 63)), f::kFifoCountMask, f::kFifoCountShift) |
-             bit(pt.overrun, f::kOverrun) | bit(!pt.rx.empty(), f::kByteValid) | bit(!pt.frames.empty(), f::kFrameValid) |
-             bit(pt.frame_overflow, f::kFrameOverflow);
+      return place(static_cast<unsigned>(std::min<std::size_t>(pt.rx.size(), 63)), f::kFifoCountMask,
+                   f::kFifoCountShift) |
+             bit(pt.overrun, f::kOverrun) | bit(!pt.rx.empty(), f::kByteValid) |
+             bit(!pt.frames.empty(), f::kFrameValid) | bit(pt.frame_overflow, f::kFrameOverflow);
     }
     case Id::kUartByteTime: return pt.byte_time;
     case Id::kUartFrameTime: return pt.frame_time;
@@ -626,7 +633,8 @@ void FpgaModel::Impl::pulse(Id id, int p, std::uint16_t v) {
       // index_seen; the position keeps counting), as rtl/top wires them; stat_clear the extremes.
       namespace f = reg::enc::cmd;
       if (v & f::kStatClear) enc.stats.update(false, 0, 0, true);
-      if (v & (f::kClear | f::kFaultClear)) enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
+      if (v & (f::kClear | f::kFaultClear))
+        enc.tracker.update(false, 0, 0, false, enc.cfg.amp_min, enc.cfg.amp_max, true);
       break;
     }
     case Id::kPwmCmd:

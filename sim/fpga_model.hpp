@@ -57,12 +57,12 @@ namespace nf::sim {
 
 struct FpgaModelConfig {
   double clock_hz = 100e6;
-  std::size_t frame_fifo_words = 64;   // per port: rtl/top/nf_frame_fifo Depth
-  std::size_t frame_fifo_frames = 8;   // frames whose time it holds: nf_frame_fifo TimeDepth
-  std::size_t rx_fifo_bytes = 16;      // nf_serial_port's receive FIFO
-  std::size_t tx_fifo_bytes = 128;     // the output UART's FIFO
-  int bridge_substeps = 10;            // plant integration steps per PWM period
-  double host_baud = 115200.0;         // the host's sender (host_send)
+  std::size_t frame_fifo_words = 64;  // per port: rtl/top/nf_frame_fifo Depth
+  std::size_t frame_fifo_frames = 8;  // frames whose time it holds: nf_frame_fifo TimeDepth
+  std::size_t rx_fifo_bytes = 16;     // nf_serial_port's receive FIFO
+  std::size_t tx_fifo_bytes = 128;    // the output UART's FIFO
+  int bridge_substeps = 10;           // plant integration steps per PWM period
+  double host_baud = 115200.0;        // the host's sender (host_send)
 };
 
 struct FpgaModelStats {

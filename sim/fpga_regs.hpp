@@ -15,9 +15,12 @@ namespace sys {
 inline constexpr std::uint16_t kId = g::sys::addr(g::sys::kId), kVersion = g::sys::addr(g::sys::kVersion);
 inline constexpr std::uint16_t kScratch = g::sys::addr(g::sys::kScratch);
 inline constexpr std::uint16_t kTimeLo = g::sys::addr(g::sys::kTimeLo), kTimeHi = g::sys::addr(g::sys::kTimeHi);
-inline constexpr std::uint16_t kIrqStatus = g::sys::addr(g::sys::kIrqStatus), kIrqEnable = g::sys::addr(g::sys::kIrqEnable);
-inline constexpr std::uint16_t kIrqRaw = g::sys::addr(g::sys::kIrqRaw), kWdogTimeout = g::sys::addr(g::sys::kWdogTimeout);
-inline constexpr std::uint16_t kWdogKick = g::sys::addr(g::sys::kWdogKick), kWdogStatus = g::sys::addr(g::sys::kWdogStatus);
+inline constexpr std::uint16_t kIrqStatus = g::sys::addr(g::sys::kIrqStatus),
+                               kIrqEnable = g::sys::addr(g::sys::kIrqEnable);
+inline constexpr std::uint16_t kIrqRaw = g::sys::addr(g::sys::kIrqRaw),
+                               kWdogTimeout = g::sys::addr(g::sys::kWdogTimeout);
+inline constexpr std::uint16_t kWdogKick = g::sys::addr(g::sys::kWdogKick),
+                               kWdogStatus = g::sys::addr(g::sys::kWdogStatus);
 namespace b = g::sys::irq_status;
 inline constexpr std::uint16_t kIrqFog = b::kFog, kIrqIncl = b::kIncl, kIrqCompass = b::kCompass, kIrqGps = b::kGps;
 inline constexpr std::uint16_t kIrqSpare = b::kSpare, kIrqHost = b::kHost, kIrqPwmPeriod = b::kPwmPeriod;
@@ -30,7 +33,8 @@ inline constexpr std::uint16_t kBase = u::kBase, kStride = u::kStride;
 inline constexpr std::uint16_t kCtrl = u::kCtrl, kBaudLo = u::kBaudLo, kBaudHi = u::kBaudHi, kSyncLo = u::kSyncLo;
 inline constexpr std::uint16_t kSyncHi = u::kSyncHi, kFrameCfg = u::kFrameCfg, kChecksumFrom = u::kChecksumFrom;
 inline constexpr std::uint16_t kStatus = u::kStatus, kCmd = u::kCmd, kRxData = u::kRxData, kByteTimeLo = u::kByteTimeLo;
-inline constexpr std::uint16_t kFrameData = u::kFrameData, kFrameTimeLo = u::kFrameTimeLo, kOverrunCount = u::kOverrunCount;
+inline constexpr std::uint16_t kFrameData = u::kFrameData, kFrameTimeLo = u::kFrameTimeLo,
+                               kOverrunCount = u::kOverrunCount;
 inline constexpr std::uint16_t kCntGoodLo = u::kCntGoodLo, kCntChecksumLo = u::kCntChecksumLo;
 inline constexpr std::uint16_t kCntSkippedLo = u::kCntSkippedLo, kCntOverrunLo = u::kCntOverrunLo;
 inline constexpr std::uint16_t kCntLineErrLo = u::kCntLineErrLo, kFrameFifoCount = u::kFrameFifoCount;
@@ -38,7 +42,9 @@ inline constexpr std::uint16_t kFrameDropCount = u::kFrameDropCount;
 inline constexpr std::uint16_t kCtrlParityMask = u::ctrl::kParityMask, kCtrlStop2 = u::ctrl::kStop2;
 inline constexpr std::uint16_t kCtrlFrameEn = u::ctrl::kFrameEn;
 enum Port : int { kFog = 0, kIncl = 1, kCompass = 2, kGps = 3, kSpare = 4, kHost = 5 };
-constexpr std::uint16_t addr(int port, std::uint16_t reg) { return g::uart::addr(static_cast<g::uart::Port>(port), reg); }
+constexpr std::uint16_t addr(int port, std::uint16_t reg) {
+  return g::uart::addr(static_cast<g::uart::Port>(port), reg);
+}
 constexpr std::uint16_t frame_cfg(unsigned sync_len, unsigned frame_len, unsigned checksum) {
   namespace f = u::frame_cfg;
   return static_cast<std::uint16_t>((sync_len << f::kSyncLenShift & f::kSyncLenMask) |
@@ -57,18 +63,21 @@ namespace enc {
 namespace e = g::enc;
 inline constexpr std::uint16_t kBase = e::kBase;
 inline constexpr std::uint16_t kCtrl = e::kCtrl, kCmd = e::kCmd, kAdcPeriod = e::kAdcPeriod, kSinOffset = e::kSinOffset;
-inline constexpr std::uint16_t kCosOffset = e::kCosOffset, kSinGain = e::kSinGain, kCosGain = e::kCosGain, kQuad = e::kQuad;
+inline constexpr std::uint16_t kCosOffset = e::kCosOffset, kSinGain = e::kSinGain, kCosGain = e::kCosGain,
+                               kQuad = e::kQuad;
 inline constexpr std::uint16_t kAmpMin = e::kAmpMin, kAmpMax = e::kAmpMax, kPositionLo = e::kPositionLo;
 inline constexpr std::uint16_t kPhase = e::kPhase, kMagnitude = e::kMagnitude, kIndexPositionLo = e::kIndexPositionLo;
 inline constexpr std::uint16_t kStatus = e::kStatus, kStatSinMin = e::kStatSinMin, kStatSinMax = e::kStatSinMax;
 inline constexpr std::uint16_t kStatCosMin = e::kStatCosMin, kStatCosMax = e::kStatCosMax, kStatSumMin = e::kStatSumMin;
-inline constexpr std::uint16_t kStatSumMax = e::kStatSumMax, kStatDiffMin = e::kStatDiffMin, kStatDiffMax = e::kStatDiffMax;
+inline constexpr std::uint16_t kStatSumMax = e::kStatSumMax, kStatDiffMin = e::kStatDiffMin,
+                               kStatDiffMax = e::kStatDiffMax;
 }  // namespace enc
 
 namespace pwm {
 namespace p = g::pwm;
 inline constexpr std::uint16_t kBase = p::kBase;
-inline constexpr std::uint16_t kCtrl = p::kCtrl, kCmd = p::kCmd, kTop = p::kTop, kDeadtime = p::kDeadtime, kDuty = p::kDuty;
+inline constexpr std::uint16_t kCtrl = p::kCtrl, kCmd = p::kCmd, kTop = p::kTop, kDeadtime = p::kDeadtime,
+                               kDuty = p::kDuty;
 inline constexpr std::uint16_t kWatchdog = p::kWatchdog, kStatus = p::kStatus, kPeriodCount = p::kPeriodCount;
 }  // namespace pwm
 

@@ -54,8 +54,7 @@ struct GyroModel::Impl {
   SlowDrift slow;
 };
 
-GyroModel::GyroModel(const GyroSpec& spec, double rate_hz, std::uint64_t seed)
-    : spec_(spec), rate_hz_(rate_hz) {
+GyroModel::GyroModel(const GyroSpec& spec, double rate_hz, std::uint64_t seed) : spec_(spec), rate_hz_(rate_hz) {
   assert(rate_hz > 0.0);
   assert(spec.arw_dprh >= 0.0 && spec.bias_instability_dph >= 0.0 && spec.rrw_dphprh >= 0.0);
   assert(spec.bias_repeatability_dph >= 0.0 && spec.quantization_dph >= 0.0);

@@ -11,14 +11,14 @@ namespace {
 GyroSpec f120h_m() {
   GyroSpec s;
   s.name = "f120h-m";
-  s.arw_dprh = 0.00035;               // white: 24"-34" after 2 x 2 min (geometry factor 1-1.41), 25"-36" with flicker
-  s.bias_instability_dph = 0.001;     // flicker floor 0.00066 deg/h; the white noise falls to it near 17 min
-  s.rrw_dphprh = 0.0005;              // crosses the flicker floor after about 5 h
-  s.bias_dph = 0.05;                  // constant bias (cancels in the differences)
-  s.bias_repeatability_dph = 0.01;    // turn-on to turn-on
-  s.scale_factor_ppm = 10.0;          // calibrated closed-loop FOG
-  s.quantization_dph = 0.0036;        // the frame's LSB, 1e-6 deg/s (DESIGN.md)
-  s.temp_coeff_dph_per_c = 0.001;     // residual after the unit's own temperature compensation
+  s.arw_dprh = 0.00035;             // white: 24"-34" after 2 x 2 min (geometry factor 1-1.41), 25"-36" with flicker
+  s.bias_instability_dph = 0.001;   // flicker floor 0.00066 deg/h; the white noise falls to it near 17 min
+  s.rrw_dphprh = 0.0005;            // crosses the flicker floor after about 5 h
+  s.bias_dph = 0.05;                // constant bias (cancels in the differences)
+  s.bias_repeatability_dph = 0.01;  // turn-on to turn-on
+  s.scale_factor_ppm = 10.0;        // calibrated closed-loop FOG
+  s.quantization_dph = 0.0036;      // the frame's LSB, 1e-6 deg/s (DESIGN.md)
+  s.temp_coeff_dph_per_c = 0.001;   // residual after the unit's own temperature compensation
   return s;
 }
 

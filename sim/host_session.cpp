@@ -67,8 +67,7 @@ void HostSession::take_line(const std::string& line, double now_s) {
   // Ready, waiting for a position, or failed before the seek (a BIT or home fault: the seek retries).
   // A fault counts from its heading report, not from the progress sentence sent just before it:
   // else that report, arriving after the SEEK went out, would pass for the SEEK's answer.
-  if (last_state_ == "READY" || last_state_ == "WAIT_POSITION" ||
-      (s->address == "PNSKHDG" && last_state_ == "FAULT"))
+  if (last_state_ == "READY" || last_state_ == "WAIT_POSITION" || (s->address == "PNSKHDG" && last_state_ == "FAULT"))
     ready_seen_ = true;
 }
 

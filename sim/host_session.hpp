@@ -27,8 +27,8 @@ struct TimedLine {
 struct HostSessionConfig {
   std::string seek_command = "SEEK,2POS";  // after $PNSKCMD, (mode and dwell: host_command.hpp); empty: none
   std::string heading_talker{dsp::protocol::kDefaultHeadingTalker};  // the talker it reads the HDT from
-  bool send_talker = false;                // TALKER,<heading_talker> once, at position_at_s, first
-  bool send_position = false;              // POS once, at position_at_s
+  bool send_talker = false;    // TALKER,<heading_talker> once, at position_at_s, first
+  bool send_position = false;  // POS once, at position_at_s
   double latitude_deg = 0.0, longitude_deg = 0.0;
   double position_at_s = 0.5;
   // The SEEK goes when a progress or heading sentence reports READY, WAIT_POSITION or FAULT (a
@@ -49,9 +49,9 @@ struct HostHeading {
 
 // The heading sentence ($<talker>HDT,<heading>,T) that followed the last $PNSKHDG.
 struct HostHdt {
-  std::string talker;                // "HE", "HC", ...
-  std::optional<double> heading_deg; // absent: the field was empty (no valid heading)
-  std::string sentence;              // as received
+  std::string talker;                 // "HE", "HC", ...
+  std::optional<double> heading_deg;  // absent: the field was empty (no valid heading)
+  std::string sentence;               // as received
   double received_s = 0.0;
 };
 

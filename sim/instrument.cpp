@@ -141,13 +141,14 @@ struct SimulatedInstrument::Impl {
     while (i < count) {
       // One thermal block (or the part of it inside this call).
       const std::uint64_t block = n / kThermalBlock;
-      const std::size_t len = static_cast<std::size_t>(
-          std::min<std::uint64_t>(count - i, (block + 1) * kThermalBlock - n));
+      const std::size_t len =
+          static_cast<std::size_t>(std::min<std::uint64_t>(count - i, (block + 1) * kThermalBlock - n));
       const double temp = thermal_offset_c(cfg.thermal, time_of(block * kThermalBlock + kThermalBlock / 2));
       for (std::size_t k = 0; k < len; ++k) {
         take_reading_if_due();
         double dial_mid = turn.start_rad();
-        if (!still || k == 0) truth(turn, turn_start, k, dial_mid);
+        if (!still || k == 0)
+          truth(turn, turn_start, k, dial_mid);
         else
           for (int a = 0; a < 3; ++a)
             if (gyro[a]) truth_buffer[a][k] = truth_buffer[a][0];

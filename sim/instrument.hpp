@@ -27,7 +27,7 @@ struct BaseSpec {
 };
 
 struct InclinometerSpec {
-  double noise_rad = 0.0;          // 1-sigma per reading
+  double noise_rad = 0.0;  // 1-sigma per reading
   double bias_pitch_rad = 0.0;
   double bias_roll_rad = 0.0;
   double resolution_rad = 1e-5 * 3.14159265358979323846 / 180.0;  // 1e-5 deg (DESIGN.md protocol)

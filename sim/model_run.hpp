@@ -18,14 +18,14 @@
 namespace nf::sim {
 
 struct ModelRun {
-  RunResult run;                  // sim_s, wall_s, polls; done: ended by the answer, not the limit
-  bool finished = false;          // the host has the answer to its seek
+  RunResult run;                        // sim_s, wall_s, polls; done: ended by the answer, not the limit
+  bool finished = false;                // the host has the answer to its seek
   std::vector<std::string> host_lines;  // every sentence the host received
-  std::string host_text;          // everything the output UART sent, as sent
+  std::string host_text;                // everything the output UART sent, as sent
   std::optional<HostHeading> last_heading;
-  std::optional<HostHdt> hdt;     // the heading sentence after the last $PNSKHDG
+  std::optional<HostHdt> hdt;  // the heading sentence after the last $PNSKHDG
   FpgaModelStats fpga;
-  double truth_heading_rad = 0.0; // at the end of the run
+  double truth_heading_rad = 0.0;  // at the end of the run
 };
 
 struct NoAtEnd {

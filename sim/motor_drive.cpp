@@ -115,8 +115,8 @@ void MotorDrive::step() {
 
   // 4. The period's gates drive the plant; an over-current inside it turns them off.
   const MotorPlant plant_at_start = plant_;
-  const BridgePeriod r =
-      run_bridge_period(plant_, pwm_, duty, top, dead, off_from, fault_latched_, BridgeTiming{spec_.clock_hz, spec_.substeps});
+  const BridgePeriod r = run_bridge_period(plant_, pwm_, duty, top, dead, off_from, fault_latched_,
+                                           BridgeTiming{spec_.clock_hz, spec_.substeps});
   if (r.trip_offset_s >= 0 && trip_ < 0) trip_ = time_ + r.trip_offset_s;
   if (r.latched) fault_latched_ = true;
   const bool on = r.gates_on;
@@ -162,7 +162,8 @@ TurnMetrics measure_turn(MotorDrive& drive, double target_rad, double max_s, dou
     m.peak_current_a = std::max(m.peak_current_a, std::abs(p.current_a()));
     const dsp::LoopState s = drive.loop().status().state;
     if (s == dsp::LoopState::kMoving || s == dsp::LoopState::kSettling) {
-      m.max_following_error_rad = std::max(m.max_following_error_rad, std::abs(drive.loop().status().reference_rad - p.dial_rad()));
+      m.max_following_error_rad =
+          std::max(m.max_following_error_rad, std::abs(drive.loop().status().reference_rad - p.dial_rad()));
     }
     if (s == dsp::LoopState::kFault) {
       m.fault = drive.loop().status().fault;

@@ -37,7 +37,7 @@ struct MotorDriveSpec {
   EncoderSignalSpec encoder = default_encoder();
   std::uint16_t encoder_amp_min = 12000;  // nf_encoder_interp amplitude window (input LSB)
   std::uint16_t encoder_amp_max = 36000;
-  dsp::PositionLoopSpec loop;  // the firmware; its pwm_top and deadtime_clocks program nf_pwm too
+  dsp::PositionLoopSpec loop;     // the firmware; its pwm_top and deadtime_clocks program nf_pwm too
   std::uint8_t pwm_watchdog = 4;  // cfg_watchdog_i: periods
   double clock_hz = 100e6;
   std::uint32_t firmware_write_clock = 1000;  // the interrupt's writes land 10 us into the period
@@ -60,8 +60,8 @@ enum class EncoderBreak : std::uint8_t {
 // One record per PWM period, at its start.
 struct DriveSample {
   double t_s = 0;
-  double dial_rad = 0;      // truth
-  double rate_radps = 0;    // truth
+  double dial_rad = 0;    // truth
+  double rate_radps = 0;  // truth
   double current_a = 0;
   double measured_rad = 0;  // the firmware's angle
   std::int16_t duty = 0;    // the firmware's write of this period
@@ -131,12 +131,12 @@ class MotorDrive {
 struct TurnMetrics {
   bool settled = false;
   dsp::MotorFault fault = dsp::MotorFault::kNone;
-  double settle_s = 0;            // command to settled (the firmware's decision)
-  double elapsed_s = 0;           // stepped until settled or faulted
-  double final_error_rad = 0;     // true dial - target when settled
-  double measured_error_rad = 0;  // the firmware's angle - target when settled
-  double max_hold_error_rad = 0;  // largest |true dial - target| from settling to hold_check_s after
-  double overshoot_rad = 0;       // largest excursion past the target in the turn's direction
+  double settle_s = 0;                 // command to settled (the firmware's decision)
+  double elapsed_s = 0;                // stepped until settled or faulted
+  double final_error_rad = 0;          // true dial - target when settled
+  double measured_error_rad = 0;       // the firmware's angle - target when settled
+  double max_hold_error_rad = 0;       // largest |true dial - target| from settling to hold_check_s after
+  double overshoot_rad = 0;            // largest excursion past the target in the turn's direction
   double max_following_error_rad = 0;  // largest |firmware reference - true dial| until settled
   double peak_rate_radps = 0;
   double peak_current_a = 0;

@@ -75,8 +75,9 @@ void MotorPlant::substep(double v, bool open_bridge, double h) {
     }
   } else {
     w1 = w0 + h * (drive - k.coulomb_nm * sgn(w0) - (k.viscous_nm_per_radps + extra_viscous_) * w0) / k.inertia_kgm2;
-    if (sgn(w1) != sgn(w0)) w1 = 0.0;  // the rate reached zero inside the substep: stop; the next
-                                       // substep decides whether the dial breaks away again
+    if (sgn(w1) != sgn(w0))
+      w1 = 0.0;  // the rate reached zero inside the substep: stop; the next
+                 // substep decides whether the dial breaks away again
   }
   eta_ += 0.5 * h * (w0 + w1);
   w_ = w1;

@@ -37,14 +37,14 @@ struct DcMotorSpec {
 };
 
 struct DialMechanicsSpec {
-  double inertia_kgm2 = 2.5e-3;           // dial, gyro, slip ring
-  double coulomb_nm = 0.03;               // bearings, brushes, slip ring: also the stiction level
+  double inertia_kgm2 = 2.5e-3;  // dial, gyro, slip ring
+  double coulomb_nm = 0.03;      // bearings, brushes, slip ring: also the stiction level
   double viscous_nm_per_radps = 2e-3;
   // The cable's spring: a clock-spring cable soft enough for the passive hold over +-3.5 turns (the
   // dial rests anywhere in its first turn; the home may add 1.2 turns, a plan one more).
   double cable_nm_per_rad = 1e-3;
-  double cable_zero_rad = 0.0;            // dial angle where the spring is relaxed
-  double cable_offset_nm = 2e-3;          // T0: a constant twist of the cable
+  double cable_zero_rad = 0.0;    // dial angle where the spring is relaxed
+  double cable_offset_nm = 2e-3;  // T0: a constant twist of the cable
 };
 
 struct PowerStageSpec {

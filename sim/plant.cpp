@@ -199,7 +199,8 @@ struct Plant::Impl {
   }
   Transmission take_inclinometer() {
     const std::uint64_t j = incl_taken++;
-    advance_samples(static_cast<std::uint64_t>(std::ceil(static_cast<double>(j) * cfg.fog_rate_hz / cfg.inclinometer.rate_hz - 1e-9)));
+    advance_samples(static_cast<std::uint64_t>(
+        std::ceil(static_cast<double>(j) * cfg.fog_rate_hz / cfg.inclinometer.rate_hz - 1e-9)));
     while (!readings.empty() && readings.front().j < j) readings.pop_front();
     assert(!readings.empty() && readings.front().j == j);
     const std::array<double, 2> r = readings.front().value;
@@ -364,7 +365,8 @@ bool Plant::motor_at_rest() const { return impl_->motor.at_rest() && impl_->moto
 bool Plant::over_current() const { return impl_->motor.over_current(); }
 
 std::shared_ptr<const Plant::MotorSnapshot> Plant::snapshot() const {
-  return std::make_shared<MotorSnapshot>(MotorSnapshot{impl_->motor, impl_->motor_time, impl_->jam_applied, impl_->drag_applied});
+  return std::make_shared<MotorSnapshot>(
+      MotorSnapshot{impl_->motor, impl_->motor_time, impl_->jam_applied, impl_->drag_applied});
 }
 void Plant::restore(const MotorSnapshot& s) {
   impl_->motor = s.motor;

@@ -52,20 +52,20 @@ struct BaseBump {
 };
 
 struct PlantFaults {
-  std::optional<double> gyro_frames_stop_s;   // the FOG sends nothing from t on
-  std::optional<double> gyro_status_bad_s;    // the FOG's status byte is gyro_bad_status from t on
-  std::uint8_t gyro_bad_status = 0x05;        // light source ok, loop not locked, self-test ok
-  double fog_drop_probability = 0.0;          // each frame lost with this probability (its counter still counts)
-  double fog_drop_from_s = 0.0;               // ... from this time on
+  std::optional<double> gyro_frames_stop_s;  // the FOG sends nothing from t on
+  std::optional<double> gyro_status_bad_s;   // the FOG's status byte is gyro_bad_status from t on
+  std::uint8_t gyro_bad_status = 0x05;       // light source ok, loop not locked, self-test ok
+  double fog_drop_probability = 0.0;         // each frame lost with this probability (its counter still counts)
+  double fog_drop_from_s = 0.0;              // ... from this time on
   std::optional<double> inclinometer_silent_s;
-  std::optional<double> encoder_open_s;       // the encoder's wires open from t on: the ADC reads mid-scale (0)
+  std::optional<double> encoder_open_s;  // the encoder's wires open from t on: the ADC reads mid-scale (0)
   EncoderBreak encoder_break = EncoderBreak::kBothOpen;  // which: the connector off, or the sin wire only
-  std::optional<double> dial_jammed_s;        // the dial jammed (held whatever the torque) from t on
-  std::optional<double> dial_drag_s;          // a dragging bearing from t on: extra viscous torque
+  std::optional<double> dial_jammed_s;                   // the dial jammed (held whatever the torque) from t on
+  std::optional<double> dial_drag_s;                     // a dragging bearing from t on: extra viscous torque
   double dial_drag_nm_per_radps = 0.0;
   bool gps_never_fixes = false;
   std::optional<BaseBump> bump;
-  bool encoder_no_index = false;              // the encoder's index mark never comes (a broken track or wire)
+  bool encoder_no_index = false;  // the encoder's index mark never comes (a broken track or wire)
   // Counts lost: from encoder_glitch_s on, the first time the dial turns, the sin/cos signals
   // follow a phantom path that slips encoder_glitch_periods whole signal periods, one per
   // encoder_glitch_ramp_s_per_period (3277 counts per 50-us sample at 1 ms: with the dial's own
@@ -90,20 +90,20 @@ struct PlantConfig {
   ThermalSpec thermal;
   MotorPlantSpec motor;
   EncoderSignalSpec encoder = MotorDriveSpec::default_encoder();  // index_dial_rad: the index offset
-  FogMounting fog_mounting;  // the FOG's axis in this unit (the scale factor is gyro.scale_factor_ppm)
+  FogMounting fog_mounting;       // the FOG's axis in this unit (the scale factor is gyro.scale_factor_ppm)
   double initial_dial_rad = 0.0;  // where the dial rests at power-on
   // Timing of the sensors' transmissions.
   double fog_rate_hz = 1000.0;
-  double fog_latency_s = 20e-6;           // frame start after its sample interval ends
-  double fog_reference_c = 25.0;          // T1, T2 = reference + the thermal offset
-  double fog_circuit_offset_c = 5.0;      // T_circuit - T1
-  double inclinometer_latency_s = 2e-3;   // frame start after its reading (>= one FOG sample)
+  double fog_latency_s = 20e-6;          // frame start after its sample interval ends
+  double fog_reference_c = 25.0;         // T1, T2 = reference + the thermal offset
+  double fog_circuit_offset_c = 5.0;     // T_circuit - T1
+  double inclinometer_latency_s = 2e-3;  // frame start after its reading (>= one FOG sample)
   double compass_rate_hz = 8.0;
   double compass_phase_s = 0.01;
-  double gps_phase_s = 0.1;               // GGA then RMC each second, from this offset
-  double gps_first_fix_s = 1.0;           // no fix before (time to first fix)
-  double gps_utc_start_s = 12.0 * 3600.0; // UTC time of day at t = 0
-  GpsReceiverSpec gps_receiver;           // the sentences' format (default "nmea2")
+  double gps_phase_s = 0.1;                // GGA then RMC each second, from this offset
+  double gps_first_fix_s = 1.0;            // no fix before (time to first fix)
+  double gps_utc_start_s = 12.0 * 3600.0;  // UTC time of day at t = 0
+  GpsReceiverSpec gps_receiver;            // the sentences' format (default "nmea2")
   std::uint64_t seed = 1;
   PlantFaults faults;
 };

@@ -21,11 +21,11 @@
 namespace nf::sim {
 
 struct BridgePeriod {
-  nf::ref::pwm::PeriodPattern pattern;  // the gates as they were (after any trip turn-off)
+  nf::ref::pwm::PeriodPattern pattern;                           // the gates as they were (after any trip turn-off)
   std::uint32_t off_from = nf::ref::pwm::PwmPeriod::kNoTurnOff;  // the turn-off edge applied
-  double trip_offset_s = -1.0;  // the comparator's line fell this far into the period (negative: not)
-  bool latched = false;         // nf_pwm latched an over-current in this period
-  bool gates_on = false;        // some gate was on at some clock
+  double trip_offset_s = -1.0;          // the comparator's line fell this far into the period (negative: not)
+  bool latched = false;                 // nf_pwm latched an over-current in this period
+  bool gates_on = false;                // some gate was on at some clock
   double last_gate_on_offset_s = -1.0;  // end of the last clock with a gate on, from the period start
 };
 

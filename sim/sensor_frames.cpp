@@ -27,7 +27,9 @@ void seal(std::array<std::uint8_t, N>& f, const ref::FrameProfile& p) {
   seal_frame(f.data(), p);
 }
 
-std::uint32_t temp16(double c) { return static_cast<std::uint32_t>(round_saturate(c * 100.0, -32768, 32767)) & 0xFFFFu; }
+std::uint32_t temp16(double c) {
+  return static_cast<std::uint32_t>(round_saturate(c * 100.0, -32768, 32767)) & 0xFFFFu;
+}
 
 // ddmm.mmmm / dddmm.mmmm with hemisphere, `decimals` decimals of minutes.
 std::string nmea_angle(double rad, int degree_digits, char positive, char negative, int decimals) {
@@ -102,7 +104,8 @@ std::array<std::uint8_t, ref::kFogProfile.frame_len> encode_fog_frame(const FogF
   return f;
 }
 
-std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> encode_inclinometer_frame(const InclinometerFrameValues& v) {
+std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> encode_inclinometer_frame(
+    const InclinometerFrameValues& v) {
   std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> f{};
   auto raw = [](double rad) {
     return static_cast<std::uint32_t>(round_saturate(dsp::rad_to_deg(rad) / 1e-5 + 3000000.0, 0, 0xFFFFFF));
@@ -180,14 +183,15 @@ std::string encode_rmc(const GpsReceiverSpec& r, double lat, double lon, double 
   if (quality == 0 && r.empty_without_fix)
     body += ",,,,,";
   else
-    body += nmea_angle(lat, 2, 'N', 'S', r.minute_decimals) + "," + nmea_angle(lon, 3, 'E', 'W', r.minute_decimals) + "," +
-            r.rmc_motion;
+    body += nmea_angle(lat, 2, 'N', 'S', r.minute_decimals) + "," + nmea_angle(lon, 3, 'E', 'W', r.minute_decimals) +
+            "," + r.rmc_motion;
   body += ",131226,,," + std::string(1, rmc_mode(quality));
   if (r.navigational_status) body += ",V";
   return finish(body);
 }
 
-std::string encode_gga(double lat, double lon, double utc_s, int quality, int satellites, double hdop, double altitude_m) {
+std::string encode_gga(double lat, double lon, double utc_s, int quality, int satellites, double hdop,
+                       double altitude_m) {
   GpsReceiverSpec r;
   r.satellites = satellites;
   r.hdop = hdop;

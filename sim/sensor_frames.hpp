@@ -32,7 +32,8 @@ struct InclinometerFrameValues {
   double temperature_c = 25.0;
   std::uint8_t status = 0;
 };
-std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> encode_inclinometer_frame(const InclinometerFrameValues& v);
+std::array<std::uint8_t, ref::kInclinometerProfile.frame_len> encode_inclinometer_frame(
+    const InclinometerFrameValues& v);
 
 // "hhh.h,rrr.r,ppp.p\r\n"
 std::string encode_compass_sentence(double heading_rad, double roll_rad, double pitch_rad);
@@ -41,11 +42,11 @@ std::string encode_compass_sentence(double heading_rad, double roll_rad, double 
 // NMEA version, the fix quality it reports. The presets (gps_receiver_preset) are the formats the
 // decoder must take from real receivers; every number here is a field of the sentence.
 struct GpsReceiverSpec {
-  std::string talker = "GP";           // GP, GN, BD, ...
-  int minute_decimals = 4;             // ddmm.mmmm
+  std::string talker = "GP";  // GP, GN, BD, ...
+  int minute_decimals = 4;    // ddmm.mmmm
   int hdop_decimals = 1;
   int altitude_decimals = 1;
-  int satellites = 9;                  // with a fix (0 without)
+  int satellites = 9;  // with a fix (0 without)
   double hdop = 0.9;
   double geoid_separation_m = 0.0;     // GGA field 11, printed with altitude_decimals
   std::string dgps;                    // GGA's DGPS age and station id, e.g. "1.0,0031" (empty: both empty)

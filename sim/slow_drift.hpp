@@ -26,8 +26,8 @@ class SlowDrift {
  public:
   // `terms` and `rrw_radps_per_rts` in rad/s and rad/s/sqrt(s); zero sigmas and zero RRW leave
   // the process off (next() then returns 0 and draws nothing).
-  SlowDrift(const std::array<GaussMarkovTerm, kFlickerTermCount>& terms, double rrw_radps_per_rts,
-            double rate_hz, std::uint64_t seed);
+  SlowDrift(const std::array<GaussMarkovTerm, kFlickerTermCount>& terms, double rrw_radps_per_rts, double rate_hz,
+            std::uint64_t seed);
 
   bool active() const { return active_; }
   std::size_t block_samples() const { return block_; }

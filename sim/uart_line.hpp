@@ -39,11 +39,11 @@ struct UartChar {
 
 // What was sent, for the testbench's expectations.
 struct SentChar {
-  double start_clock = 0.0;   // the start bit's falling edge, in receiver clocks
-  std::uint8_t data = 0;      // the byte as intended
+  double start_clock = 0.0;  // the start bit's falling edge, in receiver clocks
+  std::uint8_t data = 0;     // the byte as intended
   bool bad_parity = false, bad_stop = false;
-  int bit_errors = 0;         // bits the bit error rate inverted (start, data, parity, stop)
-  bool is_break = false;      // a break (line low), not a character
+  int bit_errors = 0;     // bits the bit error rate inverted (start, data, parity, stop)
+  bool is_break = false;  // a break (line low), not a character
 };
 
 class UartLine {
@@ -64,8 +64,8 @@ class UartLine {
   // The line during the next receiver clock.
   bool next();
 
-  std::uint64_t clock() const { return clock_; }   // clocks produced so far
-  double queued_until() const { return end_; }     // the end of what is queued, in clocks
+  std::uint64_t clock() const { return clock_; }     // clocks produced so far
+  double queued_until() const { return end_; }       // the end of what is queued, in clocks
   double bit_clocks() const { return bit_clocks_; }  // receiver clocks per sender bit
   std::uint64_t glitches() const { return glitches_; }
 
@@ -95,7 +95,7 @@ class UartLine {
     std::uint64_t start;
     unsigned clocks;
   };
-  std::deque<Glitch> placed_;  // glitches placed by characters, in time order
+  std::deque<Glitch> placed_;          // glitches placed by characters, in time order
   std::uint64_t next_glitch_ = ~0ULL;  // clock at which the next random glitch starts
   unsigned glitch_left_ = 0;
   std::uint64_t glitches_ = 0;

@@ -1,8 +1,9 @@
 #pragma once
 // The encoder's dual simultaneous-sampling SPI ADC (top_pins.md): at cs_n's falling edge it
 // converts both channels (sin on sdo_a, cos on sdo_b, from the shared plant's encoder signals at
-// that instant, its motor brought to the present first) and puts bit 15 of each 16-bit two's-complement result on its sdo; at each sclk falling
-// edge while cs_n is low it shifts the next bit out (MSB first). The FPGA samples at sclk rising.
+// that instant, its motor brought to the present first) and puts bit 15 of each 16-bit two's-complement result on its
+// sdo; at each sclk falling edge while cs_n is low it shifts the next bit out (MSB first). The FPGA samples at sclk
+// rising.
 
 #include <cstdint>
 #include <functional>

@@ -32,8 +32,8 @@ struct RtlScenario : sim::RunSetup {
   // The firmware's settings (run_rtl_scenario(scenario) runs the project's firmware with them):
   // short-run timing, because a second of instrument time costs minutes of CPU here.
   dsp::app::FirmwareConfig firmware;
-  std::string fst_path;          // non-empty: FST waveform of the top (large: use on short runs)
-  bool verbose = false;          // print every host line with its time
+  std::string fst_path;  // non-empty: FST waveform of the top (large: use on short runs)
+  bool verbose = false;  // print every host line with its time
   // Called every tick_s of simulated time (progress on a long run); tick_s 0: never.
   std::function<void(double t_s)> on_tick;
   double tick_s = 0.0;
@@ -43,8 +43,8 @@ struct RtlScenario : sim::RunSetup {
 };
 
 struct RtlResult {
-  bool finished = false;  // the final heading sentence arrived
-  bool drained = false;   // and then everything the firmware sent (the run ended there)
+  bool finished = false;            // the final heading sentence arrived
+  bool drained = false;             // and then everything the firmware sent (the run ended there)
   std::optional<sim::HostHdt> hdt;  // the heading sentence after the final $PNSKHDG
   std::optional<double> heading_deg, sigma_deg;
   std::string state;

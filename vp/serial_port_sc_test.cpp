@@ -1,8 +1,8 @@
 // The SystemC + Verilator integration on an existing block, before the FPGA top exists: the
 // Verilated nf_serial_port in SystemC mode (sc_clock, sc_signal ports), its line driven bit by bit
-// by the virtual platform's FOG module (SerialSensor on the shared plant, its dial at rest). Checks that every byte sent
-// comes out of the port's byte stream, in order, without line errors, and prints the simulated
-// clock rate of this pure-SystemC arrangement (one sc_clock, evaluation on both edges).
+// by the virtual platform's FOG module (SerialSensor on the shared plant, its dial at rest). Checks that every byte
+// sent comes out of the port's byte stream, in order, without line errors, and prints the simulated clock rate of this
+// pure-SystemC arrangement (one sc_clock, evaluation on both edges).
 #include <chrono>
 #include <cstdio>
 #include <vector>

@@ -18,8 +18,8 @@
 namespace nf::vp {
 
 struct MessageSource {
-  std::function<double()> next_start_s;      // when the next message starts
-  std::function<sim::Transmission()> take;   // called at that time
+  std::function<double()> next_start_s;     // when the next message starts
+  std::function<sim::Transmission()> take;  // called at that time
 };
 
 class SerialSensor : public sc_core::sc_module {

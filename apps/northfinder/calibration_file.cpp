@@ -38,7 +38,8 @@ dsp::InstallationCalibration read_calibration_file(const JsonFile& f) {
 dsp::InstallationCalibration resolve_calibration(const std::string& spec, const std::string& base_dir) {
   if (spec == kNoCalibration) return dsp::InstallationCalibration{};
   if (spec == kFactoryCalibration)
-    return read_calibration_file(JsonFile::parse("sim/calibration/factory.json (built in)", nf_factory_calibration_json));
+    return read_calibration_file(
+        JsonFile::parse("sim/calibration/factory.json (built in)", nf_factory_calibration_json));
   const bool relative = !spec.empty() && spec[0] != '/' && !base_dir.empty();
   return read_calibration_file(JsonFile::load(relative ? base_dir + "/" + spec : spec));
 }

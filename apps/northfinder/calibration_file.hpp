@@ -30,6 +30,7 @@ dsp::InstallationCalibration read_calibration_file(const JsonFile& file);
 // "factory", "none" or a path (relative paths from `base_dir` when it is not empty).
 dsp::InstallationCalibration resolve_calibration(const std::string& spec, const std::string& base_dir = "");
 
-nlohmann::json calibration_json(const dsp::InstallationCalibration& c, const dsp::CalibrationEstimate* estimate = nullptr);
+nlohmann::json calibration_json(const dsp::InstallationCalibration& c,
+                                const dsp::CalibrationEstimate* estimate = nullptr);
 
 }  // namespace nf::app

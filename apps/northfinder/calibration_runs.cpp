@@ -18,7 +18,7 @@ CalibrationInput calibration_runs_from_scenario(const ScenarioFile& scenario, co
   for (std::size_t i = 0; i < headings_deg.size(); ++i) {
     ScenarioFile s = scenario;
     s.flags.heading_deg = headings_deg[i];
-    s.flags.seed = scenario.flags.seed + i;  // each run its own noise, turn-on bias and resting angle
+    s.flags.seed = scenario.flags.seed + i;          // each run its own noise, turn-on bias and resting angle
     s.calibration = dsp::InstallationCalibration{};  // raw: the estimate needs no prior
     s.calibration_source = "none";
     const std::string source = fmt::format("heading {:g} (seed {})", headings_deg[i], s.flags.seed);
@@ -44,7 +44,8 @@ CalibrationInput calibration_runs_from_summaries(const std::vector<std::string>&
     const JsonFile f = JsonFile::load(path);
     const PositionSummary s = read_position_summary(f);
     if (!s.reference_heading_rad)
-      f.fail("/reference_heading_deg", "a calibration run needs the reference heading (a turntable or theodolite value)");
+      f.fail("/reference_heading_deg",
+             "a calibration run needs the reference heading (a turntable or theodolite value)");
     if (!s.latitude_rad) f.fail("/latitude_deg", "a calibration run needs the site latitude");
     dsp::CalibrationRun run;
     run.reference_heading_rad = *s.reference_heading_rad;

@@ -62,15 +62,16 @@ RateColumn static_part(const AllanFlags& f, RateColumn data) {
   log.rate_radps[dsp::axis_index(dsp::GyroAxis::Y)] = data.value;
   const std::vector<dsp::DwellSpan> dwells = dsp::segment_dwells(log, options);
   if (dwells.empty())
-    throw InputError(f.input, 0, "dial_deg", "the dial never rests long enough for an Allan deviation "
-                                             "(expected a static record or a run with dwells)");
-  const dsp::DwellSpan longest = *std::max_element(dwells.begin(), dwells.end(), [](const auto& a, const auto& b) {
-    return a.end - a.begin < b.end - b.begin;
-  });
-  std::cerr << fmt::format("northfinder: {} turns (dial_deg moves); using its longest dwell, t_s {:.3f}..{:.3f} s "
-                           "({} samples at dial {:.4f} deg, settling excluded)\n",
-                           f.input, data.t_s[longest.begin], data.t_s[longest.end - 1], longest.end - longest.begin,
-                           dsp::rad_to_deg(longest.dial_rad));
+    throw InputError(f.input, 0, "dial_deg",
+                     "the dial never rests long enough for an Allan deviation "
+                     "(expected a static record or a run with dwells)");
+  const dsp::DwellSpan longest = *std::max_element(
+      dwells.begin(), dwells.end(), [](const auto& a, const auto& b) { return a.end - a.begin < b.end - b.begin; });
+  std::cerr << fmt::format(
+      "northfinder: {} turns (dial_deg moves); using its longest dwell, t_s {:.3f}..{:.3f} s "
+      "({} samples at dial {:.4f} deg, settling excluded)\n",
+      f.input, data.t_s[longest.begin], data.t_s[longest.end - 1], longest.end - longest.begin,
+      dsp::rad_to_deg(longest.dial_rad));
   const auto b = static_cast<std::ptrdiff_t>(longest.begin), e = static_cast<std::ptrdiff_t>(longest.end);
   RateColumn out;
   out.t_s.assign(data.t_s.begin() + b, data.t_s.begin() + e);
@@ -101,16 +102,20 @@ void run(const AllanFlags& f) {
     }
     // The ARW line (slope -1/2) and the bias-instability floor, as read off the curve.
     PlotSeries arw{fmt::format("ARW {:.3g} deg/sqrt(h)", figures->arw / 60.0), {}, {}, {}, "lines dashtype 2"};
-    PlotSeries floor{fmt::format("0.664 x BI = {:.3g} deg/h", 0.664 * figures->bias_instability), {}, {}, {},
-                     "lines dashtype 3"};
+    PlotSeries floor{
+        fmt::format("0.664 x BI = {:.3g} deg/h", 0.664 * figures->bias_instability), {}, {}, {}, "lines dashtype 3"};
     for (const dsp::AllanPoint& p : *curve) {
       arw.x.push_back(p.tau_s);
       arw.y.push_back(figures->arw / std::sqrt(p.tau_s));
       floor.x.push_back(p.tau_s);
       floor.y.push_back(0.664 * figures->bias_instability);
     }
-    PlotSpec spec{"Allan deviation of " + f.input + " (" + f.column + ")", "tau (s)", "Allan deviation (deg/h)",
-                  true, true, {adev, arw, floor}};
+    PlotSpec spec{"Allan deviation of " + f.input + " (" + f.column + ")",
+                  "tau (s)",
+                  "Allan deviation (deg/h)",
+                  true,
+                  true,
+                  {adev, arw, floor}};
     write_png(spec, f.plot_path);
     std::cerr << "northfinder: wrote " << f.plot_path << "\n";
   }
@@ -120,7 +125,8 @@ void run(const AllanFlags& f) {
 
 void add_allan_command(CLI::App& app) {
   auto flags = std::make_shared<AllanFlags>();
-  CLI::App* cmd = app.add_subcommand("allan", "Allan deviation of a rate log (CSV with t_s and a rate column in deg/h)");
+  CLI::App* cmd =
+      app.add_subcommand("allan", "Allan deviation of a rate log (CSV with t_s and a rate column in deg/h)");
   cmd->add_option("--input", flags->input, "FILE.csv")->required();
   cmd->add_option("--column", flags->column, "rate column, deg/h")->capture_default_str();
   cmd->add_option("--rate-hz", flags->rate_hz, "sample rate when the file has no t_s column");

@@ -83,13 +83,16 @@ void run(const MonteCarloFlags& f) {
 
 void add_montecarlo_command(CLI::App& app) {
   auto flags = std::make_shared<MonteCarloFlags>();
-  CLI::App* cmd = app.add_subcommand("montecarlo", "many simulated runs: RMS error, its interval, the Cramer-Rao bound");
+  CLI::App* cmd =
+      app.add_subcommand("montecarlo", "many simulated runs: RMS error, its interval, the Cramer-Rao bound");
   add_scenario_flags(*cmd, flags->scenario);
   cmd->add_option("--runs", flags->runs, "number of runs")->capture_default_str();
   cmd->add_option("--threads", flags->threads, "worker threads (0: one per core)")->capture_default_str();
   cmd->add_flag("--json", flags->json, "print one JSON object");
   cmd->add_option("--plot", flags->plot_path, "also sweep the dwell time and plot error against it (PNG)");
-  cmd->add_option("--plot-dwells", flags->plot_dwells, "dwell times of the sweep, s")->delimiter(',')->capture_default_str();
+  cmd->add_option("--plot-dwells", flags->plot_dwells, "dwell times of the sweep, s")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->callback([flags] { run(*flags); });
 }
 

@@ -80,7 +80,8 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
   };
   FirmwareRun r;
   if (f.fidelity == "rtl") {
-    if (f.rtl_timing) throw InputError("", 0, "--rtl-timing", "is model fidelity's preview (rtl fidelity has that timing)");
+    if (f.rtl_timing)
+      throw InputError("", 0, "--rtl-timing", "is model fidelity's preview (rtl fidelity has that timing)");
     RtlOptions o;
     o.trace_path = f.trace_path;
     r = run_rtl_fidelity(s, o, progress);
@@ -112,13 +113,14 @@ void run_firmware(const SimulateFlags& f, CLI::App& cmd) {
 }
 
 void run(const SimulateFlags& f) {
-  if (!f.host_log_path.empty()) throw InputError("", 0, "--host-log", "the host's lines come from runs of the firmware");
+  if (!f.host_log_path.empty())
+    throw InputError("", 0, "--host-log", "the host's lines come from runs of the firmware");
   if (f.fidelity == "rtl" || !f.scenario_file.empty() || f.rtl_timing || !f.calibration.empty())
     throw InputError("", 0,
-                     f.fidelity == "rtl"            ? "--fidelity"
-                     : f.rtl_timing                 ? "--rtl-timing"
-                     : !f.calibration.empty()       ? "--calibration"
-                                                    : "--scenario",
+                     f.fidelity == "rtl"      ? "--fidelity"
+                     : f.rtl_timing           ? "--rtl-timing"
+                     : !f.calibration.empty() ? "--calibration"
+                                              : "--scenario",
                      "needs the firmware (drop --no-firmware)");
   const Scenario s = build_scenario(f.scenario);
   const RunResult r = simulate_run(s, RunOptions{!f.log_path.empty(), true});

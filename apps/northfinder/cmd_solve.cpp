@@ -95,7 +95,8 @@ void run(const SolveFlags& f) {
         const std::size_t index = std::stoul(m[2].str());
         const int line = index < csv.lines.size() ? csv.lines[index] : 0;
         std::string column = m[1].str();
-        if (column.rfind("rate_radps.", 0) == 0) column = "g" + column.substr(11) + "_dph";
+        if (column.rfind("rate_radps.", 0) == 0)
+          column = "g" + column.substr(11) + "_dph";
         else if (column.size() > 4 && column.compare(column.size() - 4, 4, "_rad") == 0)
           column = column.substr(0, column.size() - 4) + "_deg";
         throw InputError(f.input, line, column, e.message);
@@ -107,7 +108,8 @@ void run(const SolveFlags& f) {
   }
   if (f.latitude_deg) {
     if (!(std::abs(*f.latitude_deg) <= 90.0))
-      throw InputError("", 0, "--latitude-deg", fmt::format("{} deg is not a latitude (expected -90..90)", *f.latitude_deg));
+      throw InputError("", 0, "--latitude-deg",
+                       fmt::format("{} deg is not a latitude (expected -90..90)", *f.latitude_deg));
     options.latitude_rad = dsp::deg_to_rad(*f.latitude_deg);
   }
   if (f.coarse_heading_deg) options.coarse_heading_rad = dsp::deg_to_rad(*f.coarse_heading_deg);

@@ -97,8 +97,9 @@ Header read_header(LineReader& reader, const std::string& file) {
 
 std::size_t require_column(const Header& h, const std::string& file, const char* name) {
   if (auto i = h.find(name)) return *i;
-  throw InputError(file, h.line, name, "missing column (the header must name t_s, dial_deg, pitch_deg, roll_deg "
-                                       "and at least one of gx_dph, gy_dph, gz_dph)");
+  throw InputError(file, h.line, name,
+                   "missing column (the header must name t_s, dial_deg, pitch_deg, roll_deg "
+                   "and at least one of gx_dph, gy_dph, gz_dph)");
 }
 
 }  // namespace
@@ -118,8 +119,8 @@ CsvLog parse_csv_log(const std::string& file, const std::string& text) {
 
   CsvLog out;
   for (std::size_t i = 0; i < h.names.size(); ++i) {
-    const bool used = i == c_t || i == c_dial || i == c_pitch || i == c_roll || c_rate[0] == i ||
-                      c_rate[1] == i || c_rate[2] == i;
+    const bool used =
+        i == c_t || i == c_dial || i == c_pitch || i == c_roll || c_rate[0] == i || c_rate[1] == i || c_rate[2] == i;
     if (!used) out.ignored_columns.push_back(h.names[i]);
   }
 
@@ -129,10 +130,12 @@ CsvLog parse_csv_log(const std::string& file, const std::string& text) {
   while (reader.next(line, number)) {
     const std::vector<std::string_view> cells = split(line);
     if (cells.size() != h.names.size())
-      throw InputError(file, number, "", fmt::format("expected {} values (as the header), got {}", h.names.size(), cells.size()));
+      throw InputError(file, number, "",
+                       fmt::format("expected {} values (as the header), got {}", h.names.size(), cells.size()));
     const double t = parse_number(cells[c_t], file, number, "t_s");
     if (!log.t_s.empty() && !(t > log.t_s.back()))
-      throw InputError(file, number, "t_s", fmt::format("time must increase (previous row {}, this row {})", log.t_s.back(), t));
+      throw InputError(file, number, "t_s",
+                       fmt::format("time must increase (previous row {}, this row {})", log.t_s.back(), t));
     log.t_s.push_back(t);
     out.lines.push_back(number);
     log.dial_rad.push_back(dsp::deg_to_rad(parse_number(cells[c_dial], file, number, "dial_deg")));
@@ -140,7 +143,8 @@ CsvLog parse_csv_log(const std::string& file, const std::string& text) {
     log.roll_rad.push_back(dsp::deg_to_rad(parse_number(cells[c_roll], file, number, "roll_deg")));
     for (std::size_t a = 0; a < 3; ++a) {
       if (!c_rate[a]) continue;
-      log.rate_radps[a].push_back(dsp::dph_to_radps(parse_number(cells[*c_rate[a]], file, number, h.names[*c_rate[a]])));
+      log.rate_radps[a].push_back(
+          dsp::dph_to_radps(parse_number(cells[*c_rate[a]], file, number, h.names[*c_rate[a]])));
     }
   }
   if (log.size() == 0) throw InputError(file, h.line, "", "no data rows after the header");
@@ -177,11 +181,11 @@ RateColumn read_rate_column(const std::string& path, const std::string& column) 
   while (reader.next(line, number)) {
     const std::vector<std::string_view> cells = split(line);
     if (cells.size() != h.names.size())
-      throw InputError(path, number, "", fmt::format("expected {} values (as the header), got {}", h.names.size(), cells.size()));
+      throw InputError(path, number, "",
+                       fmt::format("expected {} values (as the header), got {}", h.names.size(), cells.size()));
     if (c_t) {
       const double t = parse_number(cells[*c_t], path, number, "t_s");
-      if (!out.t_s.empty() && !(t > out.t_s.back()))
-        throw InputError(path, number, "t_s", "time must increase");
+      if (!out.t_s.empty() && !(t > out.t_s.back())) throw InputError(path, number, "t_s", "time must increase");
       out.t_s.push_back(t);
     }
     out.value.push_back(parse_number(cells[*c_value], path, number, column));

@@ -27,7 +27,7 @@ void write_csv_log(std::ostream& out, const dsp::SampleLog& log);
 
 // A rate log for the Allan deviation: the column `column` (e.g. "gy_dph", in deg/h) and t_s.
 struct RateColumn {
-  std::vector<double> t_s;       // empty when the file has no t_s column
+  std::vector<double> t_s;  // empty when the file has no t_s column
   std::vector<double> value;
   std::vector<double> dial_rad;  // empty when the file has no dial_deg column
 };

@@ -49,11 +49,12 @@ nlohmann::json firmware_run_json(const ScenarioFile& s, const FirmwareRun& r) {
   }
   j["heading_talker"] = s.flags.heading_talker;
   // The heading sentence after the answer's $PNSKHDG, as the host decoded it (null: none came).
-  j["hdt"] = r.hdt ? nlohmann::json{{"talker", r.hdt->talker},
-                                    {"heading_deg", r.hdt->heading_deg ? nlohmann::json(*r.hdt->heading_deg)
-                                                                       : nlohmann::json()},
-                                    {"sentence", r.hdt->sentence}}
-                   : nlohmann::json();
+  j["hdt"] =
+      r.hdt
+          ? nlohmann::json{{"talker", r.hdt->talker},
+                           {"heading_deg", r.hdt->heading_deg ? nlohmann::json(*r.hdt->heading_deg) : nlohmann::json()},
+                           {"sentence", r.hdt->sentence}}
+          : nlohmann::json();
   j["hdt_agrees"] = r.hdt_agrees;
   j["answered"] = r.answered;
   j["as_expected"] = r.as_expected;
@@ -74,12 +75,14 @@ std::string firmware_run_text(const ScenarioFile& s, const FirmwareRun& r) {
   t += fmt::format("firmware at {} fidelity: {} after {:.1f} s of instrument time ({:.2f} s wall)\n",
                    fidelity_name(r.fidelity), r.state.empty() ? "no answer" : r.state, r.sim_s, r.wall_s);
   if (r.heading_rad && r.sigma_rad)
-    t += fmt::format("heading {:.4f} deg, 1-sigma {:.1f}\", truth {:.4f} deg, error {:+.1f}\"\n", rad_to_deg(*r.heading_rad),
-                     rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad), rad_to_arcsec(*r.error_rad));
+    t += fmt::format("heading {:.4f} deg, 1-sigma {:.1f}\", truth {:.4f} deg, error {:+.1f}\"\n",
+                     rad_to_deg(*r.heading_rad), rad_to_arcsec(*r.sigma_rad), rad_to_deg(r.truth_rad),
+                     rad_to_arcsec(*r.error_rad));
   else
     t += fmt::format("no heading: fault {} (code {})\n", r.fault, r.fault_code);
-  t += fmt::format("the dial rested at {:.1f} deg at power-on{}\n", rad_to_deg(r.initial_dial_rad),
-                   r.fault == "index_missing" ? "; the home found no index mark" : "; the firmware homed it to the index mark");
+  t += fmt::format(
+      "the dial rested at {:.1f} deg at power-on{}\n", rad_to_deg(r.initial_dial_rad),
+      r.fault == "index_missing" ? "; the home found no index mark" : "; the firmware homed it to the index mark");
   t += fmt::format("calibration {} ({}: index offset {:.4f} deg, FOG scale factor {:+.1f} ppm), reported as '{}'\n",
                    s.calibration.id, s.calibration_source, rad_to_deg(s.calibration.index_offset_rad),
                    s.calibration.scale_factor_ppm, r.calibration_reported);

@@ -194,8 +194,9 @@ void judge_heading_report(const ScenarioFile& s, FirmwareRun& r) {
   std::string upper;
   for (char c : want) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   r.as_expected = r.state == upper && (upper != "DONE" || (r.heading_rad && r.sigma_rad));
-  r.verdict = r.as_expected ? "ended in " + r.state + " as the scenario expects"
-                            : fmt::format("ended in {} (fault {}) but the scenario expects {}", r.state, r.fault, upper);
+  r.verdict = r.as_expected
+                  ? "ended in " + r.state + " as the scenario expects"
+                  : fmt::format("ended in {} (fault {}) but the scenario expects {}", r.state, r.fault, upper);
   // A heading must also be right within its own uncertainty: 3 sigma (a correct run misses this
   // in 0.27 % of seeds; the shipped scenarios' seeds are fixed).
   if (r.as_expected && r.error_rad && r.sigma_rad && std::abs(*r.error_rad) > kVerdictSigmas * *r.sigma_rad) {
@@ -224,7 +225,8 @@ std::string hdt_problem(const ScenarioFile& s, const FirmwareRun& r) {
   std::optional<double> hdg_deg;
   if (r.heading_rad) hdg_deg = dsp::rad_to_deg(*r.heading_rad);
   if (hdg_deg && !d.heading_deg) return fmt::format("{} has no heading but $PNSKHDG has {:.4f}", want, *hdg_deg);
-  if (!hdg_deg && d.heading_deg) return fmt::format("{} has heading {:.4f} but $PNSKHDG has none", want, *d.heading_deg);
+  if (!hdg_deg && d.heading_deg)
+    return fmt::format("{} has heading {:.4f} but $PNSKHDG has none", want, *d.heading_deg);
   if (hdg_deg && ten_thousandths(*d.heading_deg) != ten_thousandths(*hdg_deg))
     return fmt::format("{} heading {:.4f} differs from $PNSKHDG's {:.4f}", want, *d.heading_deg, *hdg_deg);
   return {};

@@ -31,9 +31,9 @@ class ScenarioMismatch : public std::runtime_error {
 
 // What the scenario asks of each part (throws InputError for what the firmware cannot run).
 // At rtl fidelity (cycle-accurate time is slow) the run has short-run timing (docs/vp.md): the
-// firmware the scenario's rtl_dwell_s (kDefaultRtlDwellS without one), 0.1 s of settling, 0.4 s of compass averaging, turns (and the
-// home's search) at 480 deg/s and 2880 deg/s^2, the home's approach at 10 deg/s; the plant the
-// faults' rtl_at_s and a GPS fix from its first sentences.
+// firmware the scenario's rtl_dwell_s (kDefaultRtlDwellS without one), 0.1 s of settling, 0.4 s of compass averaging,
+// turns (and the home's search) at 480 deg/s and 2880 deg/s^2, the home's approach at 10 deg/s; the plant the faults'
+// rtl_at_s and a GPS fix from its first sentences.
 sim::PlantConfig plant_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 dsp::app::FirmwareConfig firmware_config(const ScenarioFile& scenario, Fidelity timing = Fidelity::kModel);
 sim::HostSessionConfig host_config(const ScenarioFile& scenario, Fidelity fidelity);
@@ -59,25 +59,25 @@ inline constexpr double kTwinSigmas = 0.25;  // the largest difference that stil
 
 struct FirmwareRun {
   Fidelity fidelity = Fidelity::kModel;
-  bool answered = false;             // the host got a DONE or FAULT heading report after its seek
-  std::string state;                 // the report's state ("DONE", "FAULT")
+  bool answered = false;  // the host got a DONE or FAULT heading report after its seek
+  std::string state;      // the report's state ("DONE", "FAULT")
   int fault_code = 0;
-  std::string fault;                 // the fault's name ("none", "motor_stall", ...)
-  std::optional<double> heading_rad; // as the host received it (absent: no valid heading)
+  std::string fault;                  // the fault's name ("none", "motor_stall", ...)
+  std::optional<double> heading_rad;  // as the host received it (absent: no valid heading)
   std::optional<double> sigma_rad;
   double truth_rad = 0.0;
-  double initial_dial_rad = 0.0;     // where the dial rested at power-on (the firmware homed it)
-  std::optional<double> error_rad;   // heading - truth, wrapped to [-pi, pi)
-  double sim_s = 0.0;                // instrument time at the end
+  double initial_dial_rad = 0.0;    // where the dial rested at power-on (the firmware homed it)
+  std::optional<double> error_rad;  // heading - truth, wrapped to [-pi, pi)
+  double sim_s = 0.0;               // instrument time at the end
   double wall_s = 0.0;
-  double cycles_per_s = 0.0;         // simulated FPGA clocks per wall second (rtl fidelity)
-  double cycles_per_cpu_s = 0.0;     // per CPU second of the process (the figure on a shared machine)
-  std::vector<std::string> sentences;           // everything the host received
-  std::string calibration_reported;             // the calibration's name in the last $PNSKPRG
-  std::optional<sim::HostHdt> hdt;              // the heading sentence after the answer's $PNSKHDG
-  bool hdt_agrees = false;                      // it has the scenario's talker and $PNSKHDG's heading
-  std::optional<dsp::app::Result> result;       // the firmware's own result (positions, solution)
-  std::optional<ModelTwin> model_twin;          // rtl fidelity: the run's model-fidelity twin
+  double cycles_per_s = 0.0;               // simulated FPGA clocks per wall second (rtl fidelity)
+  double cycles_per_cpu_s = 0.0;           // per CPU second of the process (the figure on a shared machine)
+  std::vector<std::string> sentences;      // everything the host received
+  std::string calibration_reported;        // the calibration's name in the last $PNSKPRG
+  std::optional<sim::HostHdt> hdt;         // the heading sentence after the answer's $PNSKHDG
+  bool hdt_agrees = false;                 // it has the scenario's talker and $PNSKHDG's heading
+  std::optional<dsp::app::Result> result;  // the firmware's own result (positions, solution)
+  std::optional<ModelTwin> model_twin;     // rtl fidelity: the run's model-fidelity twin
   // The scenario's "expect": met or not, and a sentence saying what happened against it.
   bool as_expected = false;
   std::string verdict;

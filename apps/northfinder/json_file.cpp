@@ -50,9 +50,7 @@ JsonFile JsonFile::parse(const std::string& name, const std::string& text) {
   }
 }
 
-bool JsonFile::has(const std::string& pointer) const {
-  return root_.contains(nlohmann::json::json_pointer(pointer));
-}
+bool JsonFile::has(const std::string& pointer) const { return root_.contains(nlohmann::json::json_pointer(pointer)); }
 
 void JsonFile::fail(const std::string& pointer, const std::string& message) const {
   throw InputError(name_, locator_.line_of(pointer), pointer_to_field(pointer), message);

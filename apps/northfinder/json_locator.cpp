@@ -9,8 +9,7 @@ namespace {
 // A recursive scan of already-valid JSON that records the line of every value.
 class Scanner {
  public:
-  Scanner(std::string_view text, std::unordered_map<std::string, int>& lines)
-      : text_(text), lines_(lines) {}
+  Scanner(std::string_view text, std::unordered_map<std::string, int>& lines) : text_(text), lines_(lines) {}
 
   void run() { value(""); }
 
@@ -41,9 +40,12 @@ class Scanner {
   static std::string escape_pointer_token(const std::string& key) {
     std::string out;
     for (char c : key) {
-      if (c == '~') out += "~0";
-      else if (c == '/') out += "~1";
-      else out += c;
+      if (c == '~')
+        out += "~0";
+      else if (c == '/')
+        out += "~1";
+      else
+        out += c;
     }
     return out;
   }
@@ -123,8 +125,10 @@ std::string pointer_to_field(const std::string& pointer) {
       }
     }
     const bool is_index = !unescaped.empty() && unescaped.find_first_not_of("0123456789") == std::string::npos;
-    if (is_index) out += "[" + unescaped + "]";
-    else out += (out.empty() ? "" : ".") + unescaped;
+    if (is_index)
+      out += "[" + unescaped + "]";
+    else
+      out += (out.empty() ? "" : ".") + unescaped;
     i = j;
   }
   return out;

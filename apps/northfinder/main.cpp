@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-') {
       const auto known = app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); });
       if (known.empty())
-        throw CLI::ExtrasError(std::string("'") + argv[1] + "' is not a command (expected simulate, solve, montecarlo, allan or calibrate)",
+        throw CLI::ExtrasError(std::string("'") + argv[1] +
+                                   "' is not a command (expected simulate, solve, montecarlo, allan or calibrate)",
                                CLI::ExitCodes::ExtrasError);
     }
     app.parse(argc, argv);

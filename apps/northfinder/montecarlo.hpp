@@ -20,18 +20,18 @@ struct MonteCarloOptions {
 
 struct MonteCarloResult {
   int runs = 0;
-  int failures = 0;                     // runs that gave no heading (counted, never dropped silently)
-  std::vector<std::string> failure_reasons;  // the first few
-  ErrorStats general;                   // the general solver, tilt-compensated
+  int failures = 0;                               // runs that gave no heading (counted, never dropped silently)
+  std::vector<std::string> failure_reasons;       // the first few
+  ErrorStats general;                             // the general solver, tilt-compensated
   std::optional<ErrorStats> uncompensated;        // general solver told the base is level
   std::optional<ErrorStats> paper;                // eq. (15) or eq. (8)
   std::optional<ErrorStats> paper_uncompensated;  // eq. (2) or eq. (8)
-  std::optional<double> crb_rad;        // RMS over runs of the white-noise Cramer-Rao bound
-  double mean_sigma_rad = 0.0;          // RMS of the solver's reported 1-sigma
-  double normalized_rms = 0.0;          // RMS of error / reported sigma (1 when sigma is honest)
+  std::optional<double> crb_rad;                  // RMS over runs of the white-noise Cramer-Rao bound
+  double mean_sigma_rad = 0.0;                    // RMS of the solver's reported 1-sigma
+  double normalized_rms = 0.0;                    // RMS of error / reported sigma (1 when sigma is honest)
   double wall_s = 0.0;
-  double gyro_time_s = 0.0;             // per run
-  double duration_s = 0.0;              // per run, mean instrument time
+  double gyro_time_s = 0.0;  // per run
+  double duration_s = 0.0;   // per run, mean instrument time
 };
 
 using ProgressFn = std::function<void(int done, int total)>;

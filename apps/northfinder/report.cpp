@@ -30,9 +30,9 @@ nlohmann::json stats_json(const ErrorStats& s) {
 }
 
 std::string stats_line(const char* label, const ErrorStats& s, std::optional<double> crb) {
-  std::string line = fmt::format("  {:<34} RMS {:9.2f}\"  [{:.2f}, {:.2f}]  mean {:+8.2f}\"", label,
-                                 rad_to_arcsec(s.rms), rad_to_arcsec(s.rms_low), rad_to_arcsec(s.rms_high),
-                                 rad_to_arcsec(s.mean));
+  std::string line =
+      fmt::format("  {:<34} RMS {:9.2f}\"  [{:.2f}, {:.2f}]  mean {:+8.2f}\"", label, rad_to_arcsec(s.rms),
+                  rad_to_arcsec(s.rms_low), rad_to_arcsec(s.rms_high), rad_to_arcsec(s.mean));
   if (crb && *crb > 0.0) line += fmt::format("  x{:.3f} CRB", s.rms / *crb);
   return line + "\n";
 }
@@ -42,12 +42,12 @@ std::string stats_line(const char* label, const ErrorStats& s, std::optional<dou
 std::string scenario_line(const Scenario& s) {
   std::string mode = mode_name(s.plan.mode);
   if (s.plan.mode == dsp::Mode::NPosition) mode = fmt::format("{}-position", s.plan.positions);
-  return fmt::format("{}, gyro {} (axes {}), latitude {:.4f} deg, base heading {:.4f} deg pitch {:.3f} roll {:.3f} deg, "
-                     "{:g} s dwells at {:g} Hz{}{}",
-                     mode, s.gyro.name, axes_name(s.axes), rad_to_deg(s.latitude_rad), rad_to_deg(s.heading_rad),
-                     rad_to_deg(s.pitch_rad), rad_to_deg(s.roll_rad), s.dwell_s, s.rate_hz,
-                     s.plan.drift_cancelling ? ", drift-cancelling order" : "",
-                     s.estimate_latitude ? ", latitude estimated" : "");
+  return fmt::format(
+      "{}, gyro {} (axes {}), latitude {:.4f} deg, base heading {:.4f} deg pitch {:.3f} roll {:.3f} deg, "
+      "{:g} s dwells at {:g} Hz{}{}",
+      mode, s.gyro.name, axes_name(s.axes), rad_to_deg(s.latitude_rad), rad_to_deg(s.heading_rad),
+      rad_to_deg(s.pitch_rad), rad_to_deg(s.roll_rad), s.dwell_s, s.rate_hz,
+      s.plan.drift_cancelling ? ", drift-cancelling order" : "", s.estimate_latitude ? ", latitude estimated" : "");
 }
 
 nlohmann::json solution_json(const dsp::Solution& sol) {
@@ -143,22 +143,25 @@ nlohmann::json run_json(const Scenario& s, const RunResult& r) {
   j["gyro"] = gyro_spec_to_json(s.gyro);
   j["positions"] = positions_json(r.positions);
   if (r.paper_error_rad) j["paper_error_arcsec"] = rad_to_arcsec(*r.paper_error_rad);
-  if (r.paper_uncompensated_error_rad) j["paper_uncompensated_error_arcsec"] = rad_to_arcsec(*r.paper_uncompensated_error_rad);
+  if (r.paper_uncompensated_error_rad)
+    j["paper_uncompensated_error_arcsec"] = rad_to_arcsec(*r.paper_uncompensated_error_rad);
   if (r.uncompensated_error_rad) j["uncompensated_error_arcsec"] = rad_to_arcsec(*r.uncompensated_error_rad);
   return j;
 }
 
 std::string run_text(const Scenario& s, const RunResult& r) {
   std::string out = "northfinder simulate: " + scenario_line(s) + "\n";
-  out += fmt::format("  coarse heading (compass) {:.2f} deg; positions planned at dial", rad_to_deg(r.coarse_heading_rad));
+  out +=
+      fmt::format("  coarse heading (compass) {:.2f} deg; positions planned at dial", rad_to_deg(r.coarse_heading_rad));
   for (double d : r.planned_dials_rad) out += fmt::format(" {:g}", rad_to_deg(d));
   out += " deg\n";
   out += positions_text(r.positions);
   out += solution_text(r.solution);
-  out += fmt::format("truth      {:10.4f} deg\nerror      {:+10.2f} arcsec ({:+.2f} sigma)\n", rad_to_deg(r.truth_heading_rad),
-                     rad_to_arcsec(r.error_rad),
+  out += fmt::format("truth      {:10.4f} deg\nerror      {:+10.2f} arcsec ({:+.2f} sigma)\n",
+                     rad_to_deg(r.truth_heading_rad), rad_to_arcsec(r.error_rad),
                      r.solution.sigma_heading_rad > 0.0 ? r.error_rad / r.solution.sigma_heading_rad : 0.0);
-  out += fmt::format("duration   {:10.1f} s of instrument time ({:.1f} s of gyro data used)\n", r.duration_s, r.gyro_time_s);
+  out += fmt::format("duration   {:10.1f} s of instrument time ({:.1f} s of gyro data used)\n", r.duration_s,
+                     r.gyro_time_s);
   if (r.paper_error_rad)
     out += fmt::format("paper      {:+10.2f} arcsec with the paper's closed-form formula on the same data\n",
                        rad_to_arcsec(*r.paper_error_rad));
@@ -169,7 +172,8 @@ nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
   nlohmann::json j;
   j["scenario"] = scenario_line(s);
   j["mode"] = mode_name(s.plan.mode);
-  j["positions"] = s.plan.mode == dsp::Mode::NPosition ? s.plan.positions : (s.plan.mode == dsp::Mode::TwoPosition ? 2 : 4);
+  j["positions"] =
+      s.plan.mode == dsp::Mode::NPosition ? s.plan.positions : (s.plan.mode == dsp::Mode::TwoPosition ? 2 : 4);
   j["dwell_s"] = s.dwell_s;
   j["seed"] = s.seed;
   j["runs"] = m.runs;
@@ -223,7 +227,8 @@ nlohmann::json allan_json(const std::vector<dsp::AllanPoint>& curve, const dsp::
   j["tau_at_minimum_s"] = f.tau_at_minimum_s;
   nlohmann::json pts = nlohmann::json::array();
   for (const dsp::AllanPoint& p : curve)
-    pts.push_back({{"tau_s", p.tau_s}, {"adev_dph", p.adev}, {"adev_error_dph", p.adev_error}, {"clusters", p.clusters}});
+    pts.push_back(
+        {{"tau_s", p.tau_s}, {"adev_dph", p.adev}, {"adev_error_dph", p.adev_error}, {"clusters", p.clusters}});
   j["curve"] = pts;
   return j;
 }

@@ -35,7 +35,8 @@ void compare_with_model_twin(const FirmwareRun& m, FirmwareRun& r) {
     r.verdict += fmt::format("; but its model-fidelity twin's heading differs by {:.2f} sigma (more than {:g})",
                              std::abs(*t.difference_rad) / *r.sigma_rad, kTwinSigmas);
   } else if (t.difference_rad) {
-    r.verdict += fmt::format("; its model-fidelity twin's heading {:+.1f}\" away", dsp::rad_to_arcsec(*t.difference_rad));
+    r.verdict +=
+        fmt::format("; its model-fidelity twin's heading {:+.1f}\" away", dsp::rad_to_arcsec(*t.difference_rad));
   } else {
     r.verdict += "; its model-fidelity twin ended alike";
   }
@@ -62,10 +63,11 @@ FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const P
   const FirmwareRun twin = run_model_fidelity(s, {}, Fidelity::kRtl);
   const double expected_s = twin.sim_s;
   if (progress) {
-    progress(fmt::format("rtl fidelity: {:.2f} s of instrument time (its model twin's), {:.2g} FPGA clocks: "
-                         "about {} of CPU here at {:.1g} clocks per CPU second",
-                         expected_s, expected_s * dsp::hal::kFpgaClockHz,
-                         minutes(expected_s * dsp::hal::kFpgaClockHz / kRtlClocksPerCpuS), kRtlClocksPerCpuS));
+    progress(
+        fmt::format("rtl fidelity: {:.2f} s of instrument time (its model twin's), {:.2g} FPGA clocks: "
+                    "about {} of CPU here at {:.1g} clocks per CPU second",
+                    expected_s, expected_s * dsp::hal::kFpgaClockHz,
+                    minutes(expected_s * dsp::hal::kFpgaClockHz / kRtlClocksPerCpuS), kRtlClocksPerCpuS));
     const double cpu0 = cpu_seconds();
     const auto done_part = [expected_s](double t_s) { return expected_s > 0 ? std::min(t_s / expected_s, 1.0) : 1.0; };
     sc.on_host_line = [&progress, done_part](double t_s, const std::string& line) {

@@ -26,7 +26,8 @@ const char* mode_name(dsp::Mode mode) {
 void validate(const Scenario& s) {
   const double max_tilt = dsp::SolverOptions{}.max_tilt_rad;
   if (!(std::abs(s.latitude_rad) <= dsp::deg_to_rad(90.0)))
-    refuse("--latitude-deg", fmt::format("{} deg is not a latitude (expected -90..90)", dsp::rad_to_deg(s.latitude_rad)));
+    refuse("--latitude-deg",
+           fmt::format("{} deg is not a latitude (expected -90..90)", dsp::rad_to_deg(s.latitude_rad)));
   if (!(std::abs(s.pitch_rad) <= max_tilt))
     refuse("--pitch-deg", fmt::format("{} deg is beyond the compensable tilt range (+-{} deg)",
                                       dsp::rad_to_deg(s.pitch_rad), dsp::rad_to_deg(max_tilt)));
@@ -37,8 +38,8 @@ void validate(const Scenario& s) {
   const double min_dwell = s.dwell_options.settle_s + s.dwell_options.min_dwell_s;
   if (!(s.dwell_s >= min_dwell))
     refuse("--dwell-s", fmt::format("{} s is too short: the first {} s after a turn are discarded and a dwell "
-                                    "needs at least {} s more", s.dwell_s, s.dwell_options.settle_s,
-                                    s.dwell_options.min_dwell_s));
+                                    "needs at least {} s more",
+                                    s.dwell_s, s.dwell_options.settle_s, s.dwell_options.min_dwell_s));
   if (!(s.rate_hz >= 1.0 && s.rate_hz <= 100000.0)) refuse("--rate-hz", "expected a gyro rate of 1..100000 Hz");
   if (s.dwell_s * s.rate_hz < 10.0) refuse("--dwell-s", "a dwell needs at least 10 gyro samples");
   if (!s.axes[0] && !s.axes[1] && !s.axes[2]) refuse("--axes", "expected at least one gyro axis");

@@ -18,19 +18,19 @@ namespace nf::app {
 struct Scenario {
   dsp::PlanOptions plan;
   double heading_rad = 0.0;
-  double pitch_rad = dsp::deg_to_rad(4.0);   // the paper's section 4.3 set-up
+  double pitch_rad = dsp::deg_to_rad(4.0);  // the paper's section 4.3 set-up
   double roll_rad = dsp::deg_to_rad(-3.0);
   double latitude_rad = dsp::deg_to_rad(39.1);
-  bool estimate_latitude = false;            // solve for latitude instead of using the known one
-  double dwell_s = 60.0;                     // per position (paper section 2.2)
-  double rate_hz = 1000.0;                   // gyro output rate (DESIGN.md FOG frame rate)
+  bool estimate_latitude = false;  // solve for latitude instead of using the known one
+  double dwell_s = 60.0;           // per position (paper section 2.2)
+  double rate_hz = 1000.0;         // gyro output rate (DESIGN.md FOG frame rate)
   sim::GyroSpec gyro;
   std::array<bool, 3> axes{false, true, false};  // the single-FOG design: g_y only
-  int compass_readings = 8;                  // one second of the 8 Hz compass, averaged
+  int compass_readings = 8;                      // one second of the 8 Hz compass, averaged
   sim::InclinometerSpec inclinometer = default_inclinometer();
   sim::CompassSpec compass;
   sim::TurntableSpec turntable;
-  sim::BaseSpec disturbance;                 // only its sway/jitter fields are used
+  sim::BaseSpec disturbance;  // only its sway/jitter fields are used
   dsp::DwellOptions dwell_options;
   std::uint64_t seed = 1;
 

@@ -63,11 +63,16 @@ struct KindName {
   const char* name;
 };
 constexpr KindName kKinds[] = {
-    {FaultKind::kGyroFramesStop, "gyro_frames_stop"},       {FaultKind::kGyroStatusBad, "gyro_status_bad"},
-    {FaultKind::kGyroFramesDropped, "gyro_frames_dropped"}, {FaultKind::kInclinometerSilent, "inclinometer_silent"},
-    {FaultKind::kEncoderOpen, "encoder_open"},              {FaultKind::kDialJammed, "dial_jammed"},
-    {FaultKind::kDialDrag, "dial_drag"},                  {FaultKind::kGpsNoFix, "gps_no_fix"},
-    {FaultKind::kBaseBump, "base_bump"},                  {FaultKind::kIndexMissing, "index_missing"},
+    {FaultKind::kGyroFramesStop, "gyro_frames_stop"},
+    {FaultKind::kGyroStatusBad, "gyro_status_bad"},
+    {FaultKind::kGyroFramesDropped, "gyro_frames_dropped"},
+    {FaultKind::kInclinometerSilent, "inclinometer_silent"},
+    {FaultKind::kEncoderOpen, "encoder_open"},
+    {FaultKind::kDialJammed, "dial_jammed"},
+    {FaultKind::kDialDrag, "dial_drag"},
+    {FaultKind::kGpsNoFix, "gps_no_fix"},
+    {FaultKind::kBaseBump, "base_bump"},
+    {FaultKind::kIndexMissing, "index_missing"},
     {FaultKind::kEncoderGlitch, "encoder_glitch"},
 };
 
@@ -94,7 +99,8 @@ void one_of(const JsonFile& f, const std::string& pointer, const std::string& va
 }
 
 FaultInjection read_fault(const JsonFile& f, const std::string& at) {
-  f.only_keys(at, {"kind", "at_s", "rtl_at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg", "periods", "wire"});
+  f.only_keys(
+      at, {"kind", "at_s", "rtl_at_s", "probability", "drag_nm_per_radps", "pitch_deg", "roll_deg", "periods", "wire"});
   FaultInjection fi;
   const std::string kind = f.string(at + "/kind");
   bool known = false;
@@ -196,8 +202,8 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
     f.only_keys("/sensors", {"gyro", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
                              "inclinometer_bias_deg", "compass_noise_deg", "gps_receiver"});
   if (f.has("/workflow"))
-    f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude",
-                              "dwell_s", "settle_s", "rtl_dwell_s"});
+    f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude", "dwell_s",
+                              "settle_s", "rtl_dwell_s"});
   if (f.has("/expect")) f.only_keys("/expect", {"state", "fault"});
 
   ScenarioFile s;

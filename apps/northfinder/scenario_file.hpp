@@ -36,39 +36,39 @@ namespace nf::app {
 // `rtl_at_s`, when given, the time at rtl fidelity, whose short-run timing puts the same moment of
 // the workflow (a dwell, a turn) much earlier.
 enum class FaultKind {
-  kGyroFramesStop,     // the FOG goes silent
-  kGyroStatusBad,      // the FOG reports its light source failed
-  kGyroFramesDropped,  // frames lost on the line with `probability` each (the counter shows the gaps)
-  kInclinometerSilent, // the inclinometer goes silent
-  kEncoderOpen,        // the encoder's sin wire opens (`wire` "sin"), or its connector comes off ("both")
-  kDialJammed,         // the dial cannot turn (the motor stalls)
-  kDialDrag,           // a dragging bearing adds `drag_nm_per_radps` of viscous torque: turns run out of time
-  kGpsNoFix,           // the GPS never reports a fix
-  kBaseBump,           // the base's attitude steps by `pitch_deg`, `roll_deg` (someone knocks the tripod)
-  kIndexMissing,       // the encoder has no index mark (from power-on)
-  kEncoderGlitch,      // the encoder's count slips `periods` whole signal periods the next time the dial turns
+  kGyroFramesStop,      // the FOG goes silent
+  kGyroStatusBad,       // the FOG reports its light source failed
+  kGyroFramesDropped,   // frames lost on the line with `probability` each (the counter shows the gaps)
+  kInclinometerSilent,  // the inclinometer goes silent
+  kEncoderOpen,         // the encoder's sin wire opens (`wire` "sin"), or its connector comes off ("both")
+  kDialJammed,          // the dial cannot turn (the motor stalls)
+  kDialDrag,            // a dragging bearing adds `drag_nm_per_radps` of viscous torque: turns run out of time
+  kGpsNoFix,            // the GPS never reports a fix
+  kBaseBump,            // the base's attitude steps by `pitch_deg`, `roll_deg` (someone knocks the tripod)
+  kIndexMissing,        // the encoder has no index mark (from power-on)
+  kEncoderGlitch,       // the encoder's count slips `periods` whole signal periods the next time the dial turns
 };
 
 struct FaultInjection {
   FaultKind kind = FaultKind::kGyroFramesStop;
   double at_s = 0.0;
   std::optional<double> rtl_at_s;
-  double probability = 0.0;  // kGyroFramesDropped
+  double probability = 0.0;        // kGyroFramesDropped
   double drag_nm_per_radps = 0.0;  // kDialDrag
-  double pitch_deg = 0.0;    // kBaseBump
+  double pitch_deg = 0.0;          // kBaseBump
   double roll_deg = 0.0;
-  int periods = -1;          // kEncoderGlitch
-  bool both_wires = false;   // kEncoderOpen: "wire": "both"
+  int periods = -1;         // kEncoderGlitch
+  bool both_wires = false;  // kEncoderOpen: "wire": "both"
 };
 
 struct ScenarioFile {
-  std::string name;         // the file
+  std::string name;  // the file
   std::string description;
-  ScenarioFlags flags;      // everything the command line can say
+  ScenarioFlags flags;  // everything the command line can say
   double longitude_deg = 116.3;
-  bool position_from_gps = true;     // false: the host sends $PNSKCMD,POS (no GPS fitted)
-  std::string gps_receiver = "nmea2"; // sensors.gps_receiver: the GPS's sentence format (sim::gps_receiver_preset)
-  std::optional<double> rtl_dwell_s; // dwell at rtl fidelity (short: cycle-accurate time is slow)
+  bool position_from_gps = true;       // false: the host sends $PNSKCMD,POS (no GPS fitted)
+  std::string gps_receiver = "nmea2";  // sensors.gps_receiver: the GPS's sentence format (sim::gps_receiver_preset)
+  std::optional<double> rtl_dwell_s;   // dwell at rtl fidelity (short: cycle-accurate time is slow)
   std::vector<FaultInjection> faults;
   // The unit (its installation errors; "instrument") and the calibration its firmware loads
   // ("calibration": "factory", the default unit's; "none"; or a file, relative to the scenario's).

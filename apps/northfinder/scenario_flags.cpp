@@ -59,7 +59,8 @@ Scenario build_scenario(const ScenarioFlags& f) {
   }
   if (f.positions > 0 && f.mode != "npos")
     throw InputError("", 0, "--positions", "only --mode npos takes a number of positions");
-  s.plan.first_position = f.first_position == "optimal" ? dsp::FirstPositionRule::Optimal : dsp::FirstPositionRule::Paper;
+  s.plan.first_position =
+      f.first_position == "optimal" ? dsp::FirstPositionRule::Optimal : dsp::FirstPositionRule::Paper;
   s.plan.drift_cancelling = f.drift_cancelling;
   s.heading_rad = dsp::wrap_two_pi(dsp::deg_to_rad(f.heading_deg));
   if (!std::isfinite(f.heading_deg)) throw InputError("", 0, "--heading-deg", "expected a finite angle");

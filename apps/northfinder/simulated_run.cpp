@@ -57,8 +57,8 @@ RunResult simulate_run(const Scenario& s, const RunOptions& options) {
   r.planned_dials_rad = *plan;
 
   dsp::SampleLog log;
-  const std::size_t expected = static_cast<std::size_t>(
-      (s.dwell_s + 5.0) * s.rate_hz * static_cast<double>(r.planned_dials_rad.size()));
+  const std::size_t expected =
+      static_cast<std::size_t>((s.dwell_s + 5.0) * s.rate_hz * static_cast<double>(r.planned_dials_rad.size()));
   log.reserve(expected, s.axes);
   for (double dial : r.planned_dials_rad) {
     instrument.turn_to(dial, log);

@@ -26,16 +26,16 @@ struct RunResult {
   std::vector<double> planned_dials_rad;
   std::vector<dsp::PositionMeasurement> positions;
   dsp::Solution solution;
-  double error_rad = 0.0;        // solution - truth, wrapped to [-pi, pi)
-  double duration_s = 0.0;       // instrument time from the first compass reading to the last sample
-  double gyro_time_s = 0.0;      // gyro time that went into the means
+  double error_rad = 0.0;    // solution - truth, wrapped to [-pi, pi)
+  double duration_s = 0.0;   // instrument time from the first compass reading to the last sample
+  double gyro_time_s = 0.0;  // gyro time that went into the means
   // The paper's formulas on the same data, where they apply (2 or 4 positions): with the tilt
   // compensation of eq. (15) and without (eq. 2); eq. (8) for four positions.
   std::optional<double> paper_error_rad;
   std::optional<double> paper_uncompensated_error_rad;
   // The general solver told the base is level (tilt ignored), for contrast.
   std::optional<double> uncompensated_error_rad;
-  dsp::SampleLog log;            // kept only when asked
+  dsp::SampleLog log;  // kept only when asked
 };
 
 struct RunOptions {

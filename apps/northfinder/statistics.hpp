@@ -9,7 +9,7 @@ struct ErrorStats {
   int n = 0;
   double mean = 0.0;
   double rms = 0.0;
-  double rms_low = 0.0;   // 95 % confidence interval of the RMS (errors taken as zero-mean normal)
+  double rms_low = 0.0;  // 95 % confidence interval of the RMS (errors taken as zero-mean normal)
   double rms_high = 0.0;
   double max_abs = 0.0;
 };

@@ -64,8 +64,7 @@ PositionSummary read_position_summary(const JsonFile& f) {
     if (f.object(ptr(i, "rate_dph")).empty()) f.fail(ptr(i, "rate_dph"), "expected at least one of x, y, z");
     for (dsp::GyroAxis a : kAllGyroAxes) {
       const std::string key = std::string(1, axis_name(a));
-      if (auto r = f.optional_number(ptr(i, "rate_dph/" + key)))
-        m.rate_radps[axis_index(a)] = dsp::dph_to_radps(*r);
+      if (auto r = f.optional_number(ptr(i, "rate_dph/" + key))) m.rate_radps[axis_index(a)] = dsp::dph_to_radps(*r);
     }
     if (f.has(ptr(i, "sigma_dph"))) {
       f.only_keys(ptr(i, "sigma_dph"), {"x", "y", "z"});

@@ -56,7 +56,8 @@ std::string arcsec(double rad) { return fmt::format("{:.2f}\"", rad_to_arcsec(ra
 std::string opt_arcsec(const std::optional<nf::app::ErrorStats>& s) { return s ? arcsec(s->rms) : "n/a"; }
 
 std::string ci(const nf::app::ErrorStats& s) {
-  return fmt::format("{:.2f}\" [{:.2f}, {:.2f}]", rad_to_arcsec(s.rms), rad_to_arcsec(s.rms_low), rad_to_arcsec(s.rms_high));
+  return fmt::format("{:.2f}\" [{:.2f}, {:.2f}]", rad_to_arcsec(s.rms), rad_to_arcsec(s.rms_low),
+                     rad_to_arcsec(s.rms_high));
 }
 
 std::string ratio(const MonteCarloResult& m) {
@@ -67,9 +68,13 @@ std::string ratio(const MonteCarloResult& m) {
 
 void efficiency(const Settings& st) {
   std::printf("## 1. Efficiency against the Cramer-Rao bound (white-noise gyro)\n\n");
-  std::printf("f120h-m white noise only, heading 30 deg, pitch 4 deg, roll -3 deg, 39.1 N, latitude known, "
-              "60 s dwells, %d runs each.\n\n", st.runs);
-  std::printf("| scheme | general solver RMS [95 %%] | CRB | RMS/CRB [95 %%] | error/sigma RMS | paper eq. (8) RMS (level formula) | failures |\n");
+  std::printf(
+      "f120h-m white noise only, heading 30 deg, pitch 4 deg, roll -3 deg, 39.1 N, latitude known, "
+      "60 s dwells, %d runs each.\n\n",
+      st.runs);
+  std::printf(
+      "| scheme | general solver RMS [95 %%] | CRB | RMS/CRB [95 %%] | error/sigma RMS | paper eq. (8) RMS (level "
+      "formula) | failures |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (int n : {4, 8}) {
     Scenario s = base(st, "f120h-m", true);
@@ -85,9 +90,13 @@ void efficiency(const Settings& st) {
 
 void tilt(const Settings& st) {
   std::printf("## 2. Tilted base against a level one\n\n");
-  std::printf("f120h-m white noise only, heading 30 deg, 39.1 N, 60 s dwells, %d runs each. \"tilt ignored\" is the "
-              "general solver told the base is level; eq. (2) is the paper's level formula.\n\n", st.runs);
-  std::printf("| scheme | base | general solver RMS [95 %%] | RMS/CRB | tilt ignored | paper compensated (15)/(8) | paper level (2) |\n");
+  std::printf(
+      "f120h-m white noise only, heading 30 deg, 39.1 N, 60 s dwells, %d runs each. \"tilt ignored\" is the "
+      "general solver told the base is level; eq. (2) is the paper's level formula.\n\n",
+      st.runs);
+  std::printf(
+      "| scheme | base | general solver RMS [95 %%] | RMS/CRB | tilt ignored | paper compensated (15)/(8) | paper "
+      "level (2) |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (nf::dsp::Mode mode : {nf::dsp::Mode::TwoPosition, nf::dsp::Mode::FourPosition}) {
     for (bool tilted : {false, true}) {
@@ -95,7 +104,8 @@ void tilt(const Settings& st) {
       s.heading_rad = deg_to_rad(30.0);
       s.pitch_rad = tilted ? deg_to_rad(4.0) : 0.0;
       s.roll_rad = tilted ? deg_to_rad(-3.0) : 0.0;
-      const MonteCarloResult m = run(s, st, fmt::format("{} {}", nf::app::mode_name(mode), tilted ? "tilted" : "level"));
+      const MonteCarloResult m =
+          run(s, st, fmt::format("{} {}", nf::app::mode_name(mode), tilted ? "tilted" : "level"));
       std::printf("| %s | %s | %s | %s | %s | %s | %s |\n", nf::app::mode_name(mode),
                   tilted ? "pitch 4, roll -3" : "level", ci(m.general).c_str(), ratio(m).c_str(),
                   opt_arcsec(m.uncompensated).c_str(), opt_arcsec(m.paper).c_str(),
@@ -107,9 +117,12 @@ void tilt(const Settings& st) {
 
 void paper_setup(const Settings& st) {
   std::printf("## 3. The paper's set-up (section 4.3, tables 1-3)\n\n");
-  std::printf("Full f120h-m model, two positions with the paper's first-position rule, pitch 4 deg, roll -3 deg, "
-              "39.1 N, %d runs each. The paper reports one run per cell.\n\n", st.runs);
-  std::printf("| heading | dwell | general solver RMS [95 %%] | reported 1-sigma | paper eq. (15) RMS | paper's table |\n");
+  std::printf(
+      "Full f120h-m model, two positions with the paper's first-position rule, pitch 4 deg, roll -3 deg, "
+      "39.1 N, %d runs each. The paper reports one run per cell.\n\n",
+      st.runs);
+  std::printf(
+      "| heading | dwell | general solver RMS [95 %%] | reported 1-sigma | paper eq. (15) RMS | paper's table |\n");
   std::printf("|---|---|---|---|---|---|\n");
   const char* reported[3][2] = {{"1.6'", "23\""}, {"1.8'", "38\""}, {"2.1\"", "2.0\""}};
   const double headings[3] = {0.0, 45.0, 90.0};
@@ -128,10 +141,20 @@ void paper_setup(const Settings& st) {
 
 void per_minute(const Settings& st) {
   std::printf("## 4. Accuracy per minute of gyro time\n\n");
-  std::printf("Full f120h-m model, 4 minutes of dwell in total, pitch 4 deg, roll -3 deg, 39.1 N, headings drawn "
-              "at 0, 30, 60, 90 deg, %d runs each.\n\n", st.runs);
-  std::printf("| scheme | heading | general solver RMS [95 %%] | paper formula RMS (2 positions: eq. 15; 4: eq. 8) |\n|---|---|---|---|\n");
-  struct Scheme { const char* name; nf::dsp::Mode mode; int n; double dwell; nf::dsp::FirstPositionRule rule; };
+  std::printf(
+      "Full f120h-m model, 4 minutes of dwell in total, pitch 4 deg, roll -3 deg, 39.1 N, headings drawn "
+      "at 0, 30, 60, 90 deg, %d runs each.\n\n",
+      st.runs);
+  std::printf(
+      "| scheme | heading | general solver RMS [95 %%] | paper formula RMS (2 positions: eq. 15; 4: eq. 8) "
+      "|\n|---|---|---|---|\n");
+  struct Scheme {
+    const char* name;
+    nf::dsp::Mode mode;
+    int n;
+    double dwell;
+    nf::dsp::FirstPositionRule rule;
+  };
   const Scheme schemes[] = {
       {"2 x 120 s, paper rule", nf::dsp::Mode::TwoPosition, 2, 120.0, nf::dsp::FirstPositionRule::Paper},
       {"2 x 120 s, optimal first position", nf::dsp::Mode::TwoPosition, 2, 120.0, nf::dsp::FirstPositionRule::Optimal},
@@ -157,9 +180,12 @@ int main(int argc, char** argv) {
   Settings st;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--runs" && i + 1 < argc) st.runs = std::atoi(argv[++i]);
-    else if (a == "--rate-hz" && i + 1 < argc) st.rate_hz = std::atof(argv[++i]);
-    else if (a == "--only" && i + 1 < argc) st.only = argv[++i];
+    if (a == "--runs" && i + 1 < argc)
+      st.runs = std::atoi(argv[++i]);
+    else if (a == "--rate-hz" && i + 1 < argc)
+      st.rate_hz = std::atof(argv[++i]);
+    else if (a == "--only" && i + 1 < argc)
+      st.only = argv[++i];
     else {
       std::fprintf(stderr, "usage: accuracy_campaign [--runs N] [--rate-hz F] [--only efficiency|tilt|paper|minute]\n");
       return 2;
@@ -169,8 +195,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "accuracy_campaign: --runs must be >= 30 and --rate-hz > 0\n");
     return 2;
   }
-  std::printf("# Accuracy campaign\n\nGenerated by `build/bench/bench/accuracy/accuracy_campaign --runs %d "
-              "--rate-hz %g`; intervals are 95 %% confidence intervals of the RMS.\n\n", st.runs, st.rate_hz);
+  std::printf(
+      "# Accuracy campaign\n\nGenerated by `build/bench/bench/accuracy/accuracy_campaign --runs %d "
+      "--rate-hz %g`; intervals are 95 %% confidence intervals of the RMS.\n\n",
+      st.runs, st.rate_hz);
   if (st.only.empty() || st.only == "efficiency") efficiency(st);
   if (st.only.empty() || st.only == "tilt") tilt(st);
   if (st.only.empty() || st.only == "paper") paper_setup(st);

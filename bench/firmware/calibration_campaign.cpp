@@ -61,14 +61,21 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--runs") runs = std::atoi(next().c_str());
-    else if (a == "--mode") base.flags.mode = next();
-    else if (a == "--dwell-s") base.flags.dwell_s = std::atof(next().c_str());
-    else if (a == "--threads") threads = std::atoi(next().c_str());
-    else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--json") json = true;
+    if (a == "--runs")
+      runs = std::atoi(next().c_str());
+    else if (a == "--mode")
+      base.flags.mode = next();
+    else if (a == "--dwell-s")
+      base.flags.dwell_s = std::atof(next().c_str());
+    else if (a == "--threads")
+      threads = std::atoi(next().c_str());
+    else if (a == "--seed")
+      seed = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--json")
+      json = true;
     else {
-      std::fprintf(stderr, "unknown argument %s (expected --runs, --mode, --dwell-s, --threads, --seed, --json)\n", a.c_str());
+      std::fprintf(stderr, "unknown argument %s (expected --runs, --mode, --dwell-s, --threads, --seed, --json)\n",
+                   a.c_str());
       return 2;
     }
   }
@@ -140,9 +147,12 @@ int main(int argc, char** argv) {
     }
     const nf::app::ErrorStats st = nf::app::error_stats(e);
     const double n = std::max<double>(1.0, static_cast<double>(e.size()));
-    out["cells"][cells[c].name] = {{"rms_arcsec", st.rms},       {"rms_low_arcsec", st.rms_low},
-                                   {"rms_high_arcsec", st.rms_high}, {"mean_arcsec", st.mean},
-                                   {"rms_sigma_arcsec", std::sqrt(s2 / n)}, {"rms_error_over_sigma", std::sqrt(z2 / n)},
+    out["cells"][cells[c].name] = {{"rms_arcsec", st.rms},
+                                   {"rms_low_arcsec", st.rms_low},
+                                   {"rms_high_arcsec", st.rms_high},
+                                   {"mean_arcsec", st.mean},
+                                   {"rms_sigma_arcsec", std::sqrt(s2 / n)},
+                                   {"rms_error_over_sigma", std::sqrt(z2 / n)},
                                    {"failures", cells[c].failures}};
     if (c == 0) rms_perfect = st.rms;
     if (c == 2) rms_calibrated = st.rms;
@@ -150,16 +160,17 @@ int main(int argc, char** argv) {
     if (!json)
       for (const std::string& why : cells[c].reasons) std::printf("  %s: %s\n", cells[c].name, why.c_str());
     if (!json)
-      std::printf("%-13s RMS %9.1f\" [%.1f, %.1f]  mean %+9.1f\"  RMS sigma %6.1f\"  RMS(error/sigma) %7.2f  no heading %d\n",
-                  cells[c].name, st.rms, st.rms_low, st.rms_high, st.mean, std::sqrt(s2 / n), std::sqrt(z2 / n),
-                  cells[c].failures);
+      std::printf(
+          "%-13s RMS %9.1f\" [%.1f, %.1f]  mean %+9.1f\"  RMS sigma %6.1f\"  RMS(error/sigma) %7.2f  no heading %d\n",
+          cells[c].name, st.rms, st.rms_low, st.rms_high, st.mean, std::sqrt(s2 / n), std::sqrt(z2 / n),
+          cells[c].failures);
   }
   out["calibrated_over_perfect"] = rms_calibrated / rms_perfect;
   if (json)
     std::printf("%s\n", out.dump(2).c_str());
   else
-    std::printf("%s, %g s dwells, %d runs: calibrated / perfect RMS = %.3f\n", base.flags.mode.c_str(), base.flags.dwell_s,
-                runs, rms_calibrated / rms_perfect);
+    std::printf("%s, %g s dwells, %d runs: calibrated / perfect RMS = %.3f\n", base.flags.mode.c_str(),
+                base.flags.dwell_s, runs, rms_calibrated / rms_perfect);
   // A run of the perfect or the calibrated unit without a heading fails the campaign; the
   // uncalibrated unit's (its solver refusing a geometry 41.7 deg off) are its result, reported.
   return cells[0].failures > 0 || cells[2].failures > 0 ? 1 : 0;

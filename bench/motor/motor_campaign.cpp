@@ -72,7 +72,7 @@ struct Fault {
   double gates_off_s = -1;  // injection (or trip) to the last gate on
   double limit_s = 0;       // the stated bound on gates_off_s
   const char* from = "injection";
-  int interrupts = 0;       // interrupts from the injection to the one that declared the fault
+  int interrupts = 0;  // interrupts from the injection to the one that declared the fault
   bool ok() const { return got == expected && gates_off_s >= 0 && gates_off_s <= limit_s + 1e-12; }
 };
 
@@ -163,10 +163,14 @@ std::vector<Fault> faults() {
 std::string fmt_time(double s) {
   char b[64];
   if (s < 0) return "-";
-  if (s < 1e-6) std::snprintf(b, sizeof b, "%.0f ns", s * 1e9);
-  else if (s < 1e-3) std::snprintf(b, sizeof b, "%.1f us", s * 1e6);
-  else if (s < 1.0) std::snprintf(b, sizeof b, "%.1f ms", s * 1e3);
-  else std::snprintf(b, sizeof b, "%.3f s", s);
+  if (s < 1e-6)
+    std::snprintf(b, sizeof b, "%.0f ns", s * 1e9);
+  else if (s < 1e-3)
+    std::snprintf(b, sizeof b, "%.1f us", s * 1e6);
+  else if (s < 1.0)
+    std::snprintf(b, sizeof b, "%.1f ms", s * 1e3);
+  else
+    std::snprintf(b, sizeof b, "%.3f s", s);
   return b;
 }
 
@@ -175,8 +179,10 @@ std::string fmt_time(double s) {
 int main(int argc, char** argv) {
   bool markdown = false, check = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--markdown") == 0) markdown = true;
-    else if (std::strcmp(argv[i], "--check") == 0) check = true;
+    if (std::strcmp(argv[i], "--markdown") == 0)
+      markdown = true;
+    else if (std::strcmp(argv[i], "--check") == 0)
+      check = true;
     else {
       std::fprintf(stderr, "usage: %s [--markdown] [--check]\n", argv[0]);
       return 2;
@@ -201,7 +207,9 @@ int main(int argc, char** argv) {
   }
   if (!markdown) std::printf("motor_campaign: %zu turns\n", 2 * rows.size());
   // Summary per turn.
-  std::printf("\n| turn | cases | settled | settle time min / median / max | max abs final error | max abs error in 1 s hold | max overshoot | max following error | peak current |\n");
+  std::printf(
+      "\n| turn | cases | settled | settle time min / median / max | max abs final error | max abs error in 1 s hold | "
+      "max overshoot | max following error | peak current |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (int k = 0; k < 2; ++k) {
     std::vector<double> t;
@@ -218,25 +226,28 @@ int main(int argc, char** argv) {
       follow = std::max(follow, m.max_following_error_rad);
     }
     std::sort(t.begin(), t.end());
-    std::printf("| %.0f deg | %zu | %d | %.3f / %.3f / %.3f s | %.2f\" | %.2f\" | %.4f deg | %.1f\" | %.2f A |\n", turns[k],
-                rows.size(), settled, t.front(), t[t.size() / 2], t.back(), err / kArcsec, hold / kArcsec, over / kDeg,
-                follow / kArcsec, amp);
+    std::printf("| %.0f deg | %zu | %d | %.3f / %.3f / %.3f s | %.2f\" | %.2f\" | %.4f deg | %.1f\" | %.2f A |\n",
+                turns[k], rows.size(), settled, t.front(), t[t.size() / 2], t.back(), err / kArcsec, hold / kArcsec,
+                over / kDeg, follow / kArcsec, amp);
   }
   // Every corner.
-  std::printf("\nCorner: signs of the -20 %% / +20 %% factors on R, L, Kt, Ke, J, Tc. Errors are true dial minus target.\n\n");
-  std::printf("| corner | 180: settle | 180: final error | 180: overshoot | 90: settle | 90: final error | 90: overshoot |\n");
+  std::printf(
+      "\nCorner: signs of the -20 %% / +20 %% factors on R, L, Kt, Ke, J, Tc. Errors are true dial minus target.\n\n");
+  std::printf(
+      "| corner | 180: settle | 180: final error | 180: overshoot | 90: settle | 90: final error | 90: overshoot |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %.3f s | %+.2f\" | %.1f\" | %.3f s | %+.2f\" | %.1f\" |%s\n", r.c->name.c_str(), r.m[0].settle_s,
-                r.m[0].final_error_rad / kArcsec, r.m[0].overshoot_rad / kArcsec, r.m[1].settle_s,
+    std::printf("| %s | %.3f s | %+.2f\" | %.1f\" | %.3f s | %+.2f\" | %.1f\" |%s\n", r.c->name.c_str(),
+                r.m[0].settle_s, r.m[0].final_error_rad / kArcsec, r.m[0].overshoot_rad / kArcsec, r.m[1].settle_s,
                 r.m[1].final_error_rad / kArcsec, r.m[1].overshoot_rad / kArcsec,
                 good(r.m[0]) && good(r.m[1]) ? "" : " FAILS");
   }
   // Faults.
   const std::vector<Fault> fs = faults();
-  std::printf("\nFaults injected 0.5 s into a 180 deg turn (the connector during a hold). \"Declared\": the interrupt\n"
-              "(20 kHz) whose update named the fault, counted from the injection. \"Gates off\": from the reference\n"
-              "event to the last clock any gate was on.\n\n");
+  std::printf(
+      "\nFaults injected 0.5 s into a 180 deg turn (the connector during a hold). \"Declared\": the interrupt\n"
+      "(20 kHz) whose update named the fault, counted from the injection. \"Gates off\": from the reference\n"
+      "event to the last clock any gate was on.\n\n");
   std::printf("| fault injected | named fault | declared at | gates off after | reference | stated bound |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (const Fault& f : fs) {

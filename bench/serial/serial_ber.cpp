@@ -94,21 +94,28 @@ int main(int argc, char** argv) {
   std::uint64_t frames = 100000, seed = 1;
   double ber = 1e-3, baud = 2e6;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--frames") == 0) frames = std::strtoull(argv[i + 1], nullptr, 0);
-    else if (std::strcmp(argv[i], "--ber") == 0) ber = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--baud") == 0) baud = std::atof(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoull(argv[i + 1], nullptr, 0);
+    if (std::strcmp(argv[i], "--frames") == 0)
+      frames = std::strtoull(argv[i + 1], nullptr, 0);
+    else if (std::strcmp(argv[i], "--ber") == 0)
+      ber = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--baud") == 0)
+      baud = std::atof(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--seed") == 0)
+      seed = std::strtoull(argv[i + 1], nullptr, 0);
     else {
       std::fprintf(stderr, "usage: %s [--frames N] [--ber P] [--baud B] [--seed N]\n", argv[0]);
       return 2;
     }
   }
-  std::printf("Frames at BER %g through the receive port model, %llu frames per row, %.0f Bd at 100 MHz, seed %llu\n", ber,
-              static_cast<unsigned long long>(frames), baud, static_cast<unsigned long long>(seed));
-  std::printf("| profile | checksum | traffic | bits inverted | frames lost | lost (%%) | false frames | checksum errors | line errors |\n");
+  std::printf("Frames at BER %g through the receive port model, %llu frames per row, %.0f Bd at 100 MHz, seed %llu\n",
+              ber, static_cast<unsigned long long>(frames), baud, static_cast<unsigned long long>(seed));
+  std::printf(
+      "| profile | checksum | traffic | bits inverted | frames lost | lost (%%) | false frames | checksum errors | "
+      "line errors |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   const char* kinds[] = {"sum mod 256", "sum mod 255", "XOR", "CRC-16", "CRC-32"};
-  for (const FrameProfile* p : {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kFogSum256, &kFogCrc16, &kFogCrc32}) {
+  for (const FrameProfile* p :
+       {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kFogSum256, &kFogCrc16, &kFogCrc32}) {
     for (double gap : {0.0, 2.0}) {
       const Result r = run(*p, frames, ber, baud, gap, seed);
       const std::uint64_t lost = r.sent - r.genuine;

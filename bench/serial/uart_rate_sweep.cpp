@@ -106,9 +106,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const Case cases[] = {{"8N1 back to back", 0, false, false},
-                        {"8N1 random gaps", 0, false, true},
-                        {"8E2 back to back", 1, true, false}};
+  const Case cases[] = {
+      {"8N1 back to back", 0, false, false}, {"8N1 random gaps", 0, false, true}, {"8E2 back to back", 1, true, false}};
   std::printf("Sender rate error tolerated by nf_uart_rx (refmodel), %d bytes per point, seed %llu, 100 MHz clock\n",
               bytes, static_cast<unsigned long long>(seed));
   std::printf("| rate (Bd) | traffic | slow sender | fast sender |\n|---|---|---|---|\n");

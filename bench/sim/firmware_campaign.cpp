@@ -27,7 +27,9 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 10;
   const double dwell = argc > 2 ? std::atof(argv[2]) : 60.0;
-  std::printf("| mode | heading | runs | done | wall s/run (mean, max) | CPU s/run | sim s/run | RMS error \" | mean sigma \" | RMS/sigma | within 2 / 3 sigma |\n");
+  std::printf(
+      "| mode | heading | runs | done | wall s/run (mean, max) | CPU s/run | sim s/run | RMS error \" | mean sigma \" "
+      "| RMS/sigma | within 2 / 3 sigma |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const char* mode : {"2POS", "4POS"}) {
     for (double heading : {0.0, 45.0, 90.0}) {
@@ -71,8 +73,8 @@ int main(int argc, char** argv) {
       }
       const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / seeds;
       const double n = done > 0 ? done : 1;
-      std::printf("| %s %g s | %g | %d | %d | %.3f, %.3f | %.3f | %.1f | %.1f | %.1f | %.2f | %d / %d |\n", mode, dwell, heading,
-                  seeds, done, wall / seeds, wall_max, cpu, sim / seeds, std::sqrt(err2 / n) / kDeg * 3600,
+      std::printf("| %s %g s | %g | %d | %d | %.3f, %.3f | %.3f | %.1f | %.1f | %.1f | %.2f | %d / %d |\n", mode, dwell,
+                  heading, seeds, done, wall / seeds, wall_max, cpu, sim / seeds, std::sqrt(err2 / n) / kDeg * 3600,
                   sig / n / kDeg * 3600, std::sqrt(z2 / n), in2, in3);
       std::fflush(stdout);
     }

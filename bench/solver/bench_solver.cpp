@@ -39,7 +39,8 @@ std::vector<PositionMeasurement> positions(int n, bool xyz, std::uint64_t seed) 
     p.duration_s = 60.0;
     for (GyroAxis a : kAllGyroAxes) {
       if (!xyz && a != GyroAxis::Y) continue;
-      p.rate_radps[axis_index(a)] = model_rate(a, kHeading, kLatitude, p.dial_rad, kPitch, kRoll) + 1e-6 + noise(engine);
+      p.rate_radps[axis_index(a)] =
+          model_rate(a, kHeading, kLatitude, p.dial_rad, kPitch, kRoll) + 1e-6 + noise(engine);
       p.sigma_radps[axis_index(a)] = kSigma;
     }
     out.push_back(p);

@@ -17,7 +17,8 @@ namespace irq = hal::reg::sys::irq_status;
 constexpr std::uint16_t kSensorIrqs = irq::kFog | irq::kIncl | irq::kCompass | irq::kGps | irq::kHost | irq::kFault;
 constexpr double kSweepPeriodS = 0.1;     // every port drained at least this often
 constexpr double kCountersPeriodS = 1.0;  // FOG port counters read this often
-constexpr double kAttachAfterS = 0.001;   // after start: the encoder has converted (20 kS/s) before its reference is taken
+constexpr double kAttachAfterS =
+    0.001;  // after start: the encoder has converted (20 kS/s) before its reference is taken
 
 // The index latch is sampled with each ADC conversion: the home's scatter is in its period.
 FirmwareConfig with_adc_period(FirmwareConfig c) {

@@ -53,7 +53,7 @@ struct FirmwareCounters {
   unsigned long incl_frames = 0, incl_decode_errors = 0;
   unsigned long compass_lines = 0, gps_lines = 0, host_lines = 0, bad_lines = 0;
   unsigned long index_crossings = 0;  // crossings of the index mark checked once homed
-  unsigned long long_lines = 0;  // ASCII lines longer than their port's buffer, dropped whole (not in *_lines)
+  unsigned long long_lines = 0;       // ASCII lines longer than their port's buffer, dropped whole (not in *_lines)
 };
 
 class Firmware {

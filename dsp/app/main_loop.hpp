@@ -35,7 +35,8 @@ std::uint64_t run_main_loop(Firmware& fw, hal::Bus& bus, Stop&& stop, AfterWait&
 // The board's main program: for ever.
 template <class Firmware>
 [[noreturn]] void run_main_loop_forever(Firmware& fw, hal::Bus& bus) {
-  run_main_loop(fw, bus, [] { return false; }, [] {});
+  run_main_loop(
+      fw, bus, [] { return false; }, [] {});
   for (;;) {
   }
 }

@@ -269,7 +269,7 @@ void Workflow::on_command(double t_s, const protocol::HostCommand& c) {
       report_progress(t_s);
       return;
     case protocol::HostCommandKind::Calibration: return;  // the firmware's (it moves the dial's frame)
-    case protocol::HostCommandKind::Talker:  // answered with the heading sentences under the new talker
+    case protocol::HostCommandKind::Talker:               // answered with the heading sentences under the new talker
       cfg_.heading_talker = c.talker;
       report_heading();
       return;
@@ -506,7 +506,8 @@ void Workflow::tick(double t_s) {
   switch (state_) {
     case State::kHoming:
       // The firmware moves the dial; a fault of the loop ends the home.
-      if (loop_ != nullptr && loop_->status().state == LoopState::kFault) fail(t_s, motor_fault_code(loop_->status().fault));
+      if (loop_ != nullptr && loop_->status().state == LoopState::kFault)
+        fail(t_s, motor_fault_code(loop_->status().fault));
       break;
     case State::kBuiltInTest: tick_bit(t_s); break;
     case State::kWaitPosition:

@@ -17,8 +17,8 @@ struct Error {
 template <class T>
 class Expected {
  public:
-  Expected(T value) : v_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
-  Expected(Error error) : v_(std::move(error)) {}    // NOLINT(google-explicit-constructor)
+  Expected(T value) : v_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
+  Expected(Error error) : v_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
   bool has_value() const { return v_.index() == 0; }
   explicit operator bool() const { return has_value(); }
@@ -37,8 +37,6 @@ class Expected {
   std::variant<T, Error> v_;
 };
 
-inline Error make_error(std::string field, std::string message) {
-  return Error{std::move(field), std::move(message)};
-}
+inline Error make_error(std::string field, std::string message) { return Error{std::move(field), std::move(message)}; }
 
 }  // namespace nf::dsp

@@ -23,13 +23,15 @@ double EncoderAngle::count_rad() const { return kTwoPi / static_cast<double>(cou
 
 double EncoderAngle::dial_unwrapped_rad(std::int32_t position) const {
   // The counter's difference modulo 2^32, as a signed value.
-  const auto diff = static_cast<std::int32_t>(static_cast<std::uint32_t>(position) - static_cast<std::uint32_t>(reference_));
+  const auto diff =
+      static_cast<std::int32_t>(static_cast<std::uint32_t>(position) - static_cast<std::uint32_t>(reference_));
   return spec_.direction * static_cast<double>(diff) * count_rad();
 }
 
 double EncoderAngle::dial_rad(std::int32_t position) const {
   // Reduce the count modulo one revolution first, so the angle keeps its full resolution.
-  const auto diff = static_cast<std::int32_t>(static_cast<std::uint32_t>(position) - static_cast<std::uint32_t>(reference_));
+  const auto diff =
+      static_cast<std::int32_t>(static_cast<std::uint32_t>(position) - static_cast<std::uint32_t>(reference_));
   std::int64_t in_rev = (spec_.direction * static_cast<std::int64_t>(diff)) % counts_per_rev_;
   if (in_rev < 0) in_rev += counts_per_rev_;
   return wrap_2pi(spec_.zero_rad + static_cast<double>(in_rev) * count_rad());

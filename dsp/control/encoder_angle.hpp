@@ -18,8 +18,8 @@ namespace nf::dsp {
 
 struct EncoderAngleSpec {
   int lines_per_rev = 2048;
-  int direction = +1;    // +1 or -1
-  double zero_rad = 0;   // dial angle at the reference count
+  int direction = +1;   // +1 or -1
+  double zero_rad = 0;  // dial angle at the reference count
 };
 
 class EncoderAngle {

@@ -28,7 +28,7 @@ struct EncoderCorrection {
   std::int16_t cos_offset = 0;
   std::uint16_t sin_gain = 16384;  // Q2.14
   std::uint16_t cos_gain = 16384;
-  std::int16_t quad = 0;           // Q1.15
+  std::int16_t quad = 0;  // Q1.15
 };
 
 struct EncoderExtremes {

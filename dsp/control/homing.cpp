@@ -110,8 +110,8 @@ EncoderAngle homed_encoder(const EncoderAngleSpec& spec, std::int32_t ccw_edge, 
   EncoderAngle a(s);
   // The count where the dial points at the reference: index_offset_rad before the ccw edge.
   const auto offset_counts = static_cast<std::int64_t>(std::llround(index_offset_rad / a.count_rad())) * spec.direction;
-  a.set_reference(static_cast<std::int32_t>(static_cast<std::uint32_t>(ccw_edge) -
-                                            static_cast<std::uint32_t>(offset_counts)));
+  a.set_reference(
+      static_cast<std::int32_t>(static_cast<std::uint32_t>(ccw_edge) - static_cast<std::uint32_t>(offset_counts)));
   return a;
 }
 

@@ -35,13 +35,13 @@
 namespace nf::dsp {
 
 struct HomingSpec {
-  double search_rate_radps = 1.0471975511965976;    // 60 deg/s: far below the interpolator's 879 deg/s
-  double accel_radps2 = 0.0;                        // 0: the loop's own
-  double approach_rate_radps = 0.03490658503988659; // 2 deg/s: 37 counts per 50-us sample
-  double backoff_rad = 0.008726646259971648;        // 0.5 deg, beyond the mark (0.09 deg) and settling
-  double max_search_rad = 7.5398223686155035;       // 1.2 turns
-  double sample_period_s = 50e-6;                   // the ADC's conversion period (the firmware sets it from enc.adc_period)
-  double slip_margin_counts = 1024;                 // interpolation error and noise, far below a period
+  double search_rate_radps = 1.0471975511965976;     // 60 deg/s: far below the interpolator's 879 deg/s
+  double accel_radps2 = 0.0;                         // 0: the loop's own
+  double approach_rate_radps = 0.03490658503988659;  // 2 deg/s: 37 counts per 50-us sample
+  double backoff_rad = 0.008726646259971648;         // 0.5 deg, beyond the mark (0.09 deg) and settling
+  double max_search_rad = 7.5398223686155035;        // 1.2 turns
+  double sample_period_s = 50e-6;    // the ADC's conversion period (the firmware sets it from enc.adc_period)
+  double slip_margin_counts = 1024;  // interpolation error and noise, far below a period
   double direction_rate_radps = 0.008726646259971648;  // 0.5 deg/s: below it a crossing may be either edge
 };
 

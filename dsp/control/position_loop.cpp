@@ -167,17 +167,20 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
     out.encoder_clear = true;
     clear_pending_ = false;
   } else if (st_.state != LoopState::kFault) {
-    if (in.pwm_fault) fail(MotorFault::kOverCurrent);
-    else if (in.encoder_fault) fail(MotorFault::kEncoder);
-    else if (in.pwm_watchdog) fail(MotorFault::kWatchdog);
+    if (in.pwm_fault)
+      fail(MotorFault::kOverCurrent);
+    else if (in.encoder_fault)
+      fail(MotorFault::kEncoder);
+    else if (in.pwm_watchdog)
+      fail(MotorFault::kWatchdog);
   }
 
   // Commands.
   if (pending_ && st_.state != LoopState::kFault) {
     const Pending p = *pending_;
     pending_.reset();
-    const bool has_target = st_.state == LoopState::kMoving || st_.state == LoopState::kSettling ||
-                            st_.state == LoopState::kHolding;
+    const bool has_target =
+        st_.state == LoopState::kMoving || st_.state == LoopState::kSettling || st_.state == LoopState::kHolding;
     switch (p.cmd) {
       case Cmd::kTurnTo: start_turn(p.angle, p.limits); break;
       case Cmd::kTurnBy: start_turn((has_target ? st_.target_rad : angle) + p.angle, p.limits); break;
@@ -203,9 +206,7 @@ LoopOutput PositionLoop::update(const LoopInput& in) {
   const MotionState at_target{st_.target_rad, 0.0, 0.0};
   switch (st_.state) {
     case LoopState::kReleased:
-    case LoopState::kFault:
-      st_.error_rad = 0;
-      break;
+    case LoopState::kFault: st_.error_rad = 0; break;
     case LoopState::kMoving:
       profile_t_ += dt_;
       duty = control(profile_.at(profile_t_), saturated);

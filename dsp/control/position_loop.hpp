@@ -98,14 +98,14 @@ struct PositionLoopSpec {
   double rate_filter_hz = 500.0;
 
   // Settling and holding.
-  double settle_band_rad = 1.2120342027738e-05;   // 2.5 arcsec
+  double settle_band_rad = 1.2120342027738e-05;  // 2.5 arcsec
   double settle_hold_s = 0.05;
   HoldMode hold_mode = HoldMode::kPassive;
-  double hold_band_rad = 1.9392547244381e-05;     // 4 arcsec
+  double hold_band_rad = 1.9392547244381e-05;  // 4 arcsec
   std::uint32_t passive_hold_retries = 3;
 
   // Faults.
-  double stall_duty = 0.95;                // of duty_limit
+  double stall_duty = 0.95;                        // of duty_limit
   double stall_rate_radps = 0.017453292519943295;  // 1 deg/s
   double stall_time_s = 0.2;
   double settle_timeout_s = 1.0;
@@ -130,14 +130,14 @@ struct LoopOutput {
 struct LoopStatus {
   LoopState state = LoopState::kReleased;
   MotorFault fault = MotorFault::kNone;
-  double angle_rad = 0;       // measured dial angle (encoder frame, unwrapped)
-  double rate_radps = 0;      // its filtered rate
+  double angle_rad = 0;   // measured dial angle (encoder frame, unwrapped)
+  double rate_radps = 0;  // its filtered rate
   double target_rad = 0;
-  double reference_rad = 0;   // the profile's position now
-  double error_rad = 0;       // reference - angle
-  double duty = 0;            // the last output, counts (before rounding), 0 when off
+  double reference_rad = 0;  // the profile's position now
+  double error_rad = 0;      // reference - angle
+  double duty = 0;           // the last output, counts (before rounding), 0 when off
   double integral_nm = 0;
-  double turn_s = 0;          // command to settled, of the last settled turn
+  double turn_s = 0;                   // command to settled, of the last settled turn
   std::uint32_t hold_corrections = 0;  // re-engagements during passive holds since the last turn
   bool hold_active = false;            // holding with the loop on (kActive, or passive retries used up)
   std::uint64_t updates = 0;
@@ -190,11 +190,11 @@ class PositionLoop {
   bool have_angle_ = false;
   double prev_angle_ = 0;
   MotionProfile profile_;
-  double profile_t_ = 0;        // time since the profile started
-  double state_t_ = 0;          // time in the current state
-  double command_t_ = 0;        // time since the last turn command
-  double in_band_t_ = 0;        // time the settle condition has held
-  double stall_t_ = 0;          // time the stall condition has held
+  double profile_t_ = 0;  // time since the profile started
+  double state_t_ = 0;    // time in the current state
+  double command_t_ = 0;  // time since the last turn command
+  double in_band_t_ = 0;  // time the settle condition has held
+  double stall_t_ = 0;    // time the stall condition has held
 };
 
 }  // namespace nf::dsp

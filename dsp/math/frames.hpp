@@ -25,9 +25,8 @@ inline Eigen::Matrix3d dcm_nav_to_body(double heading, double pitch, double roll
   const double st = std::sin(pitch), ct = std::cos(pitch);
   const double sp = std::sin(roll), cp = std::cos(roll);
   Eigen::Matrix3d c;
-  c << cp * ck + sp * st * sk, -cp * sk + sp * st * ck, -sp * ct,
-       ct * sk,                ct * ck,                 st,
-       sp * ck - cp * st * sk, -sp * sk - cp * st * ck, cp * ct;
+  c << cp * ck + sp * st * sk, -cp * sk + sp * st * ck, -sp * ct, ct * sk, ct * ck, st, sp * ck - cp * st * sk,
+      -sp * sk - cp * st * ck, cp * ct;
   return c;
 }
 
@@ -37,9 +36,8 @@ inline Eigen::Matrix3d dcm_nav_to_body_dheading(double heading, double pitch, do
   const double st = std::sin(pitch), ct = std::cos(pitch);
   const double sp = std::sin(roll), cp = std::cos(roll);
   Eigen::Matrix3d d;
-  d << -cp * sk + sp * st * ck, -cp * ck - sp * st * sk, 0.0,
-       ct * ck,                 -ct * sk,                0.0,
-       -sp * sk - cp * st * ck, -sp * ck + cp * st * sk, 0.0;
+  d << -cp * sk + sp * st * ck, -cp * ck - sp * st * sk, 0.0, ct * ck, -ct * sk, 0.0, -sp * sk - cp * st * ck,
+      -sp * ck + cp * st * sk, 0.0;
   return d;
 }
 
@@ -48,9 +46,7 @@ inline Eigen::Matrix3d dcm_nav_to_body_dheading(double heading, double pitch, do
 inline Eigen::Matrix3d dcm_body_to_gyro(double dial) {
   const double s = std::sin(dial), c = std::cos(dial);
   Eigen::Matrix3d m;
-  m << c, s, 0.0,
-      -s, c, 0.0,
-       0.0, 0.0, 1.0;
+  m << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0;
   return m;
 }
 

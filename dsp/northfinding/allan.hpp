@@ -21,8 +21,8 @@ struct AllanPoint {
 // (IEEE 952's 1/sqrt(2 (N/m - 1)) for non-overlapping clusters, rounded up: the overlapping estimate
 // is better, so this errs on the safe side). O(N) per cluster size, from cumulative sums.
 // Refuses fewer than 3 samples, a non-finite sample ("rate[i]"), tau0 <= 0, points_per_decade < 1.
-Expected<std::vector<AllanPoint>> overlapping_allan_deviation(const std::vector<double>& rate,
-                                                              double tau0_s, int points_per_decade = 10);
+Expected<std::vector<AllanPoint>> overlapping_allan_deviation(const std::vector<double>& rate, double tau0_s,
+                                                              int points_per_decade = 10);
 
 struct NoiseFigures {
   double arw = 0.0;               // angle random walk: rate unit * sqrt(s), from the -1/2 slope at tau = 1 s

@@ -7,7 +7,7 @@
 namespace nf::dsp {
 namespace {
 
-constexpr double kFlickerFloor = 0.664;    // min adev = 0.664 * B for flicker (bias instability) noise
+constexpr double kFlickerFloor = 0.664;  // min adev = 0.664 * B for flicker (bias instability) noise
 constexpr double kSlopeWindowDecades = 0.5;
 constexpr double kWhiteSlope = -0.5;
 constexpr double kSlopeTolerance = 0.1;

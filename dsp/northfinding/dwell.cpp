@@ -79,10 +79,10 @@ std::vector<DwellSpan> segment_dwells(const SampleLog& log, const DwellOptions& 
   const std::vector<double>& t = log.t_s;
   for (std::size_t begin = 0; begin < log.size();) {
     const std::size_t end = rest_end(log.dial_rad, begin, options.dial_tolerance_rad);
-    const auto settled = static_cast<std::size_t>(
-        std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(begin), t.begin() + static_cast<std::ptrdiff_t>(end),
-                         t[begin] + options.settle_s) -
-        t.begin());
+    const auto settled = static_cast<std::size_t>(std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                                   t.begin() + static_cast<std::ptrdiff_t>(end),
+                                                                   t[begin] + options.settle_s) -
+                                                  t.begin());
     if (settled < end && span_duration(t, settled, end) >= options.min_dwell_s)
       dwells.push_back({settled, end, mean_dial(log.dial_rad, settled, end)});
     begin = end;

@@ -58,8 +58,7 @@ std::vector<DwellSpan> segment_dwells(const SampleLog& log, const DwellOptions& 
 // when at least two samples are kept; mean dial, pitch and roll; duration = samples times the mean
 // sample interval; mid time = the time centroid). The sigma assumes white noise over the dwell.
 // Refuses a span outside the log and non-finite samples in it.
-Expected<PositionMeasurement> summarize_dwell(const SampleLog& log, const DwellSpan& span,
-                                              const DwellOptions& options);
+Expected<PositionMeasurement> summarize_dwell(const SampleLog& log, const DwellSpan& span, const DwellOptions& options);
 
 // segment_dwells + summarize_dwell over a whole log; refuses a log with no dwell.
 Expected<std::vector<PositionMeasurement>> reduce_log(const SampleLog& log, const DwellOptions& options);

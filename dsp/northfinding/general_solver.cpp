@@ -32,8 +32,10 @@ std::vector<Fit> local_minima(const Problem& p, int max_iterations) {
       return std::abs(wrap_pi(f.x[0] - fit.x[0])) < kSameMinimumRad &&
              std::abs(detail::latitude_of(p, f.x) - detail::latitude_of(p, fit.x)) < kSameMinimumRad;
     });
-    if (same == fits.end()) fits.push_back(fit);
-    else if (fit.chi2 < same->chi2) *same = fit;
+    if (same == fits.end())
+      fits.push_back(fit);
+    else if (fit.chi2 < same->chi2)
+      *same = fit;
   }
   std::sort(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.chi2 < b.chi2; });
   return fits;
@@ -41,8 +43,7 @@ std::vector<Fit> local_minima(const Problem& p, int max_iterations) {
 
 }  // namespace
 
-Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positions,
-                                 const SolverOptions& options) {
+Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positions, const SolverOptions& options) {
   const Expected<Problem> problem = detail::build_problem(positions, options, detail::RatesUse::Fit);
   if (!problem) return problem.error();
   const Problem& p = *problem;
@@ -52,8 +53,8 @@ Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positio
   if (!choice) return choice.error();
   const Fit& fit = fits[choice->index];
   if (!fit.converged)
-    return make_error("max_iterations", "the iteration did not converge in " + std::to_string(options.max_iterations) +
-                                            " steps");
+    return make_error("max_iterations",
+                      "the iteration did not converge in " + std::to_string(options.max_iterations) + " steps");
 
   Solution s;
   s.heading_rad = detail::heading_of(fit.x);
@@ -88,9 +89,8 @@ Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positio
   return s;
 }
 
-Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>& positions,
-                                          double true_heading_rad, double true_latitude_rad,
-                                          const SolverOptions& options) {
+Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>& positions, double true_heading_rad,
+                                          double true_latitude_rad, const SolverOptions& options) {
   if (!std::isfinite(true_heading_rad)) return make_error("true_heading_rad", "not a finite number");
   if (auto e = detail::check_latitude(true_latitude_rad, "true_latitude_rad")) return *e;
   Expected<Problem> problem = detail::build_problem(positions, options, detail::RatesUse::GeometryOnly);
@@ -99,8 +99,10 @@ Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>
   // The information does not depend on the biases (the model is linear in them).
   Eigen::VectorXd truth = Eigen::VectorXd::Zero(p.n_params());
   truth[0] = true_heading_rad;
-  if (p.estimate_latitude) truth[1] = true_latitude_rad;
-  else p.latitude_rad = true_latitude_rad;
+  if (p.estimate_latitude)
+    truth[1] = true_latitude_rad;
+  else
+    p.latitude_rad = true_latitude_rad;
   const Expected<Eigen::MatrixXd> cov = detail::covariance(p, detail::information(p, truth));
   if (!cov) return cov.error();
   return std::sqrt((*cov)(0, 0));
@@ -108,8 +110,8 @@ Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>
 
 double model_rate(GyroAxis axis, double heading_rad, double latitude_rad, double dial_rad, double pitch_rad,
                   double roll_rad) {
-  return gyro_axis_in_body(axis, dial_rad).dot(dcm_nav_to_body(heading_rad, pitch_rad, roll_rad) *
-                                               earth_rate_nav(latitude_rad));
+  return gyro_axis_in_body(axis, dial_rad)
+      .dot(dcm_nav_to_body(heading_rad, pitch_rad, roll_rad) * earth_rate_nav(latitude_rad));
 }
 
 }  // namespace nf::dsp

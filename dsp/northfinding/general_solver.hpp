@@ -44,12 +44,12 @@ struct Solution {
   double sigma_heading_rad = 0.0;  // 1-sigma from the covariance (a-priori weights)
   double latitude_rad = 0.0;       // the known one, or the estimate
   bool latitude_estimated = false;
-  double sigma_latitude_rad = 0.0;  // 0 when the latitude was known
+  double sigma_latitude_rad = 0.0;                          // 0 when the latitude was known
   std::array<std::optional<double>, 3> bias_radps{};        // per axis used
   std::array<std::optional<double>, 3> sigma_bias_radps{};  // per axis used
-  double residual_rms_radps = 0.0;  // RMS of the unweighted residuals
-  double chi2 = 0.0;                // weighted residual sum of squares
-  int dof = 0;                      // measurements - parameters
+  double residual_rms_radps = 0.0;                          // RMS of the unweighted residuals
+  double chi2 = 0.0;                                        // weighted residual sum of squares
+  int dof = 0;                                              // measurements - parameters
   int iterations = 0;
   bool converged = false;
   int positions_used = 0;
@@ -62,25 +62,23 @@ struct Solution {
   // northern one.
   std::optional<double> alternative_latitude_rad;
   std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x", "bias_y", "bias_z"
-  Eigen::MatrixXd covariance;                 // in the order of parameter_names, SI units
+  Eigen::MatrixXd covariance;                // in the order of parameter_names, SI units
 };
 
 // Solves for heading. Refuses (with the field and the reason) too few positions or measurements
 // for the parameters, non-finite numbers, tilt beyond max_tilt_rad, an impossible latitude, a
 // latitude that is neither given nor observable, a missing sigma with no default_arw_radprs, and
 // an ambiguous geometry without a coarse heading.
-Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positions,
-                                 const SolverOptions& options);
+Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positions, const SolverOptions& options);
 
 // The Cramer-Rao bound of the heading for this geometry and these sigmas, at the true heading and
 // latitude: sqrt of the heading element of the inverse Fisher information of the same model that
 // solve_heading fits (same parameters, same options). The rates in `positions` are not used.
-Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>& positions,
-                                          double true_heading_rad, double true_latitude_rad,
-                                          const SolverOptions& options);
+Expected<double> cramer_rao_heading_sigma(const std::vector<PositionMeasurement>& positions, double true_heading_rad,
+                                          double true_latitude_rad, const SolverOptions& options);
 
 // Noise-free rate that gyro axis `axis` reads at this position (the model above without bias).
-double model_rate(GyroAxis axis, double heading_rad, double latitude_rad, double dial_rad,
-                  double pitch_rad, double roll_rad);
+double model_rate(GyroAxis axis, double heading_rad, double latitude_rad, double dial_rad, double pitch_rad,
+                  double roll_rad);
 
 }  // namespace nf::dsp

@@ -10,7 +10,7 @@
 namespace nf::dsp {
 namespace {
 
-constexpr int kGridSteps = 720;      // the offset's search: every 0.5 deg
+constexpr int kGridSteps = 720;  // the offset's search: every 0.5 deg
 constexpr double kDerivStepRad = 1e-6;
 
 // One position in the raw frame (the applied calibration taken out).
@@ -74,8 +74,14 @@ Expected<CalibrationEstimate> estimate_installation_calibration(const std::vecto
       const std::string pj = at + ".positions[" + std::to_string(j) + "]";
       if (!p.rate_radps[y] || !p.sigma_radps[y]) return make_error(pj, "expected a g_y rate with its sigma");
       if (!(*p.sigma_radps[y] > 0.0)) return make_error(pj + ".sigma", "expected a sigma > 0");
-      Obs o{r, run.reference_heading_rad, run.latitude_rad, p.dial_rad - run.applied.index_offset_rad, p.pitch_rad,
-            p.roll_rad, *p.rate_radps[y] * c_applied, *p.sigma_radps[y] * c_applied};
+      Obs o{r,
+            run.reference_heading_rad,
+            run.latitude_rad,
+            p.dial_rad - run.applied.index_offset_rad,
+            p.pitch_rad,
+            p.roll_rad,
+            *p.rate_radps[y] * c_applied,
+            *p.sigma_radps[y] * c_applied};
       if (!std::isfinite(o.dial) || !std::isfinite(o.rate) || !std::isfinite(o.pitch) || !std::isfinite(o.roll))
         return make_error(pj, "expected finite numbers");
       obs.push_back(o);
@@ -97,7 +103,8 @@ Expected<CalibrationEstimate> estimate_installation_calibration(const std::vecto
     }
   }
   if (!std::isfinite(best_chi2))
-    return make_error("runs", "the geometry does not observe the scale factor and the biases (more dial angles needed)");
+    return make_error("runs",
+                      "the geometry does not observe the scale factor and the biases (more dial angles needed)");
   double lo = best - kTwoPi / kGridSteps, hi = best + kTwoPi / kGridSteps;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
@@ -128,16 +135,19 @@ Expected<CalibrationEstimate> estimate_installation_calibration(const std::vecto
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(i);
     const double w = 1.0 / obs[i].sigma;
-    const double dm = (model(obs[i], offset + kDerivStepRad) - model(obs[i], offset - kDerivStepRad)) / (2 * kDerivStepRad);
+    const double dm =
+        (model(obs[i], offset + kDerivStepRad) - model(obs[i], offset - kDerivStepRad)) / (2 * kDerivStepRad);
     jac(r, 0) = w * fit.x(0) * dm;
     jac(r, 1) = w * model(obs[i], offset);
     jac(r, 2 + static_cast<Eigen::Index>(obs[i].run)) = w;
-    const double res = obs[i].rate - fit.x(0) * model(obs[i], offset) - fit.x(1 + static_cast<Eigen::Index>(obs[i].run));
+    const double res =
+        obs[i].rate - fit.x(0) * model(obs[i], offset) - fit.x(1 + static_cast<Eigen::Index>(obs[i].run));
     sum_r2 += res * res;
   }
   const Eigen::MatrixXd info = jac.transpose() * jac;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(info);
-  if (lu.rank() < n) return make_error("runs", "the geometry does not observe the offset and the scale factor together");
+  if (lu.rank() < n)
+    return make_error("runs", "the geometry does not observe the offset and the scale factor together");
   const Eigen::MatrixXd cov = lu.inverse();
 
   CalibrationEstimate e;

@@ -55,8 +55,8 @@ struct CalibrationEstimate {
   InstallationCalibration calibration;  // id left as "NONE": the caller names it
   double sigma_index_offset_rad = 0.0;
   double sigma_scale_factor_ppm = 0.0;
-  double correlation = 0.0;             // of offset and scale factor
-  std::vector<double> bias_radps;       // per run
+  double correlation = 0.0;        // of offset and scale factor
+  std::vector<double> bias_radps;  // per run
   double residual_rms_radps = 0.0;
   double chi2 = 0.0;
   int dof = 0;

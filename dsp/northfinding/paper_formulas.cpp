@@ -37,25 +37,20 @@ double clamped_arccos(double x) { return std::acos(std::clamp(x, -1.0, 1.0)); }
 double resolve_sign(double dial1_rad, double a, double coarse_heading_rad) {
   const double plus = wrap_two_pi(dial1_rad + a);
   const double minus = wrap_two_pi(dial1_rad - a);
-  return std::abs(wrap_pi(plus - coarse_heading_rad)) <= std::abs(wrap_pi(minus - coarse_heading_rad))
-             ? plus
-             : minus;
+  return std::abs(wrap_pi(plus - coarse_heading_rad)) <= std::abs(wrap_pi(minus - coarse_heading_rad)) ? plus : minus;
 }
 
-std::string field(std::size_t i, const char* member) {
-  return "positions[" + std::to_string(i) + "]." + member;
-}
+std::string field(std::size_t i, const char* member) { return "positions[" + std::to_string(i) + "]." + member; }
 
 }  // namespace
 
-double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad,
-                        double coarse_heading_rad) {
+double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad, double coarse_heading_rad) {
   const double wn = earth_rate_nav(latitude_rad).y();
   return resolve_sign(dial1_rad, clamped_arccos((w1 - w2) / (2.0 * wn)), coarse_heading_rad);
 }
 
-double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad,
-                                double dial1_rad, double coarse_heading_rad) {
+double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad, double dial1_rad,
+                                double coarse_heading_rad) {
   const Eigen::Vector3d w = earth_rate_nav(latitude_rad);
   const double c = (w1 - w2 - 2.0 * w.z() * std::sin(pitch_rad)) / (2.0 * w.y() * std::cos(pitch_rad));
   return resolve_sign(dial1_rad, clamped_arccos(c), coarse_heading_rad);

@@ -17,15 +17,14 @@ namespace nf::dsp::paper {
 
 // Eq. (2): two positions eta_1 and eta_1 + 180 deg, level. arccos gives |K - eta_1|; the sign comes
 // from the coarse heading (the paper's coarse step). w1, w2 in rad/s.
-double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad,
-                        double coarse_heading_rad);
+double two_position_eq2(double w1, double w2, double latitude_rad, double dial1_rad, double coarse_heading_rad);
 
 // Eqs. (13)-(15): as eq. (2) with the sensitive axis at position 1 raised by `pitch_rad` above the
 // horizontal (the "pitch along the sensitive axis"; for dial 0 it is the base pitch, in general
 // sensitive_axis_elevation()), cross tilt ignored as in the paper, compensating the Up-rate term
 // 2*wU*sin(pitch).
-double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad,
-                                double dial1_rad, double coarse_heading_rad);
+double two_position_tilted_eq15(double w1, double w2, double latitude_rad, double pitch_rad, double dial1_rad,
+                                double coarse_heading_rad);
 
 // Elevation of the sensitive axis g_y above the horizontal at dial `dial_rad` on a base with this
 // pitch and roll: asin(cos(eta) sin(theta) + sin(eta) sin(psi) cos(theta)); the pitch at dial 0.

@@ -36,8 +36,7 @@ bool paper_needs_first_turn(double coarse_heading_rad) {
 
 double first_dial_angle(FirstPositionRule rule, double coarse_heading_rad) {
   switch (rule) {
-    case FirstPositionRule::Paper:
-      return paper_needs_first_turn(coarse_heading_rad) ? deg_to_rad(45.0) : 0.0;
+    case FirstPositionRule::Paper: return paper_needs_first_turn(coarse_heading_rad) ? deg_to_rad(45.0) : 0.0;
     case FirstPositionRule::Optimal:
       // Sensitive axis at azimuth K - eta1 = +90 deg (east): there |d(K)/d(w1 - w2)| of eq. (2) is
       // smallest (1 / (2 wN |sin(K - eta1)|)), and the two arccos branches are 180 deg apart, so a
@@ -47,22 +46,17 @@ double first_dial_angle(FirstPositionRule rule, double coarse_heading_rad) {
   return 0.0;
 }
 
-Expected<std::vector<double>> plan_dial_angles(const PlanOptions& options,
-                                               std::optional<double> coarse_heading_rad) {
+Expected<std::vector<double>> plan_dial_angles(const PlanOptions& options, std::optional<double> coarse_heading_rad) {
   std::vector<double> dials;
   switch (options.mode) {
     case Mode::TwoPosition: {
-      if (!coarse_heading_rad)
-        return make_error("coarse_heading_rad", "the two-position mode needs a coarse heading");
-      if (!std::isfinite(*coarse_heading_rad))
-        return make_error("coarse_heading_rad", "not a finite number");
+      if (!coarse_heading_rad) return make_error("coarse_heading_rad", "the two-position mode needs a coarse heading");
+      if (!std::isfinite(*coarse_heading_rad)) return make_error("coarse_heading_rad", "not a finite number");
       const double first = first_dial_angle(options.first_position, *coarse_heading_rad);
       dials = {first, wrap_two_pi(first + kPi)};
       break;
     }
-    case Mode::FourPosition:
-      dials = equally_spaced(4, 0.0);
-      break;
+    case Mode::FourPosition: dials = equally_spaced(4, 0.0); break;
     case Mode::NPosition:
       if (options.positions < 2 || options.positions > kMaxPositions)
         return make_error("positions", "the N-position mode needs 2 to " + std::to_string(kMaxPositions) +

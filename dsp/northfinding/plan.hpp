@@ -18,9 +18,9 @@ enum class FirstPositionRule {
 
 struct PlanOptions {
   Mode mode = Mode::TwoPosition;
-  int positions = 2;               // NPosition only; 2 and 4 for the other modes
+  int positions = 2;  // NPosition only; 2 and 4 for the other modes
   FirstPositionRule first_position = FirstPositionRule::Paper;
-  bool drift_cancelling = false;   // visit the positions forward then backward (0-180-180-0)
+  bool drift_cancelling = false;  // visit the positions forward then backward (0-180-180-0)
 };
 
 // Paper section 2.2: true when the coarse heading is within +-10 deg of 0 or of 180 deg.
@@ -31,7 +31,6 @@ double first_dial_angle(FirstPositionRule rule, double coarse_heading_rad);
 
 // The absolute dial angles to visit, in order, starting from dial 0. The two-position mode needs
 // the coarse heading; the others ignore it.
-Expected<std::vector<double>> plan_dial_angles(const PlanOptions& options,
-                                               std::optional<double> coarse_heading_rad);
+Expected<std::vector<double>> plan_dial_angles(const PlanOptions& options, std::optional<double> coarse_heading_rad);
 
 }  // namespace nf::dsp

@@ -18,8 +18,9 @@ std::optional<Error> check_binary_frame(const ref::FrameProfile& p, const std::u
   const std::uint32_t computed = ref::checksum_of(p.checksum, frame + p.checksum_from, cs_at - p.checksum_from);
   const std::uint32_t received = ref::read_checksum(p.checksum, frame + cs_at);
   if (computed != received)
-    return make_error("checksum", std::string(p.name) + " frame checksum is " + hex_n(received, ref::checksum_size(p.checksum)) +
-                                      ", computed " + hex_n(computed, ref::checksum_size(p.checksum)));
+    return make_error("checksum", std::string(p.name) + " frame checksum is " +
+                                      hex_n(received, ref::checksum_size(p.checksum)) + ", computed " +
+                                      hex_n(computed, ref::checksum_size(p.checksum)));
   return std::nullopt;
 }
 

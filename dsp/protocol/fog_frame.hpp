@@ -10,7 +10,7 @@
 namespace nf::dsp::protocol {
 
 struct FogFrame {
-  double rate_radps = 0.0;  // raw LSB 1e-6 deg/s
+  double rate_radps = 0.0;                           // raw LSB 1e-6 deg/s
   double t1_c = 0.0, t2_c = 0.0, t_circuit_c = 0.0;  // raw LSB 0.01 C
   std::uint8_t status = 0;
   std::uint32_t aux = 0;

@@ -19,7 +19,8 @@ Expected<std::optional<double>> parse_time(const std::string& type, std::string_
   if (f.empty()) return std::optional<double>();
   const std::optional<double> v = parse_decimal(f);
   if (!v || *v < 0.0 || f.size() < 6) return bad(type, "time", f, "hhmmss.ss");
-  const double hh = std::floor(*v / 10000.0), mm = std::floor((*v - hh * 10000.0) / 100.0), ss = *v - hh * 10000.0 - mm * 100.0;
+  const double hh = std::floor(*v / 10000.0), mm = std::floor((*v - hh * 10000.0) / 100.0),
+               ss = *v - hh * 10000.0 - mm * 100.0;
   if (hh > 23.0 || mm > 59.0 || ss >= 61.0) return bad(type, "time", f, "hhmmss.ss with hh < 24, mm < 60, ss < 61");
   return std::optional<double>(hh * 3600.0 + mm * 60.0 + ss);
 }
@@ -69,7 +70,8 @@ Expected<GpsFix> decode_gga(const NmeaSentence& s) {
   // time, lat, N/S, lon, E/W, quality, satellites, hdop, altitude, M, geoid separation, M
   // [, DGPS age, station id]; what follows the station id is a receiver's own.
   if (s.fields.size() < 12)
-    return make_error("GGA.fields", std::to_string(s.fields.size()) + " fields, expected at least 12 (through the geoid separation's unit)");
+    return make_error("GGA.fields", std::to_string(s.fields.size()) +
+                                        " fields, expected at least 12 (through the geoid separation's unit)");
   GpsFix fix;
   auto time = parse_time(t, s.fields[0]);
   if (!time) return time.error();
@@ -110,7 +112,8 @@ Expected<GpsFix> decode_rmc(const NmeaSentence& s) {
   // time, status, lat, N/S, lon, E/W, speed, course, date [, magnetic variation, E/W
   // [, mode (2.3) [, navigational status (4.1)]]]; what follows is a receiver's own.
   if (s.fields.size() < 9)
-    return make_error("RMC.fields", std::to_string(s.fields.size()) + " fields, expected at least 9 (through the date)");
+    return make_error("RMC.fields",
+                      std::to_string(s.fields.size()) + " fields, expected at least 9 (through the date)");
   GpsFix fix;
   auto time = parse_time(t, s.fields[0]);
   if (!time) return time.error();
@@ -128,8 +131,7 @@ Expected<GpsFix> decode_rmc(const NmeaSentence& s) {
     fix.mode = *mode;
   }
   if (s.fields.size() > 12) {
-    auto nav = parse_letter(t, "navigational_status", s.fields[12], "SCUV",
-                            "a navigational status S, C, U or V");
+    auto nav = parse_letter(t, "navigational_status", s.fields[12], "SCUV", "a navigational status S, C, U or V");
     if (!nav) return nav.error();
     fix.navigational_status = *nav;
   }

@@ -20,11 +20,11 @@ struct GpsFix {
   // mode indicator: status V 0; status A with mode A 1, D 2, P 3, R 4, F 5, E 6, M 7, S 8, N 0, or
   // 1 when the sentence has no mode indicator (NMEA before 2.3).
   int quality = 0;
-  std::optional<char> mode;                  // RMC NMEA 2.3+ mode indicator (A D E F M N P R S)
-  std::optional<char> navigational_status;   // RMC NMEA 4.1+ (S safe, C caution, U unsafe, V not given)
-  std::optional<int> satellites;        // GGA only
-  std::optional<double> hdop;           // GGA only
-  std::optional<double> altitude_m;     // GGA only, above mean sea level
+  std::optional<char> mode;                 // RMC NMEA 2.3+ mode indicator (A D E F M N P R S)
+  std::optional<char> navigational_status;  // RMC NMEA 4.1+ (S safe, C caution, U unsafe, V not given)
+  std::optional<int> satellites;            // GGA only
+  std::optional<double> hdop;               // GGA only
+  std::optional<double> altitude_m;         // GGA only, above mean sea level
 };
 
 // Whether a fix of this quality gives a latitude the instrument may use (north finding needs about

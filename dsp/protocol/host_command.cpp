@@ -24,8 +24,7 @@ Error arity(const char* verb, std::size_t got, const char* expected) {
 Expected<std::optional<double>> dwell(const std::vector<std::string_view>& f, std::size_t at) {
   if (f.size() <= at) return std::optional<double>();
   const std::optional<double> d = parse_decimal(f[at]);
-  if (!d || *d < kMinDwellS || *d > kMaxDwellS)
-    return bad("SEEK.dwell_s", f[at], "a dwell of 1 to 3600 s");
+  if (!d || *d < kMinDwellS || *d > kMaxDwellS) return bad("SEEK.dwell_s", f[at], "a dwell of 1 to 3600 s");
   return std::optional<double>(*d);
 }
 
@@ -99,7 +98,8 @@ Expected<HostCommand> calibration(const std::vector<std::string_view>& f) {
     const std::optional<double> so = parse_decimal(f[3]);
     if (!so || *so < 0.0 || *so > 3600.0) return bad("PNSKCAL.sigma_offset_arcsec", f[3], "0 to 3600 arcsec");
     const std::optional<double> sk = parse_decimal(f[4]);
-    if (!sk || *sk < 0.0 || *sk > kMaxScaleFactorPpm) return bad("PNSKCAL.sigma_scale_factor_ppm", f[4], "0 to 5000 ppm");
+    if (!sk || *sk < 0.0 || *sk > kMaxScaleFactorPpm)
+      return bad("PNSKCAL.sigma_scale_factor_ppm", f[4], "0 to 5000 ppm");
     c.sigma_index_offset_rad = arcsec_to_rad(*so);
     c.sigma_scale_factor_ppm = *sk;
   }

@@ -59,8 +59,10 @@ std::string format_heading_report(const HeadingReport& r) {
   const bool ok = r.heading_rad && r.sigma_rad && std::isfinite(*r.heading_rad) && std::isfinite(*r.sigma_rad) &&
                   *r.sigma_rad >= 0.0;
   std::string body = "PNSKHDG,";
-  if (ok) body += heading_field(*r.heading_rad) + "," + fixed(rad_to_deg(*r.sigma_rad), 4);
-  else body += ",";
+  if (ok)
+    body += heading_field(*r.heading_rad) + "," + fixed(rad_to_deg(*r.sigma_rad), 4);
+  else
+    body += ",";
   body += "," + std::string(r.state) + "," + std::to_string(r.fault_code);
   return finish_nmea(body);
 }

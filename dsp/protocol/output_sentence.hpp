@@ -21,7 +21,7 @@ namespace nf::dsp::protocol {
 struct HeadingReport {
   std::optional<double> heading_rad;  // absent: no valid heading (then the sigma is absent too)
   std::optional<double> sigma_rad;
-  std::string_view state;             // workflow state name, upper case, e.g. "DONE", "FAULT"
+  std::string_view state;  // workflow state name, upper case, e.g. "DONE", "FAULT"
   int fault_code = 0;
 };
 

@@ -22,9 +22,12 @@ std::optional<double> parse_decimal(std::string_view f) {
   std::size_t i = (f[0] == '-' || f[0] == '+') ? 1 : 0;
   bool digit = false, point = false;
   for (std::size_t k = i; k < f.size(); ++k) {
-    if (f[k] >= '0' && f[k] <= '9') digit = true;
-    else if (f[k] == '.' && !point) point = true;
-    else return std::nullopt;
+    if (f[k] >= '0' && f[k] <= '9')
+      digit = true;
+    else if (f[k] == '.' && !point)
+      point = true;
+    else
+      return std::nullopt;
   }
   if (!digit) return std::nullopt;
   if (f[0] == '+') f.remove_prefix(1);
@@ -47,8 +50,10 @@ std::string printable(std::string_view f) {
   std::string s;
   for (char c : f.substr(0, 24)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u < 0x7F) s += c;
-    else s += std::string("\\x") + kHex[u >> 4] + kHex[u & 0xF];
+    if (u >= 0x20 && u < 0x7F)
+      s += c;
+    else
+      s += std::string("\\x") + kHex[u >> 4] + kHex[u & 0xF];
   }
   if (f.size() > 24) s += "...";
   return s;

@@ -9,7 +9,7 @@
 
 namespace nf::dsp::protocol {
 
-std::string hex2(std::uint8_t b);                  // "0xEB"
+std::string hex2(std::uint8_t b);                       // "0xEB"
 std::string hex_n(std::uint32_t v, std::size_t bytes);  // "0x1D0F" for bytes = 2
 
 // A decimal number that is the whole field ("-12.5", "3"); nothing for "", "1e5x", "nan", "inf".

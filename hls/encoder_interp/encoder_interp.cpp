@@ -26,9 +26,11 @@ void widen(int_t<W>& lo, int_t<W>& hi, const int_t<W>& v) {
 }  // namespace
 }  // namespace nf::hls::encoder
 
-void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::encoder::sample_t s_cos,
-                    bool s_index, const nf::hls::encoder::Config& cfg, bool clear, bool stat_clear,
-                    nf::hls::encoder::Output& m, nf::hls::encoder::Stats& stats) {
+void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::encoder::sample_t s_cos, bool s_index,
+                    const nf::hls::encoder::Config& cfg, bool clear, bool stat_clear, nf::hls::encoder::Output& m,
+                    nf::hls::encoder::Stats& stats) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_none port=s_valid
 #pragma HLS INTERFACE mode=ap_none port=s_sin
@@ -43,6 +45,7 @@ void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::enc
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS DISAGGREGATE variable=stats
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using namespace nf::hls::encoder;
   using nf::hls::int_t;
   using nf::hls::uint_t;
@@ -96,7 +99,9 @@ void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::enc
   }
 cordic:
   for (int i = 0; i < Traits::kIterations; ++i) {
+// clang-format off
 #pragma HLS UNROLL
+    // clang-format on
     const xy_t xs = x >> i;
     const xy_t ys = y >> i;
     const angle_t a = Traits::kAtan[static_cast<unsigned>(i)];

@@ -31,7 +31,7 @@ struct Config {
   int_t<16> cos_offset;
   uint_t<16> sin_gain;  // Q2.14
   uint_t<16> cos_gain;
-  int_t<16> quad;       // Q1.15
+  int_t<16> quad;  // Q1.15
   uint_t<16> amp_min;
   uint_t<16> amp_max;
 };
@@ -55,6 +55,6 @@ struct Stats {
 }  // namespace nf::hls::encoder
 
 // Top function (global name for the vendor flow).
-void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::encoder::sample_t s_cos,
-                    bool s_index, const nf::hls::encoder::Config& cfg, bool clear, bool stat_clear,
-                    nf::hls::encoder::Output& m, nf::hls::encoder::Stats& stats);
+void encoder_interp(bool s_valid, nf::hls::encoder::sample_t s_sin, nf::hls::encoder::sample_t s_cos, bool s_index,
+                    const nf::hls::encoder::Config& cfg, bool clear, bool stat_clear, nf::hls::encoder::Output& m,
+                    nf::hls::encoder::Stats& stats);

@@ -34,31 +34,40 @@ struct Checker {
     k::Stats st{};
     encoder_interp(in.valid, in.sample.sin, in.sample.cos, in.sample.index, cfg, in.clear, in.stat_clear, m, st);
     const ref::Result r = model.step(in);
-    const std::int64_t got[] = {m.valid,           m.phase.to_int64(),        m.position.to_int64(),
-                                m.magnitude.to_int64(), m.index_position.to_int64(), m.index_seen,
-                                m.fault_amplitude, m.fault_overspeed,         st.sin_min.to_int64(),
-                                st.sin_max.to_int64(), st.cos_min.to_int64(), st.cos_max.to_int64(),
-                                st.sum_min.to_int64(), st.sum_max.to_int64(), st.diff_min.to_int64(),
+    const std::int64_t got[] = {m.valid,
+                                m.phase.to_int64(),
+                                m.position.to_int64(),
+                                m.magnitude.to_int64(),
+                                m.index_position.to_int64(),
+                                m.index_seen,
+                                m.fault_amplitude,
+                                m.fault_overspeed,
+                                st.sin_min.to_int64(),
+                                st.sin_max.to_int64(),
+                                st.cos_min.to_int64(),
+                                st.cos_max.to_int64(),
+                                st.sum_min.to_int64(),
+                                st.sum_max.to_int64(),
+                                st.diff_min.to_int64(),
                                 st.diff_max.to_int64()};
-    const std::int64_t want[] = {r.out.valid,     r.out.phase,           r.out.position,
-                                 r.out.magnitude, r.out.index_position,  r.out.index_seen,
-                                 r.out.fault_amplitude, r.out.fault_overspeed, r.stats.sin.min,
-                                 r.stats.sin.max, r.stats.cos.min,       r.stats.cos.max,
-                                 r.stats.sum.min, r.stats.sum.max,       r.stats.diff.min,
-                                 r.stats.diff.max};
-    static const char* const names[] = {"valid",    "phase",   "position", "magnitude", "index_position",
-                                        "index_seen", "fault_amplitude", "fault_overspeed", "sin_min",
-                                        "sin_max",  "cos_min", "cos_max",  "sum_min",   "sum_max",
-                                        "diff_min", "diff_max"};
+    const std::int64_t want[] = {r.out.valid,          r.out.phase,      r.out.position,        r.out.magnitude,
+                                 r.out.index_position, r.out.index_seen, r.out.fault_amplitude, r.out.fault_overspeed,
+                                 r.stats.sin.min,      r.stats.sin.max,  r.stats.cos.min,       r.stats.cos.max,
+                                 r.stats.sum.min,      r.stats.sum.max,  r.stats.diff.min,      r.stats.diff.max};
+    static const char* const names[] = {"valid",          "phase",      "position",        "magnitude",
+                                        "index_position", "index_seen", "fault_amplitude", "fault_overspeed",
+                                        "sin_min",        "sin_max",    "cos_min",         "cos_max",
+                                        "sum_min",        "sum_max",    "diff_min",        "diff_max"};
     bool ok = true;
     for (int i = 0; i < 16; ++i) ok = ok && got[i] == want[i];
     faults_seen += (r.out.fault_amplitude || r.out.fault_overspeed) ? 1 : 0;
     if (!ok && mismatches++ == 0) {
-      std::printf("FAIL: first mismatch at call %llu: valid %d sin %d cos %d index %d offsets %d/%d gains %u/%u quad %d "
-                  "window [%u, %u] clear %d stat_clear %d\n",
-                  static_cast<unsigned long long>(calls), in.valid, in.sample.sin, in.sample.cos, in.sample.index,
-                  in.cfg.sin_offset, in.cfg.cos_offset, in.cfg.sin_gain, in.cfg.cos_gain, in.cfg.quad,
-                  in.cfg.amp_min, in.cfg.amp_max, in.clear, in.stat_clear);
+      std::printf(
+          "FAIL: first mismatch at call %llu: valid %d sin %d cos %d index %d offsets %d/%d gains %u/%u quad %d "
+          "window [%u, %u] clear %d stat_clear %d\n",
+          static_cast<unsigned long long>(calls), in.valid, in.sample.sin, in.sample.cos, in.sample.index,
+          in.cfg.sin_offset, in.cfg.cos_offset, in.cfg.sin_gain, in.cfg.cos_gain, in.cfg.quad, in.cfg.amp_min,
+          in.cfg.amp_max, in.clear, in.stat_clear);
       for (int i = 0; i < 16; ++i) {
         std::printf("  %c %-16s kernel %lld  refmodel %lld\n", got[i] == want[i] ? ' ' : '*', names[i],
                     static_cast<long long>(got[i]), static_cast<long long>(want[i]));
@@ -147,15 +156,16 @@ int main(int argc, char** argv) {
     std::uint16_t p = 1000;
     for (int i = 0; i < 6; ++i, p = static_cast<std::uint16_t>(p + step)) c.step(with_phase(p, 25000, neutral));
   }
-  for (int i = 0; i < 20; ++i) c.step(at(angle += 0.3, 25000, cfg));   // overspeed
-  for (int i = 0; i < 20; ++i) c.step(at(angle += 0.01, 1000, cfg));   // signal loss
+  for (int i = 0; i < 20; ++i) c.step(at(angle += 0.3, 25000, cfg));  // overspeed
+  for (int i = 0; i < 20; ++i) c.step(at(angle += 0.01, 1000, cfg));  // signal loss
   ref::Input clr;
   clr.cfg = cfg;
   clr.clear = true;
   clr.stat_clear = true;
   c.step(clr);
   // Configuration extremes.
-  for (const auto& s : {std::array<int, 5>{32767, -32768, 65535, 65535, 32767}, {-32768, 32767, 0, 1, -32768},
+  for (const auto& s : {std::array<int, 5>{32767, -32768, 65535, 65535, 32767},
+                        {-32768, 32767, 0, 1, -32768},
                         {1500, -800, 17000, 15800, -1715}}) {
     ref::Config x = cfg;
     x.sin_offset = static_cast<std::int16_t>(s[0]);

@@ -2,6 +2,8 @@
 
 void fifo(bool wr_valid, nf::hls::uint_t<nf::hls::serial::kFifoWidth> wr_data, bool rd_ready, bool clear_overrun,
           nf::hls::serial::FifoOut& m) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_none port=wr_valid
 #pragma HLS INTERFACE mode=ap_none port=wr_data
@@ -10,6 +12,7 @@ void fifo(bool wr_valid, nf::hls::uint_t<nf::hls::serial::kFifoWidth> wr_data, b
 #pragma HLS INTERFACE mode=ap_none port=m
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using nf::hls::uint_t;
   constexpr int W = nf::hls::serial::kFifoWidth, A = nf::hls::serial::kFifoDepthLog2;
 

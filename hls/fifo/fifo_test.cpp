@@ -28,14 +28,17 @@ int main(int argc, char** argv) {
       const auto& o = model.tick(in);
       overruns = o.overrun_count;
       const bool any = o.rd_valid;  // data meaningful while readable
-      const bool same = m.rd_valid == o.rd_valid && (!any || (m.rd_data.to_uint64() == o.rd_data && m.rd_gap == o.rd_gap)) &&
-                        m.full == o.full && m.count.to_uint() == o.count && m.overrun == o.overrun &&
+      const bool same = m.rd_valid == o.rd_valid &&
+                        (!any || (m.rd_data.to_uint64() == o.rd_data && m.rd_gap == o.rd_gap)) && m.full == o.full &&
+                        m.count.to_uint() == o.count && m.overrun == o.overrun &&
                         m.overrun_count.to_uint() == o.overrun_count;
       if (!same && mismatches++ == 0) {
-        std::printf("FAIL: first mismatch at call %llu: kernel count %u data %llx overrun %d/%u; model count %u data %llx overrun %d/%u\n",
-                    static_cast<unsigned long long>(calls), m.count.to_uint(),
-                    static_cast<unsigned long long>(m.rd_data.to_uint64()), m.overrun, m.overrun_count.to_uint(),
-                    o.count, static_cast<unsigned long long>(o.rd_data), o.overrun, o.overrun_count);
+        std::printf(
+            "FAIL: first mismatch at call %llu: kernel count %u data %llx overrun %d/%u; model count %u data %llx "
+            "overrun %d/%u\n",
+            static_cast<unsigned long long>(calls), m.count.to_uint(),
+            static_cast<unsigned long long>(m.rd_data.to_uint64()), m.overrun, m.overrun_count.to_uint(), o.count,
+            static_cast<unsigned long long>(o.rd_data), o.overrun, o.overrun_count);
       }
     }
   }

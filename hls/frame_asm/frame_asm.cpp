@@ -4,6 +4,8 @@
 
 void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::FrameProfileRegs& cfg,
                nf::hls::serial::FrameAsmOut& m) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_none port=s
 #pragma HLS INTERFACE mode=ap_stable port=cfg
@@ -12,6 +14,7 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
 #pragma HLS DISAGGREGATE variable=cfg
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using nf::hls::uint_t;
   using nf::ref::ChecksumKind;
   constexpr unsigned kRing = nf::ref::serial::Consts::kRingSize;  // refmodel/serial/serial_consts.json
@@ -21,7 +24,7 @@ void frame_asm(const nf::hls::serial::FrameAsmIn& s, const nf::hls::serial::Fram
   static uint_t<32> ring_time[kRing];
   static bool ring_err[kRing], ring_gap[kRing];
   static bool emit = false;
-  static bool took = false;  // a byte was taken at the last call: not readable by the scanner yet
+  static bool took = false;         // a byte was taken at the last call: not readable by the scanner yet
   static uint_t<7> wr = 0, st = 0;  // write pointer, candidate start
   static uint_t<6> k = 0;
   static uint_t<32> cs = 0;

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   while (bytes < target) {
     const FrameProfile& p = *kProfiles[rng.range(0, std::size(kProfiles) - 1)];
     const auto cfg = nf::ref::serial::FrameAsmConfig::from(p);
-    const nf::hls::serial::FrameProfileRegs regs{cfg.sync, cfg.sync_len, cfg.frame_len, cfg.checksum, cfg.checksum_from};
+    const nf::hls::serial::FrameProfileRegs regs{cfg.sync, cfg.sync_len, cfg.frame_len, cfg.checksum,
+                                                 cfg.checksum_from};
     std::vector<nf::ref::serial::FrameAsmInput> in;
     for (int f = 0; f < 200; ++f) {
       std::vector<std::uint8_t> fr(p.frame_len);
@@ -66,10 +67,11 @@ int main(int argc, char** argv) {
                         m.checksum_errors.to_uint() == o.checksum_errors && m.skipped.to_uint() == o.skipped &&
                         m.overruns.to_uint() == o.overruns && m.line_errors.to_uint() == o.line_errors;
       if (!same && mismatches++ == 0) {
-        std::printf("FAIL: first mismatch at call %llu (profile %s): kernel ready %d valid %d data %u good %u skipped %u; "
-                    "model ready %d valid %d data %u good %u skipped %u\n",
-                    static_cast<unsigned long long>(calls), p.name, m.ready, m.valid, m.data.to_uint(), m.good.to_uint(),
-                    m.skipped.to_uint(), o.ready, o.valid, o.data, o.good, o.skipped);
+        std::printf(
+            "FAIL: first mismatch at call %llu (profile %s): kernel ready %d valid %d data %u good %u skipped %u; "
+            "model ready %d valid %d data %u good %u skipped %u\n",
+            static_cast<unsigned long long>(calls), p.name, m.ready, m.valid, m.data.to_uint(), m.good.to_uint(),
+            m.skipped.to_uint(), o.ready, o.valid, o.data, o.good, o.skipped);
       }
       quiet = next >= in.size() ? quiet + 1 : 0;
     }

@@ -32,6 +32,8 @@ void leg_step(leg_t& state, dead_t& off, leg_t want, dead_t deadtime) {
 
 void pwm(const nf::hls::pwm::Config& cfg, nf::hls::pwm::duty_t duty, bool duty_valid, bool enable, bool fault_n,
          bool fault_clear, nf::hls::pwm::Gates& out) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_stable port=cfg
 #pragma HLS INTERFACE mode=ap_none port=duty
@@ -43,6 +45,7 @@ void pwm(const nf::hls::pwm::Config& cfg, nf::hls::pwm::duty_t duty, bool duty_v
 #pragma HLS DISAGGREGATE variable=cfg
 #pragma HLS DISAGGREGATE variable=out
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using namespace nf::hls::pwm;
   using nf::hls::int_t;
   using nf::hls::uint_t;
@@ -80,17 +83,23 @@ void pwm(const nf::hls::pwm::Config& cfg, nf::hls::pwm::duty_t duty, bool duty_v
   top_t cnt_next = cnt;
   bool up_next = up;
   if (up) {
-    if (uint_t<17>(cnt) + 1 >= top) up_next = false;
-    else cnt_next = cnt + 1;
+    if (uint_t<17>(cnt) + 1 >= top)
+      up_next = false;
+    else
+      cnt_next = cnt + 1;
   } else {
-    if (cnt == 0) up_next = true;
-    else cnt_next = cnt - 1;
+    if (cnt == 0)
+      up_next = true;
+    else
+      cnt_next = cnt - 1;
   }
 
   // Watchdog count and trip; fault latch.
   wd_t wd_cnt_next = wd_cnt;
-  if (duty_valid || fault_clear) wd_cnt_next = 0;
-  else if (wrap && wd_cnt != 255) wd_cnt_next = wd_cnt + 1;
+  if (duty_valid || fault_clear)
+    wd_cnt_next = 0;
+  else if (wrap && wd_cnt != 255)
+    wd_cnt_next = wd_cnt + 1;
   const bool wd_next = wd_trip || (wd && !fault_clear);
   const bool fault_next = line_low || (fault && !(fault_clear && sync));
 

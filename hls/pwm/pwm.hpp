@@ -26,9 +26,9 @@ using wd_t = uint_t<Traits::kWatchdogBits>;
 using leg_t = uint_t<2>;  // bit 0 high side, bit 1 low side (LegState)
 
 struct Config {
-  top_t top;          // cfg_top_i
-  dead_t deadtime;    // cfg_deadtime_i
-  wd_t watchdog;      // cfg_watchdog_i (0: off)
+  top_t top;        // cfg_top_i
+  dead_t deadtime;  // cfg_deadtime_i
+  wd_t watchdog;    // cfg_watchdog_i (0: off)
 };
 
 struct Gates {

@@ -39,10 +39,11 @@ struct Checker {
     switching += r.ah && !last.ah;
     last = r;
     if (!ok && mismatches++ == 0) {
-      std::printf("FAIL: first mismatch at call %llu: top %u deadtime %u watchdog %u duty %d valid %d enable %d "
-                  "fault_n %d clear %d\n",
-                  static_cast<unsigned long long>(calls), in.top, in.deadtime, in.watchdog, in.duty, in.duty_valid,
-                  in.enable, in.fault_n, in.fault_clear);
+      std::printf(
+          "FAIL: first mismatch at call %llu: top %u deadtime %u watchdog %u duty %d valid %d enable %d "
+          "fault_n %d clear %d\n",
+          static_cast<unsigned long long>(calls), in.top, in.deadtime, in.watchdog, in.duty, in.duty_valid, in.enable,
+          in.fault_n, in.fault_clear);
       for (int i = 0; i < 7; ++i) {
         std::printf("  %c %-14s kernel %d  refmodel %d\n", got[i] == want[i] ? ' ' : '*', names[i], got[i], want[i]);
       }
@@ -65,8 +66,9 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   if (const char* s = std::getenv("NF_SEED"); s != nullptr && *s != '\0') seed = std::strtoull(s, nullptr, 0);
   const std::uint64_t clocks = argc > 1 ? std::strtoull(argv[1], nullptr, 0) : 4000000;
-  std::printf("hls_csim_pwm: seed %llu (rerun: NF_SEED=%llu), %llu random clocks\n", static_cast<unsigned long long>(seed),
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(clocks));
+  std::printf("hls_csim_pwm: seed %llu (rerun: NF_SEED=%llu), %llu random clocks\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
+              static_cast<unsigned long long>(clocks));
   Checker c;
   nf::tb::Rng rng(seed);
 
@@ -82,7 +84,8 @@ int main(int argc, char** argv) {
   for (int top = 0; top <= 6; ++top) {
     for (const int dead : {0, 1, 3}) {
       for (int d = -top - 1; d <= top + 1; ++d) {
-        ref::Input in = base(static_cast<std::uint16_t>(top), static_cast<std::uint8_t>(dead), static_cast<std::int16_t>(d));
+        ref::Input in =
+            base(static_cast<std::uint16_t>(top), static_cast<std::uint8_t>(dead), static_cast<std::int16_t>(d));
         in.duty_valid = true;
         for (int i = 0; i < 30; ++i) c.step(in);
       }
@@ -132,7 +135,8 @@ int main(int argc, char** argv) {
       in.watchdog = static_cast<std::uint8_t>(rng.chance(0.5) ? rng.range(1, 6) : 0);
     }
     if (c.last.period_start || rng.chance(0.001)) {
-      in.duty = static_cast<std::int16_t>(rng.chance(0.05) ? rng.range(-32768, 32767) : rng.range(-in.top - 2, in.top + 2));
+      in.duty =
+          static_cast<std::int16_t>(rng.chance(0.05) ? rng.range(-32768, 32767) : rng.range(-in.top - 2, in.top + 2));
     }
     in.duty_valid = (c.last.period_start && rng.chance(0.9)) || rng.chance(0.0005);
     if (rng.chance(0.0005)) in.enable = !in.enable;

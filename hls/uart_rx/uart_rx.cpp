@@ -2,6 +2,8 @@
 
 void uart_rx(bool rxd, nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2,
              nf::hls::uint_t<32> time, nf::hls::serial::UartRxOut& m) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_none port=rxd
 #pragma HLS INTERFACE mode=ap_stable port=cfg_baud_inc
@@ -11,13 +13,14 @@ void uart_rx(bool rxd, nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t
 #pragma HLS INTERFACE mode=ap_none port=m
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using nf::hls::uint_t;
   constexpr int kAcc = nf::ref::serial::Consts::kBaudAccBits;  // the baud accumulator
-  constexpr unsigned kIdle = 0, kReceive = 1, kWaitHigh = 2;  // states
+  constexpr unsigned kIdle = 0, kReceive = 1, kWaitHigh = 2;   // states
 
   // Registers.
   static bool meta = true, line = true;  // the 2-flop synchronizer (reset value: idle line)
-  static uint_t<kAcc> acc = 0;             // baud phase accumulator
+  static uint_t<kAcc> acc = 0;           // baud phase accumulator
   static bool tick = false;              // its carry, registered: the 16x tick
   static uint_t<2> state = kIdle;
   static uint_t<4> phase = 0, bit = 0;

@@ -56,12 +56,14 @@ int main(int argc, char** argv) {
       ++calls;
       received += o.valid ? 1 : 0;
       const bool same = m.valid == o.valid && m.data.to_uint() == o.data && m.frame_err == o.frame_err &&
-                        m.parity_err == o.parity_err && m.brk == o.brk && m.noise == o.noise && m.time.to_uint() == o.time;
+                        m.parity_err == o.parity_err && m.brk == o.brk && m.noise == o.noise &&
+                        m.time.to_uint() == o.time;
       if (!same && mismatches++ == 0) {
-        std::printf("FAIL: first mismatch at call %llu: kernel valid %d data %u fe %d pe %d brk %d noise %d time %u; "
-                    "model valid %d data %u fe %d pe %d brk %d noise %d time %u\n",
-                    static_cast<unsigned long long>(calls), m.valid, m.data.to_uint(), m.frame_err, m.parity_err, m.brk,
-                    m.noise, m.time.to_uint(), o.valid, o.data, o.frame_err, o.parity_err, o.brk, o.noise, o.time);
+        std::printf(
+            "FAIL: first mismatch at call %llu: kernel valid %d data %u fe %d pe %d brk %d noise %d time %u; "
+            "model valid %d data %u fe %d pe %d brk %d noise %d time %u\n",
+            static_cast<unsigned long long>(calls), m.valid, m.data.to_uint(), m.frame_err, m.parity_err, m.brk,
+            m.noise, m.time.to_uint(), o.valid, o.data, o.frame_err, o.parity_err, o.brk, o.noise, o.time);
       }
     }
   }

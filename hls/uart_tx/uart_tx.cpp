@@ -2,6 +2,8 @@
 
 void uart_tx(nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_parity, bool cfg_stop2, bool s_valid,
              nf::hls::uint_t<8> s_data, nf::hls::serial::UartTxOut& m) {
+// The vendor tool's pragma syntax (no spaces around =): not clang-format's.
+// clang-format off
 #pragma HLS INTERFACE mode=ap_ctrl_none port=return
 #pragma HLS INTERFACE mode=ap_stable port=cfg_baud_inc
 #pragma HLS INTERFACE mode=ap_stable port=cfg_parity
@@ -11,11 +13,12 @@ void uart_tx(nf::hls::serial::baud_inc_t cfg_baud_inc, nf::hls::uint_t<2> cfg_pa
 #pragma HLS INTERFACE mode=ap_none port=m
 #pragma HLS DISAGGREGATE variable=m
 #pragma HLS PIPELINE II=1
+  // clang-format on
   using nf::hls::uint_t;
   constexpr int kAcc = nf::ref::serial::Consts::kBaudAccBits;  // the baud accumulator
 
   static uint_t<kAcc> acc = 0;  // baud accumulator, held at inc while idle
-  static bool tick = false;   // its carry, registered
+  static bool tick = false;     // its carry, registered
   static bool busy = false, txd = true;
   static uint_t<4> phase = 0, bit = 0;
   static uint_t<11> shift = 0;  // the bits after the current one, next in bit 0

@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
       const auto& o = model.tick(valid, data, cfg);
       ++calls;
       if ((m.ready != o.ready || m.txd != o.txd || m.busy != o.busy) && mismatches++ == 0) {
-        std::printf("FAIL: first mismatch at call %llu: kernel ready %d txd %d busy %d; model ready %d txd %d busy %d\n",
-                    static_cast<unsigned long long>(calls), m.ready, m.txd, m.busy, o.ready, o.txd, o.busy);
+        std::printf(
+            "FAIL: first mismatch at call %llu: kernel ready %d txd %d busy %d; model ready %d txd %d busy %d\n",
+            static_cast<unsigned long long>(calls), m.ready, m.txd, m.busy, o.ready, o.txd, o.busy);
       }
     }
   }

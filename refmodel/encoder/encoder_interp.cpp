@@ -86,8 +86,8 @@ std::uint16_t magnitude(std::int32_t x) {
 
 // ---- 3. Period counting, index, faults --------------------------------------------------------
 
-const Output& Tracker::update(bool valid, std::uint16_t phase, std::uint16_t mag, bool index,
-                              std::uint16_t amp_min, std::uint16_t amp_max, bool clear) {
+const Output& Tracker::update(bool valid, std::uint16_t phase, std::uint16_t mag, bool index, std::uint16_t amp_min,
+                              std::uint16_t amp_max, bool clear) {
   bool amplitude_event = false;
   bool overspeed_event = false;
   bool index_event = false;
@@ -155,8 +155,7 @@ Result EncoderInterp::step(const Input& in) {
     const Corrected c = correct(in.sample, in.cfg);
     const Polar p = cordic_vector(c.sin, c.cos);
     r.stats = stats_.update(true, c.sin_g, c.cos_g, in.stat_clear);
-    r.out = tracker_.update(true, p.phase, magnitude(p.x), in.sample.index, in.cfg.amp_min,
-                            in.cfg.amp_max, in.clear);
+    r.out = tracker_.update(true, p.phase, magnitude(p.x), in.sample.index, in.cfg.amp_min, in.cfg.amp_max, in.clear);
   } else {
     r.stats = stats_.update(false, 0, 0, in.stat_clear);
     r.out = tracker_.update(false, 0, 0, false, in.cfg.amp_min, in.cfg.amp_max, in.clear);

@@ -29,12 +29,12 @@ namespace nf::ref::encoder {
 
 // Configuration registers (cfg_*_i).
 struct Config {
-  std::int16_t sin_offset = 0;   // subtracted from the sin sample
+  std::int16_t sin_offset = 0;  // subtracted from the sin sample
   std::int16_t cos_offset = 0;
   std::uint16_t sin_gain = 16384;  // Q2.14, 16384 = 1.0
   std::uint16_t cos_gain = 16384;
-  std::int16_t quad = 0;         // Q1.15: cos'' = cos' - quad * sin'
-  std::uint16_t amp_min = 0;     // amplitude window on the magnitude (inclusive), input LSB
+  std::int16_t quad = 0;      // Q1.15: cos'' = cos' - quad * sin'
+  std::uint16_t amp_min = 0;  // amplitude window on the magnitude (inclusive), input LSB
   std::uint16_t amp_max = 0xFFFF;
 };
 
@@ -71,27 +71,27 @@ std::uint16_t magnitude(std::int32_t x);
 // ---- 3. Period counting, index, faults --------------------------------------------------------
 
 struct Output {
-  bool valid = false;                 // m_valid_o: this cycle carries a new sample
-  std::uint16_t phase = 0;            // the other fields hold the last sample's values
+  bool valid = false;       // m_valid_o: this cycle carries a new sample
+  std::uint16_t phase = 0;  // the other fields hold the last sample's values
   std::int32_t position = 0;
   std::uint16_t magnitude = 0;
-  std::int32_t index_position = 0;    // position at the last rising edge of the index
-  bool index_seen = false;            // an index edge since the last clear (sticky)
-  bool fault_amplitude = false;       // magnitude outside [amp_min, amp_max] (sticky)
-  bool fault_overspeed = false;       // |step| > kMaxStep (sticky)
+  std::int32_t index_position = 0;  // position at the last rising edge of the index
+  bool index_seen = false;          // an index edge since the last clear (sticky)
+  bool fault_amplitude = false;     // magnitude outside [amp_min, amp_max] (sticky)
+  bool fault_overspeed = false;     // |step| > kMaxStep (sticky)
 };
 
 class Tracker {
  public:
   // One clock of the output stage: `valid` says a sample (phase, magnitude, index) arrives.
   // `clear` clears the sticky flags; an event in the same clock sets them again (no fault is lost).
-  const Output& update(bool valid, std::uint16_t phase, std::uint16_t mag, bool index,
-                       std::uint16_t amp_min, std::uint16_t amp_max, bool clear);
+  const Output& update(bool valid, std::uint16_t phase, std::uint16_t mag, bool index, std::uint16_t amp_min,
+                       std::uint16_t amp_max, bool clear);
   const Output& output() const { return out_; }
 
  private:
   Output out_;
-  bool has_prev_ = false;        // a sample has been seen since reset (position[0] = phase[0])
+  bool has_prev_ = false;  // a sample has been seen since reset (position[0] = phase[0])
   std::uint16_t prev_phase_ = 0;
   bool prev_index_ = false;
 };
@@ -126,11 +126,11 @@ class StatsTracker {
 // ---- Whole block, one sample per call (HLS kernel semantics) --------------------------------
 
 struct Input {
-  bool valid = false;      // s_valid_i
+  bool valid = false;  // s_valid_i
   Sample sample;
   Config cfg;
-  bool clear = false;      // clear_i: clears the sticky faults and index_seen
-  bool stat_clear = false; // stat_clear_i: empties the statistics
+  bool clear = false;       // clear_i: clears the sticky faults and index_seen
+  bool stat_clear = false;  // stat_clear_i: empties the statistics
 };
 
 struct Result {

@@ -55,13 +55,9 @@ Output outputs(const Leg& a, const Leg& b, bool fault, bool pstart, bool wd) {
 
 }  // namespace
 
-LegState want_a(const Modulation& m, std::uint16_t cnt) {
-  return m.negative ? LegState::kLow : want_switching(m, cnt);
-}
+LegState want_a(const Modulation& m, std::uint16_t cnt) { return m.negative ? LegState::kLow : want_switching(m, cnt); }
 
-LegState want_b(const Modulation& m, std::uint16_t cnt) {
-  return m.negative ? want_switching(m, cnt) : LegState::kLow;
-}
+LegState want_b(const Modulation& m, std::uint16_t cnt) { return m.negative ? want_switching(m, cnt) : LegState::kLow; }
 
 Output PwmCycle::tick(const Input& in) {
   // Everything below reads the registers as they are before the edge.
@@ -82,17 +78,23 @@ Output PwmCycle::tick(const Input& in) {
   std::uint16_t cnt = cnt_;
   bool up = up_;
   if (up_) {
-    if (std::uint32_t{cnt_} + 1 >= mod_.top) up = false;  // turn: top - 1 is held one more clock
-    else ++cnt;
+    if (std::uint32_t{cnt_} + 1 >= mod_.top)
+      up = false;  // turn: top - 1 is held one more clock
+    else
+      ++cnt;
   } else {
-    if (cnt_ == 0) up = true;  // turn: 0 is held one more clock, a new period
-    else --cnt;
+    if (cnt_ == 0)
+      up = true;  // turn: 0 is held one more clock, a new period
+    else
+      --cnt;
   }
 
   // Watchdog count.
   std::uint8_t wd_cnt = wd_cnt_;
-  if (in.duty_valid || in.fault_clear) wd_cnt = 0;
-  else if (wrap && wd_cnt_ != 255) ++wd_cnt;
+  if (in.duty_valid || in.fault_clear)
+    wd_cnt = 0;
+  else if (wrap && wd_cnt_ != 255)
+    ++wd_cnt;
   const bool wd = wd_trip || (wd_ && !in.fault_clear);
 
   // Fault latch: set while the synchronized line is low, cleared by fault_clear_i with it high.
@@ -156,7 +158,8 @@ void run_constant(Leg& leg, LegState want, std::uint8_t deadtime, std::uint32_t 
   while (at < end) {
     if (leg.state == want) {
       append(out, at, end, want);
-      if (want == LegState::kOff) leg.off = static_cast<std::uint8_t>(std::min<std::uint32_t>(leg.off + (end - at), 255));
+      if (want == LegState::kOff)
+        leg.off = static_cast<std::uint8_t>(std::min<std::uint32_t>(leg.off + (end - at), 255));
       return;
     }
     if (leg.state != LegState::kOff) {  // one edge to "both off"
@@ -195,8 +198,7 @@ void run_leg(Leg& leg, LegState base, LegState mid, std::uint32_t a, std::uint32
 
 }  // namespace
 
-PeriodPattern PwmPeriod::run(std::int16_t duty, std::uint16_t cfg_top, std::uint8_t deadtime,
-                             std::uint32_t off_from) {
+PeriodPattern PwmPeriod::run(std::int16_t duty, std::uint16_t cfg_top, std::uint8_t deadtime, std::uint32_t off_from) {
   const Modulation m = modulation(duty, cfg_top);
   PeriodPattern p;
   p.clocks = 2u * m.top;

@@ -58,9 +58,9 @@ struct Input {
 // The registered outputs after an edge.
 struct Output {
   bool ah = false, al = false, bh = false, bl = false;  // gates, high = switch on
-  bool fault_latched = false;                            // fault_latched_o
-  bool period_start = false;                             // period_start_o
-  bool watchdog = false;                                 // watchdog_o
+  bool fault_latched = false;                           // fault_latched_o
+  bool period_start = false;                            // period_start_o
+  bool watchdog = false;                                // watchdog_o
 };
 
 // One leg's dead-time state machine: the state shown on its gates and how many clocks it has been

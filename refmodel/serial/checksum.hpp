@@ -48,7 +48,8 @@ constexpr std::uint32_t checksum_update(ChecksumKind k, std::uint32_t state, std
     case ChecksumKind::Xor8: return state ^ b;
     case ChecksumKind::Crc16Ccitt:
       state ^= static_cast<std::uint32_t>(b) << 8;
-      for (int i = 0; i < 8; ++i) state = ((state & 0x8000u) ? (state << 1) ^ SerialConsts::kCrc16Poly : state << 1) & 0xFFFFu;
+      for (int i = 0; i < 8; ++i)
+        state = ((state & 0x8000u) ? (state << 1) ^ SerialConsts::kCrc16Poly : state << 1) & 0xFFFFu;
       return state;
     case ChecksumKind::Crc32Mpeg2:
       state ^= static_cast<std::uint32_t>(b) << 24;

@@ -30,12 +30,12 @@ struct FifoInput {
 };
 
 struct FifoOutput {
-  bool rd_valid = false;        // rd_valid_o: a word is readable
-  std::uint64_t rd_data = 0;    // rd_data_o: the oldest word (meaningful when rd_valid)
-  bool rd_gap = false;          // rd_gap_o: words were dropped just before this one
-  bool full = false;            // full_o
-  std::uint32_t count = 0;      // count_o: words stored, 0..Depth
-  bool overrun = false;         // overrun_o (sticky)
+  bool rd_valid = false;            // rd_valid_o: a word is readable
+  std::uint64_t rd_data = 0;        // rd_data_o: the oldest word (meaningful when rd_valid)
+  bool rd_gap = false;              // rd_gap_o: words were dropped just before this one
+  bool full = false;                // full_o
+  std::uint32_t count = 0;          // count_o: words stored, 0..Depth
+  bool overrun = false;             // overrun_o (sticky)
   std::uint32_t overrun_count = 0;  // overrun_count_o[CountWidth-1:0]
 };
 
@@ -57,9 +57,9 @@ class Fifo {
   std::uint32_t count_mask_;
   std::vector<std::uint64_t> mem_;  // word | gap << width
   unsigned width_;
-  std::uint32_t wr_ = 0, rd_ = 0;   // pointers with one extra bit (full vs empty)
+  std::uint32_t wr_ = 0, rd_ = 0;  // pointers with one extra bit (full vs empty)
   bool gap_pending_ = false;
-  bool pushed_ = false;             // a word was written at the last edge
+  bool pushed_ = false;  // a word was written at the last edge
   bool overrun_ = false;
   std::uint32_t overrun_count_ = 0;
   FifoOutput out_;

@@ -5,7 +5,7 @@ namespace nf::ref::serial {
 namespace {
 constexpr std::uint32_t kPtrMask = 2 * kRingSize - 1;  // 7-bit pointers
 constexpr std::uint32_t kAddrMask = kRingSize - 1;
-constexpr std::uint32_t kOffsetMask = kRingSize - 1;   // 6-bit offset
+constexpr std::uint32_t kOffsetMask = kRingSize - 1;  // 6-bit offset
 }  // namespace
 
 FrameAsmConfig FrameAsmConfig::from(const FrameProfile& p) {

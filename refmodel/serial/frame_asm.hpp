@@ -48,40 +48,40 @@
 
 namespace nf::ref::serial {
 
-inline constexpr int kRingLog2 = Consts::kRingLog2;  // refmodel/serial/serial_consts.json
+inline constexpr int kRingLog2 = Consts::kRingLog2;       // refmodel/serial/serial_consts.json
 inline constexpr unsigned kRingSize = Consts::kRingSize;  // 64 bytes: kMaxFrameLen
 static_assert(kRingSize == kMaxFrameLen);
 
 struct FrameAsmConfig {
-  std::uint32_t sync = 0;        // cfg_sync_i[31:0]: sync byte i in bits 8i+7..8i
-  std::uint8_t sync_len = 1;     // cfg_sync_len_i[2:0]
-  std::uint8_t frame_len = 2;    // cfg_frame_len_i[6:0]
-  std::uint8_t checksum = 0;     // cfg_checksum_i[2:0]: ChecksumKind
+  std::uint32_t sync = 0;          // cfg_sync_i[31:0]: sync byte i in bits 8i+7..8i
+  std::uint8_t sync_len = 1;       // cfg_sync_len_i[2:0]
+  std::uint8_t frame_len = 2;      // cfg_frame_len_i[6:0]
+  std::uint8_t checksum = 0;       // cfg_checksum_i[2:0]: ChecksumKind
   std::uint8_t checksum_from = 0;  // cfg_checksum_from_i[5:0]
 
   static FrameAsmConfig from(const FrameProfile& p);
 };
 
 struct FrameAsmInput {
-  bool valid = false;        // s_valid_i
-  std::uint8_t data = 0;     // s_data_i
-  std::uint32_t time = 0;    // s_time_i
-  bool err = false;          // s_err_i: framing, parity or break
-  bool gap = false;          // s_gap_i: bytes dropped before this one
+  bool valid = false;      // s_valid_i
+  std::uint8_t data = 0;   // s_data_i
+  std::uint32_t time = 0;  // s_time_i
+  bool err = false;        // s_err_i: framing, parity or break
+  bool gap = false;        // s_gap_i: bytes dropped before this one
 };
 
 struct FrameAsmOutput {
-  bool ready = false;         // s_ready_o
-  bool valid = false;         // m_valid_o
-  std::uint8_t data = 0;      // m_data_o
-  bool first = false;         // m_first_o
-  bool last = false;          // m_last_o
-  std::uint32_t time = 0;     // m_time_o
-  std::uint32_t good = 0;     // cnt_good_o
+  bool ready = false;                 // s_ready_o
+  bool valid = false;                 // m_valid_o
+  std::uint8_t data = 0;              // m_data_o
+  bool first = false;                 // m_first_o
+  bool last = false;                  // m_last_o
+  std::uint32_t time = 0;             // m_time_o
+  std::uint32_t good = 0;             // cnt_good_o
   std::uint32_t checksum_errors = 0;  // cnt_checksum_o
-  std::uint32_t skipped = 0;  // cnt_skipped_o
-  std::uint32_t overruns = 0;  // cnt_overrun_o
-  std::uint32_t line_errors = 0;  // cnt_line_err_o
+  std::uint32_t skipped = 0;          // cnt_skipped_o
+  std::uint32_t overruns = 0;         // cnt_overrun_o
+  std::uint32_t line_errors = 0;      // cnt_line_err_o
 };
 
 class FrameAsm {
@@ -102,13 +102,13 @@ class FrameAsm {
     bool gap = false;
   };
   std::array<Entry, kRingSize> ring_{};
-  bool emit_ = false;          // sending a good frame (else scanning)
-  bool took_ = false;          // a byte was taken at the last edge
-  std::uint32_t wr_ = 0;       // 7-bit pointers: write, candidate start
+  bool emit_ = false;     // sending a good frame (else scanning)
+  bool took_ = false;     // a byte was taken at the last edge
+  std::uint32_t wr_ = 0;  // 7-bit pointers: write, candidate start
   std::uint32_t s_ = 0;
-  std::uint32_t k_ = 0;        // 6-bit offset in the candidate (or in the frame being sent)
-  std::uint32_t cs_ = 0;       // checksum register
-  bool cs_ok_ = false;         // the checksum bytes so far matched
+  std::uint32_t k_ = 0;           // 6-bit offset in the candidate (or in the frame being sent)
+  std::uint32_t cs_ = 0;          // checksum register
+  bool cs_ok_ = false;            // the checksum bytes so far matched
   std::uint32_t frame_time_ = 0;  // time of the byte at s (taken at k = 0)
   FrameAsmOutput out_;
 };

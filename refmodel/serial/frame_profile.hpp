@@ -17,8 +17,8 @@ struct FrameProfile {
   std::uint8_t sync_len;             // 1..4
   std::uint8_t frame_len;            // whole frame: header, payload and checksum, bytes
   ChecksumKind checksum;
-  std::uint8_t checksum_from;        // first byte covered by the checksum (0 = the first header byte)
-  std::uint32_t baud;                // line rate, 8 data bits, no parity, 1 stop bit
+  std::uint8_t checksum_from;  // first byte covered by the checksum (0 = the first header byte)
+  std::uint32_t baud;          // line rate, 8 data bits, no parity, 1 stop bit
 };
 
 inline constexpr std::size_t kMaxFrameLen = 64;
@@ -35,7 +35,8 @@ inline constexpr FrameProfile kInclinometerProfile{"inclinometer", {0x55, 0xAA, 
 // A profile the hardware can hold: 1..4 sync bytes, room for the checksum, at most kMaxFrameLen.
 constexpr bool profile_is_valid(const FrameProfile& p) {
   return p.sync_len >= 1 && p.sync_len <= 4 && p.frame_len <= kMaxFrameLen &&
-         p.frame_len >= p.sync_len + checksum_size(p.checksum) && p.checksum_from < p.frame_len - checksum_size(p.checksum);
+         p.frame_len >= p.sync_len + checksum_size(p.checksum) &&
+         p.checksum_from < p.frame_len - checksum_size(p.checksum);
 }
 
 static_assert(profile_is_valid(kFogProfile) && profile_is_valid(kInclinometerProfile));

@@ -24,7 +24,7 @@ struct ScanResult {
   std::vector<std::size_t> frames;  // index of each good frame's first byte
   std::uint32_t checksum_errors = 0;
   std::uint32_t skipped = 0;
-  std::size_t held = 0;             // bytes from the last candidate start on (an incomplete frame)
+  std::size_t held = 0;  // bytes from the last candidate start on (an incomplete frame)
 };
 
 template <class Byte>  // anything with .data, .err, .gap

@@ -27,7 +27,7 @@ struct SerialPortConfig {
 struct SerialPortInput {
   bool rxd = true;
   std::uint32_t time_us = 0;
-  bool byte_ready = false;    // m_byte_ready_i
+  bool byte_ready = false;  // m_byte_ready_i
   bool clear_overrun = false;
 };
 
@@ -37,7 +37,7 @@ struct SerialPortOutput {
   std::uint8_t byte_flags = 0;  // {noise, break, parity error, framing error}
   bool byte_gap = false;
   std::uint32_t byte_time = 0;
-  FrameAsmOutput frame;         // m_frame_* and the counters (frame.ready is internal)
+  FrameAsmOutput frame;  // m_frame_* and the counters (frame.ready is internal)
   std::uint32_t fifo_count = 0;
   bool overrun = false;
   std::uint32_t overrun_count = 0;

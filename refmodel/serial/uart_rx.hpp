@@ -80,12 +80,12 @@ class UartRx {
   DelayLine<bool, 2> sync_{true};
   BaudGen baud_;
   State state_ = State::Idle;
-  std::uint8_t phase_ = 0;     // ticks since tick 1 of the current bit, 0..15
-  std::uint8_t bit_ = 0;       // 0 start, 1..8 data, then parity and stop bits
-  std::uint8_t samples_ = 0;   // bit 0: the tick-7 sample, bit 1: the tick-8 sample
-  bool parity_acc_ = false;    // XOR of the data bits and the parity bit so far
-  bool stop_low_ = false;      // a stop bit so far was low
-  bool any_high_ = false;      // a data, parity or stop bit so far was high
+  std::uint8_t phase_ = 0;    // ticks since tick 1 of the current bit, 0..15
+  std::uint8_t bit_ = 0;      // 0 start, 1..8 data, then parity and stop bits
+  std::uint8_t samples_ = 0;  // bit 0: the tick-7 sample, bit 1: the tick-8 sample
+  bool parity_acc_ = false;   // XOR of the data bits and the parity bit so far
+  bool stop_low_ = false;     // a stop bit so far was low
+  bool any_high_ = false;     // a data, parity or stop bit so far was high
   bool noise_ = false;
   UartRxOutput out_;
 };

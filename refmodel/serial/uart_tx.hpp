@@ -35,9 +35,9 @@ class UartTx {
  private:
   BaudGen baud_;
   bool busy_ = false;
-  std::uint8_t phase_ = 0;    // ticks into the current bit, 0..15
-  std::uint8_t bit_ = 0;      // the bit on the line: 0 start, 1..8 data, then parity and stops
-  std::uint16_t shift_ = 0;   // the bits after the current one, LSB next (11 bits)
+  std::uint8_t phase_ = 0;   // ticks into the current bit, 0..15
+  std::uint8_t bit_ = 0;     // the bit on the line: 0 start, 1..8 data, then parity and stops
+  std::uint16_t shift_ = 0;  // the bits after the current one, LSB next (11 bits)
   bool txd_ = true;
   UartTxOutput out_;
 };

@@ -19,20 +19,20 @@
 namespace nf::ref::top {
 
 struct AdcDualInput {
-  bool en = false;             // cfg_en_i
-  std::uint16_t period = 0;    // cfg_period_i
-  bool sdo_a = false;          // adc_sdo_a_i
-  bool sdo_b = false;          // adc_sdo_b_i
-  bool index = false;          // index_i (asynchronous)
+  bool en = false;           // cfg_en_i
+  std::uint16_t period = 0;  // cfg_period_i
+  bool sdo_a = false;        // adc_sdo_a_i
+  bool sdo_b = false;        // adc_sdo_b_i
+  bool index = false;        // index_i (asynchronous)
 };
 
 struct AdcDualOutput {
-  bool cs_n = true;            // adc_cs_no
-  bool sclk = false;           // adc_sclk_o
-  bool valid = false;          // s_valid_o
-  std::uint16_t sin = 0;       // s_sin_o
-  std::uint16_t cos = 0;       // s_cos_o
-  bool index = false;          // s_index_o
+  bool cs_n = true;       // adc_cs_no
+  bool sclk = false;      // adc_sclk_o
+  bool valid = false;     // s_valid_o
+  std::uint16_t sin = 0;  // s_sin_o
+  std::uint16_t cos = 0;  // s_cos_o
+  bool index = false;     // s_index_o
 };
 
 class AdcDual {

@@ -23,19 +23,19 @@
 namespace nf::ref::top {
 
 struct EmifPins {
-  bool ce_n = true;         // emif_ce_ni
-  bool oe_n = true;         // emif_oe_ni
-  bool we_n = true;         // emif_we_ni
-  std::uint16_t a = 0;      // emif_a_i[11:0]
-  std::uint16_t d = 0;      // emif_d_i
+  bool ce_n = true;     // emif_ce_ni
+  bool oe_n = true;     // emif_oe_ni
+  bool we_n = true;     // emif_we_ni
+  std::uint16_t a = 0;  // emif_a_i[11:0]
+  std::uint16_t d = 0;  // emif_d_i
 };
 
 struct EmifBridgeOutput {
-  std::uint16_t d = 0;      // emif_d_o
-  bool d_oe = false;        // emif_d_oe_o
-  bool wait = false;        // emif_wait_o
-  bool reg_re = false;      // reg_re_o
-  bool reg_we = false;      // reg_we_o
+  std::uint16_t d = 0;          // emif_d_o
+  bool d_oe = false;            // emif_d_oe_o
+  bool wait = false;            // emif_wait_o
+  bool reg_re = false;          // reg_re_o
+  bool reg_we = false;          // reg_we_o
   std::uint16_t reg_addr = 0;   // reg_addr_o
   std::uint16_t reg_wdata = 0;  // reg_wdata_o
 };

@@ -25,8 +25,8 @@ const FrameFifoOutput& FrameFifo::tick(const FrameFifoInput& in) {
   const bool keep_word = in.s_valid && (in.s_first ? fits : keep_);
   const bool pop = in.rd && d.rd_valid;
   const bool pop_first = pop && ((d.rd_data >> 8) & 1u) != 0;
-  const std::uint32_t word = (static_cast<std::uint32_t>(in.s_last) << 9) |
-                             (static_cast<std::uint32_t>(in.s_first) << 8) | in.s_data;
+  const std::uint32_t word =
+      (static_cast<std::uint32_t>(in.s_last) << 9) | (static_cast<std::uint32_t>(in.s_first) << 8) | in.s_data;
 
   word_lost_ = keep_word && d.full && !pop;
   data_.tick(serial::FifoInput{keep_word, word, pop, in.clear_overflow});

@@ -25,23 +25,23 @@
 namespace nf::ref::top {
 
 struct FrameFifoInput {
-  bool s_valid = false;           // s_valid_i
-  std::uint8_t s_data = 0;        // s_data_i
-  bool s_first = false;           // s_first_i
-  bool s_last = false;            // s_last_i
-  std::uint32_t s_time = 0;       // s_time_i
-  std::uint8_t cfg_frame_len = 0; // cfg_frame_len_i[6:0]
-  bool rd = false;                // rd_i
-  bool clear_overflow = false;    // clear_overflow_i
+  bool s_valid = false;            // s_valid_i
+  std::uint8_t s_data = 0;         // s_data_i
+  bool s_first = false;            // s_first_i
+  bool s_last = false;             // s_last_i
+  std::uint32_t s_time = 0;        // s_time_i
+  std::uint8_t cfg_frame_len = 0;  // cfg_frame_len_i[6:0]
+  bool rd = false;                 // rd_i
+  bool clear_overflow = false;     // clear_overflow_i
 };
 
 struct FrameFifoOutput {
-  std::uint16_t rd_word = 0;      // rd_word_o
-  std::uint32_t frame_time = 0;   // frame_time_o
-  std::uint32_t count = 0;        // count_o
-  bool overflow = false;          // overflow_o
-  std::uint16_t drop_count = 0;   // drop_count_o
-  bool frame_done = false;        // frame_done_o
+  std::uint16_t rd_word = 0;     // rd_word_o
+  std::uint32_t frame_time = 0;  // frame_time_o
+  std::uint32_t count = 0;       // count_o
+  bool overflow = false;         // overflow_o
+  std::uint16_t drop_count = 0;  // drop_count_o
+  bool frame_done = false;       // frame_done_o
 };
 
 class FrameFifo {

@@ -50,10 +50,10 @@ std::int16_t clip16(double v) {
 
 std::string describe(const Input& in) {
   std::ostringstream os;
-  os << "valid " << in.valid << " sin " << in.sample.sin << " cos " << in.sample.cos << " index "
-     << in.sample.index << " | offsets " << in.cfg.sin_offset << "/" << in.cfg.cos_offset << " gains "
-     << in.cfg.sin_gain << "/" << in.cfg.cos_gain << " quad " << in.cfg.quad << " window ["
-     << in.cfg.amp_min << ", " << in.cfg.amp_max << "] clear " << in.clear << " stat_clear " << in.stat_clear;
+  os << "valid " << in.valid << " sin " << in.sample.sin << " cos " << in.sample.cos << " index " << in.sample.index
+     << " | offsets " << in.cfg.sin_offset << "/" << in.cfg.cos_offset << " gains " << in.cfg.sin_gain << "/"
+     << in.cfg.cos_gain << " quad " << in.cfg.quad << " window [" << in.cfg.amp_min << ", " << in.cfg.amp_max
+     << "] clear " << in.clear << " stat_clear " << in.stat_clear;
   return os.str();
 }
 
@@ -61,11 +61,25 @@ class EncoderBench {
  public:
   EncoderBench(const nf::tb::Options& opt, int argc, char** argv)
       : opt_(opt), tb_(opt, argc, argv), sb_("nf_encoder_interp", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"octant_boundary", "fold_left_half_plane", "wrap_phase", "position_wrap_32bit",
-                          "reverse_direction", "index_latched", "index_seen_cleared", "fault_amplitude_low",
-                          "fault_amplitude_high", "fault_amplitude_cleared", "fault_overspeed",
-                          "fault_overspeed_cleared", "step_exactly_quarter_period", "event_wins_over_clear", "saturated_correction",
-                          "quad_correction", "config_change_in_flight", "valid_gap", "stat_clear",
+    for (const char* p : {"octant_boundary",
+                          "fold_left_half_plane",
+                          "wrap_phase",
+                          "position_wrap_32bit",
+                          "reverse_direction",
+                          "index_latched",
+                          "index_seen_cleared",
+                          "fault_amplitude_low",
+                          "fault_amplitude_high",
+                          "fault_amplitude_cleared",
+                          "fault_overspeed",
+                          "fault_overspeed_cleared",
+                          "step_exactly_quarter_period",
+                          "event_wins_over_clear",
+                          "saturated_correction",
+                          "quad_correction",
+                          "config_change_in_flight",
+                          "valid_gap",
+                          "stat_clear",
                           "back_to_back_samples"}) {
       sb_.declare(p);
     }
@@ -95,24 +109,23 @@ class EncoderBench {
     const std::uint64_t cyc = tb_.cycle() - 1;
     const auto& o = p.out;
     const auto& s = p.stats;
-    const bool ok = sb_.check(
-        cyc, outputs_, [&] { return inputs_report(cyc); },
-        {{"m_valid_o", d.m_valid_o, o.valid},
-         {"m_phase_o", d.m_phase_o, o.phase},
-         {"m_position_o", sext(d.m_position_o, 32), o.position},
-         {"m_magnitude_o", d.m_magnitude_o, o.magnitude},
-         {"m_index_position_o", sext(d.m_index_position_o, 32), o.index_position},
-         {"m_index_seen_o", d.m_index_seen_o, o.index_seen},
-         {"fault_amplitude_o", d.fault_amplitude_o, o.fault_amplitude},
-         {"fault_overspeed_o", d.fault_overspeed_o, o.fault_overspeed},
-         {"stat_sin_min_o", sext(d.stat_sin_min_o, 17), s.sin.min},
-         {"stat_sin_max_o", sext(d.stat_sin_max_o, 17), s.sin.max},
-         {"stat_cos_min_o", sext(d.stat_cos_min_o, 17), s.cos.min},
-         {"stat_cos_max_o", sext(d.stat_cos_max_o, 17), s.cos.max},
-         {"stat_sum_min_o", sext(d.stat_sum_min_o, 18), s.sum.min},
-         {"stat_sum_max_o", sext(d.stat_sum_max_o, 18), s.sum.max},
-         {"stat_diff_min_o", sext(d.stat_diff_min_o, 18), s.diff.min},
-         {"stat_diff_max_o", sext(d.stat_diff_max_o, 18), s.diff.max}});
+    const bool ok = sb_.check(cyc, outputs_, [&] { return inputs_report(cyc); },
+                              {{"m_valid_o", d.m_valid_o, o.valid},
+                               {"m_phase_o", d.m_phase_o, o.phase},
+                               {"m_position_o", sext(d.m_position_o, 32), o.position},
+                               {"m_magnitude_o", d.m_magnitude_o, o.magnitude},
+                               {"m_index_position_o", sext(d.m_index_position_o, 32), o.index_position},
+                               {"m_index_seen_o", d.m_index_seen_o, o.index_seen},
+                               {"fault_amplitude_o", d.fault_amplitude_o, o.fault_amplitude},
+                               {"fault_overspeed_o", d.fault_overspeed_o, o.fault_overspeed},
+                               {"stat_sin_min_o", sext(d.stat_sin_min_o, 17), s.sin.min},
+                               {"stat_sin_max_o", sext(d.stat_sin_max_o, 17), s.sin.max},
+                               {"stat_cos_min_o", sext(d.stat_cos_min_o, 17), s.cos.min},
+                               {"stat_cos_max_o", sext(d.stat_cos_max_o, 17), s.cos.max},
+                               {"stat_sum_min_o", sext(d.stat_sum_min_o, 18), s.sum.min},
+                               {"stat_sum_max_o", sext(d.stat_sum_max_o, 18), s.sum.max},
+                               {"stat_diff_min_o", sext(d.stat_diff_min_o, 18), s.diff.min},
+                               {"stat_diff_max_o", sext(d.stat_diff_max_o, 18), s.diff.max}});
     if (!ok && first_fail_ == 0) first_fail_ = cyc + 1;
     observe(in, p);
     prev_ = p;
@@ -190,14 +203,16 @@ class EncoderBench {
     if (o.valid && prev_.out.valid) {
       const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(o.phase - prev_.out.phase));
       sb_.cover("step_exactly_quarter_period", step == 16384 || step == -16384);
-      sb_.cover("wrap_phase", (o.phase < 0x4000 && prev_.out.phase >= 0xC000) || (prev_.out.phase < 0x4000 && o.phase >= 0xC000));
+      sb_.cover("wrap_phase",
+                (o.phase < 0x4000 && prev_.out.phase >= 0xC000) || (prev_.out.phase < 0x4000 && o.phase >= 0xC000));
       if (step != 0) {
         const int dir = step > 0 ? 1 : -1;
         sb_.cover("reverse_direction", last_dir_ != 0 && dir != last_dir_ && std::abs(step) > 100);
         if (std::abs(step) > 100) last_dir_ = dir;
       }
-      sb_.cover("position_wrap_32bit", (o.position < 0) != (prev_.out.position < 0) &&
-                                           std::abs(static_cast<std::int64_t>(o.position) - prev_.out.position) > (1LL << 31));
+      sb_.cover("position_wrap_32bit",
+                (o.position < 0) != (prev_.out.position < 0) &&
+                    std::abs(static_cast<std::int64_t>(o.position) - prev_.out.position) > (1LL << 31));
     }
     sb_.cover("index_latched", o.index_seen && !prev_.out.index_seen);
     sb_.cover("index_seen_cleared", !o.index_seen && prev_.out.index_seen);
@@ -207,8 +222,9 @@ class EncoderBench {
     sb_.cover("fault_amplitude_cleared", !o.fault_amplitude && prev_.out.fault_amplitude);
     sb_.cover("fault_overspeed", o.fault_overspeed && !prev_.out.fault_overspeed);
     sb_.cover("fault_overspeed_cleared", !o.fault_overspeed && prev_.out.fault_overspeed);
-    sb_.cover("event_wins_over_clear", in.clear && (o.fault_overspeed || o.fault_amplitude || o.index_seen) &&
-                                           (prev_.out.fault_overspeed || prev_.out.fault_amplitude || prev_.out.index_seen));
+    sb_.cover("event_wins_over_clear",
+              in.clear && (o.fault_overspeed || o.fault_amplitude || o.index_seen) &&
+                  (prev_.out.fault_overspeed || prev_.out.fault_amplitude || prev_.out.index_seen));
     sb_.cover("stat_clear", in.stat_clear);
   }
 
@@ -272,7 +288,8 @@ void zero_crossings_and_turns(EncoderBench& b) {
   for (int i = 0; i < 600; ++i) b.sample_at(angle += 1.0 / 200, 25000);
   for (int i = 0; i < 600; ++i) b.sample_at(angle -= 1.0 / 200, 25000);
   // Exact zero crossings: sin or cos exactly 0 with both signs of the other.
-  for (const auto& p : {std::array<int, 2>{0, 25000}, {0, -25000}, {25000, 0}, {-25000, 0}, {1, -25000}, {-1, -25000}}) {
+  for (const auto& p :
+       {std::array<int, 2>{0, 25000}, {0, -25000}, {25000, 0}, {-25000, 0}, {1, -25000}, {-1, -25000}}) {
     b.sample(static_cast<std::int16_t>(p[0]), static_cast<std::int16_t>(p[1]));
   }
   b.drain();
@@ -283,7 +300,7 @@ void reversal(EncoderBench& b) {
   double angle = 0.37, speed = 0.11;  // periods per sample
   for (int i = 0; i < 400; ++i) {
     if (i == 200) speed = -speed;  // abrupt reversal
-    if (i > 300) speed *= 0.97;     // and a slowing
+    if (i > 300) speed *= 0.97;    // and a slowing
     b.sample_at(angle += speed, 24000);
   }
   b.drain();
@@ -359,9 +376,9 @@ void amplitude_faults(EncoderBench& b) {
   for (int i = 0; i < 100; ++i) b.sample_at(angle += 0.01, 20000);
   for (int i = 0; i < 50; ++i) b.sample_at(angle += 0.01, 1500);  // signal loss
   for (int i = 0; i < 50; ++i) b.sample_at(angle += 0.01, 20000);
-  b.idle(1, true);                                                 // clear
+  b.idle(1, true);  // clear
   for (int i = 0; i < 50; ++i) b.sample_at(angle += 0.01, 20000);
-  b.cfg().sin_gain = b.cfg().cos_gain = 40000;                     // clipping: magnitude ~48800
+  b.cfg().sin_gain = b.cfg().cos_gain = 40000;  // clipping: magnitude ~48800
   for (int i = 0; i < 50; ++i) b.sample_at(angle += 0.01, 20000);
   b.cfg() = neutral();
   for (int i = 0; i < 30; ++i) b.sample_at(angle += 0.01, 20000);
@@ -391,7 +408,7 @@ void overspeed(EncoderBench& b) {
   b.cfg() = neutral();
   double angle = 0;
   for (int i = 0; i < 50; ++i) b.sample_at(angle += 0.24, 25000);  // fast but legal
-  b.sample_at(angle += 0.26, 25000);                              // one step above a quarter period
+  b.sample_at(angle += 0.26, 25000);                               // one step above a quarter period
   for (int i = 0; i < 30; ++i) b.sample_at(angle += 0.01, 25000);
   // Clear in the same clock as a new overspeed: the event wins.
   b.idle(Traits::kLatency);

@@ -74,12 +74,29 @@ class PwmBench {
         sb_("nf_pwm", opt.inject_mismatch),
         safety_("nf_pwm safety", opt.inject_mismatch),
         rng_(opt.seed) {
-    for (const char* p : {"top_1", "top_default_period", "top_above_default", "top_changed_mid_period",
-                          "duty_zero_period", "duty_full_period", "duty_clamped", "duty_most_negative",
-                          "sign_change", "pulse_shorter_than_deadtime", "deadtime_0", "deadtime_above_100",
-                          "deadtime_changed_while_off", "write_in_period_start_edge", "fault_one_clock",
-                          "fault_while_on", "fault_cleared", "clear_while_line_low", "enable_low_while_on",
-                          "watchdog_trip", "watchdog_cleared", "trip_and_clear_same_edge", "watchdog_long"}) {
+    for (const char* p : {"top_1",
+                          "top_default_period",
+                          "top_above_default",
+                          "top_changed_mid_period",
+                          "duty_zero_period",
+                          "duty_full_period",
+                          "duty_clamped",
+                          "duty_most_negative",
+                          "sign_change",
+                          "pulse_shorter_than_deadtime",
+                          "deadtime_0",
+                          "deadtime_above_100",
+                          "deadtime_changed_while_off",
+                          "write_in_period_start_edge",
+                          "fault_one_clock",
+                          "fault_while_on",
+                          "fault_cleared",
+                          "clear_while_line_low",
+                          "enable_low_while_on",
+                          "watchdog_trip",
+                          "watchdog_cleared",
+                          "trip_and_clear_same_edge",
+                          "watchdog_long"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -101,17 +118,16 @@ class PwmBench {
     tb_.tick();
     const Output p = model_.tick(in);
     const std::uint64_t cyc = tb_.cycle() - 1;
-    const Output o{d.ah_o != 0, d.al_o != 0, d.bh_o != 0, d.bl_o != 0, d.fault_latched_o != 0,
+    const Output o{d.ah_o != 0,           d.al_o != 0,      d.bh_o != 0, d.bl_o != 0, d.fault_latched_o != 0,
                    d.period_start_o != 0, d.watchdog_o != 0};
-    sb_.check(
-        cyc, cyc, [&] { return describe(in); },
-        {{"ah_o", o.ah, p.ah},
-         {"al_o", o.al, p.al},
-         {"bh_o", o.bh, p.bh},
-         {"bl_o", o.bl, p.bl},
-         {"fault_latched_o", o.fault_latched, p.fault_latched},
-         {"period_start_o", o.period_start, p.period_start},
-         {"watchdog_o", o.watchdog, p.watchdog}});
+    sb_.check(cyc, cyc, [&] { return describe(in); },
+              {{"ah_o", o.ah, p.ah},
+               {"al_o", o.al, p.al},
+               {"bh_o", o.bh, p.bh},
+               {"bl_o", o.bl, p.bl},
+               {"fault_latched_o", o.fault_latched, p.fault_latched},
+               {"period_start_o", o.period_start, p.period_start},
+               {"watchdog_o", o.watchdog, p.watchdog}});
     monitor(cyc, in, o);
     observe(before, in, p);
     last_ = p;
@@ -142,8 +158,10 @@ class PwmBench {
     if (o.period_start) {
       trip = in.watchdog != 0 && !in.duty_valid && s.starts_since_write >= in.watchdog;
     }
-    if (in.duty_valid || in.fault_clear) s.starts_since_write = 0;
-    else if (o.period_start) s.starts_since_write = std::min(s.starts_since_write + 1, 255);
+    if (in.duty_valid || in.fault_clear)
+      s.starts_since_write = 0;
+    else if (o.period_start)
+      s.starts_since_write = std::min(s.starts_since_write + 1, 255);
     s.watchdog = trip || (s.watchdog && !in.fault_clear);
     s.fault_n_hist[1] = s.fault_n_hist[0];
     s.fault_n_hist[0] = in.fault_n;
@@ -162,17 +180,16 @@ class PwmBench {
       }
       s.off_run[leg] = (on[leg][0] || on[leg][1]) ? 0 : s.off_run[leg] + 1;
     }
-    safety_.check(
-        m, m, [&] { return describe(in); },
-        {{"a_both_on", o.ah && o.al, 0},
-         {"b_both_on", o.bh && o.bl, 0},
-         {"a_deadtime_kept", dead_ok[0], 1},
-         {"b_deadtime_kept", dead_ok[1], 1},
-         {"on_while_fault", any && s.latched, 0},
-         {"fault_latched_o", o.fault_latched, s.latched},
-         {"on_while_disabled", any && !in.enable, 0},
-         {"on_while_watchdog", any && s.watchdog, 0},
-         {"watchdog_o", o.watchdog, s.watchdog}});
+    safety_.check(m, m, [&] { return describe(in); },
+                  {{"a_both_on", o.ah && o.al, 0},
+                   {"b_both_on", o.bh && o.bl, 0},
+                   {"a_deadtime_kept", dead_ok[0], 1},
+                   {"b_deadtime_kept", dead_ok[1], 1},
+                   {"on_while_fault", any && s.latched, 0},
+                   {"fault_latched_o", o.fault_latched, s.latched},
+                   {"on_while_disabled", any && !in.enable, 0},
+                   {"on_while_watchdog", any && s.watchdog, 0},
+                   {"watchdog_o", o.watchdog, s.watchdog}});
     if (o.period_start) {
       if (s.have_start) {
         const auto clocks = static_cast<std::int64_t>(m - s.last_start);
@@ -211,7 +228,8 @@ class PwmBench {
     const bool any_before = last_.ah || last_.al || last_.bh || last_.bl;
     sb_.cover("deadtime_0", in.deadtime == 0 && any_before);
     sb_.cover("deadtime_above_100", in.deadtime > 100 && any_before);
-    if (!last_.ah && !last_.al && in.deadtime != dead_seen_ && in.enable && !p.fault_latched) sb_.cover("deadtime_changed_while_off");
+    if (!last_.ah && !last_.al && in.deadtime != dead_seen_ && in.enable && !p.fault_latched)
+      sb_.cover("deadtime_changed_while_off");
     dead_seen_ = in.deadtime;
     // Faults.
     if (!in.fault_n && prev_fault_n_) fault_start_ = tb_.cycle();
@@ -273,8 +291,8 @@ void steady_duties(PwmBench& b) {
   dr.in.deadtime = 50;
   dr.in.enable = true;
   dr.offset = 500;
-  for (const int d : {0, 1, -1, 24, 25, 26, -26, 1000, -1000, 1249, 1250, 2474, 2475, 2476, 2499, 2500, -2500, 2501,
-                      -2501, 32767, -32768, 0}) {
+  for (const int d : {0,    1,    -1,   24,   25,   26,    -26,  1000,  -1000, 1249,   1250,
+                      2474, 2475, 2476, 2499, 2500, -2500, 2501, -2501, 32767, -32768, 0}) {
     dr.duty = static_cast<std::int16_t>(d);
     run(b, dr, 3 * 2 * Traits::kDefaultTop);
   }
@@ -356,7 +374,7 @@ void watchdog(PwmBench& b) {
     run(b, dr, 600);
     dr.write_each_period = false;  // the firmware stops
     run(b, dr, static_cast<std::uint64_t>(60 * (n + 2)));
-    dr.write_each_period = true;   // writes alone do not restart it
+    dr.write_each_period = true;  // writes alone do not restart it
     run(b, dr, 300);
     dr.in.fault_clear = true;
     run(b, dr, 1);
@@ -436,7 +454,7 @@ void randomised(PwmBench& b, std::uint64_t clocks) {
   while (done < clocks) {
     Drive dr;
     const int kind = static_cast<int>(r.range(0, 99));
-    dr.in.top = static_cast<std::uint16_t>(kind < 45 ? r.range(0, 64)
+    dr.in.top = static_cast<std::uint16_t>(kind < 45   ? r.range(0, 64)
                                            : kind < 80 ? r.range(65, 600)
                                            : kind < 95 ? Traits::kDefaultTop
                                                        : r.range(600, 9000));
@@ -449,7 +467,8 @@ void randomised(PwmBench& b, std::uint64_t clocks) {
     const int top = std::max<int>(dr.in.top, 1);
     // A segment of 2 k to 200 k clocks (at least 4 periods): thousands of periods at a small top.
     const std::uint64_t len = std::min<std::uint64_t>(
-        clocks - done, std::max<std::uint64_t>(static_cast<std::uint64_t>(r.range(2000, 200000)), 8ull * static_cast<std::uint64_t>(top)));
+        clocks - done, std::max<std::uint64_t>(static_cast<std::uint64_t>(r.range(2000, 200000)),
+                                               8ull * static_cast<std::uint64_t>(top)));
     const double p_fault = r.chance(0.3) ? 2e-4 : 0.0;
     const double p_clear = r.chance(0.5) ? 2e-3 : 1e-5;
     const double p_enable = r.chance(0.3) ? 1e-3 : 0.0;
@@ -467,11 +486,14 @@ void randomised(PwmBench& b, std::uint64_t clocks) {
                                                           : r.range(-top - 3, top + 3));
       }
       if (p_config > 0 && r.chance(p_config)) {
-        if (r.chance(0.5)) dr.in.top = static_cast<std::uint16_t>(std::max(1, top + static_cast<int>(r.range(-3, 3))));
-        else dr.in.deadtime = static_cast<std::uint8_t>(r.range(0, 30));
+        if (r.chance(0.5))
+          dr.in.top = static_cast<std::uint16_t>(std::max(1, top + static_cast<int>(r.range(-3, 3))));
+        else
+          dr.in.deadtime = static_cast<std::uint8_t>(r.range(0, 30));
       }
       if (p_enable > 0 && r.chance(p_enable)) dr.in.enable = !dr.in.enable;
-      if (fault_left == 0 && p_fault > 0 && r.chance(p_fault)) fault_left = static_cast<int>(r.chance(0.5) ? 1 : r.range(2, 50));
+      if (fault_left == 0 && p_fault > 0 && r.chance(p_fault))
+        fault_left = static_cast<int>(r.chance(0.5) ? 1 : r.range(2, 50));
       Input in = dr.in;
       in.duty = dr.duty;
       in.duty_valid = (dr.write_each_period && since_start == static_cast<std::uint64_t>(dr.offset)) ||

@@ -96,7 +96,8 @@ void directed(FifoBench& b) {
   // Fill with flagged words: no overrun at any point.
   for (unsigned i = 0; i < (1u << kDepthLog2); ++i) b.cycle(FifoInput{true, (i + 1) | flags[i % 5], false, false});
   b.sb().check(b.cycles(), 0, [] { return "FIFO filled by words with error flags"; },
-               {{"directed.full", b.out().full, 1}, {"directed.overrun", b.out().overrun, 0},
+               {{"directed.full", b.out().full, 1},
+                {"directed.overrun", b.out().overrun, 0},
                 {"directed.overrun_count", b.out().overrun_count, 0}});
   // A flagged word into the full FIFO in the clock of a read: stored, no overrun.
   b.cycle(FifoInput{true, 0x99 | parity_err, true, false});
@@ -110,7 +111,8 @@ void directed(FifoBench& b) {
   b.cycle(FifoInput{true, 0x55, false, true});
   b.cycle(FifoInput{});  // readable from the second clock after the write
   b.sb().check(b.cycles(), 0, [] { return "the word after the loss"; },
-               {{"directed.rd_valid", b.out().rd_valid, 1}, {"directed.gap", b.out().rd_gap, 1},
+               {{"directed.rd_valid", b.out().rd_valid, 1},
+                {"directed.gap", b.out().rd_gap, 1},
                 {"directed.overrun", b.out().overrun, 0}});
   b.cycle(FifoInput{false, 0, true, false});
 }

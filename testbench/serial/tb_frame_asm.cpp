@@ -48,9 +48,10 @@ constexpr FrameProfile kShortProfile{"short", {0x81, 0, 0, 0}, 1, 2, ChecksumKin
 constexpr FrameProfile kLateSumProfile{"late_sum", {0x3C, 0xA5, 0x5A, 0xBD}, 4, 63, ChecksumKind::Crc16Ccitt, 60,
                                        921600};
 static_assert(nf::ref::profile_is_valid(kLateSumProfile));
-const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kCrc16Profile,
-                                         &kCrc32Profile, &kSum256Profile, &kRepeatProfile, &kShortProfile,
-                                         &kLateSumProfile};
+const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile,
+                                         &kCrc16Profile,        &kCrc32Profile,
+                                         &kSum256Profile,       &kRepeatProfile,
+                                         &kShortProfile,        &kLateSumProfile};
 
 struct InByte {
   std::uint8_t data = 0;
@@ -62,9 +63,9 @@ class AsmBench {
  public:
   AsmBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_frame_asm", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall",
-                          "crc16", "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4",
-                          "frame_len_64", "truth_segment"}) {
+    for (const char* p :
+         {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall", "crc16",
+          "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4", "frame_len_64", "truth_segment"}) {
       sb_.declare(p);
     }
   }
@@ -158,7 +159,8 @@ class AsmBench {
   const FrameAsmOutput& counts() const { return model_.output(); }
   // A count the model (which the RTL matched every clock) must have reached.
   void expect_at_least(const std::string& what, std::int64_t got, std::int64_t least) {
-    sb_.check(tb_.cycle(), 0, [&] { return what + " >= " + std::to_string(least) + " (got " + std::to_string(got) + ")"; },
+    sb_.check(tb_.cycle(), 0,
+              [&] { return what + " >= " + std::to_string(least) + " (got " + std::to_string(got) + ")"; },
               {{what.c_str(), got >= least, 1}});
   }
   int finish() {
@@ -189,14 +191,17 @@ class AsmBench {
 std::vector<InByte> stream(const FrameProfile& p, std::size_t frames, nf::tb::Rng& rng) {
   std::vector<InByte> s;
   std::uint32_t t = static_cast<std::uint32_t>(rng.next());
-  auto push = [&](std::uint8_t d) { s.push_back(InByte{d, false, false, t += static_cast<std::uint32_t>(rng.range(1, 90))}); };
+  auto push = [&](std::uint8_t d) {
+    s.push_back(InByte{d, false, false, t += static_cast<std::uint32_t>(rng.range(1, 90))});
+  };
   const double p_corrupt = rng.uniform() * 0.3, p_false = rng.uniform() * 0.3, p_junk = rng.uniform() * 0.3;
   const double p_err = rng.uniform() * 0.1, p_gap = rng.uniform() * 0.1;
   for (std::size_t f = 0; f < frames; ++f) {
     std::vector<std::uint8_t> fr(p.frame_len);
     for (auto& b : fr) b = static_cast<std::uint8_t>(rng.next());
     nf::sim::seal_frame(fr.data(), p);
-    if (rng.chance(p_corrupt)) fr[static_cast<std::size_t>(rng.range(0, fr.size() - 1))] ^= static_cast<std::uint8_t>(1u << rng.range(0, 7));
+    if (rng.chance(p_corrupt))
+      fr[static_cast<std::size_t>(rng.range(0, fr.size() - 1))] ^= static_cast<std::uint8_t>(1u << rng.range(0, 7));
     if (rng.chance(p_false)) {
       for (std::size_t k = 0; k < p.sync_len; ++k) push(p.sync[k]);
       for (std::int64_t k = rng.range(0, p.frame_len - 1); k > 0; --k) push(static_cast<std::uint8_t>(rng.next()));

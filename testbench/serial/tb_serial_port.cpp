@@ -58,7 +58,8 @@ constexpr std::uint64_t kClocksPerUs = 100;
 // directed segment), so every bit of the timestamps (line, FIFO, assembler, frame out) moves.
 constexpr std::uint32_t kTimeBase = 0x8000'0000u - 4096u;
 
-constexpr FrameProfile kCrc16Profile{"crc16", {0xA5, 0x5A, 0xC3, 0}, 3, 24, nf::ref::ChecksumKind::Crc16Ccitt, 3, 921600};
+constexpr FrameProfile kCrc16Profile{"crc16", {0xA5, 0x5A, 0xC3, 0}, 3, 24, nf::ref::ChecksumKind::Crc16Ccitt, 3,
+                                     921600};
 constexpr FrameProfile kCrc32Profile{"crc32", {0x7E, 0x81, 0x7E, 0x42}, 4, 40, nf::ref::ChecksumKind::Crc32Mpeg2, 0,
                                      921600};
 constexpr FrameProfile kSum256Profile{"sum256", {0x24, 0, 0, 0}, 1, 8, nf::ref::ChecksumKind::Sum256, 1, 921600};
@@ -66,10 +67,11 @@ constexpr FrameProfile kLongProfile{"long64", {0x5A, 0xA5, 0, 0}, 2, 64, nf::ref
 // The checksum starting late (byte 60 of 63) and a fourth sync byte 0xBD (with the CRC-32
 // profile's 0x42, every bit of cfg_sync_i[31:24]): the profile registers' bits the other profiles
 // leave at 0, in a directed segment.
-constexpr FrameProfile kLateSumProfile{"late_sum", {0x3C, 0xA5, 0x5A, 0xBD}, 4, 63, nf::ref::ChecksumKind::Crc16Ccitt,
-                                       60, 921600};
-const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile, &kCrc16Profile,
-                                         &kCrc32Profile, &kSum256Profile, &kLongProfile};
+constexpr FrameProfile kLateSumProfile{
+    "late_sum", {0x3C, 0xA5, 0x5A, 0xBD}, 4, 63, nf::ref::ChecksumKind::Crc16Ccitt, 60, 921600};
+const FrameProfile* const kProfiles[] = {&nf::ref::kFogProfile, &nf::ref::kInclinometerProfile,
+                                         &kCrc16Profile,        &kCrc32Profile,
+                                         &kSum256Profile,       &kLongProfile};
 
 struct Frame {
   std::vector<std::uint8_t> bytes;
@@ -85,10 +87,12 @@ class PortBench {
  public:
   PortBench(const nf::tb::Options& opt, int argc, char** argv)
       : opt_(opt), tb_(opt, argc, argv), sb_("nf_serial_port", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"frame_mode", "byte_mode", "profile_fog", "profile_inclinometer", "profile_crc16",
-                          "profile_crc32", "profile_sum256", "profile_long64", "profile_late_sum", "good_frame",
-                          "checksum_error", "skipped", "line_error", "overrun", "fifo_full_no_overrun", "back_to_back_frames", "glitches", "bit_errors", "truth_frames",
-                          "truth_bytes", "gap_mid_frame"}) {
+    for (const char* p : {"frame_mode",       "byte_mode",     "profile_fog",          "profile_inclinometer",
+                          "profile_crc16",    "profile_crc32", "profile_sum256",       "profile_long64",
+                          "profile_late_sum", "good_frame",    "checksum_error",       "skipped",
+                          "line_error",       "overrun",       "fifo_full_no_overrun", "back_to_back_frames",
+                          "glitches",         "bit_errors",    "truth_frames",         "truth_bytes",
+                          "gap_mid_frame"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -178,9 +182,8 @@ class PortBench {
   void count_bytes(std::uint64_t n) { bytes_in_ += n; }
 
   int finish() {
-    std::cout << "tb_serial_port: " << tb_.cycle() << " cycles, " << bytes_in_ << " bytes on the line, "
-              << frames_seen_ << " frames out, " << static_cast<std::uint64_t>(tb_.cycles_per_second())
-              << " cycles/s\n";
+    std::cout << "tb_serial_port: " << tb_.cycle() << " cycles, " << bytes_in_ << " bytes on the line, " << frames_seen_
+              << " frames out, " << static_cast<std::uint64_t>(tb_.cycles_per_second()) << " cycles/s\n";
     return sb_.verdict(std::cout);
   }
 
@@ -217,15 +220,15 @@ struct SegmentSpec {
   std::uint8_t parity = 0;
   bool stop2 = false;
   std::size_t frames = 100;
-  double idle_bits = 0;        // between frames (0: back to back)
-  double junk = 0;             // probability of junk bytes before a frame
-  double false_header = 0;     // probability of a false header before a frame
-  double corrupt = 0;          // probability a frame is sent with a bit flipped
-  double glitch_rate = 0;      // random glitches per clock
+  double idle_bits = 0;     // between frames (0: back to back)
+  double junk = 0;          // probability of junk bytes before a frame
+  double false_header = 0;  // probability of a false header before a frame
+  double corrupt = 0;       // probability a frame is sent with a bit flipped
+  double glitch_rate = 0;   // random glitches per clock
   unsigned glitch_max = 1;
   double ber = 0;
-  bool noise_burst = false;    // a burst of glitches in the middle of every tenth frame
-  bool truth = true;           // clean line: frames must be frame_scan's over the bytes sent
+  bool noise_burst = false;  // a burst of glitches in the middle of every tenth frame
+  bool truth = true;         // clean line: frames must be frame_scan's over the bytes sent
   std::string name;
 };
 
@@ -261,9 +264,9 @@ std::vector<std::uint8_t> make_frame(const FrameProfile& p, nf::tb::Rng& rng, st
 }
 
 void cover_profile(PortBench& b, const FrameProfile& p) {
-  b.sb().cover(std::string("profile_") + (&p == &nf::ref::kFogProfile ? "fog"
-                                           : &p == &nf::ref::kInclinometerProfile ? "inclinometer"
-                                                                                  : p.name));
+  b.sb().cover(std::string("profile_") + (&p == &nf::ref::kFogProfile            ? "fog"
+                                          : &p == &nf::ref::kInclinometerProfile ? "inclinometer"
+                                                                                 : p.name));
 }
 
 // Runs one frame-mode segment; returns the frame statistics (sent frames vs frames received).
@@ -289,7 +292,7 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
   if (s.ber > 0) b.sb().cover("bit_errors");
   const std::uint64_t base = b.cycle_count();  // line clock 0
   std::vector<ScanByte> sent_bytes;
-  std::vector<double> sent_starts;          // start clock of every byte (line clock)
+  std::vector<double> sent_starts;                  // start clock of every byte (line clock)
   std::vector<std::vector<std::uint8_t>> intended;  // the good frames meant to arrive
   b.frames().clear();
   std::size_t n = 0;
@@ -309,11 +312,13 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
       }
       if (rng.chance(s.false_header)) {
         for (std::size_t j = 0; j < s.profile->sync_len; ++j) send(s.profile->sync[j]);
-        for (std::int64_t j = rng.range(0, s.profile->frame_len - 1); j > 0; --j) send(static_cast<std::uint8_t>(rng.next()));
+        for (std::int64_t j = rng.range(0, s.profile->frame_len - 1); j > 0; --j)
+          send(static_cast<std::uint8_t>(rng.next()));
       }
       auto f = make_frame(*s.profile, rng, static_cast<std::uint8_t>(n));
       const bool corrupt = rng.chance(s.corrupt);
-      if (corrupt) f[static_cast<std::size_t>(rng.range(0, f.size() - 1))] ^= static_cast<std::uint8_t>(1u << rng.range(0, 7));
+      if (corrupt)
+        f[static_cast<std::size_t>(rng.range(0, f.size() - 1))] ^= static_cast<std::uint8_t>(1u << rng.range(0, 7));
       if (!corrupt) intended.push_back(f);
       const bool burst = s.noise_burst && n % 10 == 5;
       for (std::size_t j = 0; j < f.size(); ++j) {
@@ -359,7 +364,8 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
   }
   if (s.truth) {
     const auto scan = nf::ref::serial::scan_frames(sent_bytes, *s.profile);
-    b.sb().check(b.cycle_count(), 0, [&] { return "segment " + s.name + ": frames out vs frame_scan of the bytes sent"; },
+    b.sb().check(b.cycle_count(), 0,
+                 [&] { return "segment " + s.name + ": frames out vs frame_scan of the bytes sent"; },
                  {{"truth.frames", static_cast<std::int64_t>(b.frames().size()),
                    static_cast<std::int64_t>(scan.frames.size())}});
     for (std::size_t i = 0; i < b.frames().size() && i < scan.frames.size(); ++i) {
@@ -373,7 +379,8 @@ FrameStats run_frames(PortBench& b, const SegmentSpec& s) {
       const double tick = (1 << 24) / static_cast<double>(b.config().uart.baud_inc);
       const auto lo = kTimeBase + static_cast<std::uint32_t>(std::floor((edge + 1) / kClocksPerUs));
       const auto hi = kTimeBase + static_cast<std::uint32_t>(std::floor((edge + 4 + tick) / kClocksPerUs));
-      b.sb().check(b.cycle_count(), i, [&] { return "segment " + s.name + ": frame " + std::to_string(i) + " vs the line"; },
+      b.sb().check(b.cycle_count(), i,
+                   [&] { return "segment " + s.name + ": frame " + std::to_string(i) + " vs the line"; },
                    {{"truth.frame_bytes", same, 1}, {"truth.frame_time_in_window", fr.time >= lo && fr.time <= hi, 1}});
       b.sb().cover("truth_frames");
     }
@@ -429,7 +436,8 @@ void run_bytes(PortBench& b, double baud, std::uint8_t parity, bool stop2, std::
   auto stall_until = 0.0;
   while (i < bytes || static_cast<double>(line.clock()) < line.queued_until() + 3 * char_clocks) {
     const double t = static_cast<double>(line.clock());
-    if (stall_every != 0 && i % stall_every == 0 && t > stall_until + char_clocks) stall_until = t + stall_chars * char_clocks;
+    if (stall_every != 0 && i % stall_every == 0 && t > stall_until + char_clocks)
+      stall_until = t + stall_chars * char_clocks;
     const bool ready = t >= stall_until && rng.chance(ready_p);
     b.cycle(line.next(), ready, rng.chance(0.001));
     if ((line.clock() & 255) == 0) top_up();
@@ -454,9 +462,10 @@ void run_bytes(PortBench& b, double baud, std::uint8_t parity, bool stop2, std::
   }
   dropped += sent.size() - j;
   const std::uint32_t ovr = b.model().output().overrun_count - ovr0;
-  b.sb().check(b.cycle_count(), 0, [&] { return "byte segment " + name + ": bytes read vs sent"; },
-               {{"truth.bytes_in_order", ok, 1},
-                {"truth.dropped_is_overrun_count", static_cast<std::int64_t>(dropped), static_cast<std::int64_t>(ovr)}});
+  b.sb().check(
+      b.cycle_count(), 0, [&] { return "byte segment " + name + ": bytes read vs sent"; },
+      {{"truth.bytes_in_order", ok, 1},
+       {"truth.dropped_is_overrun_count", static_cast<std::int64_t>(dropped), static_cast<std::int64_t>(ovr)}});
   b.sb().cover("truth_bytes");
 }
 
@@ -590,7 +599,8 @@ void directed(PortBench& b) {
     // Each burst breaks one frame, at most the one after it too (resynchronisation); nothing else.
     // A one-byte checksum passes about one corrupted candidate in 256: false frames are asserted
     // absent only behind a CRC (a CRC-16 passes one in 65536; ten bursts never get there).
-    const bool crc = p->checksum == nf::ref::ChecksumKind::Crc16Ccitt || p->checksum == nf::ref::ChecksumKind::Crc32Mpeg2;
+    const bool crc =
+        p->checksum == nf::ref::ChecksumKind::Crc16Ccitt || p->checksum == nf::ref::ChecksumKind::Crc32Mpeg2;
     b.sb().check(b.cycle_count(), 0, [&] { return s.name + ": frames lost to the noise bursts"; },
                  {{"directed.lost_at_most_2_per_burst", st.lost <= 2 * (s.frames / 10), 1},
                   {"directed.no_false_frame_behind_crc", crc ? static_cast<std::int64_t>(st.false_frames) : 0, 0}});

@@ -59,10 +59,10 @@ class RxBench {
  public:
   RxBench(const nf::tb::Options& opt, int argc, char** argv)
       : opt_(opt), tb_(opt, argc, argv), sb_("nf_uart_rx", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"baud_9600", "baud_115200", "baud_921600", "baud_2M", "baud_fast_ratio", "rate_fast_3pct",
-                          "rate_slow_3pct", "parity_even", "parity_odd", "stop2", "false_start", "frame_err",
-                          "parity_err", "break", "noise", "wait_high", "back_to_back", "glitches", "bit_errors",
-                          "truth_byte"}) {
+    for (const char* p : {"baud_9600",      "baud_115200",    "baud_921600", "baud_2M",    "baud_fast_ratio",
+                          "rate_fast_3pct", "rate_slow_3pct", "parity_even", "parity_odd", "stop2",
+                          "false_start",    "frame_err",      "parity_err",  "break",      "noise",
+                          "wait_high",      "back_to_back",   "glitches",    "bit_errors", "truth_byte"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -345,8 +345,14 @@ void errors_and_breaks(RxBench& b) {
         const auto v = static_cast<std::uint8_t>(b.rng().next());
         switch (i % 5) {
           case 0: line.send(UartChar{v, 0, true, false}); break;
-          case 1: line.send(UartChar{static_cast<std::uint8_t>(v | 1u), 0, false, true}); line.idle(1); break;  // 0 would be a break
-          case 2: line.line_break(13 + static_cast<double>(b.rng().range(0, 30))); line.idle(1); break;  // longer than a character
+          case 1:
+            line.send(UartChar{static_cast<std::uint8_t>(v | 1u), 0, false, true});
+            line.idle(1);
+            break;  // 0 would be a break
+          case 2:
+            line.line_break(13 + static_cast<double>(b.rng().range(0, 30)));
+            line.idle(1);
+            break;  // longer than a character
           default: line.send(v); break;
         }
       }
@@ -406,7 +412,8 @@ void randomised(RxBench& b, std::uint64_t bytes) {
     const bool gaps = rng.chance(0.5);
     const double tick = (1 << 24) / static_cast<double>(s.cfg.baud_inc);
     if (kind == 7) {  // random glitches, up to one and a half ticks long: no certainty on the bytes
-      line.set_glitches(1.0 / (rng.uniform() * 2000 + 200), static_cast<unsigned>(std::max(1.0, std::floor(tick * 1.5))));
+      line.set_glitches(1.0 / (rng.uniform() * 2000 + 200),
+                        static_cast<unsigned>(std::max(1.0, std::floor(tick * 1.5))));
       s.truth = false;
       b.sb().cover("glitches");
     } else if (kind == 8) {

@@ -33,8 +33,8 @@ class TxBench {
  public:
   TxBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_uart_tx", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"parity_none", "parity_even", "parity_odd", "stop2", "back_to_back", "offered_while_busy",
-                          "loopback_byte"}) {
+    for (const char* p :
+         {"parity_none", "parity_even", "parity_odd", "stop2", "back_to_back", "offered_while_busy", "loopback_byte"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -71,9 +71,9 @@ class TxBench {
     if (r.valid) {
       const std::int64_t want = pending_.empty() ? -1 : pending_.front();
       if (!pending_.empty()) pending_.pop_front();
-      sb_.check(cyc, sent_, [] { return "loopback through the receiver model"; },
-                {{"loopback.data", r.data, want},
-                 {"loopback.flags", r.frame_err || r.parity_err || r.brk || r.noise, 0}});
+      sb_.check(
+          cyc, sent_, [] { return "loopback through the receiver model"; },
+          {{"loopback.data", r.data, want}, {"loopback.flags", r.frame_err || r.parity_err || r.brk || r.noise, 0}});
       sb_.cover("loopback_byte");
     }
   }
@@ -91,7 +91,8 @@ class TxBench {
         v = static_cast<std::uint8_t>(rng_.next());
       }
     }
-    const auto idle = static_cast<std::uint64_t>(16 * kClock / nf::ref::serial::baud_of_increment(cfg_.baud_inc, kClock));
+    const auto idle =
+        static_cast<std::uint64_t>(16 * kClock / nf::ref::serial::baud_of_increment(cfg_.baud_inc, kClock));
     for (std::uint64_t c = 0; c < idle; ++c) cycle(false, 0);
     sb_.check(tb_.cycle(), sent_, [] { return "every byte read back"; },
               {{"loopback.pending", static_cast<std::int64_t>(pending_.size()), 0}});

@@ -47,8 +47,9 @@ class AdcBench {
  public:
   AdcBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_adc_dual", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"conversion", "period_clamped", "period_above_min", "spacing_checked", "en_off_mid_conversion",
-                          "period_changed", "index_1", "index_0", "sdo_late", "reset_mid_conversion", "period_65535"}) {
+    for (const char* p :
+         {"conversion", "period_clamped", "period_above_min", "spacing_checked", "en_off_mid_conversion",
+          "period_changed", "index_1", "index_0", "sdo_late", "reset_mid_conversion", "period_65535"}) {
       sb_.declare(p);
     }
     reset();
@@ -198,8 +199,9 @@ int main(int argc, char** argv) {
   while (b.cycles() < clocks) {
     const int kind = static_cast<int>(rng.range(0, 3));
     const auto period = [&] {
-      return static_cast<std::uint16_t>(kind == 0 ? rng.range(0, 68) : kind == 1 ? rng.range(68, 300)
-                                                                                 : rng.range(0, 2000));
+      return static_cast<std::uint16_t>(kind == 0   ? rng.range(0, 68)
+                                        : kind == 1 ? rng.range(68, 300)
+                                                    : rng.range(0, 2000));
     };
     in.period = period();
     in.en = true;

@@ -5,8 +5,8 @@
 //   - ce_n falls 0..3 clocks before the strobe, address and data are driven 0..3 clocks before it
 //     (0: with the strobe, the contract's minimum);
 //   - the strobe is held its programmed width (6..13 clocks, sometimes 30..100), then for as long as
-//     the master sees wait high; the master sees wait 0..3 clocks late (its own synchronizer; 3 is what the contract's 6 allows);
-//     a read samples emif_d_o at the end of its strobe;
+//     the master sees wait high; the master sees wait 0..3 clocks late (its own synchronizer; 3 is what the contract's
+//     6 allows); a read samples emif_d_o at the end of its strobe;
 //   - after the strobe, ce_n stays low 0..2 clocks and the address 0..3 clocks, and the strobe stays
 //     high at least 3 clocks (the contract's idle) before the next access;
 //   - accesses to another chip select (ce_n high, oe_n or we_n low, the address and data moving);
@@ -54,7 +54,7 @@ struct RegFile {
   std::array<std::uint16_t, kAddrs> pops{};
   std::uint16_t rdata = 0;  // reg_rdata_i in this clock
   std::uint16_t answer = 0;
-  bool hold = false;        // keep the answer on reg_rdata_i until the next read
+  bool hold = false;  // keep the answer on reg_rdata_i until the next read
 
   static std::uint16_t value(std::uint16_t written, std::uint16_t pops) {
     return static_cast<std::uint16_t>(written + 0x1111u * pops);
@@ -75,9 +75,9 @@ class EmifBench {
  public:
   EmifBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_emif_bridge", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p : {"read", "write", "foreign", "width_6", "width_long", "wait_extended", "setup_0",
-                          "setup_3", "ce_before_strobe", "ce_hold", "seen_late_3", "idle_3", "rdata_held",
-                          "back_to_back_same_addr", "reset"}) {
+    for (const char* p :
+         {"read", "write", "foreign", "width_6", "width_long", "wait_extended", "setup_0", "setup_3",
+          "ce_before_strobe", "ce_hold", "seen_late_3", "idle_3", "rdata_held", "back_to_back_same_addr", "reset"}) {
       sb_.declare(p);
     }
     reset();
@@ -155,8 +155,8 @@ class EmifBench {
   }
   std::string describe(std::uint16_t rdata) const {
     std::ostringstream os;
-    os << "ce_n " << pins_.ce_n << " oe_n " << pins_.oe_n << " we_n " << pins_.we_n << " a 0x" << std::hex
-       << pins_.a << " d 0x" << pins_.d << " reg_rdata_i 0x" << rdata << std::dec;
+    os << "ce_n " << pins_.ce_n << " oe_n " << pins_.oe_n << " we_n " << pins_.we_n << " a 0x" << std::hex << pins_.a
+       << " d 0x" << pins_.d << " reg_rdata_i 0x" << rdata << std::dec;
     return os.str();
   }
 

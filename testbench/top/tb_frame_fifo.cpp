@@ -133,18 +133,17 @@ class FrameFifoBench {
   std::uint64_t cycles() const { return tb_.cycle(); }
   void next_index() { ++index_; }
   int finish() {
-    std::cout << "tb_frame_fifo: " << tb_.cycle() << " cycles, "
-              << static_cast<std::uint64_t>(tb_.cycles_per_second()) << " cycles/s\n";
+    std::cout << "tb_frame_fifo: " << tb_.cycle() << " cycles, " << static_cast<std::uint64_t>(tb_.cycles_per_second())
+              << " cycles/s\n";
     return sb_.verdict(std::cout);
   }
 
  private:
   static std::string describe(const FrameFifoInput& in) {
     std::ostringstream os;
-    os << "s_valid_i " << in.s_valid << " s_data_i 0x" << std::hex << unsigned{in.s_data} << std::dec
-       << " s_first_i " << in.s_first << " s_last_i " << in.s_last << " s_time_i " << in.s_time
-       << " cfg_frame_len_i " << unsigned{in.cfg_frame_len} << " rd_i " << in.rd << " clear_overflow_i "
-       << in.clear_overflow;
+    os << "s_valid_i " << in.s_valid << " s_data_i 0x" << std::hex << unsigned{in.s_data} << std::dec << " s_first_i "
+       << in.s_first << " s_last_i " << in.s_last << " s_time_i " << in.s_time << " cfg_frame_len_i "
+       << unsigned{in.cfg_frame_len} << " rd_i " << in.rd << " clear_overflow_i " << in.clear_overflow;
     return os.str();
   }
 

@@ -32,8 +32,8 @@ constexpr std::uint16_t kMask = (1u << kN) - 1;
 
 std::string describe(const IrqInput& in) {
   std::ostringstream os;
-  os << std::hex << "event_i 0x" << in.event << " edge_i 0x" << in.edge << " level_i 0x" << in.level
-     << " status_q_i 0x" << in.status << " enable_q_i 0x" << in.enable;
+  os << std::hex << "event_i 0x" << in.event << " edge_i 0x" << in.edge << " level_i 0x" << in.level << " status_q_i 0x"
+     << in.status << " enable_q_i 0x" << in.enable;
   return os.str();
 }
 

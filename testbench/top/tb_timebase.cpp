@@ -23,7 +23,7 @@
 namespace {
 constexpr std::uint64_t kClkPerUs = 100;  // as rtl/top/CMakeLists.txt verilates it (the default)
 constexpr std::uint32_t kLongRunUs = 1u << 16;
-}
+}  // namespace
 
 int main(int argc, char** argv) {
   const nf::tb::Options opt = nf::tb::parse_options(argc, argv, "tb_timebase");

@@ -124,10 +124,27 @@ class TopBench {
         rng_(opt.seed),
         fog_line_(line_config(nf::ref::kFogProfile.baud), opt.seed + 1),
         host_line_(line_config(115200), opt.seed + 2) {
-    for (const char* p : {"id", "reset_values", "scratch", "time", "wait_seen", "long_strobe_one_pop", "fog_frame",
-                          "frame_time", "frame_dropped_whole", "irq_fog", "irq_pwm_period", "host_byte", "tx_bytes", "adc_position",
-                          "index", "pwm_positive", "pwm_negative", "wdog_wrong_kick", "wdog_expired",
-                          "wdog_clear_needs_kick", "wdog_recover"}) {
+    for (const char* p : {"id",
+                          "reset_values",
+                          "scratch",
+                          "time",
+                          "wait_seen",
+                          "long_strobe_one_pop",
+                          "fog_frame",
+                          "frame_time",
+                          "frame_dropped_whole",
+                          "irq_fog",
+                          "irq_pwm_period",
+                          "host_byte",
+                          "tx_bytes",
+                          "adc_position",
+                          "index",
+                          "pwm_positive",
+                          "pwm_negative",
+                          "wdog_wrong_kick",
+                          "wdog_expired",
+                          "wdog_clear_needs_kick",
+                          "wdog_recover"}) {
       sb_.declare(p);
     }
     auto& d = tb_.dut();
@@ -200,9 +217,9 @@ class TopBench {
       step();
       ++guard;
     }
-    sb_.check(tb_.cycle(), accesses_, [&] { return describe(write, addr, data); },
-              {{"wait_released", d.emif_wait_o, 0}, {"wait_raised", wait_seen, 1},
-               {"d_oe", d.emif_d_oe_o, write ? 0 : 1}});
+    sb_.check(
+        tb_.cycle(), accesses_, [&] { return describe(write, addr, data); },
+        {{"wait_released", d.emif_wait_o, 0}, {"wait_raised", wait_seen, 1}, {"d_oe", d.emif_d_oe_o, write ? 0 : 1}});
     sb_.cover("wait_seen", wait_seen);
     std::uint16_t v = d.emif_d_o;
     for (unsigned i = 0; i < hold; ++i) {
@@ -351,8 +368,7 @@ class TopBench {
       // The first word with a strobe held 40 clocks more: still one pop.
       const std::uint16_t w = read(reg::uart(inst, reg::kFrameData), i == 0 ? 40 : 0);
       const std::int64_t predicted = 0x8000 | (i + 1 == frame.size() ? 0x200 : 0) | (i == 0 ? 0x100 : 0) | frame[i];
-      sb_.check(tb_.cycle(), i, [i] { return "frame_data word " + std::to_string(i); },
-                {{"frame_word", w, predicted}});
+      sb_.check(tb_.cycle(), i, [i] { return "frame_data word " + std::to_string(i); }, {{"frame_word", w, predicted}});
       if (i == 0) {
         const std::uint32_t t = read32(reg::uart(inst, reg::kFrameTime));
         // Latched at tick 1 of the start bit: after the 2-flop synchronizer, within one 16x tick.
@@ -526,8 +542,12 @@ class TopBench {
     const auto ea = nf::ref::pwm::counts(pat.a, 0, pat.clocks);
     const auto eb = nf::ref::pwm::counts(pat.b, 0, pat.clocks);
     sb_.check(tb_.cycle(), 0, [duty] { return "pwm duty " + std::to_string(duty); },
-              {{"a_high", a_.high, ea.high}, {"a_low", a_.low, ea.low}, {"a_off", a_.off, ea.off},
-               {"b_high", b_.high, eb.high}, {"b_low", b_.low, eb.low}, {"b_off", b_.off, eb.off}});
+              {{"a_high", a_.high, ea.high},
+               {"a_low", a_.low, ea.low},
+               {"a_off", a_.off, ea.off},
+               {"b_high", b_.high, eb.high},
+               {"b_low", b_.low, eb.low},
+               {"b_off", b_.off, eb.off}});
     sb_.cover(point, (duty > 0 ? a_.high : b_.high) > 0);
   }
 

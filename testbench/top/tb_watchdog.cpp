@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
   nf::tb::Scoreboard sb("nf_watchdog", opt.inject_mismatch);
   nf::tb::Rng rng(opt.seed);
   Watchdog model(1000);
-  for (const char* p : {"expired", "kick_clears", "kick_before_expiry", "wrong_value_ignored", "key_without_strobe",
-                        "off", "off_while_expired", "lowered_expires_at_once", "raised_mid_count", "reset", "long_timeout"}) {
+  for (const char* p :
+       {"expired", "kick_clears", "kick_before_expiry", "wrong_value_ignored", "key_without_strobe", "off",
+        "off_while_expired", "lowered_expires_at_once", "raised_mid_count", "reset", "long_timeout"}) {
     sb.declare(p);
   }
   auto& d = tb.dut();
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
     ++phase;
     const int tick_kind = static_cast<int>(rng.range(0, 2));
     const double p_tick = tick_kind == 0 ? 1.0 : tick_kind == 1 ? 0.01 : rng.uniform();
-    std::uint16_t timeout = rng.chance(0.1)   ? 0
+    std::uint16_t timeout = rng.chance(0.1)    ? 0
                             : rng.chance(0.05) ? static_cast<std::uint16_t>(rng.range(5, 65535))
                                                : static_cast<std::uint16_t>(rng.range(1, 4));
     // Kick interval in clocks, around the time the timeout takes at this tick rate.

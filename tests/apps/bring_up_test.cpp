@@ -33,8 +33,8 @@ void expect_independent_of_the_resting_angle(ScenarioFile s, Fidelity timing) {
     for (std::size_t j = i + 1; j < runs.size(); ++j) {
       const double d = dsp::wrap_pi(*runs[i].heading_rad - *runs[j].heading_rad);
       const double sd = std::hypot(*runs[i].sigma_rad, *runs[j].sigma_rad);
-      EXPECT_LT(std::abs(d), 3.0 * sd) << "resting at " << 45 * i + 10 << " and " << 45 * j + 10 << " deg: "
-                                       << dsp::rad_to_arcsec(d) << "\" apart";
+      EXPECT_LT(std::abs(d), 3.0 * sd) << "resting at " << 45 * i + 10 << " and " << 45 * j + 10
+                                       << " deg: " << dsp::rad_to_arcsec(d) << "\" apart";
     }
 }
 

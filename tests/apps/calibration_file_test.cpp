@@ -31,7 +31,8 @@ TEST(CalibrationFile, RoundTripsWhatCalibrateWrites) {
   c.scale_factor_ppm = -42.5;
   dsp::CalibrationEstimate e;
   e.sigma_index_offset_rad = dsp::arcsec_to_rad(3.0);
-  const dsp::InstallationCalibration back = read_calibration_file(JsonFile::parse("c.json", calibration_json(c, &e).dump(2)));
+  const dsp::InstallationCalibration back =
+      read_calibration_file(JsonFile::parse("c.json", calibration_json(c, &e).dump(2)));
   EXPECT_EQ(back.id, c.id);
   EXPECT_NEAR(back.index_offset_rad, c.index_offset_rad, 1e-15);
   EXPECT_EQ(back.scale_factor_ppm, c.scale_factor_ppm);
@@ -44,7 +45,8 @@ TEST(CalibrationFile, RefusesWhatTheFirmwareCannotLoad) {
             "c.json:1: calibration: 'has space': expected a name of 1 to 16 letters, digits, '.', '_' or '-'");
   EXPECT_EQ(error_of("{\"calibration\": \"x\", \"index_offset_deg\": 1,\n \"scale_factor_ppm\": 9000}"),
             "c.json:2: scale_factor_ppm: expected -5000..5000 ppm");
-  EXPECT_EQ(error_of("{\"calibration\": \"x\", \"index_offset_deg\": 1}"), "c.json:1: scale_factor_ppm: missing (required)");
+  EXPECT_EQ(error_of("{\"calibration\": \"x\", \"index_offset_deg\": 1}"),
+            "c.json:1: scale_factor_ppm: missing (required)");
   EXPECT_EQ(error_of("{\"calibration\": \"x\", \"index_offset_deg\": 1, \"scale_factor_ppm\": 0,\n \"offset\": 2}"),
             "c.json:2: offset: unknown field (expected one of: calibration, index_offset_deg, scale_factor_ppm, sigma, "
             "estimated_from)");

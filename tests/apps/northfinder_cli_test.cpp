@@ -97,7 +97,8 @@ TEST(NorthfinderCli, SimulateRunsTheFirmwareAndReportsWhatTheHostReceived) {
 }
 
 TEST(NorthfinderCli, SimulateAFaultScenarioEndsInItsFault) {
-  const Outcome o = northfinder(std::string("simulate --json --scenario ") + NF_SCENARIO_DIR + "/fault_tilt_range.json");
+  const Outcome o =
+      northfinder(std::string("simulate --json --scenario ") + NF_SCENARIO_DIR + "/fault_tilt_range.json");
   ASSERT_EQ(o.status, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["state"], "FAULT");
@@ -136,7 +137,8 @@ TEST(NorthfinderCli, SimulateWithAnotherHeadingTalker) {
 // A scenario file's output.heading_talker does what --heading-talker does; the verdict says the
 // heading sentence agrees with $PNSKHDG.
 TEST(NorthfinderCli, AScenarioFileChoosesTheTalker) {
-  const std::string path = write_temp("talker.json", "{\"workflow\": {\"dwell_s\": 20}, \"output\": {\"heading_talker\": \"GP\"}}\n");
+  const std::string path =
+      write_temp("talker.json", "{\"workflow\": {\"dwell_s\": 20}, \"output\": {\"heading_talker\": \"GP\"}}\n");
   const Outcome o = northfinder("simulate --json --scenario " + path);
   ASSERT_EQ(o.status, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
@@ -186,8 +188,9 @@ TEST(NorthfinderCli, SimulateIsDeterministicForASeed) {
 
 TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
   const std::string summary = temp_path("summary.json"), log = temp_path("log.csv");
-  const Outcome sim = northfinder("simulate --no-firmware --json --mode npos --positions 6 --dwell-s 12 --seed 3 --summary " +
-                                  summary + " --log " + log);
+  const Outcome sim =
+      northfinder("simulate --no-firmware --json --mode npos --positions 6 --dwell-s 12 --seed 3 --summary " + summary +
+                  " --log " + log);
   ASSERT_EQ(sim.status, 0) << sim.err;
   const double heading = nlohmann::json::parse(sim.out)["heading_deg"].get<double>();
 
@@ -205,10 +208,13 @@ TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
 
 TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
-  const std::string gyro = write_temp("white.json", "{\"base\": \"f120h-m\", \"bias_instability_dph\": 0, "
-                                                   "\"rrw_dphprh\": 0, \"quantization_dph\": 0, \"temp_coeff_dph_per_c\": 0}\n");
+  const std::string gyro = write_temp("white.json",
+                                      "{\"base\": \"f120h-m\", \"bias_instability_dph\": 0, "
+                                      "\"rrw_dphprh\": 0, \"quantization_dph\": 0, \"temp_coeff_dph_per_c\": 0}\n");
   const std::string log = temp_path("allan_run.csv");
-  ASSERT_EQ(northfinder("simulate --no-firmware --seed 11 --dwell-s 120 --rate-hz 200 --gyro " + gyro + " --log " + log).status, 0);
+  ASSERT_EQ(northfinder("simulate --no-firmware --seed 11 --dwell-s 120 --rate-hz 200 --gyro " + gyro + " --log " + log)
+                .status,
+            0);
   const Outcome o = northfinder("allan --json --input " + log);
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.err.find("using its longest dwell"), std::string::npos) << o.err;
@@ -236,7 +242,8 @@ TEST(NorthfinderCli, BadCommandLineValues) {
   expect_bad_input("simulate --heading-talker hc", "--heading-talker: 'hc': expected two upper-case letters");
   expect_bad_input("simulate --heading-talker PN", "--heading-talker: 'PN'");
   expect_bad_input("simulate --heading-talker HCX", "--heading-talker");
-  expect_bad_input("simulate --no-firmware --host-log x.log", "--host-log: the host's lines come from runs of the firmware");
+  expect_bad_input("simulate --no-firmware --host-log x.log",
+                   "--host-log: the host's lines come from runs of the firmware");
   expect_bad_input("frobnicate", "frobnicate");
 }
 
@@ -252,8 +259,8 @@ std::string calibration_scenario() {
 
 TEST(NorthfinderCli, CalibrateFromAScenarioThenSimulateWithIt) {
   const std::string scenario = calibration_scenario(), cal = temp_path("cal.json");
-  const Outcome o = northfinder("calibrate --scenario " + scenario + " --headings-deg 0,120,240 --id bench-1 --output " +
-                                cal + " --json --quiet");
+  const Outcome o = northfinder("calibrate --scenario " + scenario +
+                                " --headings-deg 0,120,240 --id bench-1 --output " + cal + " --json --quiet");
   ASSERT_EQ(o.status, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j["calibration"], "bench-1");
@@ -279,7 +286,8 @@ TEST(NorthfinderCli, CalibrateFromRecordedSummaries) {
   for (int h : {30, 150, 270}) {
     const std::string file = write_temp("cal_run_" + std::to_string(h) + ".json", R"({
       "base": {"heading_deg": )" + std::to_string(h) + R"(, "pitch_deg": 4, "roll_deg": -3},
-      "calibration": "none", "workflow": {"mode": "4pos", "dwell_s": 30}, "seed": )" + std::to_string(40 + h) + "}");
+      "calibration": "none", "workflow": {"mode": "4pos", "dwell_s": 30}, "seed": )" + std::to_string(40 + h) +
+                                                                                      "}");
     const std::string summary = temp_path("summary_" + std::to_string(h) + ".json");
     const Outcome s = northfinder("simulate --scenario " + file + " --summary " + summary + " --quiet");
     EXPECT_EQ(s.status, 1) << s.err;  // no calibration: off by the offset, not as expected
@@ -304,9 +312,11 @@ TEST(NorthfinderCli, BadCalibrationInput) {
     {"dial_deg": 0, "pitch_deg": 0, "roll_deg": 0, "duration_s": 60, "rate_dph": {"y": 11.6}, "sigma_dph": {"y": 0.003}}]})");
   expect_bad_input("calibrate --summaries " + no_ref + " " + no_ref + " --json",
                    no_ref + ":1: reference_heading_deg: a calibration run needs the reference heading");
-  expect_bad_input("simulate --calibration /nonexistent/cal.json", "/nonexistent/cal.json: --calibration: cannot open the file");
+  expect_bad_input("simulate --calibration /nonexistent/cal.json",
+                   "/nonexistent/cal.json: --calibration: cannot open the file");
   expect_bad_input("simulate --no-firmware --calibration none", "--calibration: needs the firmware");
-  const std::string bad = write_temp("badcal.json", "{\"calibration\": \"x\",\n \"index_offset_deg\": -3, \"scale_factor_ppm\": 0}");
+  const std::string bad =
+      write_temp("badcal.json", "{\"calibration\": \"x\",\n \"index_offset_deg\": -3, \"scale_factor_ppm\": 0}");
   expect_bad_input("simulate --calibration " + bad, bad + ":2: index_offset_deg: expected 0 <= offset < 360 deg");
 }
 
@@ -321,33 +331,39 @@ TEST(NorthfinderCli, BadSummaryFiles) {
   expect_bad_input("solve --input /nonexistent/x.json", "/nonexistent/x.json: cannot open the file");
   const std::string syntax = write_temp("syntax.json", "{\n \"positions\": [\n  {\"dial_deg\": 0,}\n ]\n}\n");
   expect_bad_input("solve --input " + syntax, syntax + ":3: not valid JSON");
-  const std::string nan_field = write_temp("field.json",
+  const std::string nan_field = write_temp(
+      "field.json",
       "{\"latitude_deg\": 39.1, \"positions\": [\n"
       " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}},\n"
-      " {\"dial_deg\": 180, \"pitch_deg\": \"four\", \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": -12.29}}\n"
+      " {\"dial_deg\": 180, \"pitch_deg\": \"four\", \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": "
+      "-12.29}}\n"
       "]}\n");
   expect_bad_input("solve --input " + nan_field, nan_field + ":3: positions[1].pitch_deg: expected a number");
-  const std::string one = write_temp("one.json",
+  const std::string one = write_temp(
+      "one.json",
       "{\"latitude_deg\": 39.1, \"coarse_heading_deg\": 1, \"positions\": [\n"
       " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}}\n"
       "]}\n");
   expect_bad_input("solve --input " + one, one);
-  const std::string tilted = write_temp("tilted.json",
+  const std::string tilted = write_temp(
+      "tilted.json",
       "{\"latitude_deg\": 39.1, \"coarse_heading_deg\": 1, \"positions\": [\n"
       " {\"dial_deg\": 0, \"pitch_deg\": 4, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": 12.28}},\n"
       " {\"dial_deg\": 180, \"pitch_deg\": 25, \"roll_deg\": -3, \"duration_s\": 60, \"rate_dph\": {\"y\": -12.29}}\n"
       "]}\n");
   expect_bad_input("solve --input " + tilted, tilted + ":3: positions[1].pitch_deg");
-  const std::string pole = write_temp("pole.json",
-      "{\"latitude_deg\": 91, \"positions\": [\n"
-      " {\"dial_deg\": 0, \"pitch_deg\": 0, \"roll_deg\": 0, \"duration_s\": 60, \"rate_dph\": {\"y\": 1}}\n"
-      "]}\n");
+  const std::string pole =
+      write_temp("pole.json",
+                 "{\"latitude_deg\": 91, \"positions\": [\n"
+                 " {\"dial_deg\": 0, \"pitch_deg\": 0, \"roll_deg\": 0, \"duration_s\": 60, \"rate_dph\": {\"y\": 1}}\n"
+                 "]}\n");
   expect_bad_input("solve --input " + pole, pole + ":1: latitude_deg");
   expect_bad_input("solve --latitude-deg -91 --input " + nan_field, "--latitude-deg");
 }
 
 TEST(NorthfinderCli, BadCsvLogs) {
-  const std::string bad = write_temp("bad.csv", "t_s,dial_deg,pitch_deg,roll_deg,gy_dph\n0,0,4,-3,12.3\n0.001,0,4,x,12.3\n");
+  const std::string bad =
+      write_temp("bad.csv", "t_s,dial_deg,pitch_deg,roll_deg,gy_dph\n0,0,4,-3,12.3\n0.001,0,4,x,12.3\n");
   expect_bad_input("solve --input " + bad, bad + ":3: roll_deg: expected a finite number, got 'x'");
   const std::string short_log = write_temp("short.csv", "t_s,dial_deg,pitch_deg,roll_deg,gy_dph\n0,0,4,-3,12.3\n");
   expect_bad_input("solve --latitude-deg 39 --input " + short_log, short_log);

@@ -89,10 +89,12 @@ TEST(ScenarioFile, ReadsEveryGroup) {
 }
 
 TEST(ScenarioFile, RefusalsNameFileLineAndField) {
-  EXPECT_EQ(error_of("{\n \"base\": {\"pitch_dg\": 4}\n}"),
-            "s.json:2: base.pitch_dg: unknown field (expected one of: heading_deg, pitch_deg, roll_deg, sway_deg, sway_hz, "
-            "initial_dial_deg)");
-  EXPECT_EQ(error_of("{\n \"base\": {\n  \"pitch_deg\": 40}\n}"), "s.json:3: base.pitch_deg: expected a tilt within +-30 deg");
+  EXPECT_EQ(
+      error_of("{\n \"base\": {\"pitch_dg\": 4}\n}"),
+      "s.json:2: base.pitch_dg: unknown field (expected one of: heading_deg, pitch_deg, roll_deg, sway_deg, sway_hz, "
+      "initial_dial_deg)");
+  EXPECT_EQ(error_of("{\n \"base\": {\n  \"pitch_deg\": 40}\n}"),
+            "s.json:3: base.pitch_deg: expected a tilt within +-30 deg");
   EXPECT_EQ(error_of("{\n \"workflow\": {\n  \"mode\": \"3pos\"}\n}"),
             "s.json:3: workflow.mode: '3pos': expected one of 2pos, 4pos, npos");
   EXPECT_EQ(error_of("{\"faults\": [\n {\"kind\": \"gremlins\"}]}"),

@@ -55,18 +55,17 @@ template <int W1, bool S1, int W2, bool S2>
 void check_pair() {
   using A = fixed_int<W1, S1>;
   using B = fixed_int<W2, S2>;
-  SCOPED_TRACE(::testing::Message() << (S1 ? "int_t<" : "uint_t<") << W1 << "> op "
-                                    << (S2 ? "int_t<" : "uint_t<") << W2 << ">");
+  SCOPED_TRACE(::testing::Message() << (S1 ? "int_t<" : "uint_t<") << W1 << "> op " << (S2 ? "int_t<" : "uint_t<") << W2
+                                    << ">");
   int failures = 0;
   for (i128 x = lo_of(W1, S1); x <= hi_of(W1, S1) && failures < 5; ++x) {
     for (i128 y = lo_of(W2, S2); y <= hi_of(W2, S2) && failures < 5; ++y) {
       const A a(static_cast<std::int64_t>(x));
       const B b(static_cast<std::int64_t>(y));
-      bool ok = holds_exactly(a + b, x + y) && holds_exactly(a - b, x - y) &&
-                holds_exactly(a * b, x * y) && holds_exactly(a & b, x & y) &&
-                holds_exactly(a | b, x | y) && holds_exactly(a ^ b, x ^ y);
-      ok = ok && ((a < b) == (x < y)) && ((a <= b) == (x <= y)) && ((a == b) == (x == y)) &&
-           ((a != b) == (x != y)) && ((a > b) == (x > y)) && ((a >= b) == (x >= y));
+      bool ok = holds_exactly(a + b, x + y) && holds_exactly(a - b, x - y) && holds_exactly(a * b, x * y) &&
+                holds_exactly(a & b, x & y) && holds_exactly(a | b, x | y) && holds_exactly(a ^ b, x ^ y);
+      ok = ok && ((a < b) == (x < y)) && ((a <= b) == (x <= y)) && ((a == b) == (x == y)) && ((a != b) == (x != y)) &&
+           ((a > b) == (x > y)) && ((a >= b) == (x >= y));
       if (y != 0) ok = ok && holds_exactly(a / b, x / y) && holds_exactly(a % b, x % y);
       // Compound assignment wraps into the left operand's width.
       A c = a;
@@ -109,9 +108,7 @@ void check_all(std::integer_sequence<int, W1...> widths) {
   (check_row<W1, true>(widths), ...);
 }
 
-TEST(HlsIntExhaustive, BinaryOperatorsMatchExactArithmetic) {
-  check_all(std::integer_sequence<int, 1, 2, 3, 5, 8>{});
-}
+TEST(HlsIntExhaustive, BinaryOperatorsMatchExactArithmetic) { check_all(std::integer_sequence<int, 1, 2, 3, 5, 8>{}); }
 
 template <int W, bool S>
 void check_unary_and_shift() {
@@ -139,10 +136,8 @@ void check_unary_and_shift() {
     for (int n = -W - 2; n <= W + 2; ++n) {
       // Reference: shift the infinite-precision value, then keep W bits. A negative amount shifts
       // the other way; >> floors (arithmetic shift for signed values).
-      const i128 left = n >= 0 ? (n >= W ? 0 : wrap_ref(x * (i128{1} << n), W, S))
-                               : (x >> (-n >= W ? W : -n));
-      const i128 right = n >= 0 ? (x >> (n >= W ? W : n))
-                                : (-n >= W ? 0 : wrap_ref(x * (i128{1} << -n), W, S));
+      const i128 left = n >= 0 ? (n >= W ? 0 : wrap_ref(x * (i128{1} << n), W, S)) : (x >> (-n >= W ? W : -n));
+      const i128 right = n >= 0 ? (x >> (n >= W ? W : n)) : (-n >= W ? 0 : wrap_ref(x * (i128{1} << -n), W, S));
       ASSERT_EQ((a << n).value(), left) << "x=" << static_cast<long long>(x) << " n=" << n;
       ASSERT_EQ((a >> n).value(), right) << "x=" << static_cast<long long>(x) << " n=" << n;
       if (n >= 0) {

@@ -30,9 +30,9 @@ fixed_int<W, S> any_value() {
   const auto edge = *rc::gen::inRange(0, 8);
   std::uint64_t v = bits;
   if (edge == 0) v = 0;
-  if (edge == 1) v = ~std::uint64_t{0};                    // -1 / all ones
-  if (edge == 2) v = std::uint64_t{1} << (W - 1);          // most negative / top bit
-  if (edge == 3) v = (std::uint64_t{1} << (W - 1)) - 1;    // most positive signed
+  if (edge == 1) v = ~std::uint64_t{0};                  // -1 / all ones
+  if (edge == 2) v = std::uint64_t{1} << (W - 1);        // most negative / top bit
+  if (edge == 3) v = (std::uint64_t{1} << (W - 1)) - 1;  // most positive signed
   return fixed_int<W, S>::from_bits(v);
 }
 
@@ -71,7 +71,8 @@ void binary_property() {
   RC_ASSERT(c.value() == wrap_ref(x - y, W1, S1));
   c = a;
   c *= b;
-  RC_ASSERT(c.value() == wrap_ref(static_cast<i128>(static_cast<detail::u128>(x) * static_cast<detail::u128>(y)), W1, S1));
+  RC_ASSERT(c.value() ==
+            wrap_ref(static_cast<i128>(static_cast<detail::u128>(x) * static_cast<detail::u128>(y)), W1, S1));
   c = a;
   c &= b;
   RC_ASSERT(c.value() == wrap_ref(x & y, W1, S1));

@@ -18,7 +18,7 @@ TEST(Checksum, CatalogueCheckValues) {
   EXPECT_EQ(checksum_of(ChecksumKind::Sum256, kCheck, 9), 0xDDu);
   EXPECT_EQ(checksum_of(ChecksumKind::Sum255, kCheck, 9), 0xDEu);
   EXPECT_EQ(checksum_of(ChecksumKind::Xor8, kCheck, 9), 0x31u);
-  EXPECT_EQ(checksum_of(ChecksumKind::Crc16Ccitt, kCheck, 9), 0x29B1u);  // CRC-16/CCITT-FALSE
+  EXPECT_EQ(checksum_of(ChecksumKind::Crc16Ccitt, kCheck, 9), 0x29B1u);      // CRC-16/CCITT-FALSE
   EXPECT_EQ(checksum_of(ChecksumKind::Crc32Mpeg2, kCheck, 9), 0x0376E6E7u);  // CRC-32/MPEG-2
 }
 

@@ -20,8 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kFullScale = 32768.0;
 constexpr double kRMin = 0.1 * kFullScale;  // 3276.8
 constexpr double kRMax = 1.0 * kFullScale;
-constexpr double kPhaseBound = 2.0;         // LSB of 2^16 per period
-constexpr double kMagnitudeBound = 1.5;     // input LSB (documented figure, not in the contract)
+constexpr double kPhaseBound = 2.0;      // LSB of 2^16 per period
+constexpr double kMagnitudeBound = 1.5;  // input LSB (documented figure, not in the contract)
 
 // Phase error of the refmodel against the exact atan2, in LSB, wrapped into [-32768, 32768).
 double phase_error(std::int32_t s, std::int32_t c) {
@@ -52,8 +52,8 @@ struct Worst {
     mag = std::max(mag, std::fabs(magnitude_error(si, ci)));
   }
   void report(const char* what) const {
-    std::cout << what << ": " << count << " inputs, worst phase error " << phase << " LSB at (sin "
-              << s << ", cos " << c << "), worst magnitude error " << mag << " LSB\n";
+    std::cout << what << ": " << count << " inputs, worst phase error " << phase << " LSB at (sin " << s << ", cos "
+              << c << "), worst magnitude error " << mag << " LSB\n";
     ::testing::Test::RecordProperty(std::string(what) + "_worst_phase_lsb", std::to_string(phase));
     ::testing::Test::RecordProperty(std::string(what) + "_worst_magnitude_lsb", std::to_string(mag));
   }
@@ -112,7 +112,7 @@ TEST(EncoderAccuracy, OctantBoundariesExhaustive) {
   Worst w;
   for (std::int32_t r = static_cast<std::int32_t>(std::ceil(kRMin / std::sqrt(2.0))); r <= 32767; ++r) {
     for (std::int32_t d = -1; d <= 1; ++d) {
-      const std::int32_t pts[8][2] = {{r, d},  {-r, d},  {d, r},  {d, -r},
+      const std::int32_t pts[8][2] = {{r, d},     {-r, d},     {d, r},      {d, -r},
                                       {r, r + d}, {-r, r + d}, {r, -r + d}, {-r, -r + d}};
       for (const auto& p : pts) {
         if (in_band(p[0], p[1])) w.take(p[0], p[1]);
@@ -170,8 +170,12 @@ TEST(EncoderAccuracy, WholeSeventeenBitRangeDoesNotOverflow) {
       if (std::hypot(static_cast<double>(s), static_cast<double>(c)) >= kRMin) w.take(s, c);
     }
   }
-  for (const auto& p : {std::array<std::int32_t, 2>{-65536, -65536}, {65535, 65535}, {-65536, 65535},
-                        {65535, -65536}, {0, -65536}, {-65536, 0}}) {
+  for (const auto& p : {std::array<std::int32_t, 2>{-65536, -65536},
+                        {65535, 65535},
+                        {-65536, 65535},
+                        {65535, -65536},
+                        {0, -65536},
+                        {-65536, 0}}) {
     w.take(p[0], p[1]);
     EXPECT_EQ(magnitude(cordic_vector(p[0], p[1]).x), 65535);
   }

@@ -73,12 +73,12 @@ TEST(EncoderCorrect, QuadratureCorrectionRemovesAPhaseError) {
     worst_corrected =
         std::max(worst_corrected, std::fabs(std::remainder(cordic_vector(cor.sin, cor.cos).phase - truth, 65536.0)));
   }
-  EXPECT_GT(worst_raw, 250);       // about phi / 2 of the period: 273 LSB
-  EXPECT_LT(worst_corrected, 4);   // what the input quantization leaves
+  EXPECT_GT(worst_raw, 250);      // about phi / 2 of the period: 273 LSB
+  EXPECT_LT(worst_corrected, 4);  // what the input quantization leaves
 }
 
-Output run(Tracker& t, std::uint16_t phase, bool index = false, bool clear = false,
-           std::uint16_t mag = 20000, std::uint16_t amp_min = 1000, std::uint16_t amp_max = 40000) {
+Output run(Tracker& t, std::uint16_t phase, bool index = false, bool clear = false, std::uint16_t mag = 20000,
+           std::uint16_t amp_min = 1000, std::uint16_t amp_max = 40000) {
   return t.update(true, phase, mag, index, amp_min, amp_max, clear);
 }
 
@@ -212,7 +212,8 @@ TEST(EncoderCycleModel, IsThePerSampleModelDelayedByThePipeline) {
     Input in;
     in.cfg = cfg;
     in.valid = (rng() % 4) != 0;
-    in.sample = Sample{static_cast<std::int16_t>(i16(rng) / 8), static_cast<std::int16_t>(i16(rng) / 8), (rng() % 16) == 0};
+    in.sample =
+        Sample{static_cast<std::int16_t>(i16(rng) / 8), static_cast<std::int16_t>(i16(rng) / 8), (rng() % 16) == 0};
     const Result c = cyc.tick(in);
     const Result t = txn.step(in);
     expected.push_back(t);

@@ -1,7 +1,8 @@
 // The frame assembler model against an independent statement of what it must find: a left-to-right
 // scan over the whole byte sequence (refmodel/serial/frame_scan.hpp), which knows nothing of
-// clocks, the ring buffer or back-pressure; the scan itself against frames built by sim/. Every profile shape (1 to 4 sync bytes, every checksum kind, frames up to
-// 64 bytes), false headers, corrupted frames, bytes with line errors and overrun gaps.
+// clocks, the ring buffer or back-pressure; the scan itself against frames built by sim/. Every profile shape (1 to 4
+// sync bytes, every checksum kind, frames up to 64 bytes), false headers, corrupted frames, bytes with line errors and
+// overrun gaps.
 
 #include <cstdint>
 #include <random>
@@ -27,7 +28,7 @@ struct Byte {
 struct Result {
   std::vector<std::size_t> frames;  // index of each good frame's first byte
   std::uint32_t good = 0, checksum_errors = 0, skipped = 0;
-  std::size_t held = 0;             // bytes from the last candidate start on
+  std::size_t held = 0;  // bytes from the last candidate start on
 };
 
 // The yardstick: refmodel/serial/frame_scan.hpp.
@@ -102,8 +103,8 @@ constexpr FrameProfile kCrc16Profile{"crc16", {0xA5, 0x5A, 0xC3, 0}, 3, 24, Chec
 constexpr FrameProfile kCrc32Profile{"crc32", {0x7E, 0x81, 0x7E, 0x42}, 4, 64, ChecksumKind::Crc32Mpeg2, 0, 921600};
 constexpr FrameProfile kSum256Profile{"sum256", {0x24, 0, 0, 0}, 1, 8, ChecksumKind::Sum256, 1, 921600};
 constexpr FrameProfile kRepeatProfile{"repeat", {0xAA, 0xAA, 0xAB, 0}, 3, 10, ChecksumKind::Xor8, 0, 921600};
-constexpr FrameProfile kProfiles[] = {kFogProfile, kInclinometerProfile, kCrc16Profile, kCrc32Profile, kSum256Profile,
-                                      kRepeatProfile};
+constexpr FrameProfile kProfiles[] = {kFogProfile,   kInclinometerProfile, kCrc16Profile,
+                                      kCrc32Profile, kSum256Profile,       kRepeatProfile};
 
 std::vector<std::uint8_t> good_frame(const FrameProfile& p, std::mt19937_64& rng) {
   std::vector<std::uint8_t> f(p.frame_len);

@@ -119,7 +119,8 @@ TEST(PwmCycle, AverageOutputIsTheIdealDutyLessTheStatedDeadTimeEffect) {
     } else if (mag == top) {
       ASSERT_EQ(sw_high, clocks);  // 100 %: no switching either
     } else if (2 * mag > dead_eff && 2 * (top - mag) > dead_eff) {
-      ASSERT_NEAR(v, ideal - (d > 0 ? 1 : -1) * dead_eff / clocks, 1e-12) << "top " << top << " d " << d << " D " << +dead;
+      ASSERT_NEAR(v, ideal - (d > 0 ? 1 : -1) * dead_eff / clocks, 1e-12)
+          << "top " << top << " d " << d << " D " << +dead;
       ASSERT_EQ(d >= 0 ? c.a_off : c.b_off, 2 * dead_eff);
     }
     ASSERT_LE(std::abs(v - ideal), dead_eff / static_cast<double>(top) + 1e-12);
@@ -321,7 +322,7 @@ TEST(PwmPeriod, EqualsTheCycleModelClockForClock) {
   in.duty = 0;
   // Period 0 begins with the first edge after reset.
   ASSERT_TRUE(cyc.tick(in).period_start);
-  std::int16_t duty = 0;             // in effect this period
+  std::int16_t duty = 0;  // in effect this period
   std::uint16_t top = in.top;
   bool fault_latched = false;
   int periods_checked = 0, turn_offs = 0, faults = 0;
@@ -332,7 +333,7 @@ TEST(PwmPeriod, EqualsTheCycleModelClockForClock) {
     const int event = static_cast<int>(rng() % 10);
     const std::uint32_t at = static_cast<std::uint32_t>(rng() % clocks);
     std::uint32_t off_from = fault_latched ? 0 : PwmPeriod::kNoTurnOff;
-    if (!fault_latched && event == 0) off_from = at;                                   // enable low
+    if (!fault_latched && event == 0) off_from = at;  // enable low
     const bool pulse = !fault_latched && event == 1 && at + Traits::kFaultSyncStages < clocks;
     if (pulse) off_from = at + Traits::kFaultSyncStages;  // fault
     const bool clear_at_end = fault_latched && rng() % 3 == 0;

@@ -29,13 +29,13 @@ struct Word {
 TEST(FrameFifo, KeepsOrDropsWholeFramesAgainstAQueue) {
   FrameFifo f;
   std::mt19937_64 rng(11);
-  std::deque<Word> stored;           // words in the FIFO, as the test counts them
-  std::deque<std::uint32_t> times;   // frames waiting (their first word not read yet)
+  std::deque<Word> stored;          // words in the FIFO, as the test counts them
+  std::deque<std::uint32_t> times;  // frames waiting (their first word not read yet)
   std::uint16_t drops = 0;
   std::uint32_t last_time = 0;
   int kept_frames = 0;
   for (int frame = 0; frame < 20000; ++frame) {
-    const unsigned len = rng() % 65;  // 0..64
+    const unsigned len = rng() % 65;        // 0..64
     const unsigned n = len == 0 ? 1 : len;  // with cfg length 0, one-word frames (no word can be lost)
     const auto time = static_cast<std::uint32_t>(rng());
     const double p_read = (frame / 500) % 2 == 0 ? 0.3 : 0.9;

@@ -16,8 +16,10 @@ using dsp::deg_to_rad;
 struct Attitude {
   double heading, pitch, roll;
 };
-const Attitude kAttitudes[] = {{0.0, 0.0, 0.0},          {deg_to_rad(30.0), 0.0, 0.0},
-                               {0.0, deg_to_rad(4.0), 0.0}, {0.0, 0.0, deg_to_rad(-3.0)},
+const Attitude kAttitudes[] = {{0.0, 0.0, 0.0},
+                               {deg_to_rad(30.0), 0.0, 0.0},
+                               {0.0, deg_to_rad(4.0), 0.0},
+                               {0.0, 0.0, deg_to_rad(-3.0)},
                                {deg_to_rad(2.3 / 60.0), deg_to_rad(4.0), deg_to_rad(-3.0)},
                                {deg_to_rad(217.0), deg_to_rad(-11.0), deg_to_rad(8.5)},
                                {deg_to_rad(359.0), deg_to_rad(14.0), deg_to_rad(-14.0)}};

@@ -108,8 +108,8 @@ TEST(EncoderSignal, NoiseHasItsSigmaAndIsReproducibleFromTheSeed) {
 
 TEST(EncoderSignal, QuantizationAndClipping) {
   EncoderSignalSpec spec;
-  spec.adc_bits = 12;            // LSB of 16 in the 16-bit sample
-  spec.amplitude_lsb = 40000;    // beyond full scale: clipped
+  spec.adc_bits = 12;          // LSB of 16 in the 16-bit sample
+  spec.amplitude_lsb = 40000;  // beyond full scale: clipped
   EncoderSignal e(spec, 1);
   bool clipped_hi = false, clipped_lo = false;
   for (int k = 0; k < 5000; ++k) {

@@ -90,12 +90,13 @@ void print(const char* what, const Outcome& o) {
                 dsp::app::to_string(o.fault), o.run.run.sim_s, o.run.run.wall_s);
     return;
   }
-  std::printf("%s: state %s fault %s heading %.5f deg truth %.5f error %.1f\" sigma %.1f\" sim %.1f s wall %.3f s "
-              "polls %llu events %llu periods %llu\n",
-              what, dsp::app::to_string(o.state), dsp::app::to_string(o.fault), o.heading_rad / kDeg,
-              o.run.truth_heading_rad / kDeg, error_rad(o) / kDeg * 3600, o.sigma_rad / kDeg * 3600, o.run.run.sim_s,
-              o.run.run.wall_s, static_cast<unsigned long long>(o.run.run.polls),
-              static_cast<unsigned long long>(o.run.fpga.events), static_cast<unsigned long long>(o.run.fpga.pwm_periods));
+  std::printf(
+      "%s: state %s fault %s heading %.5f deg truth %.5f error %.1f\" sigma %.1f\" sim %.1f s wall %.3f s "
+      "polls %llu events %llu periods %llu\n",
+      what, dsp::app::to_string(o.state), dsp::app::to_string(o.fault), o.heading_rad / kDeg,
+      o.run.truth_heading_rad / kDeg, error_rad(o) / kDeg * 3600, o.sigma_rad / kDeg * 3600, o.run.run.sim_s,
+      o.run.run.wall_s, static_cast<unsigned long long>(o.run.run.polls),
+      static_cast<unsigned long long>(o.run.fpga.events), static_cast<unsigned long long>(o.run.fpga.pwm_periods));
 }
 
 TEST(FirmwareRun, TwoPositionSixtySecondDwells) {
@@ -135,12 +136,11 @@ TEST(FirmwareRun, PositionFromTheLongestGgaAndNoneFromALongerOne) {
     setup.host.seek_command.clear();
     setup.host.script = {{0.5, "PNSKCMD,STATUS"}};
     setup.max_time_s = 5.5;
-    run_on_model<Firmware>(
-        setup, FirmwareConfig{}, [&](Firmware& fw, FpgaModel& bus, Plant&) {
-          state = fw.state();
-          counters = fw.counters();
-          overruns = bus.read(fpga_regs::uart::addr(fpga_regs::uart::kGps, fpga_regs::uart::kOverrunCount));
-        });
+    run_on_model<Firmware>(setup, FirmwareConfig{}, [&](Firmware& fw, FpgaModel& bus, Plant&) {
+      state = fw.state();
+      counters = fw.counters();
+      overruns = bus.read(fpga_regs::uart::addr(fpga_regs::uart::kGps, fpga_regs::uart::kOverrunCount));
+    });
     EXPECT_EQ(overruns, 0u) << length;
     // GGA at 0.1, 1.1, ... 5.1 s (no fix before 1 s): 6 lines, none of them lost.
     if (length == dsp::protocol::kNmeaMaxLength) {
@@ -176,21 +176,25 @@ TEST_P(FirmwareFault, EndsInItsNamedFault) {
   EXPECT_EQ(o.fault, GetParam().expected) << dsp::app::to_string(o.fault);
   EXPECT_FALSE(o.has_result);
   const std::string code = ",FAULT," + std::to_string(dsp::app::code(GetParam().expected)) + "*";
-  EXPECT_NE(o.run.host_text.find(code), std::string::npos) << o.run.host_text.substr(o.run.host_text.size() > 400 ? o.run.host_text.size() - 400 : 0);
+  EXPECT_NE(o.run.host_text.find(code), std::string::npos)
+      << o.run.host_text.substr(o.run.host_text.size() > 400 ? o.run.host_text.size() - 400 : 0);
   expect_answer_last(o);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Plant, FirmwareFault,
     ::testing::Values(
-        FaultCase{"gyro_frames_stop", FaultCode::kNoGyroFrames, [](PlantConfig& c) { c.faults.gyro_frames_stop_s = 15.0; }},
+        FaultCase{"gyro_frames_stop", FaultCode::kNoGyroFrames,
+                  [](PlantConfig& c) { c.faults.gyro_frames_stop_s = 15.0; }},
         FaultCase{"gyro_status_bad", FaultCode::kGyroStatus, [](PlantConfig& c) { c.faults.gyro_status_bad_s = 15.0; }},
-        FaultCase{"fog_frames_dropped", FaultCode::kGyroFramesLost, [](PlantConfig& c) { c.faults.fog_drop_probability = 0.05; }},
+        FaultCase{"fog_frames_dropped", FaultCode::kGyroFramesLost,
+                  [](PlantConfig& c) { c.faults.fog_drop_probability = 0.05; }},
         FaultCase{"inclinometer_silent", FaultCode::kInclinometerMissing,
                   [](PlantConfig& c) { c.faults.inclinometer_silent_s = 15.0; }},
         FaultCase{"encoder_open", FaultCode::kEncoderSignal, [](PlantConfig& c) { c.faults.encoder_open_s = 15.0; }},
         FaultCase{"dial_jammed", FaultCode::kMotorStall, [](PlantConfig& c) { c.faults.dial_jammed_s = 5.0; }},
-        FaultCase{"gps_never_fixes", FaultCode::kPositionUnknown, [](PlantConfig& c) { c.faults.gps_never_fixes = true; }},
+        FaultCase{"gps_never_fixes", FaultCode::kPositionUnknown,
+                  [](PlantConfig& c) { c.faults.gps_never_fixes = true; }},
         FaultCase{"base_bump", FaultCode::kBaseDisturbed,
                   [](PlantConfig& c) { c.faults.bump = BaseBump{15.0, 0.0, 0.1 * kDeg, 0.0, 0.05, 0.0}; }},
         FaultCase{"tilt_range", FaultCode::kTiltRange, [](PlantConfig& c) { c.base.pitch_rad = 20 * kDeg; }}),

@@ -70,8 +70,9 @@ TEST(Flicker, DecimatedSimulationAtOneKilohertzMatchesTheClosedForm) {
   // +-1 % at tau <= 3 s for 3000 s of data (six seeds tried).
   const std::vector<double> y = flicker_only_output_dph(1000.0, 3000.0, 11);
   const test::OverlappingAllan allan(y);
-  const struct { double tau, lo, hi; } rows[] = {
-      {0.03, 0.93, 0.98}, {0.1, 0.96, 1.01}, {0.3, 0.97, 1.02}, {1.0, 0.97, 1.03}, {3.0, 0.96, 1.04}};
+  const struct {
+    double tau, lo, hi;
+  } rows[] = {{0.03, 0.93, 0.98}, {0.1, 0.96, 1.01}, {0.3, 0.97, 1.02}, {1.0, 0.97, 1.03}, {3.0, 0.96, 1.04}};
   for (const auto& r : rows) {
     SCOPED_TRACE(r.tau);
     const double ratio = allan.deviation(std::size_t(std::lround(r.tau * 1000.0))) / theory_adev_dph(r.tau);

@@ -48,7 +48,8 @@ std::uint32_t get32(FpgaModel& f, std::uint16_t lo) {
 void frame_port(FpgaModel& f, int port, const ref::FrameProfile& p) {
   using namespace r::uart;
   set32(f, addr(port, kBaudLo), r::baud_inc(p.baud));
-  set32(f, addr(port, kSyncLo), static_cast<std::uint32_t>(p.sync[0] | p.sync[1] << 8 | p.sync[2] << 16 | p.sync[3] << 24));
+  set32(f, addr(port, kSyncLo),
+        static_cast<std::uint32_t>(p.sync[0] | p.sync[1] << 8 | p.sync[2] << 16 | p.sync[3] << 24));
   f.write(addr(port, kFrameCfg), frame_cfg(p.sync_len, p.frame_len, static_cast<unsigned>(p.checksum)));
   f.write(addr(port, kChecksumFrom), p.checksum_from);
   f.write(addr(port, kCtrl), kCtrlFrameEn);
@@ -74,8 +75,10 @@ std::vector<Frame> drain_frames(FpgaModel& f, int port) {
       out.push_back({});
       out.back().time_us = get32(f, r::uart::addr(port, r::uart::kFrameTimeLo));
     }
-    if (out.empty()) ADD_FAILURE() << "a frame word before any first word";
-    else out.back().bytes.push_back(static_cast<std::uint8_t>(w & 0xFFu));
+    if (out.empty())
+      ADD_FAILURE() << "a frame word before any first word";
+    else
+      out.back().bytes.push_back(static_cast<std::uint8_t>(w & 0xFFu));
   }
   return out;
 }
@@ -137,7 +140,10 @@ TEST(FpgaModel, FogFramesArriveAt1kHzWithTimestampsAndCounters) {
     ASSERT_TRUE(d.has_value()) << i;
     if (i > 0) {
       EXPECT_EQ(fr.time_us - frames[i - 1].time_us, 1000u) << i;
-      EXPECT_EQ(static_cast<std::uint8_t>(d->counter - dsp::protocol::decode_fog_frame(frames[i - 1].bytes.data(), 19)->counter), 1) << i;
+      EXPECT_EQ(static_cast<std::uint8_t>(d->counter -
+                                          dsp::protocol::decode_fog_frame(frames[i - 1].bytes.data(), 19)->counter),
+                1)
+          << i;
     }
   }
   // Frame k covers [k, k+1) ms and starts fog_latency after it: the stamp is its start bit.

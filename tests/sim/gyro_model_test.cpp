@@ -37,8 +37,7 @@ TEST(GyroModel, TemperatureCoefficientTimesOffset) {
   GyroSpec s;
   s.temp_coeff_dph_per_c = 0.002;
   GyroModel g(s, 100.0, 1);
-  for (double dt : {-10.0, 0.0, 3.5, 25.0})
-    EXPECT_NEAR(dsp::radps_to_dph(g.sample(0.0, dt)), 0.002 * dt, 1e-15);
+  for (double dt : {-10.0, 0.0, 3.5, 25.0}) EXPECT_NEAR(dsp::radps_to_dph(g.sample(0.0, dt)), 0.002 * dt, 1e-15);
 }
 
 TEST(GyroModel, TurnOnBiasHasItsMeanAndRepeatabilityAcrossSeeds) {

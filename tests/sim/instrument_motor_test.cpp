@@ -42,8 +42,8 @@ TEST(InstrumentMotor, TurnsComeFromTheDriveAndTheGyroSeesThem) {
   const InstrumentConfig cfg = motor_driven(30.0);
   SimulatedInstrument inst(cfg);
   ASSERT_NE(inst.motor_drive(), nullptr);
-  const double earth_z = dsp::model_rate(GyroAxis::Z, cfg.base.heading_rad, cfg.latitude_rad, 0.0,
-                                         cfg.base.pitch_rad, cfg.base.roll_rad);
+  const double earth_z =
+      dsp::model_rate(GyroAxis::Z, cfg.base.heading_rad, cfg.latitude_rad, 0.0, cfg.base.pitch_rad, cfg.base.roll_rad);
   double dial = 0.0;
   for (const double target_deg : {180.0, 90.0, -45.0}) {
     SCOPED_TRACE(target_deg);

@@ -51,12 +51,12 @@ TEST(Instrument, NoiseFreeDwellMeansEqualTheSolversModel) {
   struct Case {
     double lat_deg, heading_deg, pitch_deg, roll_deg;
   };
-  const Case cases[] = {{39.1, 0.0, 4.0, -3.0},   {39.1, 2.3 / 60.0, 4.0, -3.0}, {0.0, 90.0, 0.0, 0.0},
-                        {-33.9, 217.0, -11.0, 8.5}, {60.0, 359.5, 14.0, 14.0},   {89.0, 123.0, -2.0, 0.5}};
+  const Case cases[] = {{39.1, 0.0, 4.0, -3.0},     {39.1, 2.3 / 60.0, 4.0, -3.0}, {0.0, 90.0, 0.0, 0.0},
+                        {-33.9, 217.0, -11.0, 8.5}, {60.0, 359.5, 14.0, 14.0},     {89.0, 123.0, -2.0, 0.5}};
   const double dials_deg[] = {0.0, 44.9913, 90.0, 179.9842, 270.9903, -135.0, 400.0};
   for (const Case& k : cases) {
-    SCOPED_TRACE(::testing::Message() << "lat " << k.lat_deg << " heading " << k.heading_deg << " pitch "
-                                      << k.pitch_deg << " roll " << k.roll_deg);
+    SCOPED_TRACE(::testing::Message() << "lat " << k.lat_deg << " heading " << k.heading_deg << " pitch " << k.pitch_deg
+                                      << " roll " << k.roll_deg);
     const double lat = deg_to_rad(k.lat_deg), heading = deg_to_rad(k.heading_deg);
     const double pitch = deg_to_rad(k.pitch_deg), roll = deg_to_rad(k.roll_deg);
     SimulatedInstrument inst(perfect(lat, heading, pitch, roll));

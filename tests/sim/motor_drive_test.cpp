@@ -110,7 +110,7 @@ TEST(MotorDrive, PassiveHoldKeepsTheGatesOffAndTheDialStill) {
 
 TEST(MotorDrive, WeakFrictionReengagesThePassiveHoldAndTheActiveHoldKeepsIt) {
   MotorDriveSpec s;
-  s.plant.mechanics.coulomb_nm = 0.004;        // below the cable's torque at 90 deg (0.0067 N m) ...
+  s.plant.mechanics.coulomb_nm = 0.004;       // below the cable's torque at 90 deg (0.0067 N m) ...
   s.plant.mechanics.cable_nm_per_rad = 3e-3;  // ... of a stiffer cable than the default
   MotorDrive passive(s);
   const TurnMetrics m = measure_turn(passive, 90 * kDeg, 5.0, 0.0);
@@ -139,8 +139,8 @@ TEST(MotorDrive, WeakFrictionReengagesThePassiveHoldAndTheActiveHoldKeepsIt) {
 // Runs a 180 deg turn, injects at 0.5 s, steps until the loop faults (or `max_s`).
 struct Injected {
   MotorFault fault = MotorFault::kNone;
-  double t0 = 0;          // the injection
-  double detect_s = -1;   // firmware fault after the injection
+  double t0 = 0;            // the injection
+  double detect_s = -1;     // firmware fault after the injection
   double gates_off_s = -1;  // last gate on after the injection
 };
 

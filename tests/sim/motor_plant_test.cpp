@@ -66,8 +66,9 @@ TEST(MotorPlant, SteadySpeedBalancesTheFriction) {
   // V = R i + Ke w, Kt i = Tc + b w.
   const DcMotorSpec& m = s.motor;
   const double v = f * s.stage.supply_v;
-  const double w = (m.torque_constant_nm_per_a * v / m.resistance_ohm - s.mechanics.coulomb_nm) /
-                   (s.mechanics.viscous_nm_per_radps + m.torque_constant_nm_per_a * m.back_emf_v_per_radps / m.resistance_ohm);
+  const double w =
+      (m.torque_constant_nm_per_a * v / m.resistance_ohm - s.mechanics.coulomb_nm) /
+      (s.mechanics.viscous_nm_per_radps + m.torque_constant_nm_per_a * m.back_emf_v_per_radps / m.resistance_ohm);
   EXPECT_NEAR(p.rate_radps(), w, 1e-6 * w);
   EXPECT_NEAR(p.current_a(), (v - m.back_emf_v_per_radps * w) / m.resistance_ohm, 1e-6);
 }

@@ -41,8 +41,8 @@ TEST(PlantDrive, GateWindowsTurnTheDialAsPwmPeriodsDo) {
   // 0.2 s of a positive duty, then 0.1 s of a negative one (braking through zero speed).
   for (int k = 0; k < 6000; ++k) {
     const std::int16_t duty = k < 4000 ? 300 : -400;
-    const BridgePeriod r = by_period.pwm_period(pwm, duty, kTop, kDeadtime, nf::ref::pwm::PwmPeriod::kNoTurnOff,
-                                                false, timing);
+    const BridgePeriod r =
+        by_period.pwm_period(pwm, duty, kTop, kDeadtime, nf::ref::pwm::PwmPeriod::kNoTurnOff, false, timing);
     ASSERT_LT(r.trip_offset_s, 0.0) << "period " << k << ": the comparison needs no over-current turn-off";
     by_window.drive(window_of(r.pattern), by_period.motor_time_s());
     ASSERT_DOUBLE_EQ(by_window.motor_time_s(), by_period.motor_time_s());

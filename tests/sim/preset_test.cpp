@@ -43,8 +43,7 @@ const double kLatitude = deg_to_rad(39.1);
 double half_turn_s() { return TurnProfile(0.0, dsp::kPi, TurntableSpec{}).total_s(); }
 
 double heading_sigma_arcsec(const GyroSpec& spec, double dwell_s) {
-  return rad_to_arcsec(
-      predict_two_position_error(spec, kLatitude, dwell_s, half_turn_s(), 0.5 * dsp::kPi).sigma_rad);
+  return rad_to_arcsec(predict_two_position_error(spec, kLatitude, dwell_s, half_turn_s(), 0.5 * dsp::kPi).sigma_rad);
 }
 
 TEST(Presets, NamesResolveAndOthersDoNot) {

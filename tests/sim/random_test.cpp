@@ -49,8 +49,8 @@ TEST(Random, StreamsOfOneRunAndOfAdjacentRunsAreUncorrelated) {
   const std::size_t n = 1'000'000;
   const double bound = 4.0 / std::sqrt(double(n));  // 4 sigma of a sample correlation
   const std::vector<double> base = draw(stream_seed(7, stream::kGyroWhite), n);
-  for (std::uint64_t other : {stream_seed(7, stream::kGyroSlow), stream_seed(8, stream::kGyroWhite),
-                              stream_seed(7, stream::kGyroAxisBase)}) {
+  for (std::uint64_t other :
+       {stream_seed(7, stream::kGyroSlow), stream_seed(8, stream::kGyroWhite), stream_seed(7, stream::kGyroAxisBase)}) {
     const std::vector<double> v = draw(other, n);
     double sxy = 0.0;
     for (std::size_t i = 0; i < n; ++i) sxy += base[i] * v[i];
@@ -73,8 +73,8 @@ TEST(Random, NormalMomentsWithinFourSigma) {
   const double rn = std::sqrt(double(n));
   EXPECT_NEAR(m1, 0.0, 4.0 / rn);
   EXPECT_NEAR(m2, 1.0, 4.0 * std::sqrt(2.0) / rn);
-  EXPECT_NEAR(m3, 0.0, 4.0 * std::sqrt(15.0) / rn);   // var(x^3) = 15
-  EXPECT_NEAR(m4, 3.0, 4.0 * std::sqrt(96.0) / rn);   // var(x^4) = 105 - 9
+  EXPECT_NEAR(m3, 0.0, 4.0 * std::sqrt(15.0) / rn);  // var(x^3) = 15
+  EXPECT_NEAR(m4, 3.0, 4.0 * std::sqrt(96.0) / rn);  // var(x^4) = 105 - 9
 }
 
 TEST(Random, NormalTailsHaveTheirProbability) {

@@ -41,7 +41,8 @@ TEST(Scoreboard, ReportsTheFirstMismatchWithEveryField) {
   int code = 0;
   const std::string v = verdict_text(sb, &code);
   EXPECT_EQ(code, 1);
-  EXPECT_NE(v.find("FAIL: 2 mismatches in 3 checks, first at check 2 (cycle 11, sample index 4)"), std::string::npos) << v;
+  EXPECT_NE(v.find("FAIL: 2 mismatches in 3 checks, first at check 2 (cycle 11, sample index 4)"), std::string::npos)
+      << v;
   EXPECT_NE(v.find("inputs: sin 5 cos 6"), std::string::npos) << v;
   EXPECT_NE(v.find("* b"), std::string::npos) << v;
   EXPECT_EQ(v.find("later"), std::string::npos) << v;  // only the first is described

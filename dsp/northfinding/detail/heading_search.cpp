@@ -86,12 +86,12 @@ std::vector<double> heading_minima(const BiasFreeQuadratic& q, double latitude_r
     // Loose test: a near-double root may leave the circle by ~sqrt(eps); extra starts are harmless.
     if (std::abs(std::abs(z) - 1.0) > 0.05) continue;
     const double k = std::arg(z);
-    const double curvature = -a1c * std::cos(k) - a1s * std::sin(k) - 4.0 * a2c * std::cos(2.0 * k) -
-                             4.0 * a2s * std::sin(2.0 * k);
+    const double curvature =
+        -a1c * std::cos(k) - a1s * std::sin(k) - 4.0 * a2c * std::cos(2.0 * k) - 4.0 * a2s * std::sin(2.0 * k);
     if (curvature < curvature_floor) continue;  // a maximum
     const double heading = wrap_two_pi(k);
-    const bool seen = std::any_of(minima.begin(), minima.end(),
-                                  [&](double m) { return std::abs(wrap_pi(m - heading)) < 1e-9; });
+    const bool seen =
+        std::any_of(minima.begin(), minima.end(), [&](double m) { return std::abs(wrap_pi(m - heading)) < 1e-9; });
     if (!seen) minima.push_back(heading);
   }
   return minima;

@@ -41,8 +41,10 @@ Expected<Choice> choose_solution(const Problem& p, const std::vector<Fit>& fits,
     auto g = std::find_if(groups.begin(), groups.end(), [&](const std::vector<std::size_t>& grp) {
       return std::abs(wrap_pi(fits[grp.front()].x[0] - fits[i].x[0])) <= same_heading;
     });
-    if (g == groups.end()) groups.push_back({i});
-    else g->push_back(i);
+    if (g == groups.end())
+      groups.push_back({i});
+    else
+      g->push_back(i);
   }
 
   Choice choice;
@@ -50,10 +52,10 @@ Expected<Choice> choose_solution(const Problem& p, const std::vector<Fit>& fits,
   if (groups.size() > 1) {
     const auto heading = [&](std::size_t g) { return fits[groups[g].front()].x[0]; };
     if (!coarse_heading_rad)
-      return make_error("coarse_heading_rad",
-                        "the positions fit two headings equally well (" + degrees(heading(0)) + " and " +
-                            degrees(heading(1)) + "); give a coarse heading" +
-                            (p.estimate_latitude ? " or the latitude" : "") + ", or use more positions or axes");
+      return make_error("coarse_heading_rad", "the positions fit two headings equally well (" + degrees(heading(0)) +
+                                                  " and " + degrees(heading(1)) + "); give a coarse heading" +
+                                                  (p.estimate_latitude ? " or the latitude" : "") +
+                                                  ", or use more positions or axes");
     const auto miss = [&](std::size_t g) { return std::abs(wrap_pi(heading(g) - *coarse_heading_rad)); };
     for (std::size_t g = 1; g < groups.size(); ++g)
       if (miss(g) < miss(chosen)) chosen = g;

@@ -18,8 +18,7 @@ constexpr double kMinReciprocalCondition = 1e-12;
 constexpr double kMaxAngleSigmaRad = 1.0;
 
 Error latitude_unobservable(const Problem& p, const std::string& why) {
-  if (!p.latitude_given)
-    return make_error("latitude_rad", "not given, and " + why + "; give the latitude");
+  if (!p.latitude_given) return make_error("latitude_rad", "not given, and " + why + "; give the latitude");
   return make_error("estimate_latitude", why + "; solve with the latitude known");
 }
 
@@ -32,8 +31,7 @@ const char* const kLatitudeGeometry =
 LevelEarthRate level_earth_rate(double heading_rad, double latitude_rad) {
   const Eigen::Matrix3d yaw = dcm_nav_to_body(heading_rad, 0.0, 0.0);
   const Eigen::Vector3d rate = earth_rate_nav(latitude_rad);
-  return {yaw * rate, dcm_nav_to_body_dheading(heading_rad, 0.0, 0.0) * rate,
-          yaw * earth_rate_nav_dlat(latitude_rad)};
+  return {yaw * rate, dcm_nav_to_body_dheading(heading_rad, 0.0, 0.0) * rate, yaw * earth_rate_nav_dlat(latitude_rad)};
 }
 
 Eigen::VectorXd with_best_biases(const Problem& p, double heading_rad, double latitude_rad) {
@@ -115,8 +113,8 @@ Expected<Eigen::MatrixXd> covariance(const Problem& p, const Eigen::MatrixXd& in
                                        degrees(std::sqrt(cov(0, 0))) +
                                        "); with two positions, turn the sensitive axis away from north-south");
   if (lat >= 0 && std::sqrt(cov(lat, lat)) > kMaxAngleSigmaRad)
-    return latitude_unobservable(p, "the latitude is not determined (1-sigma " + degrees(std::sqrt(cov(lat, lat))) +
-                                        ")");
+    return latitude_unobservable(p,
+                                 "the latitude is not determined (1-sigma " + degrees(std::sqrt(cov(lat, lat))) + ")");
   return cov;
 }
 

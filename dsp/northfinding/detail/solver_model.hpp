@@ -31,8 +31,8 @@ Eigen::VectorXd with_best_biases(const Problem& p, double heading_rad, double la
 void linearize(const Problem& p, const Eigen::VectorXd& x, Eigen::VectorXd* weighted_residual,
                Eigen::MatrixXd* weighted_jacobian);
 
-double chi_square(const Problem& p, const Eigen::VectorXd& x);     // sum of weighted residuals^2
-double residual_rms(const Problem& p, const Eigen::VectorXd& x);   // RMS of unweighted residuals
+double chi_square(const Problem& p, const Eigen::VectorXd& x);            // sum of weighted residuals^2
+double residual_rms(const Problem& p, const Eigen::VectorXd& x);          // RMS of unweighted residuals
 Eigen::MatrixXd information(const Problem& p, const Eigen::VectorXd& x);  // J^T W J
 
 // (J^T W J)^-1, or the refusal naming what the geometry does not observe: a singular matrix (after

@@ -23,15 +23,14 @@ std::optional<Error> check_options(const SolverOptions& o) {
 }
 
 std::optional<Error> check_attitude(std::size_t i, const PositionMeasurement& p, double max_tilt) {
-  const std::array<std::pair<const char*, double>, 3> angles{{{"dial", p.dial_rad},
-                                                              {"pitch", p.pitch_rad},
-                                                              {"roll", p.roll_rad}}};
+  const std::array<std::pair<const char*, double>, 3> angles{
+      {{"dial", p.dial_rad}, {"pitch", p.pitch_rad}, {"roll", p.roll_rad}}};
   for (const auto& [name, value] : angles)
     if (!std::isfinite(value)) return make_error(position_field(i, name), "not a finite number");
   for (const auto& [name, value] : {angles[1], angles[2]})
     if (std::abs(value) > max_tilt)
-      return make_error(position_field(i, name), degrees(value) + " is beyond the compensable tilt of +-" +
-                                                     degrees(max_tilt));
+      return make_error(position_field(i, name),
+                        degrees(value) + " is beyond the compensable tilt of +-" + degrees(max_tilt));
   return std::nullopt;
 }
 
@@ -47,8 +46,7 @@ Expected<double> weight_of(std::size_t i, const PositionMeasurement& p, GyroAxis
     return make_error(position_field(i, axis_member("sigma", a)),
                       "no sigma for this mean and no default_arw_radprs to derive one");
   if (!(std::isfinite(p.duration_s) && p.duration_s > 0.0))
-    return make_error(position_field(i, "duration_s"),
-                      "must be positive to derive the sigma from default_arw_radprs");
+    return make_error(position_field(i, "duration_s"), "must be positive to derive the sigma from default_arw_radprs");
   const double s = *o.default_arw_radprs / std::sqrt(p.duration_s);
   return 1.0 / (s * s);
 }
@@ -60,8 +58,9 @@ std::optional<Error> check_latitude(double latitude_rad, const std::string& fiel
   if (std::abs(latitude_rad) > kPi / 2.0)
     return make_error(field, "impossible latitude " + degrees(latitude_rad) + " (beyond +-90 deg)");
   if (std::abs(latitude_rad) > kMaxLatitudeRad)
-    return make_error(field, "latitude " + degrees(latitude_rad) + " is too close to the pole: the horizontal "
-                             "Earth rate gives no usable heading beyond +-89 deg");
+    return make_error(field, "latitude " + degrees(latitude_rad) +
+                                 " is too close to the pole: the horizontal "
+                                 "Earth rate gives no usable heading beyond +-89 deg");
   return std::nullopt;
 }
 
@@ -73,8 +72,8 @@ std::vector<std::string> Problem::parameter_names() const {
   return names;
 }
 
-Expected<Problem> build_problem(const std::vector<PositionMeasurement>& positions,
-                                const SolverOptions& options, RatesUse use) {
+Expected<Problem> build_problem(const std::vector<PositionMeasurement>& positions, const SolverOptions& options,
+                                RatesUse use) {
   if (auto e = check_options(options)) return *e;
   if (positions.empty()) return make_error("positions", "no positions");
 

@@ -28,16 +28,16 @@ inline constexpr double kMaxLatitudeRad = deg_to_rad(89.0);
 
 struct Row {
   Eigen::RowVector3d r = Eigen::RowVector3d::Zero();  // the reading is r * w(K, lat) + bias
-  double value = 0.0;   // measured mean rate, rad/s (0 when only the geometry matters)
-  double weight = 0.0;  // 1 / sigma^2
-  int bias = 0;         // index among the bias parameters
+  double value = 0.0;                                 // measured mean rate, rad/s (0 when only the geometry matters)
+  double weight = 0.0;                                // 1 / sigma^2
+  int bias = 0;                                       // index among the bias parameters
 };
 
 struct Problem {
   std::vector<Row> rows;
   bool estimate_latitude = false;
   bool latitude_given = false;
-  double latitude_rad = 0.0;  // the known latitude, or (when given) the hemisphere hint
+  double latitude_rad = 0.0;                    // the known latitude, or (when given) the hemisphere hint
   std::array<int, 3> bias_of_axis{-1, -1, -1};  // bias index per axis_index(), -1 when unused
   int n_bias = 0;
   int positions_used = 0;
@@ -51,8 +51,8 @@ enum class RatesUse { Fit, GeometryOnly };
 
 // Validates the options and positions (naming the field at fault) and builds the rows. With
 // GeometryOnly the rate values are neither checked nor used (their presence still selects axes).
-Expected<Problem> build_problem(const std::vector<PositionMeasurement>& positions,
-                                const SolverOptions& options, RatesUse use);
+Expected<Problem> build_problem(const std::vector<PositionMeasurement>& positions, const SolverOptions& options,
+                                RatesUse use);
 
 // Refuses a latitude that is not finite, beyond +-90 deg, or beyond the +-89 deg limit.
 std::optional<Error> check_latitude(double latitude_rad, const std::string& field);

@@ -83,7 +83,7 @@ inline constexpr bool is_native_int_v = std::is_integral_v<T>;
 template <class T>
 struct is_fixed_int : std::false_type {};
 template <int W, bool S>
-struct is_fixed_int<fixed_int<W, S>> : std::true_type {};
+struct is_fixed_int<fixed_int<W, S> > : std::true_type {};
 
 // Result types of binary operators, the ap_int RType rules.
 template <int W1, bool S1, int W2, bool S2>
@@ -143,9 +143,7 @@ class range_ref {
 template <int W, bool S>
 class bit_ref {
  public:
-  constexpr bit_ref(fixed_int<W, S>& ref, int index) : ref_(ref), index_(index) {
-    assert(index >= 0 && index < W);
-  }
+  constexpr bit_ref(fixed_int<W, S>& ref, int index) : ref_(ref), index_(index) { assert(index >= 0 && index < W); }
   constexpr operator bool() const { return ref_.test(index_); }  // NOLINT: ap_bit_ref does
   constexpr bit_ref& operator=(bool b) {
     ref_.set_bit(index_, b);
@@ -200,7 +198,7 @@ class fixed_int {
   constexpr bool to_bool() const { return v_ != 0; }
   // ap_int converts implicitly to a native integer of its signedness.
   constexpr operator std::conditional_t<S, long long, unsigned long long>() const {  // NOLINT
-    return static_cast<std::conditional_t<S, long long, unsigned long long>>(v_);
+    return static_cast<std::conditional_t<S, long long, unsigned long long> >(v_);
   }
 
   static constexpr int length() { return W; }
@@ -400,22 +398,21 @@ constexpr auto as_fixed(const T& v) {
 }
 
 template <class A, class B>
-inline constexpr bool binary_operands_v =
-    (is_fixed_int<A>::value && (is_fixed_int<B>::value || is_native_int_v<B>)) ||
-    (is_native_int_v<A> && is_fixed_int<B>::value);
+inline constexpr bool binary_operands_v = (is_fixed_int<A>::value && (is_fixed_int<B>::value || is_native_int_v<B>)) ||
+                                          (is_native_int_v<A> && is_fixed_int<B>::value);
 
-#define NF_HLS_BINARY_OP(op, kind, expr)                                                          \
-  template <class A, class B, std::enable_if_t<binary_operands_v<A, B>, int> = 0>                 \
-  constexpr auto operator op(const A& a_in, const B& b_in) {                                      \
-    const auto a = as_fixed(a_in);                                                                \
-    const auto b = as_fixed(b_in);                                                                \
-    using FA = std::decay_t<decltype(a)>;                                                         \
-    using FB = std::decay_t<decltype(b)>;                                                         \
-    using R = typename rtype<FA::width, FA::is_signed, FB::width, FB::is_signed>::kind;           \
-    static_assert(R::width <= 64,                                                                 \
-                  "result of " #op " wider than 64 bits: narrow an operand first (ap_int would "  \
-                  "keep the extra bits, the host type cannot)");                                  \
-    return R::from_bits(static_cast<std::uint64_t>(expr));                                        \
+#define NF_HLS_BINARY_OP(op, kind, expr)                                                        \
+  template <class A, class B, std::enable_if_t<binary_operands_v<A, B>, int> = 0>               \
+  constexpr auto operator op(const A& a_in, const B& b_in) {                                    \
+    const auto a = as_fixed(a_in);                                                              \
+    const auto b = as_fixed(b_in);                                                              \
+    using FA = std::decay_t<decltype(a)>;                                                       \
+    using FB = std::decay_t<decltype(b)>;                                                       \
+    using R = typename rtype<FA::width, FA::is_signed, FB::width, FB::is_signed>::kind;         \
+    static_assert(R::width <= 64, "result of " #op                                              \
+                                  " wider than 64 bits: narrow an operand first (ap_int would " \
+                                  "keep the extra bits, the host type cannot)");                \
+    return R::from_bits(static_cast<std::uint64_t>(expr));                                      \
   }
 
 NF_HLS_BINARY_OP(+, plus, a.value() + b.value())
@@ -428,10 +425,10 @@ NF_HLS_BINARY_OP(|, logic, a.value() | b.value())
 NF_HLS_BINARY_OP(^, logic, a.value() ^ b.value())
 #undef NF_HLS_BINARY_OP
 
-#define NF_HLS_COMPARE_OP(op)                                                                     \
-  template <class A, class B, std::enable_if_t<binary_operands_v<A, B>, int> = 0>                 \
-  constexpr bool operator op(const A& a, const B& b) {                                            \
-    return as_fixed(a).value() op as_fixed(b).value();                                            \
+#define NF_HLS_COMPARE_OP(op)                                                     \
+  template <class A, class B, std::enable_if_t<binary_operands_v<A, B>, int> = 0> \
+  constexpr bool operator op(const A& a, const B& b) {                            \
+    return as_fixed(a).value() op as_fixed(b).value();                            \
   }
 
 NF_HLS_COMPARE_OP(==)

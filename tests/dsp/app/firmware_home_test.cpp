@@ -36,7 +36,8 @@ TEST(FirmwareHome, FindsTheIndexFromAnyRestingAngle) {
     ASSERT_TRUE(e.cw);
     EXPECT_NEAR(static_cast<double>(*e.cw - e.ccw), 32768.0, e.cw_scatter_counts + e.ccw_scatter_counts + 2.0);
     // The slow approach: a sample's travel at 2 deg/s (37 counts), not the search's.
-    EXPECT_LT(e.ccw_scatter_counts, 1.5 * test_config().homing.approach_rate_radps * 50e-6 / EncoderAngle().count_rad() + 2.0);
+    EXPECT_LT(e.ccw_scatter_counts,
+              1.5 * test_config().homing.approach_rate_radps * 50e-6 / EncoderAngle().count_rad() + 2.0);
   }
 }
 
@@ -71,8 +72,8 @@ TEST(FirmwareHome, CountsLostShowAtTheIndexCheckAndANewSeekHomesAgain) {
   EXPECT_FALSE(r.fw.index_edges());
   r.fake.host_line_at(r.fake.time_s() + 0.5, cmd("PNSKCMD,SEEK,2POS,5"));
   ASSERT_TRUE(r.run_until_state(State::kHoming, r.fake.time_s() + 2.0));
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; },
-                    r.fake.time_s() + 60.0));
+  ASSERT_TRUE(
+      r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60.0));
   r.drain_tx();
   expect_heading_found(r);
 }
@@ -171,8 +172,8 @@ TEST(FirmwareHome, AJammedDialEndsTheHomeInItsMotorFaultAndASeekHomesAgain) {
   r.fake.scenario().jam_s = -1;  // freed
   r.fake.host_line_at(r.fake.time_s() + 0.1, cmd("PNSKCMD,SEEK,2POS,5"));
   ASSERT_TRUE(r.run_until_state(State::kHoming, r.fake.time_s() + 1.0));
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; },
-                    r.fake.time_s() + 60.0));
+  ASSERT_TRUE(
+      r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60.0));
   r.drain_tx();
   expect_heading_found(r);
 }

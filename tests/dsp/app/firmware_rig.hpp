@@ -107,8 +107,8 @@ inline std::string state_before_fault(const Rig& r) {
 
 // Seeks (2POS, 5 s dwells by default) with the scenario's fault, runs until the firmware stops;
 // the fault must be the named one, found in state `during`.
-inline void seek_into_fault(Rig& r, FaultCode f, const std::string& during, const std::string& seek = "PNSKCMD,SEEK,2POS,5",
-                     double max_s = 40.0) {
+inline void seek_into_fault(Rig& r, FaultCode f, const std::string& during,
+                            const std::string& seek = "PNSKCMD,SEEK,2POS,5", double max_s = 40.0) {
   r.fake.host_line_at(0.2, cmd(seek));
   r.run_until_finished(max_s);
   expect_fault_reported(r, f);

@@ -35,7 +35,7 @@ TEST(Firmware, BuiltInTestPassesAndTheMotorReturns) {
   ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kReady; }, 8.0,
                     [&] { max_dial = std::max(max_dial, r.fake.dial_rad()); }));
   EXPECT_NEAR(max_dial - home, deg_to_rad(5.0), deg_to_rad(0.1));  // out by the BIT turn ...
-  EXPECT_NEAR(r.fake.dial_rad(), home, arcsec_to_rad(5.0));       // ... and back
+  EXPECT_NEAR(r.fake.dial_rad(), home, arcsec_to_rad(5.0));        // ... and back
   EXPECT_FALSE(r.fake.pwm_enabled());
   EXPECT_EQ(r.fake.reg(0x006) & (1u << 6), 0u);  // no PWM interrupt while nothing turns
   ASSERT_TRUE(r.fw.workflow().latitude_rad());
@@ -88,7 +88,7 @@ TEST(Firmware, TwoPositionSeekFindsNorth) {
   const SeekOutcome o = seek_to_done(r, "PNSKCMD,SEEK,2POS,5", 40.0);
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);
-  const std::vector<std::string> want{"HOMING", "BIT",   "READY",       "COARSE",  "TURNING", "DWELL",
+  const std::vector<std::string> want{"HOMING",  "BIT",   "READY",       "COARSE",  "TURNING", "DWELL",
                                       "TURNING", "DWELL", "INDEX_CHECK", "SOLVING", "DONE"};
   EXPECT_EQ(o.states, want);
   EXPECT_LE(o.max_progress_gap_s, 1.05);
@@ -362,11 +362,14 @@ TEST(Firmware, ANewSeekDuringATurnRestarts) {
   r.fake.host_line_at(0.2, cmd("PNSKCMD,SEEK,2POS,5"));
   // Into the 180 deg turn to the second position (clockwise, from dial 0 to -180), then a
   // four-position seek.
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kTurning && r.fw.workflow().position_index() == 1 &&
-                                 r.fake.dial_rad() < -1.0; },
-                    30.0));
+  ASSERT_TRUE(r.run(
+      [&] {
+        return r.fw.state() == State::kTurning && r.fw.workflow().position_index() == 1 && r.fake.dial_rad() < -1.0;
+      },
+      30.0));
   r.fake.host_line_at(r.fake.time_s(), cmd("PNSKCMD,SEEK,4POS,5"));
-  ASSERT_TRUE(r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60));
+  ASSERT_TRUE(
+      r.run([&] { return r.fw.state() == State::kDone || r.fw.state() == State::kFault; }, r.fake.time_s() + 60));
   r.drain_tx();
   expect_heading_found(r);
   ASSERT_NE(r.fw.result(), nullptr);

@@ -58,7 +58,7 @@ TurnResult turn(sim::EncoderSignal& signal, const EncoderCorrection& correction,
     r.worst_lsb = std::max(r.worst_lsb, std::fabs(err));
     sum2 += err * err;
     const auto& st = out.stats;
-    r.extremes = EncoderExtremes{st.sin.min, st.sin.max, st.cos.min, st.cos.max,
+    r.extremes = EncoderExtremes{st.sin.min, st.sin.max, st.cos.min,  st.cos.max,
                                  st.sum.min, st.sum.max, st.diff.min, st.diff.max};
   }
   r.rms_lsb = std::sqrt(sum2 / n);
@@ -68,9 +68,9 @@ TurnResult turn(sim::EncoderSignal& signal, const EncoderCorrection& correction,
 sim::EncoderSignalSpec erroneous_encoder() {
   sim::EncoderSignalSpec spec;
   spec.amplitude_lsb = 22000;
-  spec.sin_offset_lsb = 0.05 * 22000;   // 5 % offsets
+  spec.sin_offset_lsb = 0.05 * 22000;  // 5 % offsets
   spec.cos_offset_lsb = -0.05 * 22000;
-  spec.gain_mismatch = 0.05;            // 5 % gain mismatch
+  spec.gain_mismatch = 0.05;              // 5 % gain mismatch
   spec.quadrature_rad = 3.0 * kPi / 180;  // 3 deg quadrature error
   spec.noise_lsb = 2.0;
   return spec;
@@ -100,15 +100,15 @@ TEST(EncoderCalibration, OneTurnRemovesOffsetGainAndQuadratureErrors) {
             << "\"), rms " << after.rms_lsb << " (" << after.rms_lsb * kArcsecPerLsb << "\")\n"
             << "  after two turns:    worst " << after2.worst_lsb << " (" << after2.worst_lsb * kArcsecPerLsb
             << "\"), rms " << after2.rms_lsb << " (" << after2.rms_lsb * kArcsecPerLsb << "\")\n"
-            << "  registers: offsets " << cal2->correction.sin_offset << "/" << cal2->correction.cos_offset
-            << " gains " << cal2->correction.sin_gain << "/" << cal2->correction.cos_gain << " quad "
-            << cal2->correction.quad << "\n";
+            << "  registers: offsets " << cal2->correction.sin_offset << "/" << cal2->correction.cos_offset << " gains "
+            << cal2->correction.sin_gain << "/" << cal2->correction.cos_gain << " quad " << cal2->correction.quad
+            << "\n";
   RecordProperty("before_worst_lsb", std::to_string(before.worst_lsb));
   RecordProperty("after_worst_lsb", std::to_string(after.worst_lsb));
   RecordProperty("after2_worst_lsb", std::to_string(after2.worst_lsb));
 
-  EXPECT_GT(before.worst_lsb, 500);   // the uncorrected errors: about 0.1 rad electrical
-  EXPECT_LT(after.worst_lsb, 15);     // noise (2 LSB on 22000: ~6 LSB peak) and the CORDIC
+  EXPECT_GT(before.worst_lsb, 500);  // the uncorrected errors: about 0.1 rad electrical
+  EXPECT_LT(after.worst_lsb, 15);    // noise (2 LSB on 22000: ~6 LSB peak) and the CORDIC
   EXPECT_LT(after2.worst_lsb, 15);
   EXPECT_LT(after.rms_lsb, 0.02 * before.rms_lsb);
 }

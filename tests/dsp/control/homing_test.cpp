@@ -35,7 +35,8 @@ TEST(HomedEncoder, TheOffsetIsTheDialAngleOfTheCcwEdge) {
       const EncoderAngle a = homed_encoder(spec, ccw, deg_to_rad(offset_deg));
       EXPECT_NEAR(a.dial_unwrapped_rad(ccw), deg_to_rad(offset_deg), a.count_rad()) << offset_deg << " " << ccw;
       // A quarter turn counter-clockwise of the mark.
-      EXPECT_NEAR(a.dial_unwrapped_rad(plus(ccw, a.counts_per_rev() / 4)), deg_to_rad(offset_deg + 90.0), a.count_rad());
+      EXPECT_NEAR(a.dial_unwrapped_rad(plus(ccw, a.counts_per_rev() / 4)), deg_to_rad(offset_deg + 90.0),
+                  a.count_rad());
     }
   }
 }
@@ -59,7 +60,8 @@ TEST(CrossingCheck, WholePeriodsLostFail) {
   for (double rate_deg : {2.0, 60.0, 240.0}) {
     for (int periods : {-3, -2, -1, 1, 2, 5}) {
       for (std::int32_t edge : {e.ccw, *e.cw}) {
-        const CrossingCheck c = check_crossing(e, plus(edge, std::int64_t{periods} * kPeriod), deg_to_rad(rate_deg), spec, a);
+        const CrossingCheck c =
+            check_crossing(e, plus(edge, std::int64_t{periods} * kPeriod), deg_to_rad(rate_deg), spec, a);
         EXPECT_FALSE(c.ok) << rate_deg << " deg/s, " << periods << " periods";
         EXPECT_GT(std::abs(c.off_counts), c.tolerance_counts);
       }
@@ -91,7 +93,11 @@ namespace {
 
 struct IdealDial {
   explicit IdealDial(double start_rad, double mark_rad, bool mark_present = true)
-      : dial(start_rad), mark(mark_rad), present(mark_present), loop(PositionLoopSpec{}, encoder), homing(spec(), encoder) {}
+      : dial(start_rad),
+        mark(mark_rad),
+        present(mark_present),
+        loop(PositionLoopSpec{}, encoder),
+        homing(spec(), encoder) {}
   static HomingSpec spec() { return HomingSpec{}; }
 
   std::int32_t count() const { return static_cast<std::int32_t>(std::llround(dial / encoder.count_rad())); }
@@ -138,7 +144,8 @@ TEST(Homing, FindsBothEdgesOfTheMarkFromEitherSide) {
     const IndexEdges& e = d.homing.edges();
     const double ccw_true = 2.0 / d.encoder.count_rad();
     // The ccw edge within the approach's scatter past the true edge (modulo whole turns).
-    const double off = std::remainder(static_cast<double>(e.ccw) - ccw_true, static_cast<double>(d.encoder.counts_per_rev()));
+    const double off =
+        std::remainder(static_cast<double>(e.ccw) - ccw_true, static_cast<double>(d.encoder.counts_per_rev()));
     EXPECT_GE(off, -1.0) << start;
     EXPECT_LE(off, e.ccw_scatter_counts) << start;
     ASSERT_TRUE(e.cw) << start;

@@ -88,7 +88,8 @@ std::uint32_t FakeFpga::value(Id id, int port) {
     case Id::kUartCntChecksum: return p.checksum_count;
     case Id::kUartStatus: {
       namespace f = reg::uart::status;
-      return place(static_cast<unsigned>(std::min<std::size_t>(p.rx.size(), 63)), f::kFifoCountMask, f::kFifoCountShift) |
+      return place(static_cast<unsigned>(std::min<std::size_t>(p.rx.size(), 63)), f::kFifoCountMask,
+                   f::kFifoCountShift) |
              bit(!p.rx.empty(), f::kByteValid) | bit(!p.frame_words.empty(), f::kFrameValid);
     }
     default: return 0;
@@ -272,7 +273,8 @@ void FakeFpga::fog_frame() {
   v.counter = counter;
   if (sc_.fog_bad_status_s >= 0 && t >= sc_.fog_bad_status_s) v.status = 0x05;  // loop not locked
   const auto f = sim::encode_fog_frame(v);
-  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
+  push_frame(kFog, std::vector<std::uint8_t>(f.begin(), f.end()),
+             static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 206));
   raise(irq::kFog);
 }
 
@@ -282,7 +284,8 @@ void FakeFpga::incl_frame() {
   v.pitch_rad = true_pitch();
   v.roll_rad = sc_.roll_rad;
   const auto f = sim::encode_inclinometer_frame(v);
-  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()), static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
+  push_frame(kIncl, std::vector<std::uint8_t>(f.begin(), f.end()),
+             static_cast<std::uint32_t>(now_us_ + sc_.time_origin_us - 1042));
   raise(irq::kIncl);
 }
 

@@ -47,10 +47,10 @@ struct FakeScenario {
   double initial_dial_rad = 1.7;         // where the dial rests at power-on
   double index_dial_rad = 2.0;           // where the index mark begins (high from there counter-clockwise)
   double index_width_rad = 0.5 * 6.283185307179586 / 2048;  // half a signal period
-  bool index_missing = false;            // no index mark
-  double slip_s = -1;                    // from then, the first PWM period that turns the dial ...
-  std::int32_t slip_counts = -65536;     // ... loses these counts (a signal period)
-  std::uint64_t time_origin_us = 0;       // what the FPGA's time counter reads at the fake's time 0
+  bool index_missing = false;                               // no index mark
+  double slip_s = -1;                                       // from then, the first PWM period that turns the dial ...
+  std::int32_t slip_counts = -65536;                        // ... loses these counts (a signal period)
+  std::uint64_t time_origin_us = 0;                         // what the FPGA's time counter reads at the fake's time 0
   // Faults: times in seconds of FPGA time, negative = never.
   double fog_stop_s = -1;
   double fog_bad_status_s = -1;

@@ -15,10 +15,10 @@ namespace {
 // yaw turns y toward east (clockwise from above, i.e. -heading about Up), then pitch about the new
 // x raises the nose, then roll about the new y lowers the right side.
 Eigen::Matrix3d body_to_nav_from_elementary(double heading, double pitch, double roll) {
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   return r;  // columns are b_x, b_y, b_z in n
 }
 
@@ -26,8 +26,7 @@ TEST(Frames, Eq9MatchesElementaryRotations) {
   for (double k : {0.0, 0.3, 1.7, 3.1, 4.4, 6.0})
     for (double p : {-0.26, 0.0, 0.07, 0.2})
       for (double r : {-0.26, -0.05, 0.0, 0.15}) {
-        EXPECT_MATRIX_NEAR(dcm_nav_to_body(k, p, r), body_to_nav_from_elementary(k, p, r).transpose(),
-                           1e-14);
+        EXPECT_MATRIX_NEAR(dcm_nav_to_body(k, p, r), body_to_nav_from_elementary(k, p, r).transpose(), 1e-14);
       }
 }
 
@@ -75,8 +74,8 @@ struct PaperRow {
 
 TEST(Frames, PaperTables1To3FitTheConvention) {
   const PaperRow rows[] = {
-      {0.0, 0.0, 0.4515, 12.2793, 8.6478},     {0.0, 179.9842, -0.4497, -12.2910, 8.6570},
-      {2.3, 44.9913, 9.0055, 8.3670, 8.65738}, {2.3, 224.9853, -9.0170, -8.3736, 8.6561},
+      {0.0, 0.0, 0.4515, 12.2793, 8.6478},      {0.0, 179.9842, -0.4497, -12.2910, 8.6570},
+      {2.3, 44.9913, 9.0055, 8.3670, 8.65738},  {2.3, 224.9853, -9.0170, -8.3736, 8.6561},
       {1.6, 89.9862, 12.2859, -0.4694, 8.6659}, {1.6, 269.9903, -12.2935, 0.4526, 8.6421},
   };
   const Eigen::Vector3d w_n = earth_rate_nav(deg_to_rad(39.1));

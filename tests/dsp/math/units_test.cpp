@@ -7,9 +7,7 @@
 namespace nf::dsp {
 namespace {
 
-TEST(Units, EarthRateIs15Point041DegPerHour) {
-  EXPECT_NEAR(radps_to_dph(kEarthRateRadps), 15.041067, 1e-6);
-}
+TEST(Units, EarthRateIs15Point041DegPerHour) { EXPECT_NEAR(radps_to_dph(kEarthRateRadps), 15.041067, 1e-6); }
 
 TEST(Units, RoundTrips) {
   EXPECT_DOUBLE_EQ(rad_to_deg(deg_to_rad(123.4)), 123.4);

@@ -79,7 +79,7 @@ TEST(AllanDeviation, ClusterSizesAreRoundedPowersOfTenUpToAThirdOfTheRecord) {
 // White rate noise of sigma per sample at rate 1 / tau0: ARW = sigma sqrt(tau0), adev = ARW / sqrt(tau).
 TEST(AllanDeviation, WhiteNoiseGivesTheAngleRandomWalk) {
   const double tau0 = 0.01, sigma = 0.5;  // ARW 0.05 unit sqrt(s)
-  const std::size_t n = 1U << 18;        // 2621 s
+  const std::size_t n = 1U << 18;         // 2621 s
   test::Gaussian g(51);
   std::vector<double> x(n);
   for (double& v : x) v = 3.0 + sigma * g();  // the constant does not matter
@@ -95,8 +95,8 @@ TEST(AllanDeviation, WhiteNoiseGivesTheAngleRandomWalk) {
   EXPECT_NEAR(log_slope(*curve, tau0, 10.0), -0.5, 0.02);
   const auto figures = read_noise_figures(*curve);
   ASSERT_TRUE(figures) << figures.error().message;
-  std::printf("[ allan    ] white: adev(1 s)/ARW %.4f, slope %.4f, read ARW/true %.4f\n", at_cluster(*curve, 1.0).adev / arw,
-              log_slope(*curve, tau0, 10.0), figures->arw / arw);
+  std::printf("[ allan    ] white: adev(1 s)/ARW %.4f, slope %.4f, read ARW/true %.4f\n",
+              at_cluster(*curve, 1.0).adev / arw, log_slope(*curve, tau0, 10.0), figures->arw / arw);
   EXPECT_NEAR(figures->arw / arw, 1.0, 0.03);
   // Pure white noise has no floor: the minimum lies in the last decade of the curve.
   EXPECT_GT(figures->tau_at_minimum_s, 0.1 * curve->back().tau_s);

@@ -146,8 +146,8 @@ SyntheticLog make_log(double k, const std::vector<double>& dials, std::uint64_t 
     log.dial_rad.push_back(wrap_two_pi(dial + deg_to_rad(0.0004) * std::clamp(g(), -2.0, 2.0)));
     log.pitch_rad.push_back(pitch + deg_to_rad(0.002) * g());
     log.roll_rad.push_back(roll + deg_to_rad(0.002) * g());
-    log.rate_radps[axis_index(GyroAxis::Y)].push_back(
-        model_rate(GyroAxis::Y, k, kLatitude39, dial, pitch, roll) + bias + kNoise * g() + extra_rate);
+    log.rate_radps[axis_index(GyroAxis::Y)].push_back(model_rate(GyroAxis::Y, k, kLatitude39, dial, pitch, roll) +
+                                                      bias + kNoise * g() + extra_rate);
   };
   const auto rest = [&](double dial, double seconds) {
     Rest r{log.size(), 0, dial};
@@ -223,8 +223,8 @@ TEST(SummarizeDwell, MeansSigmasDurationAndTime) {
     const double n = static_cast<double>(spans[i].end - spans[i].begin);
     EXPECT_DOUBLE_EQ(m->duration_s, n / kRateHz);
     EXPECT_DOUBLE_EQ(m->mid_time_s, (spans[i].begin + spans[i].end - 1) / 2.0 / kRateHz);
-    const double truth = model_rate(GyroAxis::Y, deg_to_rad(123.0), kLatitude39, kDials[i], deg_to_rad(3.0),
-                                    deg_to_rad(-2.0)) + 2e-6;
+    const double truth =
+        model_rate(GyroAxis::Y, deg_to_rad(123.0), kLatitude39, kDials[i], deg_to_rad(3.0), deg_to_rad(-2.0)) + 2e-6;
     const double sigma = *m->sigma_radps[axis_index(GyroAxis::Y)];
     EXPECT_NEAR(sigma * std::sqrt(n), kNoise, 0.05 * kNoise) << i;  // the sample sigma of white noise
     EXPECT_NEAR(*m->rate_radps[axis_index(GyroAxis::Y)], truth, 5.0 * kNoise / std::sqrt(n)) << i;
@@ -245,9 +245,10 @@ TEST(SummarizeDwell, MeansSigmasDurationAndTime) {
   const auto with = summarize_dwell(s.log, spans[1], o);
   ASSERT_TRUE(with);
   EXPECT_NEAR(*with->rate_radps[1], sum / static_cast<double>(kept), 1e-18);
-  EXPECT_GT(std::abs(sum / static_cast<double>(kept) - mean_of({rate.begin() + static_cast<std::ptrdiff_t>(spans[1].begin),
-                                                                 rate.begin() + static_cast<std::ptrdiff_t>(spans[1].end)})),
-            1e-7);  // the plain mean would be off by 3 spikes / 3584 samples
+  EXPECT_GT(
+      std::abs(sum / static_cast<double>(kept) - mean_of({rate.begin() + static_cast<std::ptrdiff_t>(spans[1].begin),
+                                                          rate.begin() + static_cast<std::ptrdiff_t>(spans[1].end)})),
+      1e-7);  // the plain mean would be off by 3 spikes / 3584 samples
   // Refusals.
   EXPECT_EQ(summarize_dwell(s.log, {10, 5, 0.0}, o).error().field, "span");
   EXPECT_EQ(summarize_dwell(s.log, {0, s.log.size() + 1, 0.0}, o).error().field, "span");

@@ -84,7 +84,8 @@ TEST(GeneralSolver, HandComputedTwoPositionSigma) {
   const double k = deg_to_rad(50.0);
   SolverOptions o = test::known_latitude(kLat60);
   o.coarse_heading_rad = k;
-  const Expected<Solution> s = solve_heading(test::make_positions(Truth{k, 0, 0, kLat60}, {0.0, kPi}, {GyroAxis::Y}, kSigma), o);
+  const Expected<Solution> s =
+      solve_heading(test::make_positions(Truth{k, 0, 0, kLat60}, {0.0, kPi}, {GyroAxis::Y}, kSigma), o);
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_NEAR(s->heading_rad, k, 1e-12);
   EXPECT_NEAR(s->sigma_heading_rad, std::sqrt(2.0) * kSigma / (2 * kWN60 * std::sin(k)), 1e-12);
@@ -93,11 +94,13 @@ TEST(GeneralSolver, HandComputedTwoPositionSigma) {
 
 TEST(GeneralSolver, RecoversBiasesOfEveryAxis) {
   Truth t{deg_to_rad(123.0), deg_to_rad(4.0), deg_to_rad(-3.0), kLatitude39, {2e-6, -7e-7, 4.4e-6}};
-  const auto pos = test::make_positions(t, test::equally_spaced_dials(4, 0.01), {GyroAxis::X, GyroAxis::Y, GyroAxis::Z}, kSigma);
+  const auto pos =
+      test::make_positions(t, test::equally_spaced_dials(4, 0.01), {GyroAxis::X, GyroAxis::Y, GyroAxis::Z}, kSigma);
   const Expected<Solution> s = solve_heading(pos, test::known_latitude(kLatitude39));
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_NEAR(heading_error(s->heading_rad, t.heading_rad), 0.0, 1e-10);
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(*s->bias_radps[static_cast<std::size_t>(a)], t.bias_radps[static_cast<std::size_t>(a)], 1e-15);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(*s->bias_radps[static_cast<std::size_t>(a)], t.bias_radps[static_cast<std::size_t>(a)], 1e-15);
   EXPECT_EQ(s->parameter_names, (std::vector<std::string>{"heading", "bias_x", "bias_y", "bias_z"}));
   EXPECT_NEAR(s->residual_rms_radps, 0.0, 1e-15);
 }
@@ -120,7 +123,8 @@ TEST(GeneralSolver, EstimatesLatitudeNoiseFree) {
     SolverOptions o;
     o.latitude_rad = deg_to_rad(lat_deg > 0 ? 45.0 : -45.0);  // a rough value: start and hemisphere
     o.estimate_latitude = true;
-    const Expected<Solution> s = solve_heading(test::make_positions(t, test::equally_spaced_dials(8), {GyroAxis::Y}, kSigma), o);
+    const Expected<Solution> s =
+        solve_heading(test::make_positions(t, test::equally_spaced_dials(8), {GyroAxis::Y}, kSigma), o);
     ASSERT_TRUE(s) << lat_deg << ": " << s.error().message;
     EXPECT_TRUE(s->latitude_estimated);
     EXPECT_NEAR(s->latitude_rad, t.latitude_rad, 1e-9) << lat_deg;
@@ -148,7 +152,9 @@ Eigen::MatrixXd finite_difference_fisher(const std::vector<PositionMeasurement>&
   Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n_par, n_par);
   const double h = 1e-6;
   for (const PositionMeasurement& p : pos) {
-    const auto rate = [&](double k, double lat) { return model_rate(GyroAxis::Y, k, lat, p.dial_rad, p.pitch_rad, p.roll_rad); };
+    const auto rate = [&](double k, double lat) {
+      return model_rate(GyroAxis::Y, k, lat, p.dial_rad, p.pitch_rad, p.roll_rad);
+    };
     Eigen::VectorXd j(n_par);
     j[0] = (rate(t.heading_rad + h, t.latitude_rad) - rate(t.heading_rad - h, t.latitude_rad)) / (2 * h);
     if (with_lat) j[1] = (rate(t.heading_rad, t.latitude_rad + h) - rate(t.heading_rad, t.latitude_rad - h)) / (2 * h);
@@ -186,7 +192,8 @@ TEST(CramerRao, IgnoresTheRatesAndRefusesWhatTheSolverRefuses) {
   auto pos = test::make_positions(t, test::equally_spaced_dials(4), {GyroAxis::Y}, kSigma);
   const double wn = kEarthRateRadps * std::cos(kLatitude39);
   for (auto& p : pos) p.rate_radps[1] = std::nan("");  // not used
-  const Expected<double> crb = cramer_rao_heading_sigma(pos, t.heading_rad, kLatitude39, test::known_latitude(kLatitude39));
+  const Expected<double> crb =
+      cramer_rao_heading_sigma(pos, t.heading_rad, kLatitude39, test::known_latitude(kLatitude39));
   ASSERT_TRUE(crb) << crb.error().message;
   EXPECT_NEAR(*crb, kSigma / (wn * std::sqrt(2.0)), 1e-12);
   EXPECT_EQ(cramer_rao_heading_sigma(pos, std::nan(""), kLatitude39, {}).error().field, "true_heading_rad");
@@ -194,7 +201,6 @@ TEST(CramerRao, IgnoresTheRatesAndRefusesWhatTheSolverRefuses) {
   pos[2].pitch_rad = deg_to_rad(20.0);
   EXPECT_EQ(cramer_rao_heading_sigma(pos, 0.0, kLatitude39, {}).error().field, "positions[2].pitch");
 }
-
 
 // --- Replay regression: committed position summaries and the answer the solver gave for them ---
 

@@ -30,7 +30,8 @@ struct Input {
 // Four positions on g_y, tilted, known latitude, coarse heading: solves.
 Input valid() {
   const Truth t{deg_to_rad(100.0), deg_to_rad(4.0), deg_to_rad(-3.0), kLatitude39, {0.0, 2e-6, 0.0}};
-  Input in{test::make_positions(t, test::equally_spaced_dials(4), {GyroAxis::Y}, kSigma), test::known_latitude(kLatitude39)};
+  Input in{test::make_positions(t, test::equally_spaced_dials(4), {GyroAxis::Y}, kSigma),
+           test::known_latitude(kLatitude39)};
   in.options.coarse_heading_rad = deg_to_rad(98.0);
   return in;
 }
@@ -47,7 +48,8 @@ struct Case {
 
 ::testing::AssertionResult refused(const Expected<Solution>& s, const Case& c) {
   if (s.has_value())
-    return ::testing::AssertionFailure() << c.name << ": solved (heading " << s->heading_rad << " rad) instead of refusing";
+    return ::testing::AssertionFailure() << c.name << ": solved (heading " << s->heading_rad
+                                         << " rad) instead of refusing";
   if (s.error().field != c.field)
     return ::testing::AssertionFailure() << c.name << ": field '" << s.error().field << "' (" << s.error().message
                                          << "), expected '" << c.field << "'";
@@ -58,7 +60,9 @@ struct Case {
 }
 
 void set_rate(Input& in, std::size_t i, double v) { in.positions[i].rate_radps[axis_index(GyroAxis::Y)] = v; }
-void set_sigma(Input& in, std::size_t i, std::optional<double> v) { in.positions[i].sigma_radps[axis_index(GyroAxis::Y)] = v; }
+void set_sigma(Input& in, std::size_t i, std::optional<double> v) {
+  in.positions[i].sigma_radps[axis_index(GyroAxis::Y)] = v;
+}
 
 TEST(GeneralSolverRefusal, TheValidStartingPointSolves) {
   const Input in = valid();
@@ -78,16 +82,23 @@ const std::vector<Case> kCases{
      },
      "latitude_rad", "cannot fit"},
     {"use_axes selects an axis the positions lack",
-     [](Input& in) { in.options.use_axes = {true, false, false}; }, "positions", "no mean"},
-    {"use_axes empty", [](Input& in) { in.options.use_axes = {false, false, false}; }, "use_axes", "no gyro axis"},
+     [](Input& in) {
+       in.options.use_axes = {true, false, false};
+     },
+     "positions", "no mean"},
+    {"use_axes empty",
+     [](Input& in) {
+       in.options.use_axes = {false, false, false};
+     },
+     "use_axes", "no gyro axis"},
 
     // Tilt beyond the compensable range.
     {"pitch beyond 15 deg", [](Input& in) { in.positions[2].pitch_rad = deg_to_rad(15.01); }, "positions[2].pitch",
      "beyond the compensable tilt"},
     {"roll beyond -15 deg", [](Input& in) { in.positions[3].roll_rad = deg_to_rad(-16.0); }, "positions[3].roll",
      "beyond the compensable tilt"},
-    {"tilt beyond a tighter max_tilt_rad",
-     [](Input& in) { in.options.max_tilt_rad = deg_to_rad(3.5); }, "positions[0].pitch", "beyond the compensable tilt"},
+    {"tilt beyond a tighter max_tilt_rad", [](Input& in) { in.options.max_tilt_rad = deg_to_rad(3.5); },
+     "positions[0].pitch", "beyond the compensable tilt"},
     {"max_tilt_rad zero", [](Input& in) { in.options.max_tilt_rad = 0.0; }, "max_tilt_rad", "between 0 and 90"},
     {"max_tilt_rad NaN", [](Input& in) { in.options.max_tilt_rad = kNan; }, "max_tilt_rad", "between 0 and 90"},
     {"max_tilt_rad 90 deg", [](Input& in) { in.options.max_tilt_rad = kPi / 2; }, "max_tilt_rad", "between 0 and 90"},
@@ -104,8 +115,8 @@ const std::vector<Case> kCases{
     {"NaN coarse heading", [](Input& in) { in.options.coarse_heading_rad = kNan; }, "coarse_heading_rad",
      "not a finite number"},
     {"NaN latitude", [](Input& in) { in.options.latitude_rad = kNan; }, "latitude_rad", "not a finite number"},
-    {"inf default_arw",
-     [](Input& in) { in.options.default_arw_radprs = kInf; }, "default_arw_radprs", "positive finite"},
+    {"inf default_arw", [](Input& in) { in.options.default_arw_radprs = kInf; }, "default_arw_radprs",
+     "positive finite"},
 
     // Impossible or unusable latitude.
     {"latitude 90 deg (pole)", [](Input& in) { in.options.latitude_rad = kPi / 2; }, "latitude_rad", "pole"},

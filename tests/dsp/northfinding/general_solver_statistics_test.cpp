@@ -60,8 +60,8 @@ struct Outcome {
 const double kSigma = test::mean_sigma(0.003, 60.0);
 
 Outcome run(const Scenario& sc) {
-  const Truth truth{deg_to_rad(sc.heading_deg), deg_to_rad(sc.pitch_deg), deg_to_rad(sc.roll_deg), kLatitude39,
-                    {1e-6, -4e-6, 2e-6}};
+  const Truth truth{
+      deg_to_rad(sc.heading_deg), deg_to_rad(sc.pitch_deg), deg_to_rad(sc.roll_deg), kLatitude39, {1e-6, -4e-6, 2e-6}};
   const std::vector<PositionMeasurement> clean = test::make_positions(truth, sc.dials_rad, sc.axes, kSigma, 60.0);
   SolverOptions o;
   o.latitude_rad = kLatitude39;
@@ -101,10 +101,11 @@ void check(const Scenario& sc) {
   ASSERT_EQ(r.trials, sc.trials) << sc.name;
   const auto [lo, hi] = rms_ratio_interval(r.trials);
   const double ratio = r.rms_error_rad / r.crb_rad;
-  std::printf("[ stats    ] %-28s n=%d CRB %.2f arcsec, RMS/CRB %.4f (allowed %.3f..%.3f), mean error %.2f arcsec, "
-              "max |sigma/CRB - 1| %.2e, chi2 mean %.3f (dof %d)\n",
-              sc.name.c_str(), r.trials, rad_to_arcsec(r.crb_rad), ratio, lo, hi, rad_to_arcsec(r.mean_error_rad),
-              r.worst_sigma_to_crb, r.chi2_mean, r.dof);
+  std::printf(
+      "[ stats    ] %-28s n=%d CRB %.2f arcsec, RMS/CRB %.4f (allowed %.3f..%.3f), mean error %.2f arcsec, "
+      "max |sigma/CRB - 1| %.2e, chi2 mean %.3f (dof %d)\n",
+      sc.name.c_str(), r.trials, rad_to_arcsec(r.crb_rad), ratio, lo, hi, rad_to_arcsec(r.mean_error_rad),
+      r.worst_sigma_to_crb, r.chi2_mean, r.dof);
   EXPECT_GT(ratio, lo) << sc.name;
   EXPECT_LT(ratio, hi) << sc.name;
   EXPECT_GT(lo, 0.9);
@@ -123,8 +124,8 @@ TEST(GeneralSolverStatistics, FourPositionsLevel) {
 }
 
 TEST(GeneralSolverStatistics, FourPositionsTilted) {
-  check({"4pos y pitch 4 roll -3", 12.0, 4.0, -3.0, test::equally_spaced_dials(4, deg_to_rad(0.7)), kY, false, 2000,
-         12});
+  check(
+      {"4pos y pitch 4 roll -3", 12.0, 4.0, -3.0, test::equally_spaced_dials(4, deg_to_rad(0.7)), kY, false, 2000, 12});
 }
 
 TEST(GeneralSolverStatistics, EightPositionsTilted) {

@@ -27,9 +27,9 @@ constexpr double kSigma = 1e-8;  // rad/s per mean; irrelevant to a noise-free a
 constexpr std::array<double, 3> kBias{3e-6, -2e-6, 5e-7};  // rad/s, 0.6 deg/h: large next to wN
 
 // (pitch, roll) in degrees: level, the four +-15 deg corners, the edges and a few interior points.
-const std::vector<std::pair<double, double>> kTilts{{0.0, 0.0},  {15.0, 15.0}, {15.0, -15.0}, {-15.0, 15.0},
-                                                    {-15.0, -15.0}, {15.0, 0.0}, {0.0, -15.0}, {4.0, -3.0},
-                                                    {-7.5, 11.0}, {2.0, 9.0}};
+const std::vector<std::pair<double, double>> kTilts{{0.0, 0.0},     {15.0, 15.0}, {15.0, -15.0}, {-15.0, 15.0},
+                                                    {-15.0, -15.0}, {15.0, 0.0},  {0.0, -15.0},  {4.0, -3.0},
+                                                    {-7.5, 11.0},   {2.0, 9.0}};
 
 enum class Dials { TwoPosition, Four, Eight, Irregular };
 
@@ -60,10 +60,8 @@ std::vector<double> dials_of(Dials d, double heading_rad) {
       const double first = first_dial_angle(FirstPositionRule::Paper, coarse_of(heading_rad));
       return {first, first + kPi};
     }
-    case Dials::Four:
-      return test::equally_spaced_dials(4);
-    case Dials::Eight:
-      return test::equally_spaced_dials(8);
+    case Dials::Four: return test::equally_spaced_dials(4);
+    case Dials::Eight: return test::equally_spaced_dials(8);
     case Dials::Irregular:
       // Measured encoder angles, neither equally spaced nor nominal.
       return test::degrees_to_rad({3.1, 51.7, 97.25, 181.4, 236.9, 300.05, 333.3});
@@ -103,8 +101,8 @@ double plane_tilt_rad(double pitch_deg, double roll_deg) {
 // With the latitude estimated, axes in the turntable plane see only the in-plane part of the Earth
 // rate: its mirror image in that plane fits as well (solution_choice.hpp). With the plane tilted by
 // tau toward the equator, the mirror's latitude is 2 tau - lat (lat > 0; the same with signs flipped
-// south), in the same hemisphere once tau > |lat| / 2; then only the coarse heading tells them apart. The sweep keeps the tilts where
-// the hemisphere alone decides; GeneralSolverSweep.MirrorInTheSameHemisphere covers the others.
+// south), in the same hemisphere once tau > |lat| / 2; then only the coarse heading tells them apart. The sweep keeps
+// the tilts where the hemisphere alone decides; GeneralSolverSweep.MirrorInTheSameHemisphere covers the others.
 bool hemisphere_decides(double pitch_deg, double roll_deg, double latitude_rad) {
   return plane_tilt_rad(pitch_deg, roll_deg) < 0.5 * std::abs(latitude_rad);
 }
@@ -126,7 +124,8 @@ void sweep(const Config& c, const std::vector<double>& headings_deg, double lati
       }
       const Expected<Solution> s = solve_heading(pos, o);
       const std::string where = c.name + " K=" + std::to_string(k_deg) + " pitch=" + std::to_string(pitch_deg) +
-                                " roll=" + std::to_string(roll_deg) + " lat=" + std::to_string(rad_to_deg(latitude_rad));
+                                " roll=" + std::to_string(roll_deg) +
+                                " lat=" + std::to_string(rad_to_deg(latitude_rad));
       ASSERT_TRUE(s) << where << ": " << s.error().field << ": " << s.error().message;
       const double err = std::abs(heading_error(s->heading_rad, k));
       EXPECT_LT(err, kHeadingTolRad) << where << ": " << rad_to_arcsec(err) << " arcsec";

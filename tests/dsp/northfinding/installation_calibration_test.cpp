@@ -40,9 +40,8 @@ std::vector<CalibrationRun> runs(const Truth& t, const std::vector<double>& head
       p.roll_rad = deg_to_rad(-3.0);
       p.duration_s = 300;
       const double reading =
-          (1.0 + t.scale_ppm * 1e-6) *
-              model_rate(GyroAxis::Y, run.reference_heading_rad, run.latitude_rad, raw + t.offset_rad, p.pitch_rad,
-                         p.roll_rad) +
+          (1.0 + t.scale_ppm * 1e-6) * model_rate(GyroAxis::Y, run.reference_heading_rad, run.latitude_rad,
+                                                  raw + t.offset_rad, p.pitch_rad, p.roll_rad) +
           bias + noise_radps * n(rng);
       p.dial_rad = raw + applied.index_offset_rad;
       p.rate_radps[1] = corrected_rate(applied, reading);
@@ -77,7 +76,8 @@ TEST(InstallationCalibration, TheCalibrationTheRunsAppliedIsTakenOut) {
   applied.index_offset_rad = deg_to_rad(40.0);
   applied.scale_factor_ppm = -300.0;
   const Truth t;
-  const Expected<CalibrationEstimate> e = estimate_installation_calibration(runs(t, {30, 120, 210, 300}, 0.0, rng, applied));
+  const Expected<CalibrationEstimate> e =
+      estimate_installation_calibration(runs(t, {30, 120, 210, 300}, 0.0, rng, applied));
   ASSERT_TRUE(e);
   EXPECT_NEAR(wrap_pi(e->calibration.index_offset_rad - t.offset_rad), 0.0, 1e-9);
   EXPECT_NEAR(e->calibration.scale_factor_ppm, t.scale_ppm, 1e-3);

@@ -45,8 +45,7 @@ TEST(PaperEq2, MatchesModelRateOnALevelBaseOverAllHeadings) {
     const double w1 = model_rate(GyroAxis::Y, k, kLatitude39, dial1, 0.0, 0.0) + 3e-7;
     const double w2 = model_rate(GyroAxis::Y, k, kLatitude39, dial1 + kPi, 0.0, 0.0) + 3e-7;
     const double coarse = k + deg_to_rad(3.0);
-    EXPECT_NEAR(heading_error(two_position_eq2(w1, w2, kLatitude39, dial1, coarse), k), 0.0, kNoiseFreeTolRad)
-        << k_deg;
+    EXPECT_NEAR(heading_error(two_position_eq2(w1, w2, kLatitude39, dial1, coarse), k), 0.0, kNoiseFreeTolRad) << k_deg;
   }
 }
 
@@ -84,8 +83,7 @@ TEST(PaperEq15, TiltCompensationRemovesTheLargePitchErrorOfEq2) {
   const double pitch = deg_to_rad(4.0), roll = deg_to_rad(-3.0);
   for (double k_deg : {30.0, 45.0, 60.0, 120.0, 135.0, 240.0, 300.0}) {
     const double k = deg_to_rad(k_deg);
-    std::vector<PositionMeasurement> pos =
-        test::make_positions(Truth{k, pitch, roll}, {0.0, kPi}, {GyroAxis::Y}, 1e-8);
+    std::vector<PositionMeasurement> pos = test::make_positions(Truth{k, pitch, roll}, {0.0, kPi}, {GyroAxis::Y}, 1e-8);
     const double coarse = k + deg_to_rad(2.0);
     const double eq2 = *paper_heading(pos, kLatitude39, coarse, false);
     const double eq15 = *paper_heading(pos, kLatitude39, coarse, true);
@@ -113,8 +111,8 @@ TEST(PaperEq15, AwayFromTheAxisPlaneItIsOffByTheAzimuthShiftOfTheTiltedAxis) {
   const double pitch = deg_to_rad(4.0), roll = deg_to_rad(-3.0);
   const auto dials = test::degrees_to_rad({45.0, 225.0});
   const double delta = axis_azimuth_shift(0.0, dials[0], pitch, roll);
-  const double second_order = -std::sin(2 * dials[0]) * (pitch * pitch - roll * roll) / 4.0 -
-                              std::pow(std::sin(dials[0]), 2) * pitch * roll;
+  const double second_order =
+      -std::sin(2 * dials[0]) * (pitch * pitch - roll * roll) / 4.0 - std::pow(std::sin(dials[0]), 2) * pitch * roll;
   EXPECT_NEAR(delta, second_order, arcsec_to_rad(1.0));
   // The figure northfinder simulate reports for its default 2-position run (pitch 4, roll -3).
   EXPECT_NEAR(rad_to_arcsec(delta), 266.65, 0.05);
@@ -182,9 +180,9 @@ TEST(PaperVsSolver, Eq15AgreesWhenTheTiltIsInTheAxisPlane) {
     for (double k_deg : {20.0, 60.0, 135.0, 160.0, 200.0, 250.0, 300.0, 340.0}) {
       const double k = deg_to_rad(k_deg), dial1 = deg_to_rad(g.dial1_deg);
       if (std::abs(std::sin(k - dial1)) < 0.3) continue;  // axis near north-south: no two-position heading
-      auto pos = test::make_positions(Truth{k, deg_to_rad(g.pitch_deg), deg_to_rad(g.roll_deg), kLatitude39,
-                                            {0.0, 2e-6, 0.0}},
-                                      {dial1, dial1 + kPi}, {GyroAxis::Y}, 5e-8);
+      auto pos =
+          test::make_positions(Truth{k, deg_to_rad(g.pitch_deg), deg_to_rad(g.roll_deg), kLatitude39, {0.0, 2e-6, 0.0}},
+                               {dial1, dial1 + kPi}, {GyroAxis::Y}, 5e-8);
       test::add_noise(pos, gauss);
       SolverOptions o = test::known_latitude(kLatitude39);
       o.coarse_heading_rad = k + deg_to_rad(1.0);
@@ -229,7 +227,8 @@ TEST(PaperEq8, MatchesModelRateOnALevelBaseWithoutLatitude) {
     for (double k_deg = 0.0; k_deg < 360.0; k_deg += 5.0) {
       const double k = deg_to_rad(k_deg), lat = deg_to_rad(lat_deg), dial1 = deg_to_rad(7.0);
       std::array<double, 4> w{};
-      for (int i = 0; i < 4; ++i) w[static_cast<std::size_t>(i)] = model_rate(GyroAxis::Y, k, lat, dial1 + i * kPi / 2.0, 0.0, 0.0);
+      for (int i = 0; i < 4; ++i)
+        w[static_cast<std::size_t>(i)] = model_rate(GyroAxis::Y, k, lat, dial1 + i * kPi / 2.0, 0.0, 0.0);
       EXPECT_NEAR(heading_error(four_position_eq8(w[0], w[1], w[2], w[3], dial1), k), 0.0, kNoiseFreeTolRad);
     }
 }

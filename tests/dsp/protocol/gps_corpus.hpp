@@ -40,19 +40,27 @@ inline std::vector<GpsCorpusEntry> load_gps_corpus(const std::string& path) {
     std::istringstream words(text.substr(0, hash));
     std::string kind;
     if (!(words >> e.sentence >> kind)) fail("expected a sentence and an expectation");
-    if (kind == "valid") e.kind = GpsCorpusEntry::Kind::kValid;
-    else if (kind == "nofix") e.kind = GpsCorpusEntry::Kind::kNoFix;
-    else if (kind == "refused") e.kind = GpsCorpusEntry::Kind::kRefused;
-    else fail("'" + kind + "': expected valid, nofix or refused");
+    if (kind == "valid")
+      e.kind = GpsCorpusEntry::Kind::kValid;
+    else if (kind == "nofix")
+      e.kind = GpsCorpusEntry::Kind::kNoFix;
+    else if (kind == "refused")
+      e.kind = GpsCorpusEntry::Kind::kRefused;
+    else
+      fail("'" + kind + "': expected valid, nofix or refused");
     bool has_quality = false;
     for (std::string w; words >> w;) {
-      if (e.kind == GpsCorpusEntry::Kind::kRefused && e.refused_field.empty()) e.refused_field = w;
+      if (e.kind == GpsCorpusEntry::Kind::kRefused && e.refused_field.empty())
+        e.refused_field = w;
       else if (w.rfind("q=", 0) == 0) {
         e.quality = std::stoi(w.substr(2));
         has_quality = true;
-      } else if (w.rfind("lat=", 0) == 0) e.latitude_deg = std::stod(w.substr(4));
-      else if (w == "gpsd=none") e.gpsd_reads = false;
-      else fail("'" + w + "': unknown word");
+      } else if (w.rfind("lat=", 0) == 0)
+        e.latitude_deg = std::stod(w.substr(4));
+      else if (w == "gpsd=none")
+        e.gpsd_reads = false;
+      else
+        fail("'" + w + "': unknown word");
     }
     if (e.kind == GpsCorpusEntry::Kind::kRefused && e.refused_field.empty()) fail("refused: which field?");
     if (e.kind != GpsCorpusEntry::Kind::kRefused && !has_quality) fail("expected q=<quality>");

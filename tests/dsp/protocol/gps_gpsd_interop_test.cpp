@@ -46,8 +46,8 @@ int port(std::size_t i) {
 
 FILE* start_gpsfake(const std::string& log, int port) {
   // gpsd is in /usr/sbin, which a user's PATH may lack.
-  const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout 60 gpsfake -1 -q -P " + std::to_string(port) + " -p '" +
-                          log + "' 2>&1";
+  const std::string cmd =
+      "PATH=\"$PATH:/usr/sbin:/sbin\" timeout 60 gpsfake -1 -q -P " + std::to_string(port) + " -p '" + log + "' 2>&1";
   return ::popen(cmd.c_str(), "r");
 }
 
@@ -93,7 +93,8 @@ std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>
 }
 
 bool gpsfake_installed() {
-  return std::system("PATH=\"$PATH:/usr/sbin:/sbin\"; command -v gpsfake >/dev/null && command -v gpsd >/dev/null") == 0;
+  return std::system("PATH=\"$PATH:/usr/sbin:/sbin\"; command -v gpsfake >/dev/null && command -v gpsd >/dev/null") ==
+         0;
 }
 
 TEST(GpsdInterop, EveryUsableCorpusLatitudeIsGpsds) {
@@ -133,7 +134,7 @@ TEST(GpsdInterop, GpsdGivesNoLatitudeWhereTheCorpusSaysItDiffers) {
     if (!e.gpsd_reads) differs.push_back(e.sentence);
     if (e.kind == Entry::Kind::kRefused && e.refused_field == "length") too_long.push_back(e.sentence);
   }
-  ASSERT_EQ(differs.size(), 5u);  // GQ (QZSS), GI (NavIC); quality 6 twice and 7 with 0 satellites
+  ASSERT_EQ(differs.size(), 5u);   // GQ (QZSS), GI (NavIC); quality 6 twice and 7 with 0 satellites
   ASSERT_EQ(too_long.size(), 1u);  // 103 characters: over gpsd's NMEA_MAX as over ours
   std::vector<std::string> all = differs;
   all.insert(all.end(), too_long.begin(), too_long.end());

@@ -51,7 +51,7 @@ TEST(Nmea, RefusesEachKindOfDamageByName) {
 }
 
 TEST(Nmea, AtMostTheMaximumLengthIncludingTheLineEnd) {
-  ASSERT_EQ(kNmeaMaxLength, 102u);  // gpsd 3.22's NMEA_MAX (nmea.hpp says why)
+  ASSERT_EQ(kNmeaMaxLength, 102u);                              // gpsd 3.22's NMEA_MAX (nmea.hpp says why)
   const std::string body100 = "GPTXT," + std::string(90, 'A');  // "$" + 96 + "*hh" = 100, + CR LF = 102
   EXPECT_TRUE(split_nmea(finish_nmea(body100)));
   const std::string no_crlf = finish_nmea(body100).substr(0, 100);
@@ -123,7 +123,8 @@ TEST(GpsSentence, EachGgaFixQualityHasItsTreatment) {
   const bool usable[10] = {false, true, true, true, true, true, true, true, false, true};
   for (int q = 0; q <= 9; ++q) {
     EXPECT_EQ(fix_quality_usable(q), usable[q]) << q;
-    const std::string body = "GNGGA,123519.00,4807.03800,N,01131.00000,E," + std::to_string(q) + ",08,0.9,545.4,M,46.9,M,,";
+    const std::string body =
+        "GNGGA,123519.00,4807.03800,N,01131.00000,E," + std::to_string(q) + ",08,0.9,545.4,M,46.9,M,,";
     const Expected<GpsFix> f = decode_gps_sentence(finish_nmea(body));
     ASSERT_TRUE(f) << q << ": " << f.error().message;
     EXPECT_EQ(f->quality, q);
@@ -133,7 +134,8 @@ TEST(GpsSentence, EachGgaFixQualityHasItsTreatment) {
   EXPECT_FALSE(fix_quality_usable(-1));
   EXPECT_FALSE(fix_quality_usable(10));
   // An empty quality field is no fix.
-  const Expected<GpsFix> e = decode_gps_sentence(finish_nmea("GPGGA,123519,4807.038,N,01131.000,E,,08,0.9,545.4,M,46.9,M,,"));
+  const Expected<GpsFix> e =
+      decode_gps_sentence(finish_nmea("GPGGA,123519,4807.038,N,01131.000,E,,08,0.9,545.4,M,46.9,M,,"));
   ASSERT_TRUE(e) << e.error().message;
   EXPECT_EQ(e->quality, 0);
   EXPECT_FALSE(e->valid);
@@ -147,25 +149,18 @@ TEST(GpsSentence, RmcStatusModeAndNavigationalStatus) {
   };
   const char* head = "GNRMC,123519.00,";
   const Case cases[] = {
-      {"A|,", true, 1},          // NMEA 2.0: no mode, status A
-      {"V|,", false, 0},
-      {"A|,,A", true, 1},        // NMEA 2.3
-      {"A|,,D", true, 2},
-      {"A|,,E", true, 6},        // estimated (dead reckoning): usable
-      {"A|,,F", true, 5},
-      {"A|,,M", true, 7},        // manual input: usable
-      {"A|,,N", false, 0},       // not valid, whatever the status says
-      {"A|,,P", true, 3},
-      {"A|,,R", true, 4},
-      {"A|,,S", false, 8},       // simulator: not a fix
-      {"V|,,A", false, 0},       // void, whatever the mode says (u-blox: limits exceeded)
-      {"V|,,E", false, 0},
-      {"A|,,", true, 1},         // an empty mode field
-      {"A|,,A,V", true, 1},      // NMEA 4.1: V = no navigational status given (u-blox sends it always)
-      {"A|,,A,S", true, 1},
-      {"A|,,A,C", true, 1},
-      {"A|,,A,U", true, 1},
-      {"A|,,R,V,extra,9", true, 4},  // fields after the navigational status are ignored
+      {"A|,", true, 1},                          // NMEA 2.0: no mode, status A
+      {"V|,", false, 0},    {"A|,,A", true, 1},  // NMEA 2.3
+      {"A|,,D", true, 2},   {"A|,,E", true, 6},  // estimated (dead reckoning): usable
+      {"A|,,F", true, 5},   {"A|,,M", true, 7},  // manual input: usable
+      {"A|,,N", false, 0},                       // not valid, whatever the status says
+      {"A|,,P", true, 3},   {"A|,,R", true, 4},
+      {"A|,,S", false, 8},                      // simulator: not a fix
+      {"V|,,A", false, 0},                      // void, whatever the mode says (u-blox: limits exceeded)
+      {"V|,,E", false, 0},  {"A|,,", true, 1},  // an empty mode field
+      {"A|,,A,V", true, 1},                     // NMEA 4.1: V = no navigational status given (u-blox sends it always)
+      {"A|,,A,S", true, 1}, {"A|,,A,C", true, 1},
+      {"A|,,A,U", true, 1}, {"A|,,R,V,extra,9", true, 4},  // fields after the navigational status are ignored
   };
   for (const Case& c : cases) {
     const std::string tail = c.tail;
@@ -178,7 +173,8 @@ TEST(GpsSentence, RmcStatusModeAndNavigationalStatus) {
     EXPECT_EQ(f->quality, c.quality) << body;
     EXPECT_NEAR(rad_to_deg(*f->latitude_rad), 48.0 + 7.038 / 60.0, 1e-12) << body;
   }
-  const Expected<GpsFix> u = decode_gps_sentence(finish_nmea("GNRMC,123519.00,A,4807.03800,N,01131.00000,E,0.011,,230394,,,D,C"));
+  const Expected<GpsFix> u =
+      decode_gps_sentence(finish_nmea("GNRMC,123519.00,A,4807.03800,N,01131.00000,E,0.011,,230394,,,D,C"));
   ASSERT_TRUE(u);
   EXPECT_EQ(u->mode, 'D');
   EXPECT_EQ(u->navigational_status, 'C');
@@ -212,7 +208,8 @@ TEST(GpsSentence, EverySimulatedReceiverDecodesToItsSite) {
       }
     }
   }
-  // Today's receiver, byte for byte (checksums computed apart, in Python), and the RTK one over the standard's 82 characters.
+  // Today's receiver, byte for byte (checksums computed apart, in Python), and the RTK one over the standard's 82
+  // characters.
   EXPECT_EQ(sim::encode_gga(*sim::gps_receiver_preset("nmea2"), deg_to_rad(39.1), deg_to_rad(116.3), 43200.0, 1, 50.0),
             "$GPGGA,120000.00,3906.0000,N,11618.0000,E,1,09,0.9,50.0,M,0.0,M,,*69\r\n");
   const sim::GpsReceiverSpec rtk = *sim::gps_receiver_preset("high_precision");
