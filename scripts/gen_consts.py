@@ -26,6 +26,8 @@ import re
 import sys
 from string import Template
 
+from gen_output import read, write_if_changed
+
 SCRIPT = "scripts/gen_consts.py"
 REFRESH = "cmake --build --preset ci --target consts_files"
 IDENT = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -240,19 +242,7 @@ def gen_pkg(m):
 
 # ------------------------------------------------------------------------------------- writing
 
-def read(path):
-    with open(path, encoding="utf-8") as f:
-        return f.read()
 
-
-def write_if_changed(path, text):
-    if os.path.exists(path) and read(path) == text:
-        return
-    d = os.path.dirname(path)
-    if d:
-        os.makedirs(d, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
 
 
 def main(argv):

@@ -21,6 +21,8 @@ import sys
 import textwrap
 from string import Template
 
+from gen_output import read, write_if_changed
+
 SCRIPT = "scripts/gen_pins.py"
 SOURCE = "rtl/top/pins.json"
 REFRESH = "cmake --build --preset ci --target pins_files"
@@ -497,20 +499,7 @@ def replace_block(path, text, block, begin, end):
     return "\n".join(lines[:b[0]] + block.split("\n") + lines[e[0] + 1:])
 
 
-def read(path):
-    with open(path, encoding="utf-8") as f:
-        return f.read()
 
-
-def write_if_changed(path, text):
-    # Unchanged outputs keep their timestamps, so a json edit that changes nothing rebuilds nothing.
-    if os.path.exists(path) and read(path) == text:
-        return
-    d = os.path.dirname(path)
-    if d:
-        os.makedirs(d, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
 
 
 def main(argv):

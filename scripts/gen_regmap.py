@@ -17,6 +17,8 @@ import re
 import string
 import sys
 
+from gen_output import write_if_changed
+
 SCRIPT = "scripts/gen_regmap.py"
 SOURCE = "rtl/top/regmap.json"
 KNOWN_ACCESS = ("rw", "rws", "ro", "rc", "wo", "wp", "w1c")
@@ -698,17 +700,6 @@ def step(node, s, path):
     return node[s]
 
 
-def write_if_changed(path, text):
-    # Unchanged outputs keep their timestamps, so a json edit that changes nothing rebuilds nothing.
-    if os.path.exists(path):
-        with open(path, encoding="utf-8") as f:
-            if f.read() == text:
-                return
-    d = os.path.dirname(path)
-    if d:
-        os.makedirs(d, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
 
 
 def main(argv):
