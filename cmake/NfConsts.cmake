@@ -5,21 +5,29 @@
 #                                                   (the HLS kernel takes them through Traits);
 #   rtl/<block>/generated/nf_<block>_pkg.sv         package nf_<block>_pkg, read before the block's
 #                                                   RTL by every tool (nf_rtl_block's PACKAGES).
-# It provides NF_PWM_PKG_SV, NF_ENCODER_PKG_SV and NF_SERIAL_PKG_SV, the `consts_files` target
-# (rewrites the outputs) and the CTests consts.generated_current (fails when a committed output is stale) and
-# consts.reject_bad_input (tests/consts/reject_test.py).
+# Every refmodel/*/*_consts.json is taken (a new block adds its json, nothing here); each provides
+# NF_<BLOCK>_PKG_SV (the json's "pkg", e.g. NF_PWM_PKG_SV), and NF_CONSTS_PKGS lists them all. Also
+# the `consts_files` target (rewrites the outputs) and the CTests consts.generated_current (fails
+# when a committed output is stale) and consts.reject_bad_input (tests/consts/reject_test.py).
 
 include_guard(GLOBAL)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(NF_CONSTS_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/gen_consts.py)
-set(NF_CONSTS_JSONS ${PROJECT_SOURCE_DIR}/refmodel/motor/pwm_consts.json
-                    ${PROJECT_SOURCE_DIR}/refmodel/encoder/encoder_consts.json
-                    ${PROJECT_SOURCE_DIR}/refmodel/serial/serial_consts.json)
-set(NF_PWM_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/motor/generated/nf_pwm_pkg.sv)
-set(NF_ENCODER_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/encoder/generated/nf_encoder_pkg.sv)
-set(NF_SERIAL_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/serial/generated/nf_serial_pkg.sv)
+file(GLOB NF_CONSTS_JSONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/refmodel/*/*_consts.json)
+set(NF_CONSTS_PKGS "")
+foreach(json IN LISTS NF_CONSTS_JSONS)
+  file(READ ${json} text)
+  string(JSON block ERROR_VARIABLE err GET "${text}" block)
+  string(JSON pkg ERROR_VARIABLE err2 GET "${text}" pkg)
+  if(err OR err2)
+    message(FATAL_ERROR "${json}: 'block' and 'pkg' expected (${err}${err2})")
+  endif()
+  string(TOUPPER ${block} BLOCK)
+  set(NF_${BLOCK}_PKG_SV ${PROJECT_SOURCE_DIR}/${pkg})
+  list(APPEND NF_CONSTS_PKGS ${PROJECT_SOURCE_DIR}/${pkg})
+endforeach()
 
 add_custom_target(consts_files
   COMMAND ${Python3_EXECUTABLE} ${NF_CONSTS_SCRIPT} --json ${NF_CONSTS_JSONS}

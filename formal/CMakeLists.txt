@@ -14,12 +14,12 @@ nf_rtl_formal(pwm TOP nf_pwm MAXSTEPS 12
 nf_rtl_formal(fifo TOP nf_fifo MAXSTEPS 24 SOURCES ${rtl}/serial/nf_fifo.sv SELFCHECKS NF_SELFCHECK_FIFO)
 # The frame FIFO with its two nf_fifo (64 words, 8 times): the same for both, frames dropped whole.
 nf_rtl_formal(frame_fifo TOP nf_frame_fifo MAXSTEPS 8
-              SOURCES ${rtl}/serial/nf_fifo.sv ${rtl}/top/nf_frame_fifo.sv SELFCHECKS NF_SELFCHECK_FRAME_FIFO)
+              SOURCES ${NF_TOP_PKG_SV} ${rtl}/serial/nf_fifo.sv ${rtl}/top/nf_frame_fifo.sv SELFCHECKS NF_SELFCHECK_FRAME_FIFO)
 # The watchdog: a prescaler of 4 us per ms in CI (the same logic; the 1000 of the board in the
 # report-only proof below, about 40 s).
 nf_rtl_formal(watchdog TOP nf_watchdog PARAMS UsPerMs=4 MAXSTEPS 16
-              SOURCES ${rtl}/top/nf_watchdog.sv SELFCHECKS NF_SELFCHECK_WATCHDOG)
-nf_rtl_formal(watchdog_1000 TOP nf_watchdog MAXSTEPS 4 SOURCES ${rtl}/top/nf_watchdog.sv REPORT_ONLY)
+              SOURCES ${NF_TOP_PKG_SV} ${rtl}/top/nf_watchdog.sv SELFCHECKS NF_SELFCHECK_WATCHDOG)
+nf_rtl_formal(watchdog_1000 TOP nf_watchdog MAXSTEPS 4 SOURCES ${NF_TOP_PKG_SV} ${rtl}/top/nf_watchdog.sv REPORT_ONLY)
 # Interrupts: the events and edges that set the status bits, irq_o; the w1c bits in nf_regs.
 nf_rtl_formal(irq TOP nf_irq MAXSTEPS 6 SOURCES ${rtl}/top/nf_irq.sv SELFCHECKS NF_SELFCHECK_IRQ)
 nf_rtl_formal(regs TOP nf_regs MAXSTEPS 6 SOURCES ${NF_REGS_SV} SELFCHECKS NF_SELFCHECK_REGS)
@@ -44,6 +44,6 @@ nf_rtl_formal(irq_smtbmc TOP nf_irq ENGINE smtbmc MAXSTEPS 6 SOURCES ${rtl}/top/
 # The timebase: time_o moves by one every ClkPerUs clocks, the 32-bit wrap included (4.3x10^11
 # clocks, out of any simulation's reach: docs/coverage.md). With the board's 100 and, for the
 # selfcheck's counterexample to be shallow, with 4.
-nf_rtl_formal(timebase TOP nf_timebase MAXSTEPS 8 SOURCES ${rtl}/top/nf_timebase.sv)
-nf_rtl_formal(timebase_4 TOP nf_timebase PARAMS ClkPerUs=4 MAXSTEPS 12 SOURCES ${rtl}/top/nf_timebase.sv
+nf_rtl_formal(timebase TOP nf_timebase MAXSTEPS 8 SOURCES ${NF_TOP_PKG_SV} ${rtl}/top/nf_timebase.sv)
+nf_rtl_formal(timebase_4 TOP nf_timebase PARAMS ClkPerUs=4 MAXSTEPS 12 SOURCES ${NF_TOP_PKG_SV} ${rtl}/top/nf_timebase.sv
               SELFCHECKS NF_SELFCHECK_TIMEBASE)

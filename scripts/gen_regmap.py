@@ -183,7 +183,17 @@ def validate(doc):
                             raise MapError(f"{where_of(bname, rname, fd['name'])}: C++ name {i} "
                                            f"generated twice (expected distinct field names)")
                         cxx.add(i)
-                mask = fmask if fields else (1 << width) - 1
+                # "bits": "N:0" on a register without fields: only bits N:0 are stored, read back and wired
+                # (a baud increment of 24 bits, a byte): the hardware's port is that wide.
+                taken = width
+                if "bits" in r:
+                    if fields:
+                        raise MapError(f"{rw}: 'bits' on a register with fields (expected one or the other)")
+                    msb, lsb = parse_bits(r["bits"], rw)
+                    if lsb != 0 or msb >= width:
+                        raise MapError(f"{rw}: bits '{r['bits']}' (expected \"N:0\" with N < {width})")
+                    taken = msb + 1
+                mask = fmask if fields else (1 << taken) - 1
                 reset = None
                 if "reset" in r:
                     reset = parse_int(r["reset"], rw, "reset")
@@ -202,7 +212,7 @@ def validate(doc):
                     raise MapError(f"{rw}: 'constant' or 'read_strobe' with access '{acc}' (expected ro)")
                 if constant and (reset is None or width != 16 or read_strobe):
                     raise MapError(f"{rw}: 'constant' needs a 16-bit register with a reset value and no read_strobe")
-                regs.append({"name": rname, "offset": off, "access": acc, "width": width,
+                regs.append({"name": rname, "offset": off, "access": acc, "width": width, "used": taken,
                              "words": words, "fields": fields, "mask": mask, "reset": reset,
                              "constant": constant, "read_strobe": read_strobe,
                              "description": r.get("description", "")})
@@ -261,6 +271,7 @@ CXX_WORD = T("constexpr std::uint16_t k$c = 0x$off;  // $acc")
 CXX_RESET = T("constexpr std::uint${w}_t k${c}Reset = 0x$v;")
 CXX_FIELD = T("constexpr unsigned k${fc}Shift = $lsb;\nconstexpr std::uint16_t k${fc}Mask = 0x$mask;")
 CXX_BIT = T("constexpr std::uint16_t k$fc = 1u << $lsb;")
+CXX_USED = T("constexpr std::uint${w}_t k${c}Mask = 0x$mask;  // bits $msb:0 taken, the others read 0")
 
 
 def gen_header(m):
@@ -280,6 +291,9 @@ def gen_header(m):
                 regs.append(CXX_WORD.substitute(c=c, off=f"{r['offset']:02X}", acc=r["access"]))
             if r["reset"] is not None:
                 regs.append(CXX_RESET.substitute(w=r["width"], c=c, v=f"{r['reset']:0{r['width'] // 4}X}"))
+            if not r["fields"] and r["used"] < r["width"]:
+                regs.append(CXX_USED.substitute(w=r["width"], c=c, mask=f"{r['mask']:0{r['width'] // 4}X}",
+                                                msb=r["used"] - 1))
             if r["fields"]:
                 regs.append(f"namespace {r['name']} {{")
                 for f in r["fields"]:
@@ -368,8 +382,8 @@ def gen_pkg(m):
                     addr(f"{P}_{r['name'].upper()}{suf}_ADDR", base + r["offset"] + w)
             rw = r["width"]
             o.append(PKG_INT.substitute(name=f"{R}_WIDTH", v=rw))
-            if r["fields"]:
-                o.append(PKG_INT.substitute(name=f"{R}_BITS", v=w1c_bits(r)))
+            if r["fields"] or r["used"] < rw:
+                o.append(PKG_INT.substitute(name=f"{R}_BITS", v=w1c_bits(r) if r["fields"] else r["used"]))
             o.append(PKG_VEC.substitute(w1=rw - 1, w=rw, name=f"{R}_MASK", v=f"{r['mask']:0{rw // 4}X}"))
             if r["reset"] is not None:
                 o.append(PKG_VEC.substitute(w1=rw - 1, w=rw, name=f"{R}_RESET", v=f"{r['reset']:0{rw // 4}X}"))
@@ -553,17 +567,26 @@ def gen_regs(m):
                     read_items.append((A_ADDR, f"{n}_q"))
                     w1c.append((n, A_ADDR, hx))
             # Output ports (and the w1c set inputs), one per field, instances side by side.
-            def q_of(n):
-                return f"{{{n}_hi_q, {n}_lo_q}}" if w == 32 else f"{n}_q"
+            def cut(sig, bits, u):
+                return f"{sig}[{u - 1}:0]" if u < bits else sig
+
+            def q_of(n, u=w):
+                """The stored value's bits u-1:0 (a 32-bit register as its two halves)."""
+                if w == 32:
+                    return f"{{{cut(f'{n}_hi_q', 16, u - 16)}, {n}_lo_q}}" if u > 16 else cut(f"{n}_lo_q", 16, u)
+                return cut(f"{n}_q", w, u)
 
             def field_outs(suffix, reg_sig, comment):
                 if fl:
                     for f in fl:
                         sel = f"[{f['msb']}:{f['lsb']}]" if f["width"] > 1 else f"[{f['lsb']}]"
-                        out_port(b, f"{P}_{f['name']}_{suffix}_o", f["width"], [f"{reg_sig(n)}{sel}" for n in names],
+                        out_port(b, f"{P}_{f['name']}_{suffix}_o", f["width"], [f"{reg_sig(n, w)}{sel}" for n in names],
                                  f"{comment}: bits {f['msb']}:{f['lsb']}")
                 else:
-                    out_port(b, f"{P}_{suffix}_o", w if suffix == "q" else 16, [reg_sig(n) for n in names], comment)
+                    full = w if suffix == "q" else 16
+                    u = r["used"] if suffix in ("q", "wdata") else full
+                    out_port(b, f"{P}_{suffix}_o", u, [reg_sig(n, u) for n in names],
+                             f"{comment}: bits {u - 1}:0" if u < full else comment)
 
             if acc in ("rw", "rws"):
                 field_outs("q", q_of, f"{acc}, reset {w}'h{(r['reset'] or 0):0{w // 4}X}")
@@ -574,10 +597,10 @@ def gen_regs(m):
             elif acc == "rc":
                 out_port(b, f"{P}_re_o", 1, [f"{n}_re" for n in names], "pop, in the clock of the bus read")
             elif acc == "wo":
-                field_outs("wdata", lambda n: f"{n}_wdata_q", "wo, valid with we_o")
+                field_outs("wdata", lambda n, u=16: cut(f"{n}_wdata_q", 16, u), "wo, valid with we_o")
                 out_port(b, f"{P}_we_o", 1, [f"{n}_we_q" for n in names], "push, one clock after the write")
             elif acc == "wp":
-                field_outs("pulse", lambda n: f"{n}_pulse_q", "wp: the bit written 1, one clock after the write")
+                field_outs("pulse", lambda n, u=16: cut(f"{n}_pulse_q", 16, u), "wp: the bit written 1, one clock after the write")
             elif acc == "w1c":
                 sl = in_port(b, f"{P}_set_i", 16, "w1c: bits set by the hardware (fields: nf_regmap_pkg <..>_MASK)")
                 for k, n in enumerate(names):
@@ -641,6 +664,8 @@ def gen_doc(m):
             desc = md_escape(r["description"])
             if r["width"] == 32:
                 desc = (desc + " " if desc else "") + "(32-bit)"
+            if not r["fields"] and r["used"] < r["width"]:
+                desc = (desc + " " if desc else "") + f"Bits {r['used'] - 1}:0 (the others read 0)."
             if r["fields"]:
                 fdesc = "; ".join(f"[{f['msb']}:{f['lsb']}] {f['name']}" if f["width"] > 1 else
                                   f"[{f['lsb']}] {f['name']}" for f in r["fields"])

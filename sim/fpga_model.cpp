@@ -27,10 +27,6 @@ namespace {
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
 constexpr int kPorts = reg::uart::kCount;
 constexpr int kHostPort = static_cast<int>(reg::uart::Port::kHost);
-// Registers without fields whose description names the bits the hardware takes.
-constexpr std::uint32_t kBaudIncMask = 0xFFFFFFu;  // uart.baud, tx.baud: "bits 23:0"
-constexpr std::uint16_t kChecksumFromMask = 0x3F;  // uart.checksum_from: "bits 5:0"
-constexpr std::uint16_t kByteMask = 0xFF;          // pwm.deadtime, pwm.watchdog, tx.data: "bits 7:0"
 // Each receive port's sys.irq_status field, by uart instance.
 namespace irq = reg::sys::irq_status;
 constexpr std::array<std::uint16_t, kPorts> kPortIrq{irq::kFog, irq::kIncl,  irq::kCompass,
@@ -42,7 +38,7 @@ constexpr std::uint8_t kFramingError = 1u, kParityError = 2u, kLineErrors = 7u;
 enum class Ev : int { kNone = 0, kPwm, kPwmWatchdog, kTrip, kAdc, kFaultTime, kWdog, kTake, kLine, kTx };
 
 // Receiver and transmitter rate: the 16x oversampling tick is f_clk * inc / 2^24.
-double clocks_per_bit(std::uint32_t inc) { return 16.0 * 16777216.0 / static_cast<double>(inc & kBaudIncMask); }
+double clocks_per_bit(std::uint32_t inc) { return 16.0 * 16777216.0 / static_cast<double>(inc); }
 
 struct LineByte {
   std::uint8_t data;
@@ -174,12 +170,12 @@ struct FpgaModel::Impl final : regfile::Hardware {
   }
   bool adc_en() const { return (get(Id::kEncCtrl) & reg::enc::ctrl::kAdcEn) != 0; }
   std::uint64_t enc_period() const {
-    return std::max<std::uint64_t>(get(Id::kEncAdcPeriod), 68);
+    return std::max<std::uint64_t>(get(Id::kEncAdcPeriod), ref::top::Consts::kAdcMinPeriod);
   }  // a conversion's length
   bool pwm_enable() const { return (get(Id::kPwmCtrl) & reg::pwm::ctrl::kEnable) != 0; }
   std::uint16_t pwm_top() const { return static_cast<std::uint16_t>(get(Id::kPwmTop)); }
-  std::uint8_t pwm_dead() const { return static_cast<std::uint8_t>(get(Id::kPwmDeadtime) & kByteMask); }
-  int pwm_watchdog() const { return static_cast<int>(get(Id::kPwmWatchdog) & kByteMask); }
+  std::uint8_t pwm_dead() const { return static_cast<std::uint8_t>(get(Id::kPwmDeadtime)); }
+  int pwm_watchdog() const { return static_cast<int>(get(Id::kPwmWatchdog)); }
   std::uint64_t pwm_len() const { return 2u * std::max<std::uint64_t>(pwm_top(), ref::pwm::Traits::kMinTop); }
 
   // ---- PWM stepping and the plant's clock
@@ -285,7 +281,7 @@ struct FpgaModel::Impl final : regfile::Hardware {
     const SensorPort sp = static_cast<SensorPort>(port);
     sync_plant(now);
     Transmission t = plant.take(sp);
-    if (!t.sent || (get(Id::kUartBaud, port) & kBaudIncMask) == 0) return;
+    if (!t.sent || get(Id::kUartBaud, port) == 0) return;
     queue_bytes(port, t.bytes.data(), t.bytes.size(), clocks(t.start_s), cfg.clock_hz / t.baud);
   }
   void queue_bytes(int port, const std::uint8_t* data, std::size_t n, std::uint64_t start, double bit_clocks) {
@@ -354,7 +350,7 @@ struct FpgaModel::Impl final : regfile::Hardware {
                               static_cast<std::uint8_t>(field(fc, f::kSyncLenMask, f::kSyncLenShift)),
                               static_cast<std::uint8_t>(frame_len(port)),
                               static_cast<ref::ChecksumKind>(std::min(kind, 4u)),
-                              static_cast<std::uint8_t>(get(Id::kUartChecksumFrom, port) & kChecksumFromMask),
+                              static_cast<std::uint8_t>(get(Id::kUartChecksumFrom, port)),
                               0};
     if (kind > 4 || !ref::profile_is_valid(p)) {
       pt.cnt_skipped += static_cast<std::uint32_t>(pt.scan.size());
@@ -387,7 +383,7 @@ struct FpgaModel::Impl final : regfile::Hardware {
   // ---- output UART
   void tx_start_next() {
     const std::uint32_t baud = get(Id::kTxBaud);
-    if (tx.busy || tx.fifo.empty() || (baud & kBaudIncMask) == 0) return;
+    if (tx.busy || tx.fifo.empty() || baud == 0) return;
     tx.current = tx.fifo.front();
     tx.fifo.pop_front();
     tx.busy = true;
@@ -612,7 +608,7 @@ void FpgaModel::Impl::push(Id id, int, std::uint16_t v) {
     if (tx.fifo.size() >= cfg.tx_fifo_bytes) {
       tx.dropped = true;
     } else {
-      tx.fifo.push_back(static_cast<std::uint8_t>(v & kByteMask));
+      tx.fifo.push_back(static_cast<std::uint8_t>(v));
       tx_start_next();
     }
   }
@@ -707,7 +703,7 @@ void FpgaModel::host_send(const std::string& text) {
   Port& pt = m.ports[kHostPort];
   const double bit = m.cfg.clock_hz / m.cfg.host_baud;
   const std::uint64_t start = std::max(m.now, pt.line_free);
-  if ((m.get(Id::kUartBaud, kHostPort) & kBaudIncMask) == 0 || text.empty()) return;  // the receiver is stopped: lost
+  if (m.get(Id::kUartBaud, kHostPort) == 0 || text.empty()) return;  // the receiver is stopped: lost
   m.queue_bytes(kHostPort, reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), start, bit);
   pt.line_free = start + static_cast<std::uint64_t>(std::llround(10.0 * bit * static_cast<double>(text.size())));
 }

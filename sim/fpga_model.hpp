@@ -51,18 +51,21 @@
 #include <string>
 
 #include "dsp/hal/bus.hpp"
+#include "refmodel/serial/generated/serial_consts.hpp"
+#include "refmodel/top/generated/top_consts.hpp"
 #include "sim/plant.hpp"
 
 namespace nf::sim {
 
 struct FpgaModelConfig {
   double clock_hz = 100e6;
-  std::size_t frame_fifo_words = 64;  // per port: rtl/top/nf_frame_fifo Depth
-  std::size_t frame_fifo_frames = 8;  // frames whose time it holds: nf_frame_fifo TimeDepth
-  std::size_t rx_fifo_bytes = 16;     // nf_serial_port's receive FIFO
-  std::size_t tx_fifo_bytes = 128;    // the output UART's FIFO
-  int bridge_substeps = 10;           // plant integration steps per PWM period
-  double host_baud = 115200.0;        // the host's sender (host_send)
+  // The FIFOs of rtl/top (refmodel/top/top_consts.json, refmodel/serial/serial_consts.json).
+  std::size_t frame_fifo_words = ref::top::Consts::kFrameFifoWords;           // per port: nf_frame_fifo Depth
+  std::size_t frame_fifo_frames = ref::top::Consts::kFrameFifoFrames;         // frames whose time it holds
+  std::size_t rx_fifo_bytes = 1u << ref::serial::Consts::kPortFifoDepthLog2;  // nf_serial_port's byte FIFO
+  std::size_t tx_fifo_bytes = ref::top::Consts::kTxFifoBytes;                 // the output UART's FIFO
+  int bridge_substeps = 10;                                                   // plant integration steps per PWM period
+  double host_baud = 115200.0;                                                // the host's sender (host_send)
 };
 
 struct FpgaModelStats {

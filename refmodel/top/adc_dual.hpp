@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "refmodel/common/delay_line.hpp"
+#include "refmodel/top/generated/top_consts.hpp"
 
 namespace nf::ref::top {
 
@@ -37,7 +38,7 @@ struct AdcDualOutput {
 
 class AdcDual {
  public:
-  explicit AdcDual(std::uint16_t min_period = 68) : min_period_(min_period) { reset(); }
+  explicit AdcDual(std::uint16_t min_period = Consts::kAdcMinPeriod) : min_period_(min_period) { reset(); }
 
   void reset() {
     sync_.reset();

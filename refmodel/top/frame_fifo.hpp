@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "refmodel/serial/fifo.hpp"
+#include "refmodel/top/generated/top_consts.hpp"
 
 namespace nf::ref::top {
 
@@ -46,8 +47,9 @@ struct FrameFifoOutput {
 
 class FrameFifo {
  public:
-  // depth_log2 / time_depth_log2: the RTL's Depth = 64 and TimeDepth = 8 by default.
-  explicit FrameFifo(unsigned depth_log2 = 6, unsigned time_depth_log2 = 3);
+  // depth_log2 / time_depth_log2: the RTL's Depth and TimeDepth (refmodel/top/top_consts.json).
+  explicit FrameFifo(unsigned depth_log2 = Consts::kFrameFifoWordsLog2,
+                     unsigned time_depth_log2 = Consts::kFrameFifoFramesLog2);
   void reset();
   const FrameFifoOutput& tick(const FrameFifoInput& in);
   const FrameFifoOutput& output() const { return out_; }

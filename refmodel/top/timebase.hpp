@@ -7,11 +7,13 @@
 
 #include <cstdint>
 
+#include "refmodel/top/generated/top_consts.hpp"
+
 namespace nf::ref::top {
 
 class Timebase {
  public:
-  explicit Timebase(std::uint32_t clk_per_us = 100) : clk_per_us_(clk_per_us) { reset(); }
+  explicit Timebase(std::uint32_t clk_per_us = Consts::kClkPerUs) : clk_per_us_(clk_per_us) { reset(); }
   void reset() {
     pre_ = 0;
     time_ = 0;

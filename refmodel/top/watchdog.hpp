@@ -1,7 +1,7 @@
 #pragma once
 // Cycle model of the FPGA watchdog nf_watchdog (rtl/top/nf_watchdog.sv), stated as the contract
 // (microseconds since the last restart) rather than the RTL's prescaler and millisecond counter:
-//   - a kick is kick with kick_data = 0xA5C3 (any other value is no kick); a kick, or timeout = 0
+//   - a kick is kick with kick_data = kKickValue (any other value is no kick); a kick, or timeout = 0
 //     (off), restarts the count from zero in that clock (its us_tick does not count); a kick
 //     clears expired, off keeps it;
 //   - otherwise, while not expired, each us_tick counts one microsecond; expired is set at the
@@ -9,6 +9,8 @@
 //     it at once); the count stops there; expired is sticky until a kick.
 
 #include <cstdint>
+
+#include "refmodel/top/generated/top_consts.hpp"
 
 namespace nf::ref::top {
 
@@ -21,9 +23,9 @@ struct WatchdogInput {
 
 class Watchdog {
  public:
-  static constexpr std::uint16_t kKickValue = 0xA5C3;
+  static constexpr std::uint16_t kKickValue = Consts::kWdogKick;
 
-  explicit Watchdog(std::uint32_t us_per_ms = 1000) : us_per_ms_(us_per_ms) { reset(); }
+  explicit Watchdog(std::uint32_t us_per_ms = Consts::kUsPerMs) : us_per_ms_(us_per_ms) { reset(); }
   void reset() {
     us_ = 0;
     expired_ = false;

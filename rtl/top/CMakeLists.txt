@@ -16,17 +16,17 @@ set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_
 nf_rtl_block(reset_sync TOP nf_reset_sync SOURCES ../common/nf_reset_sync.sv CHECKS_ONLY NO_RESOURCES)
 # Blocks with properties (docs/formal.md) are Verilated with them (--assert -DFORMAL): their
 # testbenches check every assert every clock, beside the proofs of formal/.
-nf_rtl_block(timebase TOP nf_timebase SOURCES nf_timebase.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
-nf_rtl_block(watchdog TOP nf_watchdog SOURCES nf_watchdog.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
+nf_rtl_block(timebase TOP nf_timebase PACKAGES ${NF_TOP_PKG_SV} SOURCES nf_timebase.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
+nf_rtl_block(watchdog TOP nf_watchdog PACKAGES ${NF_TOP_PKG_SV} SOURCES nf_watchdog.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
 nf_rtl_block(irq TOP nf_irq SOURCES nf_irq.sv VERILATOR_ARGS --assert -DFORMAL NO_RESOURCES)
 nf_rtl_block(emif_bridge TOP nf_emif_bridge SOURCES ../common/nf_sync2.sv nf_emif_bridge.sv VERILATOR_ARGS --assert -DFORMAL)
-nf_rtl_block(adc_dual TOP nf_adc_dual SOURCES ../common/nf_sync2.sv nf_adc_dual.sv)
-nf_rtl_block(frame_fifo TOP nf_frame_fifo SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv VERILATOR_ARGS --assert -DFORMAL)
-nf_rtl_block(tx_port TOP nf_tx_port PACKAGES ${NF_SERIAL_PKG_SV} SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
+nf_rtl_block(adc_dual TOP nf_adc_dual PACKAGES ${NF_TOP_PKG_SV} SOURCES ../common/nf_sync2.sv nf_adc_dual.sv)
+nf_rtl_block(frame_fifo TOP nf_frame_fifo PACKAGES ${NF_TOP_PKG_SV} SOURCES ../serial/nf_fifo.sv nf_frame_fifo.sv VERILATOR_ARGS --assert -DFORMAL)
+nf_rtl_block(tx_port TOP nf_tx_port PACKAGES ${NF_SERIAL_PKG_SV} ${NF_TOP_PKG_SV} SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
              nf_tx_port.sv NO_RESOURCES)
-nf_rtl_block(rx_port TOP nf_rx_port PACKAGES ${NF_REGMAP_PKG_SV} ${NF_SERIAL_PKG_SV}
+nf_rtl_block(rx_port TOP nf_rx_port PACKAGES ${NF_REGMAP_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_TOP_PKG_SV}
              SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
-nf_rtl_block(enc_port TOP nf_enc_port PACKAGES ${NF_ENCODER_PKG_SV}
+nf_rtl_block(enc_port TOP nf_enc_port PACKAGES ${NF_ENCODER_PKG_SV} ${NF_TOP_PKG_SV}
              SOURCES ../common/nf_sync2.sv nf_adc_dual.sv ${encoder} nf_enc_port.sv CHECKS_ONLY)
 
 # NF_REGMAP_PKG_SV, NF_REGS_SV and NF_REGS_INCLUDE_DIR (nf_regs_wiring.svh, which nf_top includes):
@@ -40,7 +40,9 @@ nf_rtl_block(enc_port TOP nf_enc_port PACKAGES ${NF_ENCODER_PKG_SV}
 if(NF_VP_SC_ENGINE)
   set(nf_top_systemc SYSTEMC)
 endif()
-nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV}
+# Every package: the register map and each block's constants (cmake/NfConsts.cmake).
+set(top_pkgs ${NF_REGMAP_PKG_SV} ${NF_CONSTS_PKGS})
+nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${top_pkgs}
              INCLUDES ${NF_REGS_INCLUDE_DIR}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
              VERILATOR_ARGS -O3 OPT_FAST -O3)
@@ -58,12 +60,12 @@ set(board_dirs -y ${CMAKE_CURRENT_SOURCE_DIR} -y ${CMAKE_CURRENT_SOURCE_DIR}/../
 get_filename_component(regs_dir ${NF_REGS_SV} DIRECTORY)
 add_test(NAME rtl.lint.nf_board
          COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir} -I${regs_dir}
-                 ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_BOARD_SV})
+                 ${top_pkgs} ${NF_BOARD_SV})
 add_test(NAME rtl.icarus.nf_board
          COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -I${regs_dir} -s nf_board
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${NF_REGMAP_PKG_SV} ${NF_PWM_PKG_SV} ${NF_ENCODER_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_BOARD_SV})
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${top_pkgs} ${NF_BOARD_SV})
 add_test(NAME rtl.yosys.board
-         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib -I${regs_dir} ${NF_REGMAP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${NF_BOARD_SV}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
+         COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib -I${regs_dir} ${NF_REGMAP_PKG_SV} ${NF_TOP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${NF_BOARD_SV}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
 set_tests_properties(rtl.lint.nf_board rtl.icarus.nf_board PROPERTIES LABELS "rtl;lint" TIMEOUT 60
                      FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
 set_tests_properties(rtl.yosys.board PROPERTIES LABELS "rtl;lint" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")

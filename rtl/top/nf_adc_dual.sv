@@ -17,7 +17,7 @@
 // index_i (asynchronous) passes nf_sync2; its level at the conversion start goes with the sample.
 // Model: nf::ref::top::AdcDual (refmodel/top/adc_dual.hpp).
 module nf_adc_dual #(
-  parameter int MinPeriod = 68
+  parameter int MinPeriod = nf_top_pkg::AdcMinPeriod
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,

@@ -15,8 +15,8 @@
 // Both FIFOs are nf_fifo (a word is readable from the second clock after it was written).
 // Model: nf::ref::top::FrameFifo (refmodel/top/frame_fifo.hpp).
 module nf_frame_fifo #(
-  parameter int Depth     = 64,
-  parameter int TimeDepth = 8
+  parameter int Depth     = nf_top_pkg::FrameFifoWords,
+  parameter int TimeDepth = nf_top_pkg::FrameFifoFrames
 ) (
   input  logic                   clk_i,
   input  logic                   rst_ni,

@@ -10,8 +10,8 @@
 // kept frame's last word was written; byte mode: rx_data's valid rose); irq_level_o is the
 // source now (a word is waiting), for sys.irq_raw. The firmware reads until valid = 0.
 module nf_rx_port #(
-  parameter int FifoDepth  = 16,
-  parameter int FrameDepth = 64
+  parameter int FifoDepth  = 2 ** nf_serial_pkg::PortFifoDepthLog2,
+  parameter int FrameDepth = nf_top_pkg::FrameFifoWords
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -21,12 +21,12 @@ module nf_rx_port #(
   input  logic [1:0]  ctrl_parity_i,
   input  logic        ctrl_stop2_i,
   input  logic        ctrl_frame_en_i,
-  input  logic [31:0] baud_i,
+  input  logic [nf_regmap_pkg::UART_BAUD_BITS-1:0] baud_i,
   input  logic [31:0] sync_i,
   input  logic [2:0]  frame_cfg_sync_len_i,
   input  logic [6:0]  frame_cfg_frame_len_i,
   input  logic [2:0]  frame_cfg_checksum_i,
-  input  logic [15:0] checksum_from_i,
+  input  logic [nf_regmap_pkg::UART_CHECKSUM_FROM_BITS-1:0] checksum_from_i,
   input  logic        cmd_clear_overrun_i,
   input  logic        cmd_clear_frame_overflow_i,
   // Read side: the fields of status, rx_data and frame_data, and the registers without fields.
@@ -63,10 +63,6 @@ module nf_rx_port #(
   localparam int FifoCountW  = $clog2(FifoDepth) + 1;
   localparam int FrameCountW = $clog2(FrameDepth) + 1;
 
-  logic [5:0] checksum_from;
-
-  assign checksum_from = checksum_from_i[5:0];  // "bits 5:0" of the register
-
   logic                  byte_valid, byte_gap;
   logic [7:0]            byte_data;
   logic [3:0]            byte_flags;
@@ -82,7 +78,7 @@ module nf_rx_port #(
     .rst_ni,
     .rxd_i,
     .time_us_i,
-    .cfg_baud_inc_i      (baud_i[23:0]),
+    .cfg_baud_inc_i      (baud_i),
     .cfg_parity_i        (ctrl_parity_i),
     .cfg_stop2_i         (ctrl_stop2_i),
     .cfg_frame_en_i      (ctrl_frame_en_i),
@@ -90,7 +86,7 @@ module nf_rx_port #(
     .cfg_sync_len_i      (frame_cfg_sync_len_i),
     .cfg_frame_len_i     (frame_cfg_frame_len_i),
     .cfg_checksum_i      (frame_cfg_checksum_i),
-    .cfg_checksum_from_i (checksum_from),
+    .cfg_checksum_from_i (checksum_from_i),
     .clear_overrun_i     (cmd_clear_overrun_i),
     .m_byte_valid_o      (byte_valid),
     .m_byte_ready_i      (rx_data_re_i),
@@ -174,10 +170,9 @@ module nf_rx_port #(
   assign irq_event_o        = ctrl_frame_en_i ? frame_done : (byte_valid && !byte_valid_q);
   assign irq_level_o        = ctrl_frame_en_i ? frame_valid : byte_valid;
 
-  // Register bits the block does not use: baud above the 24-bit increment, checksum_from above
-  // its 6 bits, and the frame word's bits between its fields.
+  // The frame word's bits between its fields.
   logic unused;
-  assign unused = ^{baud_i[31:24], checksum_from_i[15:6], frame_word};
+  assign unused = ^frame_word;
 
 endmodule
 `default_nettype wire

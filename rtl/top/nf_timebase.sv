@@ -5,7 +5,7 @@
 // in the clock after each increment of time_o (the watchdog's time base).
 // Model: nf::ref::top::Timebase (refmodel/top/timebase.hpp).
 module nf_timebase #(
-  parameter int ClkPerUs = 100
+  parameter int ClkPerUs = nf_top_pkg::ClkPerUs
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,

@@ -17,7 +17,7 @@
 // Asynchronous inputs pass a 2-flop synchronizer inside the block that uses them (serial lines in
 // nf_uart_rx, the index in nf_adc_dual, the motor fault in nf_pwm, the EMIF strobes in the bridge).
 module nf_top #(
-  parameter int ClkPerUs = 100  // clocks per microsecond: 100 at 100 MHz
+  parameter int ClkPerUs = nf_top_pkg::ClkPerUs  // clocks per microsecond: 100 at 100 MHz
 ) (
   // BEGIN pins: generated from rtl/top/pins.json by scripts/gen_pins.py (target pins_files): do not edit
   // Clock and reset.
@@ -124,6 +124,9 @@ module nf_top #(
   for (genvar i = 0; i < NPorts; i++) begin : g_rx
     // Field widths (nf_regmap_pkg): instance i's slice of a field's net is [i * W +: W].
     localparam int WPar = nf_regmap_pkg::UART_CTRL_PARITY_WIDTH;
+    localparam int WBaud = nf_regmap_pkg::UART_BAUD_BITS;
+    localparam int WSync = nf_regmap_pkg::UART_SYNC_WIDTH;
+    localparam int WFrom = nf_regmap_pkg::UART_CHECKSUM_FROM_BITS;
     localparam int WSyn = nf_regmap_pkg::UART_FRAME_CFG_SYNC_LEN_WIDTH;
     localparam int WLen = nf_regmap_pkg::UART_FRAME_CFG_FRAME_LEN_WIDTH;
     localparam int WChk = nf_regmap_pkg::UART_FRAME_CFG_CHECKSUM_WIDTH;
@@ -140,12 +143,12 @@ module nf_top #(
       .ctrl_parity_i              (uart_ctrl_parity_q[i*WPar +: WPar]),
       .ctrl_stop2_i               (uart_ctrl_stop2_q[i]),
       .ctrl_frame_en_i            (uart_ctrl_frame_en_q[i]),
-      .baud_i                     (uart_baud_q[i*32 +: 32]),
-      .sync_i                     (uart_sync_q[i*32 +: 32]),
+      .baud_i                     (uart_baud_q[i*WBaud +: WBaud]),
+      .sync_i                     (uart_sync_q[i*WSync +: WSync]),
       .frame_cfg_sync_len_i       (uart_frame_cfg_sync_len_q[i*WSyn +: WSyn]),
       .frame_cfg_frame_len_i      (uart_frame_cfg_frame_len_q[i*WLen +: WLen]),
       .frame_cfg_checksum_i       (uart_frame_cfg_checksum_q[i*WChk +: WChk]),
-      .checksum_from_i            (uart_checksum_from_q[i*16 +: 16]),
+      .checksum_from_i            (uart_checksum_from_q[i*WFrom +: WFrom]),
       .cmd_clear_overrun_i        (uart_cmd_clear_overrun_pulse[i]),
       .cmd_clear_frame_overflow_i (uart_cmd_clear_frame_overflow_pulse[i]),
       .rx_data_re_i               (uart_rx_data_re[i]),
@@ -183,11 +186,11 @@ module nf_top #(
   nf_tx_port u_tx (
     .clk_i,
     .rst_ni          (rst_n),
-    .cfg_baud_inc_i  (tx_baud_q[23:0]),  // the register's "bits 23:0"
+    .cfg_baud_inc_i  (tx_baud_q),
     .cfg_parity_i    (tx_ctrl_parity_q),
     .cfg_stop2_i     (tx_ctrl_stop2_q),
     .wr_i            (tx_data_we),
-    .wr_data_i       (tx_data_wdata[7:0]),  // "bits 7:0"
+    .wr_data_i       (tx_data_wdata),
     .clear_dropped_i (tx_cmd_clear_dropped_pulse),
     .txd_o           (host_txd_o),
     .free_o          (tx_status_free),
@@ -260,13 +263,13 @@ module nf_top #(
     .clk_i,
     .rst_ni          (rst_n),
     .cfg_top_i       (pwm_top_q),
-    .cfg_deadtime_i  (pwm_deadtime_q[7:0]),  // the register's "bits 7:0"
+    .cfg_deadtime_i  (pwm_deadtime_q),
     .duty_i          (pwm_duty_q),
     .duty_valid_i    (pwm_duty_we),
     .enable_i        (pwm_ctrl_enable_q && !wdog_off),
     .fault_ni        (motor_fault_ni),
     .fault_clear_i   (pwm_cmd_fault_clear_pulse),
-    .cfg_watchdog_i  (pwm_watchdog_q[7:0]),  // "bits 7:0"
+    .cfg_watchdog_i  (pwm_watchdog_q),
     .ah_o            (pwm_ah_o),
     .al_o            (pwm_al_o),
     .bh_o            (pwm_bh_o),
@@ -337,11 +340,9 @@ module nf_top #(
     .irq_o
   );
 
-  // Register bits no block takes (sys.scratch drives nothing: the bus test), and the bits of
-  // registers without fields beyond a block's input.
+  // Register bits no block takes (sys.scratch drives nothing: the bus test).
   logic unused;
-  assign unused = ^{sys_scratch_q, sys_wdog_status_q, tx_baud_q[31:24], tx_data_wdata[15:8],
-                    pwm_deadtime_q[15:8], pwm_watchdog_q[15:8]};
+  assign unused = ^{sys_scratch_q, sys_wdog_status_q};
 
 endmodule
 `default_nettype wire

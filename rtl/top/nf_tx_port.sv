@@ -6,7 +6,7 @@
 // still be sending one: busy_o).
 // Model: nf::ref::top::TxPort (refmodel/top/tx_port.hpp).
 module nf_tx_port #(
-  parameter int Depth = 128
+  parameter int Depth = nf_top_pkg::TxFifoBytes
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,

@@ -1,14 +1,15 @@
 `default_nettype none
 // FPGA watchdog (sys.wdog_*): expires when the firmware has not kicked it for cfg_timeout_i
-// milliseconds (0 = off). A kick is a write of 0xA5C3 to sys.wdog_kick (kick_i is the register's
-// one-clock write strobe, kick_data_i its data; any other value is ignored). A kick restarts the
-// count from zero (the millisecond prescaler too, so the timeout is exact to one microsecond).
+// milliseconds (0 = off). A kick is a write of nf_top_pkg::WdogKick to sys.wdog_kick (kick_i is the
+// register's one-clock write strobe, kick_data_i its data; any other value is ignored). A kick
+// restarts the count from zero (the millisecond prescaler too, so the timeout is exact to one
+// microsecond).
 // expired_o is sticky: it stays high from the expiry until the next valid kick; it feeds the
 // w1c bit sys.wdog_status.expired, which the firmware can therefore clear only after kicking.
 // With cfg_timeout_i = 0 the count is held at zero (expired_o keeps its value).
 // Model: nf::ref::top::Watchdog (refmodel/top/watchdog.hpp).
 module nf_watchdog #(
-  parameter int UsPerMs = 1000
+  parameter int UsPerMs = nf_top_pkg::UsPerMs
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -19,7 +20,7 @@ module nf_watchdog #(
   output logic        expired_o
 );
 
-  localparam logic [15:0] KickValue = 16'hA5C3;
+  localparam logic [15:0] KickValue = nf_top_pkg::WdogKick;
   localparam int UsWidth = $clog2(UsPerMs);
   localparam logic [UsWidth-1:0] UsLast = UsWidth'(UsPerMs - 1);
 
@@ -65,14 +66,14 @@ module nf_watchdog #(
 `ifdef FORMAL
   // Properties (docs/formal.md): proven for all time by formal.watchdog (Yosys, k-induction) with
   // the real UsPerMs, and checked every clock under Verilator --assert by tb_watchdog. The monitor
-  // counts us_tick_i since the last valid kick (a write of 0xA5C3), reset or clock with the watchdog
+  // counts us_tick_i since the last valid kick (a write of WdogKick), reset or clock with the watchdog
   // off: f_us_q up to the last clock, f_us this clock's included (saturating at 2^27 - 1).
   // NF_SELFCHECK_WATCHDOG asks for one tick more before the expiry, which must fail.
   localparam logic [26:0] FSat = 27'h7FF_FFFF;
   logic [26:0] f_us_q, f_us, f_need;
   logic        f_restart, f_expired_q, f_kick_q;
 
-  assign f_restart = (kick_i && kick_data_i == 16'hA5C3) || (cfg_timeout_i == 16'd0);
+  assign f_restart = (kick_i && kick_data_i == KickValue) || (cfg_timeout_i == 16'd0);
   assign f_us = (f_us_q == FSat) ? FSat : f_us_q + {26'd0, us_tick_i};
   assign f_need = 27'(UsPerMs) * {11'd0, cfg_timeout_i};
 
@@ -84,7 +85,7 @@ module nf_watchdog #(
     end else begin
       f_us_q <= f_restart ? 27'd0 : f_us;
       f_expired_q <= expired_o;
-      f_kick_q <= kick_i && kick_data_i == 16'hA5C3;
+      f_kick_q <= kick_i && kick_data_i == KickValue;
     end
   end
 

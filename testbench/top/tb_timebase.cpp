@@ -21,7 +21,7 @@
 #include "testbench/common/testbench.hpp"
 
 namespace {
-constexpr std::uint64_t kClkPerUs = 100;  // as rtl/top/CMakeLists.txt verilates it (the default)
+constexpr std::uint64_t kClkPerUs = nf::ref::top::Consts::kClkPerUs;  // the RTL's default, as nf_top
 constexpr std::uint32_t kLongRunUs = 1u << 16;
 }  // namespace
 

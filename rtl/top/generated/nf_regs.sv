@@ -35,12 +35,12 @@ module nf_regs (
   output logic [11:0] uart_ctrl_parity_q_o,  // rw, reset 16'h0000: bits 1:0
   output logic [5:0] uart_ctrl_stop2_q_o,  // rw, reset 16'h0000: bits 2:2
   output logic [5:0] uart_ctrl_frame_en_q_o,  // rw, reset 16'h0000: bits 3:3
-  output logic [191:0] uart_baud_q_o,  // rw, reset 32'h00000000
+  output logic [143:0] uart_baud_q_o,  // rw, reset 32'h00000000: bits 23:0
   output logic [191:0] uart_sync_q_o,  // rw, reset 32'h00000000
   output logic [17:0] uart_frame_cfg_sync_len_q_o,  // rw, reset 16'h0000: bits 2:0
   output logic [41:0] uart_frame_cfg_frame_len_q_o,  // rw, reset 16'h0000: bits 9:3
   output logic [17:0] uart_frame_cfg_checksum_q_o,  // rw, reset 16'h0000: bits 12:10
-  output logic [95:0] uart_checksum_from_q_o,  // rw, reset 16'h0000
+  output logic [35:0] uart_checksum_from_q_o,  // rw, reset 16'h0000: bits 5:0
   input  logic [35:0] uart_status_fifo_count_i,  // ro: bits 5:0
   input  logic [5:0] uart_status_overrun_i,  // ro: bits 8:8
   input  logic [5:0] uart_status_byte_valid_i,  // ro: bits 9:9
@@ -70,8 +70,8 @@ module nf_regs (
   input  logic [95:0] uart_frame_drop_count_i,  // ro
   output logic [1:0] tx_ctrl_parity_q_o,  // rw, reset 16'h0000: bits 1:0
   output logic tx_ctrl_stop2_q_o,  // rw, reset 16'h0000: bits 2:2
-  output logic [31:0] tx_baud_q_o,  // rw, reset 32'h00000000
-  output logic [15:0] tx_data_wdata_o,  // wo, valid with we_o
+  output logic [23:0] tx_baud_q_o,  // rw, reset 32'h00000000: bits 23:0
+  output logic [7:0] tx_data_wdata_o,  // wo, valid with we_o: bits 7:0
   output logic tx_data_we_o,  // push, one clock after the write
   input  logic [7:0] tx_status_free_i,  // ro: bits 7:0
   input  logic tx_status_busy_i,  // ro: bits 8:8
@@ -111,10 +111,10 @@ module nf_regs (
   output logic pwm_ctrl_enable_q_o,  // rw, reset 16'h0000: bits 0:0
   output logic pwm_cmd_fault_clear_pulse_o,  // wp: the bit written 1, one clock after the write: bits 0:0
   output logic [15:0] pwm_top_q_o,  // rw, reset 16'h09C4
-  output logic [15:0] pwm_deadtime_q_o,  // rw, reset 16'h0032
+  output logic [7:0] pwm_deadtime_q_o,  // rw, reset 16'h0032: bits 7:0
   output logic [15:0] pwm_duty_q_o,  // rws, reset 16'h0000
   output logic pwm_duty_we_o,  // one clock after the write, with the new q
-  output logic [15:0] pwm_watchdog_q_o,  // rw, reset 16'h0000
+  output logic [7:0] pwm_watchdog_q_o,  // rw, reset 16'h0000: bits 7:0
   input  logic pwm_status_fault_latched_i,  // ro: bits 0:0
   input  logic pwm_status_watchdog_i,  // ro: bits 1:1
   input  logic [15:0] pwm_period_count_i  // ro
@@ -654,17 +654,17 @@ module nf_regs (
       if (reg_addr_i == 12'h180) uart_spare_ctrl_d = reg_wdata_i & 16'h000F;
       if (reg_addr_i == 12'h1A0) uart_host_ctrl_d = reg_wdata_i & 16'h000F;
       if (reg_addr_i == 12'h101) uart_fog_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h102) uart_fog_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h102) uart_fog_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h121) uart_incl_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h122) uart_incl_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h122) uart_incl_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h141) uart_compass_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h142) uart_compass_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h142) uart_compass_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h161) uart_gps_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h162) uart_gps_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h162) uart_gps_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h181) uart_spare_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h182) uart_spare_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h182) uart_spare_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h1A1) uart_host_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h1A2) uart_host_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h1A2) uart_host_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h103) uart_fog_sync_lo_d = reg_wdata_i & 16'hFFFF;
       if (reg_addr_i == 12'h104) uart_fog_sync_hi_d = reg_wdata_i & 16'hFFFF;
       if (reg_addr_i == 12'h123) uart_incl_sync_lo_d = reg_wdata_i & 16'hFFFF;
@@ -683,12 +683,12 @@ module nf_regs (
       if (reg_addr_i == 12'h165) uart_gps_frame_cfg_d = reg_wdata_i & 16'h1FFF;
       if (reg_addr_i == 12'h185) uart_spare_frame_cfg_d = reg_wdata_i & 16'h1FFF;
       if (reg_addr_i == 12'h1A5) uart_host_frame_cfg_d = reg_wdata_i & 16'h1FFF;
-      if (reg_addr_i == 12'h106) uart_fog_checksum_from_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h126) uart_incl_checksum_from_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h146) uart_compass_checksum_from_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h166) uart_gps_checksum_from_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h186) uart_spare_checksum_from_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h1A6) uart_host_checksum_from_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h106) uart_fog_checksum_from_d = reg_wdata_i & 16'h003F;
+      if (reg_addr_i == 12'h126) uart_incl_checksum_from_d = reg_wdata_i & 16'h003F;
+      if (reg_addr_i == 12'h146) uart_compass_checksum_from_d = reg_wdata_i & 16'h003F;
+      if (reg_addr_i == 12'h166) uart_gps_checksum_from_d = reg_wdata_i & 16'h003F;
+      if (reg_addr_i == 12'h186) uart_spare_checksum_from_d = reg_wdata_i & 16'h003F;
+      if (reg_addr_i == 12'h1A6) uart_host_checksum_from_d = reg_wdata_i & 16'h003F;
       if (reg_addr_i == 12'h108) uart_fog_cmd_pulse_d = reg_wdata_i & 16'h0003;
       if (reg_addr_i == 12'h128) uart_incl_cmd_pulse_d = reg_wdata_i & 16'h0003;
       if (reg_addr_i == 12'h148) uart_compass_cmd_pulse_d = reg_wdata_i & 16'h0003;
@@ -697,9 +697,9 @@ module nf_regs (
       if (reg_addr_i == 12'h1A8) uart_host_cmd_pulse_d = reg_wdata_i & 16'h0003;
       if (reg_addr_i == 12'h200) tx_ctrl_d = reg_wdata_i & 16'h0007;
       if (reg_addr_i == 12'h201) tx_baud_lo_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h202) tx_baud_hi_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h202) tx_baud_hi_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h203) begin
-        tx_data_wdata_d = reg_wdata_i & 16'hFFFF;
+        tx_data_wdata_d = reg_wdata_i & 16'h00FF;
         tx_data_we_d = 1'b1;
       end
       if (reg_addr_i == 12'h205) tx_cmd_pulse_d = reg_wdata_i & 16'h0001;
@@ -716,10 +716,10 @@ module nf_regs (
       if (reg_addr_i == 12'h380) pwm_ctrl_d = reg_wdata_i & 16'h0001;
       if (reg_addr_i == 12'h381) pwm_cmd_pulse_d = reg_wdata_i & 16'h0001;
       if (reg_addr_i == 12'h382) pwm_top_d = reg_wdata_i & 16'hFFFF;
-      if (reg_addr_i == 12'h383) pwm_deadtime_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h383) pwm_deadtime_d = reg_wdata_i & 16'h00FF;
       if (reg_addr_i == 12'h384) pwm_duty_d = reg_wdata_i & 16'hFFFF;
       if (reg_addr_i == 12'h384) pwm_duty_we_d = 1'b1;
-      if (reg_addr_i == 12'h385) pwm_watchdog_d = reg_wdata_i & 16'hFFFF;
+      if (reg_addr_i == 12'h385) pwm_watchdog_d = reg_wdata_i & 16'h00FF;
     end
     if (reg_re_i) begin
       if (reg_addr_i == 12'h003) sys_time_hi_d = sys_time_hi_w;
@@ -1249,12 +1249,12 @@ module nf_regs (
   assign uart_ctrl_parity_q_o = {uart_host_ctrl_q[1:0], uart_spare_ctrl_q[1:0], uart_gps_ctrl_q[1:0], uart_compass_ctrl_q[1:0], uart_incl_ctrl_q[1:0], uart_fog_ctrl_q[1:0]};
   assign uart_ctrl_stop2_q_o = {uart_host_ctrl_q[2], uart_spare_ctrl_q[2], uart_gps_ctrl_q[2], uart_compass_ctrl_q[2], uart_incl_ctrl_q[2], uart_fog_ctrl_q[2]};
   assign uart_ctrl_frame_en_q_o = {uart_host_ctrl_q[3], uart_spare_ctrl_q[3], uart_gps_ctrl_q[3], uart_compass_ctrl_q[3], uart_incl_ctrl_q[3], uart_fog_ctrl_q[3]};
-  assign uart_baud_q_o = {{uart_host_baud_hi_q, uart_host_baud_lo_q}, {uart_spare_baud_hi_q, uart_spare_baud_lo_q}, {uart_gps_baud_hi_q, uart_gps_baud_lo_q}, {uart_compass_baud_hi_q, uart_compass_baud_lo_q}, {uart_incl_baud_hi_q, uart_incl_baud_lo_q}, {uart_fog_baud_hi_q, uart_fog_baud_lo_q}};
+  assign uart_baud_q_o = {{uart_host_baud_hi_q[7:0], uart_host_baud_lo_q}, {uart_spare_baud_hi_q[7:0], uart_spare_baud_lo_q}, {uart_gps_baud_hi_q[7:0], uart_gps_baud_lo_q}, {uart_compass_baud_hi_q[7:0], uart_compass_baud_lo_q}, {uart_incl_baud_hi_q[7:0], uart_incl_baud_lo_q}, {uart_fog_baud_hi_q[7:0], uart_fog_baud_lo_q}};
   assign uart_sync_q_o = {{uart_host_sync_hi_q, uart_host_sync_lo_q}, {uart_spare_sync_hi_q, uart_spare_sync_lo_q}, {uart_gps_sync_hi_q, uart_gps_sync_lo_q}, {uart_compass_sync_hi_q, uart_compass_sync_lo_q}, {uart_incl_sync_hi_q, uart_incl_sync_lo_q}, {uart_fog_sync_hi_q, uart_fog_sync_lo_q}};
   assign uart_frame_cfg_sync_len_q_o = {uart_host_frame_cfg_q[2:0], uart_spare_frame_cfg_q[2:0], uart_gps_frame_cfg_q[2:0], uart_compass_frame_cfg_q[2:0], uart_incl_frame_cfg_q[2:0], uart_fog_frame_cfg_q[2:0]};
   assign uart_frame_cfg_frame_len_q_o = {uart_host_frame_cfg_q[9:3], uart_spare_frame_cfg_q[9:3], uart_gps_frame_cfg_q[9:3], uart_compass_frame_cfg_q[9:3], uart_incl_frame_cfg_q[9:3], uart_fog_frame_cfg_q[9:3]};
   assign uart_frame_cfg_checksum_q_o = {uart_host_frame_cfg_q[12:10], uart_spare_frame_cfg_q[12:10], uart_gps_frame_cfg_q[12:10], uart_compass_frame_cfg_q[12:10], uart_incl_frame_cfg_q[12:10], uart_fog_frame_cfg_q[12:10]};
-  assign uart_checksum_from_q_o = {uart_host_checksum_from_q, uart_spare_checksum_from_q, uart_gps_checksum_from_q, uart_compass_checksum_from_q, uart_incl_checksum_from_q, uart_fog_checksum_from_q};
+  assign uart_checksum_from_q_o = {uart_host_checksum_from_q[5:0], uart_spare_checksum_from_q[5:0], uart_gps_checksum_from_q[5:0], uart_compass_checksum_from_q[5:0], uart_incl_checksum_from_q[5:0], uart_fog_checksum_from_q[5:0]};
   assign uart_cmd_clear_overrun_pulse_o = {uart_host_cmd_pulse_q[0], uart_spare_cmd_pulse_q[0], uart_gps_cmd_pulse_q[0], uart_compass_cmd_pulse_q[0], uart_incl_cmd_pulse_q[0], uart_fog_cmd_pulse_q[0]};
   assign uart_cmd_clear_frame_overflow_pulse_o = {uart_host_cmd_pulse_q[1], uart_spare_cmd_pulse_q[1], uart_gps_cmd_pulse_q[1], uart_compass_cmd_pulse_q[1], uart_incl_cmd_pulse_q[1], uart_fog_cmd_pulse_q[1]};
   assign uart_fog_rx_data_re = reg_re_i && reg_addr_i == 12'h109;
@@ -1315,8 +1315,8 @@ module nf_regs (
   assign {uart_host_cnt_line_err_hi_w, uart_host_cnt_line_err_lo_w} = uart_host_cnt_line_err_hw;
   assign tx_ctrl_parity_q_o = tx_ctrl_q[1:0];
   assign tx_ctrl_stop2_q_o = tx_ctrl_q[2];
-  assign tx_baud_q_o = {tx_baud_hi_q, tx_baud_lo_q};
-  assign tx_data_wdata_o = tx_data_wdata_q;
+  assign tx_baud_q_o = {tx_baud_hi_q[7:0], tx_baud_lo_q};
+  assign tx_data_wdata_o = tx_data_wdata_q[7:0];
   assign tx_data_we_o = tx_data_we_q;
   assign tx_cmd_clear_dropped_pulse_o = tx_cmd_pulse_q[0];
   assign enc_ctrl_adc_en_q_o = enc_ctrl_q[0];
@@ -1338,10 +1338,10 @@ module nf_regs (
   assign pwm_ctrl_enable_q_o = pwm_ctrl_q[0];
   assign pwm_cmd_fault_clear_pulse_o = pwm_cmd_pulse_q[0];
   assign pwm_top_q_o = pwm_top_q;
-  assign pwm_deadtime_q_o = pwm_deadtime_q;
+  assign pwm_deadtime_q_o = pwm_deadtime_q[7:0];
   assign pwm_duty_q_o = pwm_duty_q;
   assign pwm_duty_we_o = pwm_duty_we_q;
-  assign pwm_watchdog_q_o = pwm_watchdog_q;
+  assign pwm_watchdog_q_o = pwm_watchdog_q[7:0];
   assign reg_rdata_o = rdata_q;
 
 `ifdef FORMAL

@@ -18,12 +18,12 @@
   logic [11:0] uart_ctrl_parity_q;
   logic [5:0] uart_ctrl_stop2_q;
   logic [5:0] uart_ctrl_frame_en_q;
-  logic [191:0] uart_baud_q;
+  logic [143:0] uart_baud_q;
   logic [191:0] uart_sync_q;
   logic [17:0] uart_frame_cfg_sync_len_q;
   logic [41:0] uart_frame_cfg_frame_len_q;
   logic [17:0] uart_frame_cfg_checksum_q;
-  logic [95:0] uart_checksum_from_q;
+  logic [35:0] uart_checksum_from_q;
   logic [35:0] uart_status_fifo_count;
   logic [5:0] uart_status_overrun;
   logic [5:0] uart_status_byte_valid;
@@ -53,8 +53,8 @@
   logic [95:0] uart_frame_drop_count;
   logic [1:0] tx_ctrl_parity_q;
   logic tx_ctrl_stop2_q;
-  logic [31:0] tx_baud_q;
-  logic [15:0] tx_data_wdata;
+  logic [23:0] tx_baud_q;
+  logic [7:0] tx_data_wdata;
   logic tx_data_we;
   logic [7:0] tx_status_free;
   logic tx_status_busy;
@@ -94,10 +94,10 @@
   logic pwm_ctrl_enable_q;
   logic pwm_cmd_fault_clear_pulse;
   logic [15:0] pwm_top_q;
-  logic [15:0] pwm_deadtime_q;
+  logic [7:0] pwm_deadtime_q;
   logic [15:0] pwm_duty_q;
   logic pwm_duty_we;
-  logic [15:0] pwm_watchdog_q;
+  logic [7:0] pwm_watchdog_q;
   logic pwm_status_fault_latched;
   logic pwm_status_watchdog;
   logic [15:0] pwm_period_count;

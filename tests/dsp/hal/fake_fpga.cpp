@@ -128,7 +128,7 @@ void FakeFpga::push(Id id, int, std::uint16_t value) {
       return;
     }
     if (tx_fifo_.empty()) next_tx_ = now_us_ + kTxByteUs;
-    tx_fifo_.push_back(static_cast<std::uint8_t>(value & 0xFF));
+    tx_fifo_.push_back(static_cast<std::uint8_t>(value));  // the register file keeps bits 7:0
   }
 }
 
