@@ -33,11 +33,14 @@
 #include <string>
 #include <vector>
 
+#include "dsp/hal/registers.hpp"
 #include "refmodel/encoder/encoder_interp.hpp"
 #include "refmodel/motor/pwm.hpp"
 #include "refmodel/serial/baud_gen.hpp"
 #include "refmodel/serial/frame_profile.hpp"
+#include "refmodel/top/watchdog.hpp"
 #include "refmodel/serial/uart_rx.hpp"
+#include "sim/register_file.hpp"
 #include "sim/sensor_frames.hpp"
 #include "sim/uart_line.hpp"
 #include "testbench/common/options.hpp"
@@ -52,28 +55,45 @@
 namespace {
 
 constexpr double kClock = 100e6;
-constexpr int kClkPerUs = 100;
+constexpr int kClkPerUs = nf::ref::top::Consts::kClkPerUs;
 
-// Register addresses used here (word addresses of rtl/top/regmap.json); the reset-value check
-// below walks the json itself.
+// Register addresses and fields by name from the generated header (rtl/top/regmap.json); the
+// reset-value check below walks the json itself.
+namespace g = nf::dsp::hal::reg;
+using nf::sim::regfile::place;
 namespace reg {
-constexpr std::uint16_t kId = 0x000, kVersion = 0x001, kScratch = 0x002, kTimeLo = 0x003, kTimeHi = 0x004;
-constexpr std::uint16_t kIrqStatus = 0x005, kIrqEnable = 0x006, kIrqRaw = 0x007;
-constexpr std::uint16_t kWdogTimeout = 0x008, kWdogKick = 0x009, kWdogStatus = 0x00A;
-constexpr std::uint16_t uart(int inst, int offset) { return static_cast<std::uint16_t>(0x100 + 0x20 * inst + offset); }
-constexpr int kFog = 0, kHost = 5;
-constexpr int kCtrl = 0x00, kBaud = 0x01, kSync = 0x03, kFrameCfg = 0x05, kChecksumFrom = 0x06, kStatus = 0x07;
-constexpr int kRxData = 0x09, kByteTime = 0x0A, kFrameData = 0x0C, kFrameTime = 0x0D, kCntGood = 0x10;
-constexpr int kFrameFifoCount = 0x1A;
-constexpr std::uint16_t kTxCtrl = 0x200, kTxBaud = 0x201, kTxData = 0x203, kTxStatus = 0x204;
-constexpr std::uint16_t kEncCtrl = 0x300, kEncPeriod = 0x302, kEncAmpMin = 0x308, kEncAmpMax = 0x309;
-constexpr std::uint16_t kEncPosition = 0x30A, kEncPhase = 0x30C, kEncMagnitude = 0x30D, kEncIndexPos = 0x30E;
-constexpr std::uint16_t kEncStatus = 0x310;
-constexpr std::uint16_t kPwmCtrl = 0x380, kPwmTop = 0x382, kPwmDeadtime = 0x383, kPwmDuty = 0x384;
-constexpr std::uint16_t kPwmStatus = 0x386;
+constexpr std::uint16_t kId = g::sys::addr(g::sys::kId), kVersion = g::sys::addr(g::sys::kVersion);
+constexpr std::uint16_t kScratch = g::sys::addr(g::sys::kScratch), kTimeLo = g::sys::addr(g::sys::kTimeLo);
+constexpr std::uint16_t kIrqStatus = g::sys::addr(g::sys::kIrqStatus), kIrqEnable = g::sys::addr(g::sys::kIrqEnable);
+constexpr std::uint16_t kIrqRaw = g::sys::addr(g::sys::kIrqRaw), kWdogTimeout = g::sys::addr(g::sys::kWdogTimeout);
+constexpr std::uint16_t kWdogKick = g::sys::addr(g::sys::kWdogKick), kWdogStatus = g::sys::addr(g::sys::kWdogStatus);
+using Port = g::uart::Port;
+constexpr std::uint16_t uart(Port p, std::uint16_t offset) { return g::uart::addr(p, offset); }
+constexpr std::uint16_t kTxCtrl = g::tx::addr(g::tx::kCtrl), kTxBaud = g::tx::addr(g::tx::kBaudLo);
+constexpr std::uint16_t kTxData = g::tx::addr(g::tx::kData), kTxStatus = g::tx::addr(g::tx::kStatus);
+constexpr std::uint16_t kEncCtrl = g::enc::addr(g::enc::kCtrl), kEncPeriod = g::enc::addr(g::enc::kAdcPeriod);
+constexpr std::uint16_t kEncAmpMin = g::enc::addr(g::enc::kAmpMin), kEncAmpMax = g::enc::addr(g::enc::kAmpMax);
+constexpr std::uint16_t kEncPosition = g::enc::addr(g::enc::kPositionLo), kEncPhase = g::enc::addr(g::enc::kPhase);
+constexpr std::uint16_t kEncMagnitude = g::enc::addr(g::enc::kMagnitude);
+constexpr std::uint16_t kEncIndexPos = g::enc::addr(g::enc::kIndexPositionLo);
+constexpr std::uint16_t kEncStatus = g::enc::addr(g::enc::kStatus);
+constexpr std::uint16_t kPwmCtrl = g::pwm::addr(g::pwm::kCtrl), kPwmTop = g::pwm::addr(g::pwm::kTop);
+constexpr std::uint16_t kPwmDeadtime = g::pwm::addr(g::pwm::kDeadtime), kPwmDuty = g::pwm::addr(g::pwm::kDuty);
+constexpr std::uint16_t kPwmStatus = g::pwm::addr(g::pwm::kStatus);
 }  // namespace reg
 
-constexpr std::uint16_t kIrqFog = 1u << 0, kIrqPwmPeriod = 1u << 6, kIrqFault = 1u << 7;
+constexpr std::uint16_t kIrqFog = g::sys::irq_status::kFog, kIrqPwmPeriod = g::sys::irq_status::kPwmPeriod;
+constexpr std::uint16_t kIrqFault = g::sys::irq_status::kFault;
+// tx.status with the transmit FIFO empty: every place free, nothing on the line.
+constexpr std::int64_t tx_status_empty() {
+  namespace f = g::tx::status;
+  return f::kEmpty | place(nf::ref::top::Consts::kTxFifoBytes, f::kFreeMask, f::kFreeShift);
+}
+// A frame_data word as the frame FIFO gives it: valid, first and last flags, the byte.
+constexpr std::int64_t frame_word(std::uint8_t byte, bool first, bool last) {
+  namespace f = g::uart::frame_data;
+  return f::kValid | (first ? f::kFirst : 0) | (last ? f::kLast : 0) | place(byte, f::kDataMask, f::kDataShift);
+}
 
 // The dual SPI ADC as the pin contract describes it: both channels sampled at the fall of cs_n,
 // bit 15 first on sdo at once, the next bit at each falling sclk edge.
@@ -269,8 +289,8 @@ class TopBench {
   // ---- The cases ----------------------------------------------------------------------------------------
 
   void identity() {
-    expect("sys.id", read(reg::kId), 0x4E53);
-    expect("sys.version", read(reg::kVersion), 0x0100);
+    expect("sys.id", read(reg::kId), g::sys::kIdReset);
+    expect("sys.version", read(reg::kVersion), g::sys::kVersionReset);
     auto& d = tb_.dut();
     expect("irq_o at reset", d.irq_o, 0);
     expect("wdog_expired_o at reset", d.wdog_expired_o, 0);
@@ -336,15 +356,19 @@ class TopBench {
   // A FOG frame bit by bit on fog_rxd_i, read back word by word with its time.
   void fog_frame() {
     const auto& p = nf::ref::kFogProfile;
-    const int inst = reg::kFog;
-    write32(reg::uart(inst, reg::kBaud), nf::ref::serial::baud_increment(p.baud, kClock));
-    write32(reg::uart(inst, reg::kSync), p.sync[0] | (p.sync[1] << 8));
-    write(reg::uart(inst, reg::kFrameCfg),
-          static_cast<std::uint16_t>(p.sync_len | (p.frame_len << 3) | (static_cast<int>(p.checksum) << 10)));
-    write(reg::uart(inst, reg::kChecksumFrom), p.checksum_from);
-    write(reg::uart(inst, reg::kCtrl), 1u << 3);  // 8N1, frame mode
+    namespace u = g::uart;
+    namespace fc = u::frame_cfg;
+    const auto inst = reg::Port::kFog;
+    write32(reg::uart(inst, u::kBaudLo), nf::ref::serial::baud_increment(p.baud, kClock));
+    write32(reg::uart(inst, u::kSyncLo), p.sync[0] | (p.sync[1] << 8));  // first byte in bits 7:0
+    write(reg::uart(inst, u::kFrameCfg),
+          static_cast<std::uint16_t>(place(p.sync_len, fc::kSyncLenMask, fc::kSyncLenShift) |
+                                     place(p.frame_len, fc::kFrameLenMask, fc::kFrameLenShift) |
+                                     place(static_cast<unsigned>(p.checksum), fc::kChecksumMask, fc::kChecksumShift)));
+    write(reg::uart(inst, u::kChecksumFrom), p.checksum_from);
+    write(reg::uart(inst, u::kCtrl), u::ctrl::kFrameEn);  // 8N1, frame mode
     write(reg::kIrqEnable, kIrqFog);
-    write(reg::kIrqStatus, 0xFFFF);
+    write(reg::kIrqStatus, 0xFFFF);  // every bit: clear them all
 
     nf::sim::FogFrameValues fv;
     fv.rate_radps = 1.234e-4;
@@ -361,16 +385,16 @@ class TopBench {
     expect("irq_o after the frame", d.irq_o, 1);
     sb_.cover("irq_fog", d.irq_o);
     expect("irq_status fog", read(reg::kIrqStatus) & kIrqFog, kIrqFog);
-    expect("frame_fifo_count", read(reg::uart(inst, reg::kFrameFifoCount)), p.frame_len);
-    expect("cnt_good", read32(reg::uart(inst, reg::kCntGood)), 1);
-    expect("status.frame_valid", (read(reg::uart(inst, reg::kStatus)) >> 10) & 1, 1);
+    expect("frame_fifo_count", read(reg::uart(inst, u::kFrameFifoCount)), p.frame_len);
+    expect("cnt_good", read32(reg::uart(inst, u::kCntGoodLo)), 1);
+    expect("status.frame_valid", read(reg::uart(inst, u::kStatus)) & u::status::kFrameValid, u::status::kFrameValid);
     for (std::size_t i = 0; i < frame.size(); ++i) {
       // The first word with a strobe held 40 clocks more: still one pop.
-      const std::uint16_t w = read(reg::uart(inst, reg::kFrameData), i == 0 ? 40 : 0);
-      const std::int64_t predicted = 0x8000 | (i + 1 == frame.size() ? 0x200 : 0) | (i == 0 ? 0x100 : 0) | frame[i];
+      const std::uint16_t w = read(reg::uart(inst, u::kFrameData), i == 0 ? 40 : 0);
+      const std::int64_t predicted = frame_word(frame[i], i == 0, i + 1 == frame.size());
       sb_.check(tb_.cycle(), i, [i] { return "frame_data word " + std::to_string(i); }, {{"frame_word", w, predicted}});
       if (i == 0) {
-        const std::uint32_t t = read32(reg::uart(inst, reg::kFrameTime));
+        const std::uint32_t t = read32(reg::uart(inst, u::kFrameTimeLo));
         // Latched at tick 1 of the start bit: after the 2-flop synchronizer, within one 16x tick.
         const double tick = kClock / (p.baud * 16.0);
         expect_within("frame_time", t, us_at(start), us_at(start + 3 + 2 * tick));
@@ -378,7 +402,7 @@ class TopBench {
       }
     }
     sb_.cover("long_strobe_one_pop");
-    expect("frame_data empty", read(reg::uart(inst, reg::kFrameData)), 0);
+    expect("frame_data empty", read(reg::uart(inst, u::kFrameData)), 0);
     sb_.cover("fog_frame");
     write(reg::kIrqStatus, kIrqFog);
     expect("irq_status fog cleared", read(reg::kIrqStatus) & kIrqFog, 0);
@@ -389,8 +413,9 @@ class TopBench {
   // Four frames in a row with nobody reading: the FIFO (64 words) holds three, the fourth is
   // dropped whole and counted; the three read back intact, in order.
   void frame_overflow() {
+    namespace u = g::uart;
     const auto& p = nf::ref::kFogProfile;
-    const int inst = reg::kFog;
+    const auto inst = reg::Port::kFog;
     std::vector<std::array<std::uint8_t, nf::ref::kFogProfile.frame_len>> frames;
     for (int k = 0; k < 4; ++k) {
       nf::sim::FogFrameValues fv;
@@ -401,21 +426,21 @@ class TopBench {
       for (auto b : frames.back()) fog_line_.send(b);
     }
     while (static_cast<double>(tb_.cycle()) < fog_line_.queued_until() + 2000) step();
-    expect("frame_drop_count", read(reg::uart(inst, 0x1B)), 1);
-    expect("status.frame_overflow", (read(reg::uart(inst, reg::kStatus)) >> 11) & 1, 1);
-    expect("frame_fifo_count full", read(reg::uart(inst, reg::kFrameFifoCount)), 3 * p.frame_len);
+    expect("frame_drop_count", read(reg::uart(inst, u::kFrameDropCount)), 1);
+    expect("status.frame_overflow", read(reg::uart(inst, u::kStatus)) & u::status::kFrameOverflow,
+           u::status::kFrameOverflow);
+    expect("frame_fifo_count full", read(reg::uart(inst, u::kFrameFifoCount)), 3 * p.frame_len);
     for (int k = 0; k < 3; ++k) {
       for (std::size_t i = 0; i < p.frame_len; ++i) {
-        const std::uint16_t w = read(reg::uart(inst, reg::kFrameData));
-        const std::int64_t predicted =
-            0x8000 | (i + 1 == p.frame_len ? 0x200 : 0) | (i == 0 ? 0x100 : 0) | frames[k][i];
+        const std::uint16_t w = read(reg::uart(inst, u::kFrameData));
+        const std::int64_t predicted = frame_word(frames[k][i], i == 0, i + 1 == p.frame_len);
         sb_.check(tb_.cycle(), i, [k, i] { return "kept frame " + std::to_string(k) + " word " + std::to_string(i); },
                   {{"frame_word", w, predicted}});
       }
     }
-    expect("frame_data empty after the kept frames", read(reg::uart(inst, reg::kFrameData)), 0);
-    write(reg::uart(inst, 0x08), 2);  // cmd.clear_frame_overflow
-    expect("status.frame_overflow cleared", (read(reg::uart(inst, reg::kStatus)) >> 11) & 1, 0);
+    expect("frame_data empty after the kept frames", read(reg::uart(inst, u::kFrameData)), 0);
+    write(reg::uart(inst, u::kCmd), u::cmd::kClearFrameOverflow);
+    expect("status.frame_overflow cleared", read(reg::uart(inst, u::kStatus)) & u::status::kFrameOverflow, 0);
     sb_.cover("frame_dropped_whole");
   }
 
@@ -438,26 +463,29 @@ class TopBench {
   }
 
   void host_byte() {
-    const int inst = reg::kHost;
-    write32(reg::uart(inst, reg::kBaud), nf::ref::serial::baud_increment(115200, kClock));
-    write(reg::uart(inst, reg::kCtrl), 0);  // 8N1, byte mode
+    namespace u = g::uart;
+    const auto inst = reg::Port::kHost;
+    write32(reg::uart(inst, u::kBaudLo), nf::ref::serial::baud_increment(115200, kClock));
+    write(reg::uart(inst, u::kCtrl), 0);  // 8N1, byte mode
     host_line_.idle(2.0);
     const double start = host_line_.queued_until();
     host_line_.send(0x5A);
     while (static_cast<double>(tb_.cycle()) < host_line_.queued_until() + 200) step();
-    const std::uint16_t w = read(reg::uart(inst, reg::kRxData));
-    expect("rx_data", w, 0x8000 | 0x5A);
+    const std::uint16_t w = read(reg::uart(inst, u::kRxData));
+    const auto predicted =
+        static_cast<std::uint16_t>(u::rx_data::kValid | place(0x5A, u::rx_data::kDataMask, u::rx_data::kDataShift));
+    expect("rx_data", w, predicted);
     const double tick = kClock / (115200.0 * 16.0);
-    expect_within("byte_time", read32(reg::uart(inst, reg::kByteTime)), us_at(start), us_at(start + 3 + 2 * tick));
-    expect("rx_data empty", read(reg::uart(inst, reg::kRxData)), 0);
-    sb_.cover("host_byte", w == (0x8000 | 0x5A));
+    expect_within("byte_time", read32(reg::uart(inst, u::kByteTimeLo)), us_at(start), us_at(start + 3 + 2 * tick));
+    expect("rx_data empty", read(reg::uart(inst, u::kRxData)), 0);
+    sb_.cover("host_byte", w == predicted);
   }
 
   void tx_bytes() {
     tx_cfg_ = nf::ref::serial::UartConfig{nf::ref::serial::baud_increment(115200, kClock), 0, false};
     write32(reg::kTxBaud, tx_cfg_.baud_inc);
     write(reg::kTxCtrl, 0);
-    expect("tx.status idle", read(reg::kTxStatus), (1u << 9) | 128);
+    expect("tx.status idle", read(reg::kTxStatus), tx_status_empty());
     const std::string msg = "$HEHDT,1*";
     tx_bytes_.clear();
     for (char c : msg) write(reg::kTxData, static_cast<std::uint8_t>(c));
@@ -467,7 +495,7 @@ class TopBench {
       sb_.check(tb_.cycle(), i, [i] { return "tx byte " + std::to_string(i); },
                 {{"tx_byte", i < tx_bytes_.size() ? tx_bytes_[i] : -1, static_cast<std::uint8_t>(msg[i])}});
     }
-    expect("tx.status empty", read(reg::kTxStatus), (1u << 9) | 128);
+    expect("tx.status empty", read(reg::kTxStatus), tx_status_empty());
     sb_.cover("tx_bytes", tx_bytes_.size() == msg.size());
   }
 
@@ -488,7 +516,7 @@ class TopBench {
     write(reg::kEncAmpMin, 8000);
     write(reg::kEncAmpMax, 16000);
     write(reg::kEncPeriod, 200);
-    write(reg::kEncCtrl, 1);
+    write(reg::kEncCtrl, g::enc::ctrl::kAdcEn);
     while (adc_.started() < static_cast<std::size_t>(n)) step();
     write(reg::kEncCtrl, 0);
     run(400);  // the last conversion, the interpolator's latency
@@ -511,11 +539,14 @@ class TopBench {
     expect("enc.magnitude", read(reg::kEncMagnitude), r.out.magnitude);
     expect("enc.index_position", static_cast<std::int32_t>(read32(reg::kEncIndexPos)), r.out.index_position);
     const std::uint16_t st = read(reg::kEncStatus);
-    expect("enc.status.index_seen", st & 1, r.out.index_seen);
-    expect("enc.status.fault_amplitude", (st >> 1) & 1, r.out.fault_amplitude);
-    expect("enc.status.fault_overspeed", (st >> 2) & 1, r.out.fault_overspeed);
-    expect("enc.status.amplitude_now", (st >> 3) & 1, amp_now);
-    expect("enc.status.sample_count", st >> 8, static_cast<std::int64_t>(got & 0xFF));
+    namespace es = g::enc::status;
+    using nf::sim::regfile::field;
+    expect("enc.status.index_seen", (st & es::kIndexSeen) != 0, r.out.index_seen);
+    expect("enc.status.fault_amplitude", (st & es::kFaultAmplitude) != 0, r.out.fault_amplitude);
+    expect("enc.status.fault_overspeed", (st & es::kFaultOverspeed) != 0, r.out.fault_overspeed);
+    expect("enc.status.amplitude_now", (st & es::kAmplitudeNow) != 0, amp_now);
+    expect("enc.status.sample_count", field(st, es::kSampleCountMask, es::kSampleCountShift),
+           got & (es::kSampleCountMask >> es::kSampleCountShift));  // counted modulo the field
     sb_.cover("adc_position", got >= static_cast<std::size_t>(n) && r.out.position > 65536);
     sb_.cover("index", r.out.index_seen);
   }
@@ -526,7 +557,7 @@ class TopBench {
     const std::uint8_t dead = 10;
     write(reg::kPwmTop, top);
     write(reg::kPwmDeadtime, dead);
-    write(reg::kPwmCtrl, 1);
+    write(reg::kPwmCtrl, g::pwm::ctrl::kEnable);
     write(reg::kPwmDuty, static_cast<std::uint16_t>(duty));
     // The new top and duty take effect at the next period start: up to one period of the reset
     // top (2500) away; then two whole periods.
@@ -552,9 +583,11 @@ class TopBench {
   }
 
   void watchdog() {
+    constexpr std::uint16_t kKick = nf::ref::top::Watchdog::kKickValue;
+    constexpr std::uint16_t kExpired = g::sys::wdog_status::kExpired;
     auto& d = tb_.dut();
     write(reg::kWdogTimeout, 1);  // 1 ms
-    write(reg::kWdogKick, 0xA5C3);
+    write(reg::kWdogKick, kKick);
     run(50000);
     write(reg::kWdogKick, 0x1234);  // ignored
     run(40000);
@@ -567,14 +600,14 @@ class TopBench {
     run(400);
     count_gates_ = false;
     expect("gates off while expired", a_.high + a_.low + b_.high + b_.low, 0);
-    expect("sys.wdog_status", read(reg::kWdogStatus), 1);
+    expect("sys.wdog_status", read(reg::kWdogStatus), kExpired);
     expect("irq_raw fault", read(reg::kIrqRaw) & kIrqFault, kIrqFault);
     sb_.cover("wdog_expired", d.wdog_expired_o);
-    write(reg::kWdogStatus, 1);  // no kick yet: stays set
-    expect("sys.wdog_status without a kick", read(reg::kWdogStatus), 1);
+    write(reg::kWdogStatus, kExpired);  // no kick yet: stays set
+    expect("sys.wdog_status without a kick", read(reg::kWdogStatus), kExpired);
     sb_.cover("wdog_clear_needs_kick", d.wdog_expired_o);
-    write(reg::kWdogKick, 0xA5C3);
-    write(reg::kWdogStatus, 1);
+    write(reg::kWdogKick, kKick);
+    write(reg::kWdogStatus, kExpired);
     expect("sys.wdog_status after kick and clear", read(reg::kWdogStatus), 0);
     write(reg::kWdogTimeout, 0);
     run(1000);

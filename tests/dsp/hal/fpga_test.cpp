@@ -21,34 +21,46 @@ namespace {
 using nf::testing::FakeFpga;
 using nf::testing::FakeScenario;
 
+using nf::sim::regfile::place;
+using UartPort = reg::uart::Port;
+
 std::uint32_t reg32(const FakeFpga& f, std::uint16_t lo) {
   return f.reg(lo) | (static_cast<std::uint32_t>(f.reg(static_cast<std::uint16_t>(lo + 1))) << 16);
+}
+std::uint16_t uart(UartPort p, std::uint16_t offset) { return reg::uart::addr(p, offset); }
+// frame_cfg as the profile's sync length, frame length and checksum kind fill it.
+std::uint16_t frame_cfg(unsigned sync_len, unsigned frame_len, unsigned checksum) {
+  namespace f = reg::uart::frame_cfg;
+  return static_cast<std::uint16_t>(place(sync_len, f::kSyncLenMask, f::kSyncLenShift) |
+                                    place(frame_len, f::kFrameLenMask, f::kFrameLenShift) |
+                                    place(checksum, f::kChecksumMask, f::kChecksumShift));
 }
 
 TEST(Fpga, ProgramsThePortsFromTheFrameProfiles) {
   FakeFpga fake;
   Fpga fpga(fake);
   fpga.configure_instrument_ports();
-  // FOG (port 0 at 0x100): frame mode, EB 90, 2 sync bytes, 19 bytes, sum mod 255 (kind 1), 921600.
-  EXPECT_EQ(fake.reg(0x100), 0x0008);
-  EXPECT_EQ(reg32(fake, 0x103), 0x90EBu);
-  EXPECT_EQ(fake.reg(0x105), 2 | (19 << 3) | (1 << 10));
-  EXPECT_EQ(fake.reg(0x106), 0);
-  EXPECT_EQ(reg32(fake, 0x101), ref::serial::baud_increment(921600, kFpgaClockHz));
-  // Inclinometer (0x120): 55 AA, 12 bytes, XOR (kind 2), 115200.
-  EXPECT_EQ(fake.reg(0x120), 0x0008);
-  EXPECT_EQ(reg32(fake, 0x123), 0xAA55u);
-  EXPECT_EQ(fake.reg(0x125), 2 | (12 << 3) | (2 << 10));
-  EXPECT_EQ(reg32(fake, 0x121), ref::serial::baud_increment(115200, kFpgaClockHz));
-  // Compass 19200, GPS 9600, host 115200: byte mode.
-  EXPECT_EQ(fake.reg(0x140), 0);
-  EXPECT_EQ(reg32(fake, 0x141), 51540u);
-  EXPECT_EQ(reg32(fake, 0x161), 25770u);
-  EXPECT_EQ(fake.reg(0x1A0), 0);
-  EXPECT_EQ(reg32(fake, 0x1A1), 309238u);
+  namespace u = reg::uart;
+  // FOG: frame mode 8N1, EB 90, 2 sync bytes, 19 bytes, sum mod 255 (kind 1), 921600.
+  EXPECT_EQ(fake.reg(uart(UartPort::kFog, u::kCtrl)), u::ctrl::kFrameEn);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kFog, u::kSyncLo)), 0x90EBu);
+  EXPECT_EQ(fake.reg(uart(UartPort::kFog, u::kFrameCfg)), frame_cfg(2, 19, 1));
+  EXPECT_EQ(fake.reg(uart(UartPort::kFog, u::kChecksumFrom)), 0);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kFog, u::kBaudLo)), ref::serial::baud_increment(921600, kFpgaClockHz));
+  // Inclinometer: 55 AA, 12 bytes, XOR (kind 2), 115200.
+  EXPECT_EQ(fake.reg(uart(UartPort::kIncl, u::kCtrl)), u::ctrl::kFrameEn);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kIncl, u::kSyncLo)), 0xAA55u);
+  EXPECT_EQ(fake.reg(uart(UartPort::kIncl, u::kFrameCfg)), frame_cfg(2, 12, 2));
+  EXPECT_EQ(reg32(fake, uart(UartPort::kIncl, u::kBaudLo)), ref::serial::baud_increment(115200, kFpgaClockHz));
+  // Compass 19200, GPS 9600, host 115200: byte mode (the increments at 100 MHz, worked by hand).
+  EXPECT_EQ(fake.reg(uart(UartPort::kCompass, u::kCtrl)), 0);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kCompass, u::kBaudLo)), 51540u);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kGps, u::kBaudLo)), 25770u);
+  EXPECT_EQ(fake.reg(uart(UartPort::kHost, u::kCtrl)), 0);
+  EXPECT_EQ(reg32(fake, uart(UartPort::kHost, u::kBaudLo)), 309238u);
   // Output UART 115200 8N1.
-  EXPECT_EQ(reg32(fake, 0x201), 309238u);
-  EXPECT_EQ(fake.reg(0x200), 0);
+  EXPECT_EQ(reg32(fake, reg::tx::addr(reg::tx::kBaudLo)), 309238u);
+  EXPECT_EQ(fake.reg(reg::tx::addr(reg::tx::kCtrl)), 0);
 }
 
 TEST(Fpga, PopsWholeFramesWithTheirTime) {
@@ -73,7 +85,8 @@ TEST(Fpga, DiscardsWordsThatDoNotMakeAFrame) {
   FakeFpga fake;
   Fpga fpga(fake);
   // A word without a first mark, then a frame cut short by a new first word, then a whole frame.
-  fake.push_frame_words(0, {0x8000 | 0x11, 0x8100 | 0x01, 0x8000 | 0x02}, 7);
+  namespace fd = reg::uart::frame_data;
+  fake.push_frame_words(0, {fd::kValid | 0x11, fd::kValid | fd::kFirst | 0x01, fd::kValid | 0x02}, 7);
   fake.push_frame(0, {0xAA, 0xBB}, 9);
   const auto f = fpga.pop_frame(Port::kFog);
   ASSERT_TRUE(f);
@@ -105,9 +118,10 @@ TEST(Fpga, AcknowledgesInterruptsByWritingOnes) {
   EXPECT_EQ(fpga.irq_status() & reg::sys::irq_status::kFog, 0);
   EXPECT_FALSE(fake.irq_line());
   fpga.irq_set_enabled(reg::sys::irq_status::kPwmPeriod, true);
-  EXPECT_EQ(fake.reg(0x006), reg::sys::irq_status::kFog | reg::sys::irq_status::kPwmPeriod);
+  EXPECT_EQ(fake.reg(reg::sys::addr(reg::sys::kIrqEnable)),
+            reg::sys::irq_status::kFog | reg::sys::irq_status::kPwmPeriod);
   fpga.irq_set_enabled(reg::sys::irq_status::kFog, false);
-  EXPECT_EQ(fake.reg(0x006), reg::sys::irq_status::kPwmPeriod);
+  EXPECT_EQ(fake.reg(reg::sys::addr(reg::sys::kIrqEnable)), reg::sys::irq_status::kPwmPeriod);
 }
 
 TEST(Fpga, TransmitQueueNeverOverflowsTheFifo) {
@@ -157,20 +171,22 @@ TEST(Fpga, ProgramsThePwmAndTheEncoder) {
   FakeFpga fake;
   Fpga fpga(fake);
   fpga.configure_pwm({2500, 50, 4});
-  EXPECT_EQ(fake.reg(0x382), 2500);
-  EXPECT_EQ(fake.reg(0x383), 50);
-  EXPECT_EQ(fake.reg(0x385), 4);
-  EXPECT_EQ(fake.reg(0x380), 0);
+  namespace p = reg::pwm;
+  namespace e = reg::enc;
+  EXPECT_EQ(fake.reg(p::addr(p::kTop)), 2500);
+  EXPECT_EQ(fake.reg(p::addr(p::kDeadtime)), 50);
+  EXPECT_EQ(fake.reg(p::addr(p::kWatchdog)), 4);
+  EXPECT_EQ(fake.reg(p::addr(p::kCtrl)), 0);
   fpga.set_duty(-100);
-  EXPECT_EQ(fake.reg(0x384), 0xFF9C);
+  EXPECT_EQ(fake.reg(p::addr(p::kDuty)), 0xFF9C);
   fpga.set_pwm_enable(true);
-  EXPECT_EQ(fake.reg(0x380), 1);
-  EncoderConfig e;
-  fpga.configure_encoder(e);
-  EXPECT_EQ(fake.reg(0x300), 1);  // adc_en
-  EXPECT_EQ(fake.reg(0x308), 12000);
-  EXPECT_EQ(fake.reg(0x309), 36000);
-  EXPECT_EQ(fake.reg(0x305), 0x4000);
+  EXPECT_EQ(fake.reg(p::addr(p::kCtrl)), p::ctrl::kEnable);
+  EncoderConfig config;
+  fpga.configure_encoder(config);
+  EXPECT_EQ(fake.reg(e::addr(e::kCtrl)), e::ctrl::kAdcEn);
+  EXPECT_EQ(fake.reg(e::addr(e::kAmpMin)), 12000);
+  EXPECT_EQ(fake.reg(e::addr(e::kAmpMax)), 36000);
+  EXPECT_EQ(fake.reg(e::addr(e::kSinGain)), 0x4000);
 }
 
 TEST(Fpga, ReportsPortCounters) {
@@ -184,14 +200,14 @@ TEST(Fpga, ReportsPortCounters) {
 TEST(Fpga, BusTestAndWatchdog) {
   FakeFpga fake;
   Fpga fpga(fake);
-  EXPECT_EQ(fpga.id(), 0x4E53);
+  EXPECT_EQ(fpga.id(), reg::sys::kIdReset);
   EXPECT_TRUE(fpga.scratch_test());
   FakeScenario broken;
   broken.scratch_ok = false;
   FakeFpga bad(broken);
   EXPECT_FALSE(Fpga(bad).scratch_test());
   fpga.configure_watchdog(2);
-  EXPECT_EQ(fake.reg(0x008), 2);
+  EXPECT_EQ(fake.reg(reg::sys::addr(reg::sys::kWdogTimeout)), 2);
   EXPECT_GE(fake.wdog_kicks(), 1u);
   fake.advance_us(5000);
   EXPECT_TRUE(fpga.watchdog_expired());
@@ -202,15 +218,16 @@ TEST(Fpga, BusTestAndWatchdog) {
 TEST(MmioBus, MapsWordAddressesToTwiceTheByteOffset) {
   std::array<std::uint16_t, 0x400> window{};
   MmioBus bus(reinterpret_cast<std::uintptr_t>(window.data()));
-  bus.write(0x203, 0x41);
-  EXPECT_EQ(window[0x203], 0x41);
-  window[0x310] = 0xBEEF;
-  EXPECT_EQ(bus.read(0x310), 0xBEEF);
-  EXPECT_FALSE(bus.wait_for_interrupt(10));  // no hook installed
-  EXPECT_EQ(MmioBus::byte_address(kEmifCs2Base, 0x203), 0x60000406u);
+  const std::uint16_t tx_data = reg::tx::addr(reg::tx::kData), enc_status = reg::enc::addr(reg::enc::kStatus);
+  bus.write(tx_data, 0x41);
+  EXPECT_EQ(window[tx_data], 0x41);
+  window[enc_status] = 0xBEEF;
+  EXPECT_EQ(bus.read(enc_status), 0xBEEF);
+  EXPECT_FALSE(bus.wait_for_interrupt(10));                              // no hook installed
+  EXPECT_EQ(MmioBus::byte_address(kEmifCs2Base, tx_data), 0x60000406u);  // word 0x203 at twice its offset
   // The driver works over it like over any Bus.
-  window[0x000] = 0x4E53;
-  EXPECT_EQ(Fpga(bus).id(), 0x4E53);
+  window[reg::sys::addr(reg::sys::kId)] = reg::sys::kIdReset;
+  EXPECT_EQ(Fpga(bus).id(), reg::sys::kIdReset);
 }
 
 }  // namespace
