@@ -43,8 +43,12 @@ module nf_pwm (
   output logic                                       watchdog_o
 );
 
-  // Widths, leg states and the minimum top: nf_pwm_pkg (refmodel/motor/pwm_consts.json). The
-  // logic below is written for these widths (16-bit counter and duty, 8-bit dead time and watchdog).
+  // Widths, leg states and the minimum top: nf_pwm_pkg (refmodel/motor/pwm_consts.json).
+  localparam int TW = nf_pwm_pkg::TopBits;
+  localparam int DW = nf_pwm_pkg::DutyBits;
+  localparam int WW = nf_pwm_pkg::WatchdogBits;
+  localparam logic [TW-1:0] TopOne = 1;
+  localparam logic [WW-1:0] WdOne = 1;
   localparam logic [1:0] LegOff  = nf_pwm_pkg::LegOff;
   localparam logic [1:0] LegHigh = nf_pwm_pkg::LegHigh;
   localparam logic [1:0] LegLow  = nf_pwm_pkg::LegLow;
@@ -62,43 +66,44 @@ module nf_pwm (
   );
 
   // ---- registers ----
-  logic        [15:0] cnt_d, cnt_q;
-  logic               up_d, up_q;
-  logic        [15:0] top_d, top_q;     // the period's top
-  logic        [15:0] cmp_d, cmp_q;     // the period's |duty|, clamped to top
-  logic               neg_d, neg_q;     // the period's duty < 0: leg B switches
-  logic signed [15:0] pend_d, pend_q;   // shadow of duty_i
-  logic               pstart_d, pstart_q;
-  logic        [7:0]  wd_cnt_d, wd_cnt_q;
+  logic        [TW-1:0] cnt_d, cnt_q;
+  logic                 up_d, up_q;
+  logic        [TW-1:0] top_d, top_q;     // the period's top
+  logic        [TW-1:0] cmp_d, cmp_q;     // the period's |duty|, clamped to top
+  logic                 neg_d, neg_q;     // the period's duty < 0: leg B switches
+  logic signed [DW-1:0] pend_d, pend_q;   // shadow of duty_i
+  logic                 pstart_d, pstart_q;
+  logic        [WW-1:0] wd_cnt_d, wd_cnt_q;
   logic               wd_d, wd_q;
   logic               fault_d, fault_q;
 
   logic               wrap, kill, sw_high, wd_trip, duty_neg;
-  logic signed [15:0] duty_in;
-  logic signed [16:0] duty_ext;
-  logic        [16:0] mag;
-  logic        [15:0] top_new;
-  logic        [1:0]  sw_want, want_a, want_b;
+  logic signed [DW-1:0] duty_in;
+  logic signed [DW:0]   duty_ext;
+  logic        [DW:0]   mag;
+  logic        [TW-1:0] mag_cut, top_new;
+  logic        [1:0]    sw_want, want_a, want_b;
 
-  // The duty the period would take, and its magnitude in 17 bits (|-32768| too). Bit selects stay
-  // outside always_comb: Icarus 11 does not take constant selects there.
+  // The duty the period would take, and its magnitude in DW + 1 bits (|-2^(DW-1)| too). Bit
+  // selects stay outside always_comb: Icarus 11 does not take constant selects there.
   assign duty_in = duty_valid_i ? duty_i : pend_q;
-  assign duty_neg = duty_in[15];
-  assign duty_ext = {duty_in[15], duty_in};
+  assign duty_neg = duty_in[DW-1];
+  assign duty_ext = {duty_in[DW-1], duty_in};
+  assign mag = duty_neg ? -duty_ext : duty_ext;
+  assign mag_cut = mag[TW-1:0];
 
   always_comb begin
-    wrap = !up_q && (cnt_q == 16'd0);  // this edge begins a period
+    wrap = !up_q && (cnt_q == '0);  // this edge begins a period
     pend_d = duty_in;
 
     // The period's modulation, taken at its first edge.
-    mag = duty_neg ? 17'(-duty_ext) : 17'(duty_ext);
     top_new = (cfg_top_i < nf_pwm_pkg::MinTop) ? nf_pwm_pkg::MinTop : cfg_top_i;
     top_d = top_q;
     cmp_d = cmp_q;
     neg_d = neg_q;
     if (wrap) begin
       top_d = top_new;
-      cmp_d = (mag > {1'b0, top_new}) ? top_new : 16'(mag);
+      cmp_d = (mag > {1'b0, top_new}) ? top_new : mag_cut;
       neg_d = duty_neg;
     end
     pstart_d = wrap;
@@ -107,21 +112,21 @@ module nf_pwm (
     cnt_d = cnt_q;
     up_d = up_q;
     if (up_q) begin
-      if ({1'b0, cnt_q} + 17'd1 >= {1'b0, top_q}) begin
+      if ({1'b0, cnt_q} + {1'b0, TopOne} >= {1'b0, top_q}) begin
         up_d = 1'b0;
       end else begin
-        cnt_d = cnt_q + 16'd1;
+        cnt_d = cnt_q + TopOne;
       end
     end else begin
-      if (cnt_q == 16'd0) begin
+      if (cnt_q == '0) begin
         up_d = 1'b1;
       end else begin
-        cnt_d = cnt_q - 16'd1;
+        cnt_d = cnt_q - TopOne;
       end
     end
 
     // Watchdog (a trip turns the gates off in its own edge).
-    wd_trip = (cfg_watchdog_i != 8'd0) && wrap && !duty_valid_i && (wd_cnt_q >= cfg_watchdog_i);
+    wd_trip = (cfg_watchdog_i != '0) && wrap && !duty_valid_i && (wd_cnt_q >= cfg_watchdog_i);
 
     // Modulation and turn-off.
     sw_high = ({1'b0, cnt_q} + {1'b0, cmp_q}) >= {1'b0, top_q};
@@ -132,9 +137,9 @@ module nf_pwm (
 
     wd_cnt_d = wd_cnt_q;
     if (duty_valid_i || fault_clear_i) begin
-      wd_cnt_d = 8'd0;
-    end else if (wrap && wd_cnt_q != 8'hFF) begin
-      wd_cnt_d = wd_cnt_q + 8'd1;
+      wd_cnt_d = '0;
+    end else if (wrap && wd_cnt_q != '1) begin
+      wd_cnt_d = wd_cnt_q + WdOne;
     end
     wd_d = wd_trip || (wd_q && !fault_clear_i);
 
@@ -144,14 +149,14 @@ module nf_pwm (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      cnt_q <= 16'd0;
+      cnt_q <= '0;
       up_q <= 1'b0;  // counting down at 0: the first edge begins a period
-      top_q <= 16'd1;
-      cmp_q <= 16'd0;
+      top_q <= TopOne;
+      cmp_q <= '0;
       neg_q <= 1'b0;
-      pend_q <= 16'sd0;
+      pend_q <= '0;
       pstart_q <= 1'b0;
-      wd_cnt_q <= 8'd0;
+      wd_cnt_q <= '0;
       wd_q <= 1'b0;
       fault_q <= 1'b0;
     end else begin
@@ -200,13 +205,13 @@ module nf_pwm (
   // own period). NF_SELFCHECK_PWM asks the fault turn-off one clock sooner, which must fail.
   logic [2:0]  f_fault_q;
   logic        f_en_q, f_clear_q, f_write_q, f_gates, f_write, f_latched_q, f_wd_q, f_kill_q;
-  logic [7:0]  f_starts_q, f_seen;
-  logic [16:0] f_mag;
+  logic [WW-1:0] f_starts_q, f_seen;
+  logic [DW:0]   f_mag;
 
   assign f_gates = ah_o || al_o || bh_o || bl_o;
   assign f_write = duty_valid_i || fault_clear_i;
-  assign f_mag = duty_in[15] ? 17'd0 - {1'b1, duty_in} : {1'b0, duty_in};
-  assign f_seen = (period_start_o && !f_write_q && f_starts_q != 8'hFF) ? f_starts_q + 8'd1 : f_starts_q;
+  assign f_mag = duty_in[DW-1] ? '0 - {1'b1, duty_in} : {1'b0, duty_in};
+  assign f_seen = (period_start_o && !f_write_q && f_starts_q != '1) ? f_starts_q + WdOne : f_starts_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -214,7 +219,7 @@ module nf_pwm (
       f_en_q <= 1'b0;
       f_clear_q <= 1'b0;
       f_write_q <= 1'b0;
-      f_starts_q <= 8'd0;
+      f_starts_q <= '0;
       f_latched_q <= 1'b0;
       f_wd_q <= 1'b0;
       f_kill_q <= 1'b1;
@@ -223,7 +228,7 @@ module nf_pwm (
       f_en_q <= enable_i;
       f_clear_q <= fault_clear_i;
       f_write_q <= f_write;
-      f_starts_q <= f_write ? 8'd0 : f_seen;
+      f_starts_q <= f_write ? '0 : f_seen;
       f_latched_q <= fault_latched_o;
       f_wd_q <= watchdog_o;
       f_kill_q <= kill;
@@ -248,16 +253,16 @@ module nf_pwm (
       // (of that edge) starts already counted since the last write and no write in it, and it does
       // trip then; it falls only after fault_clear_i.
       if (watchdog_o) assert (!f_gates);
-      if (!watchdog_o && wrap && !duty_valid_i && cfg_watchdog_i != 8'd0
+      if (!watchdog_o && wrap && !duty_valid_i && cfg_watchdog_i != '0
           && f_seen >= cfg_watchdog_i) assert (wd_trip);
-      if (wd_trip) assert (cfg_watchdog_i != 8'd0 && !duty_valid_i && wrap && f_seen >= cfg_watchdog_i);
+      if (wd_trip) assert (cfg_watchdog_i != '0 && !duty_valid_i && wrap && f_seen >= cfg_watchdog_i);
       if (f_wd_q && !watchdog_o) assert (f_clear_q);
       // A turn-off at one edge shows on every gate after it.
       if (f_kill_q) assert (!f_gates);
       // Duty clamp: the period's |duty| never exceeds its top (top at least 1), taken at the
       // period's first edge as min(|duty|, top).
-      assert (top_q != 16'd0 && cmp_q <= top_q);
-      if (wrap) assert (top_d == top_new && cmp_d == ((f_mag > {1'b0, top_new}) ? top_new : f_mag[15:0])
+      assert (top_q != '0 && cmp_q <= top_q);
+      if (wrap) assert (top_d == top_new && cmp_d == ((f_mag > {1'b0, top_new}) ? top_new : f_mag[TW-1:0])
                         && neg_d == duty_in[15]);
       // Induction strengthening: the counter stays below the period's top, and the watchdog's
       // count is the monitor's.

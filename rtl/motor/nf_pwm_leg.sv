@@ -21,8 +21,11 @@ module nf_pwm_leg (
   localparam logic [1:0] LegLow  = nf_pwm_pkg::LegLow;
 
   logic [1:0] state_d, state_q;
-  logic [7:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
-  logic [7:0] dead;
+  localparam int DtW = nf_pwm_pkg::DeadtimeBits;
+  localparam logic [DtW-1:0] DtOne = 1;
+
+  logic [DtW-1:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
+  logic [DtW-1:0] dead;
 
   always_comb begin
     dead = (cfg_deadtime_i < nf_pwm_pkg::MinDeadtime) ? nf_pwm_pkg::MinDeadtime : cfg_deadtime_i;
@@ -38,18 +41,18 @@ module nf_pwm_leg (
       default: state_d = LegOff;  // 2'b11 is unreachable; should it appear, both gates go off
     endcase
     if (state_d != LegOff) begin
-      off_d = 8'd0;
+      off_d = '0;
     end else if (state_q != LegOff) begin
-      off_d = 8'd1;
+      off_d = DtOne;
     end else begin
-      off_d = (off_q == 8'hFF) ? off_q : off_q + 8'd1;
+      off_d = (off_q == '1) ? off_q : off_q + DtOne;
     end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= LegOff;
-      off_q <= 8'd0;
+      off_q <= '0;
     end else begin
       state_q <= state_d;
       off_q <= off_d;
@@ -64,16 +67,16 @@ module nf_pwm_leg (
   // checked every clock under Verilator --assert by tb_pwm. Written from the gates alone:
   // f_off_q counts the clocks this leg has shown both gates off, up to the last one (saturating),
   // f_dead_q is the last clock's max(cfg_deadtime_i, 1).
-  logic [7:0] f_off_q, f_off_d, f_dead_q;
+  logic [DtW-1:0] f_off_q, f_off_d, f_dead_q;
   logic       f_on;
 
   assign f_on = high_o || low_o;
-  assign f_off_d = f_on ? 8'd0 : ((f_off_q == 8'hFF) ? 8'hFF : f_off_q + 8'd1);
+  assign f_off_d = f_on ? '0 : ((f_off_q == '1) ? f_off_q : f_off_q + DtOne);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      f_off_q <= 8'd0;
-      f_dead_q <= 8'd1;
+      f_off_q <= '0;
+      f_dead_q <= DtOne;
     end else begin
       f_off_q <= f_off_d;
       f_dead_q <= dead;
@@ -87,14 +90,14 @@ module nf_pwm_leg (
       // A switch turns on only after at least max(cfg_deadtime_i, 1) clocks with both off (the
       // value of the turn-on edge). NF_SELFCHECK_PWM_LEG asks one clock more, which must fail.
 `ifdef NF_SELFCHECK_PWM_LEG
-      if (f_on && f_off_q != 8'd0) assert (f_off_q > f_dead_q);
+      if (f_on && f_off_q != '0) assert (f_off_q > f_dead_q);
 `else
-      if (f_on && f_off_q != 8'd0) assert (f_off_q >= f_dead_q);
+      if (f_on && f_off_q != '0) assert (f_off_q >= f_dead_q);
 `endif
       // Induction strengthening: the state is one of the three, and the leg's own count of
       // clocks off never runs ahead of the one seen on the gates.
       assert (state_q != 2'b11);
-      if (state_q != LegOff) assert (off_q == 8'd0);
+      if (state_q != LegOff) assert (off_q == '0);
       if (state_q == LegOff) assert (off_q <= f_off_q + 8'd1 || f_off_q == 8'hFF);
     end
   end
