@@ -83,8 +83,11 @@ if(NF_COVERAGE AND NF_BUILD_TESTS)
   # `cmake --build --preset coverage --target coverage`: every test but the lint, formal, virtual
   # platform (its top has no coverage), slow and selfcheck ones (a selfcheck's short run proves the
   # checker, it adds no coverage), then docs/coverage.md (docs/coverage.md says how).
+  get_property(testbenches GLOBAL PROPERTY NF_RTL_TESTBENCHES)
+  list(TRANSFORM testbenches PREPEND "--testbench=")
   add_custom_target(coverage
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/coverage_report.py --build ${PROJECT_BINARY_DIR}
+            ${testbenches}
             --root ${PROJECT_SOURCE_DIR} --header ${PROJECT_SOURCE_DIR}/tests/coverage/coverage_header.md
             --out ${PROJECT_SOURCE_DIR}/docs/coverage.md
             "--ctest=-j 2 -LE lint|formal|systemc|slow|interop|browser -E selfcheck"

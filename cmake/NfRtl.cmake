@@ -118,6 +118,21 @@ function(nf_share_verilator_runtime lib)
 endfunction()
 
 # The absolute paths of an RTL file list, and the `-y <dir>` arguments of their folders.
+# Every folder under the calling directory that has a CMakeLists.txt, in name order (one folder per
+# block: a new block is its folder, nothing to register here); EXCEPT names folders added elsewhere.
+function(nf_add_block_subdirectories)
+  cmake_parse_arguments(ARG "" "" "EXCEPT" ${ARGN})
+  file(GLOB children LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+  list(SORT children)
+  foreach(c IN LISTS children)
+    get_filename_component(dir ${c} DIRECTORY)
+    get_filename_component(leaf ${dir} NAME)
+    if(NOT leaf IN_LIST ARG_EXCEPT)
+      add_subdirectory(${leaf})
+    endif()
+  endforeach()
+endfunction()
+
 function(_nf_rtl_sources out_sources out_ydirs)
   set(sources "")
   set(dirs "")
@@ -245,6 +260,11 @@ endfunction()
 
 function(nf_rtl_testbench name)
   cmake_parse_arguments(ARG "" "BLOCK;TIMEOUT" "SOURCES;LIBS;ARGS;LABELS" ${ARGN})
+  # The coverage report's list of blocks and their testbenches (scripts/coverage_report.py --testbench).
+  get_property(top GLOBAL PROPERTY NF_RTL_BLOCK_${ARG_BLOCK}_TOP)
+  if(NOT ARG_BLOCK STREQUAL "top")
+    set_property(GLOBAL APPEND PROPERTY NF_RTL_TESTBENCHES "${name}=${top}")
+  endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

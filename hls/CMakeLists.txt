@@ -9,10 +9,5 @@ target_include_directories(nf_hls_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/in
 # One folder per kernel; on the host a kernel is its C-simulation test, so only with the tests
 # (the bench and fuzz presets build none).
 if(NF_BUILD_TESTS)
-  add_subdirectory(encoder_interp)
-  add_subdirectory(pwm)
-  add_subdirectory(uart_rx)
-  add_subdirectory(fifo)
-  add_subdirectory(frame_asm)
-  add_subdirectory(uart_tx)
+  nf_add_block_subdirectories()
 endif()

@@ -31,14 +31,9 @@ import sys
 
 LINE_TARGET, TOGGLE_TARGET, CPP_TARGET = 95.0, 90.0, 90.0
 
-# The block each testbench is the testbench of (its model's top module).
-BLOCKS = collections.OrderedDict([
-    ("tb_encoder", "nf_encoder_interp"), ("tb_pwm", "nf_pwm"), ("tb_uart_rx", "nf_uart_rx"),
-    ("tb_uart_tx", "nf_uart_tx"), ("tb_fifo", "nf_fifo"), ("tb_frame_asm", "nf_frame_asm"),
-    ("tb_serial_port", "nf_serial_port"), ("tb_frame_fifo", "nf_frame_fifo"),
-    ("tb_emif_bridge", "nf_emif_bridge"), ("tb_timebase", "nf_timebase"), ("tb_watchdog", "nf_watchdog"),
-    ("tb_irq", "nf_irq"), ("tb_tx_port", "nf_tx_port"), ("tb_adc_dual", "nf_adc_dual"),
-])
+# The block each testbench is the testbench of (its model's top module): from --testbench
+# tb=module, one per nf_rtl_testbench() registration (the coverage target passes them).
+BLOCKS = collections.OrderedDict()
 
 
 # Line points that no stimulus can reach, left out of the line figures (the report lists them):
@@ -489,12 +484,21 @@ def main():
     ap.add_argument("--header", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--testbench", action="append", default=[], metavar="TB=MODULE",
+                    help="a block's testbench and the block's top module (one per block)")
     ap.add_argument("--rtl-only", action="store_true", help="the RTL section only (no gcovr): a quick look")
     ap.add_argument("--ctest", help="run ctest with these arguments first (after deleting old counts)")
     ap.add_argument("--rerun", action="append", default=[],
                     help="then run ctest with these arguments too, adding to the counts (e.g. tests that "
                          "timed out under load); a test passing here no longer counts as failed")
     args = ap.parse_args()
+    for item in args.testbench:
+        tb, sep, module = item.partition("=")
+        if not sep or not tb or not module:
+            ap.error(f"--testbench {item!r}: expected TB=MODULE, e.g. tb_pwm=nf_pwm")
+        BLOCKS[tb] = module
+    if not BLOCKS:
+        ap.error("no --testbench given: the coverage target passes one per nf_rtl_testbench()")
     build, root = pathlib.Path(args.build).resolve(), pathlib.Path(args.root).resolve()
     out = [pathlib.Path(args.header).read_text().rstrip() + "\n"]
     failures = []

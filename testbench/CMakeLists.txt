@@ -1,7 +1,4 @@
 # Verilator testbenches, one per RTL block (each against its refmodel, bit for bit), on the shared
 # base in common/. The SystemC virtual platform, a product feature, is vp/ at the top.
 # common/ (nf::tb) is added from the top, before hls/ whose C-simulation tests use it too.
-add_subdirectory(encoder)
-add_subdirectory(motor)
-add_subdirectory(serial)
-add_subdirectory(top)
+nf_add_block_subdirectories(EXCEPT common)
