@@ -200,7 +200,8 @@ def validate(doc):
                     if reset < 0 or reset >> width:
                         raise MapError(f"{rw}: reset 0x{reset:X} wider than {width} bits")
                     if reset & ~mask:
-                        raise MapError(f"{rw}: reset 0x{reset:X} sets bits outside the fields "
+                        raise MapError(f"{rw}: reset 0x{reset:X} sets bits outside "
+                                       f"{'the fields' if fields else f'bits {taken - 1}:0'} "
                                        f"(expected reset & 0x{mask:04X} == reset)")
                 # "constant": an ro register nf_regs answers itself with its reset value (no port);
                 # "read_strobe": an ro register whose (low-word) read the hardware sees (a capture).

@@ -17,7 +17,7 @@ ${access_kinds}
 
 ${wide_registers}
 
-Unmapped addresses read 0. Bits outside a register's fields read 0 and are not stored.
+Unmapped addresses read 0. Bits outside a register's fields read 0 and are not stored; so do the bits above N of a register without fields that has `"bits": "N:0"` (its port is N + 1 bits wide: `nf_regmap_pkg::<BLOCK>_<REGISTER>_BITS`, C++ `k<Register>Mask`).
 
 ## Hardware side (`nf_regs`)
 
@@ -25,7 +25,7 @@ The bus side is `reg_we_i` / `reg_re_i` (one-clock strobes in the FPGA clock dom
 
 | Kind | Ports | Timing |
 |---|---|---|
-| rw | `_q_o` per field (32-bit: `[31:0]`) | each written word takes effect the clock after its write |
+| rw | `_q_o` per field (32-bit: `[31:0]`; with `bits`: `[N:0]`) | each written word takes effect the clock after its write |
 | rws | `_q_o`, `_we_o` | `_we_o` is high for one clock, the first clock `_q_o` holds the new value |
 | ro | `_i` per field (32-bit: `[31:0]`) | sampled by the read; a low-word read of a 32-bit one captures `[31:16]` for the high-word read |
 | rc | `_i` per field, `_re_o` | `_re_o` (the pop) is high in the clock of `reg_re_i`, while `_i` (the FIFO's head) is captured: one pop per bus read |

@@ -10,9 +10,11 @@ import argparse
 import copy
 import json
 import os
-import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from reject_cases import run_patched, verdict  # noqa: E402
 
 
 def const(doc, name):
@@ -55,23 +57,11 @@ def main(argv):
     a = ap.parse_args(argv)
     with open(a.json, encoding="utf-8") as f:
         live = json.load(f)
-    failed = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for name, patch, expect in CASES:
-            doc = copy.deepcopy(live)
-            patch(doc)
-            path = os.path.join(tmp, f"bad_{name}.json")
-            with open(path, "w", encoding="utf-8") as f:
-                json.dump(doc, f)
-            # --check against outputs in tmp: a refused json never gets as far as comparing.
-            r = subprocess.run([sys.executable, a.script, "--json", path, "--check",
-                                "--header", os.path.join(tmp, "h.hpp"), "--pkg", os.path.join(tmp, "p.sv")],
-                               capture_output=True, text=True)
-            ok = r.returncode == 2 and expect in r.stderr
-            print(f"{'ok  ' if ok else 'FAIL'} {name}: exit {r.returncode}: {r.stderr.strip()}")
-            failed += not ok
-    print("PASS" if not failed else f"{failed} case(s) failed")
-    return 1 if failed else 0
+        # --check against outputs in tmp: a refused json never gets as far as comparing.
+        failed = run_patched(a.script, live, CASES, tmp,
+                             ["--check", "--header", os.path.join(tmp, "h.hpp"), "--pkg", os.path.join(tmp, "p.sv")])
+    return verdict(failed)
 
 
 if __name__ == "__main__":

@@ -7,12 +7,13 @@ line that names a port the table lacks must be refused too.
 """
 
 import argparse
-import copy
 import json
 import os
-import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from reject_cases import report, run_generator, run_patched, verdict  # noqa: E402
 
 
 def pin(doc, name):
@@ -57,10 +58,6 @@ CASES = [
 ]
 
 
-def run(script, args):
-    return subprocess.run([sys.executable, script] + args, capture_output=True, text=True)
-
-
 def main(argv):
     ap = argparse.ArgumentParser()
     ap.add_argument("--script", required=True)
@@ -69,29 +66,16 @@ def main(argv):
     a = ap.parse_args(argv)
     with open(a.json, encoding="utf-8") as f:
         live = json.load(f)
-    failed = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for name, patch, expect in CASES:
-            doc = copy.deepcopy(live)
-            patch(doc)
-            path = os.path.join(tmp, f"bad_{name}.json")
-            with open(path, "w", encoding="utf-8") as f:
-                json.dump(doc, f)
-            r = run(a.script, ["--json", path])
-            ok = r.returncode == 2 and expect in r.stderr
-            print(f"{'ok  ' if ok else 'FAIL'} {name}: exit {r.returncode}: {r.stderr.strip()}")
-            failed += not ok
+        failed = run_patched(a.script, live, CASES, tmp)
         with open(a.xdc, encoding="utf-8") as f:
             xdc = f.read()
         bad_xdc = os.path.join(tmp, "bad.xdc")
         with open(bad_xdc, "w", encoding="utf-8") as f:
             f.write(xdc + "set_false_path -to [get_ports {pwm_ah_o no_such_pin_o}]\n")
-        r = run(a.script, ["--json", a.json, "--xdc", bad_xdc, "--check"])
-        ok = r.returncode == 2 and "no_such_pin_o" in r.stderr
-        print(f"{'ok  ' if ok else 'FAIL'} xdc_names: exit {r.returncode}: {r.stderr.strip()}")
-        failed += not ok
-    print("PASS" if not failed else f"{failed} case(s) failed")
-    return 1 if failed else 0
+        r = run_generator(a.script, ["--json", a.json, "--xdc", bad_xdc, "--check"])
+        failed += report("xdc_names", r.returncode == 2 and "no_such_pin_o" in r.stderr, r)
+    return verdict(failed)
 
 
 if __name__ == "__main__":
