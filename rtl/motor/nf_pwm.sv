@@ -69,7 +69,9 @@ module nf_pwm (
   logic        [TW-1:0] cnt_d, cnt_q;
   logic                 up_d, up_q;
   logic        [TW-1:0] top_d, top_q;     // the period's top
-  logic        [TW-1:0] cmp_d, cmp_q;     // the period's |duty|, clamped to top
+  logic        [TW-1:0] last_d, last_q;   // top - 1: the count's turning point going up
+  logic        [TW-1:0] thr_d, thr_q;     // top - the period's |duty| clamped to top: the
+                                          // switching leg is high while cnt >= thr
   logic                 neg_d, neg_q;     // the period's duty < 0: leg B switches
   logic signed [DW-1:0] pend_d, pend_q;   // shadow of duty_i
   logic                 pstart_d, pstart_q;
@@ -79,31 +81,45 @@ module nf_pwm (
 
   logic               wrap, kill, sw_high, wd_trip, duty_neg;
   logic signed [DW-1:0] duty_in;
-  logic signed [DW:0]   duty_ext;
-  logic        [DW:0]   mag;
-  logic        [TW-1:0] mag_cut, top_new;
+  logic        [TW-1:0] top_new, thr_new;
+  logic        [TW+1:0] top_less_mag, cfg_less_mag, min_less_mag;
+  logic        [TW-1:0] last_new;
+  logic                 top_small;
+  logic                 mag_over;
   logic        [1:0]    sw_want, want_a, want_b;
 
-  // The duty the period would take, and its magnitude in DW + 1 bits (|-2^(DW-1)| too). Bit
-  // selects stay outside always_comb: Icarus 11 does not take constant selects there.
+  // The duty the period would take. Bit selects stay outside always_comb: Icarus 11 does not take
+  // constant selects there.
   assign duty_in = duty_valid_i ? duty_i : pend_q;
   assign duty_neg = duty_in[DW-1];
-  assign duty_ext = {duty_in[DW-1], duty_in};
-  assign mag = duty_neg ? -duty_ext : duty_ext;
-  assign mag_cut = mag[TW-1:0];
+  // The period's top, and top - min(|duty|, top) for the comparison with the count: one
+  // subtraction gives both the difference and the clamp (its sign is |duty| > top). Written for
+  // TopBits == DutyBits. Every chain side by side, none after another: top - |duty| as top + duty
+  // or top - duty by the sign, for cfg_top_i and for MinTop, chosen by cfg_top_i < MinTop.
+  assign top_small = cfg_top_i < nf_pwm_pkg::MinTop;
+  assign top_new = top_small ? nf_pwm_pkg::MinTop : cfg_top_i;
+  assign cfg_less_mag = duty_neg ? {2'b00, cfg_top_i} + {{2{duty_in[DW-1]}}, duty_in}
+                                 : {2'b00, cfg_top_i} - {2'b00, duty_in};
+  assign min_less_mag = duty_neg ? {2'b00, nf_pwm_pkg::MinTop} + {{2{duty_in[DW-1]}}, duty_in}
+                                 : {2'b00, nf_pwm_pkg::MinTop} - {2'b00, duty_in};
+  assign top_less_mag = top_small ? min_less_mag : cfg_less_mag;
+  assign last_new = top_small ? nf_pwm_pkg::MinTop - TopOne : cfg_top_i - TopOne;
+  assign mag_over = top_less_mag[TW+1];
+  assign thr_new = mag_over ? '0 : top_less_mag[TW-1:0];
 
   always_comb begin
     wrap = !up_q && (cnt_q == '0);  // this edge begins a period
     pend_d = duty_in;
 
     // The period's modulation, taken at its first edge.
-    top_new = (cfg_top_i < nf_pwm_pkg::MinTop) ? nf_pwm_pkg::MinTop : cfg_top_i;
     top_d = top_q;
-    cmp_d = cmp_q;
+    last_d = last_q;
+    thr_d = thr_q;
     neg_d = neg_q;
     if (wrap) begin
       top_d = top_new;
-      cmp_d = (mag > {1'b0, top_new}) ? top_new : mag_cut;
+      last_d = last_new;
+      thr_d = thr_new;
       neg_d = duty_neg;
     end
     pstart_d = wrap;
@@ -112,7 +128,7 @@ module nf_pwm (
     cnt_d = cnt_q;
     up_d = up_q;
     if (up_q) begin
-      if ({1'b0, cnt_q} + {1'b0, TopOne} >= {1'b0, top_q}) begin
+      if (cnt_q == last_q) begin  // cnt + 1 >= top, as cnt < top
         up_d = 1'b0;
       end else begin
         cnt_d = cnt_q + TopOne;
@@ -129,7 +145,7 @@ module nf_pwm (
     wd_trip = (cfg_watchdog_i != '0) && wrap && !duty_valid_i && (wd_cnt_q >= cfg_watchdog_i);
 
     // Modulation and turn-off.
-    sw_high = ({1'b0, cnt_q} + {1'b0, cmp_q}) >= {1'b0, top_q};
+    sw_high = cnt_q >= thr_q;  // cnt + |duty| >= top
     sw_want = sw_high ? LegHigh : LegLow;
     kill = !fault_sync || fault_q || !enable_i || wd_q || wd_trip;
     want_a = kill ? LegOff : (neg_q ? LegLow : sw_want);
@@ -152,7 +168,8 @@ module nf_pwm (
       cnt_q <= '0;
       up_q <= 1'b0;  // counting down at 0: the first edge begins a period
       top_q <= TopOne;
-      cmp_q <= '0;
+      last_q <= '0;
+      thr_q <= TopOne;  // top 1, duty 0
       neg_q <= 1'b0;
       pend_q <= '0;
       pstart_q <= 1'b0;
@@ -163,7 +180,8 @@ module nf_pwm (
       cnt_q <= cnt_d;
       up_q <= up_d;
       top_q <= top_d;
-      cmp_q <= cmp_d;
+      last_q <= last_d;
+      thr_q <= thr_d;
       neg_q <= neg_d;
       pend_q <= pend_d;
       pstart_q <= pstart_d;
@@ -260,13 +278,13 @@ module nf_pwm (
       // A turn-off at one edge shows on every gate after it.
       if (f_kill_q) assert (!f_gates);
       // Duty clamp: the period's |duty| never exceeds its top (top at least 1), taken at the
-      // period's first edge as min(|duty|, top).
-      assert (top_q != '0 && cmp_q <= top_q);
-      if (wrap) assert (top_d == top_new && cmp_d == ((f_mag > {1'b0, top_new}) ? top_new : f_mag[TW-1:0])
-                        && neg_d == duty_in[15]);
+      // period's first edge as min(|duty|, top): thr = top - min(|duty|, top) in 0..top.
+      assert (top_q != '0 && thr_q <= top_q);
+      if (wrap) assert (top_d == top_new && thr_d == top_new - ((f_mag > {1'b0, top_new}) ? top_new : f_mag[TW-1:0])
+                        && neg_d == duty_in[DW-1]);
       // Induction strengthening: the counter stays below the period's top, and the watchdog's
       // count is the monitor's.
-      assert (cnt_q < top_q);
+      assert (cnt_q < top_q && last_q == top_q - TopOne);
       assert (wd_cnt_q == f_seen);
       if (wrap) assert (!period_start_o);
     end

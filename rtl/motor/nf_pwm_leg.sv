@@ -25,15 +25,17 @@ module nf_pwm_leg (
   localparam logic [DtW-1:0] DtOne = 1;
 
   logic [DtW-1:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
-  logic [DtW-1:0] dead;
+  logic           dead_done;      // off_q >= max(cfg_deadtime_i, MinDeadtime)
+
+  // Two compares side by side rather than the max and then a compare: one carry chain deep.
+  assign dead_done = (off_q >= cfg_deadtime_i) && (off_q >= nf_pwm_pkg::MinDeadtime);
 
   always_comb begin
-    dead = (cfg_deadtime_i < nf_pwm_pkg::MinDeadtime) ? nf_pwm_pkg::MinDeadtime : cfg_deadtime_i;
     state_d = state_q;
     // A plain case: Icarus 11 does not take `unique case` ("sorry"); the default covers 2'b11.
     case (state_q)
       LegOff: begin
-        if (want_i != LegOff && off_q >= dead) state_d = want_i;
+        if (want_i != LegOff && dead_done) state_d = want_i;
       end
       LegHigh, LegLow: begin
         if (want_i != state_q) state_d = LegOff;  // a switch always turns off first
@@ -67,10 +69,11 @@ module nf_pwm_leg (
   // checked every clock under Verilator --assert by tb_pwm. Written from the gates alone:
   // f_off_q counts the clocks this leg has shown both gates off, up to the last one (saturating),
   // f_dead_q is the last clock's max(cfg_deadtime_i, 1).
-  logic [DtW-1:0] f_off_q, f_off_d, f_dead_q;
+  logic [DtW-1:0] f_off_q, f_off_d, f_dead_q, f_dead;
   logic       f_on;
 
   assign f_on = high_o || low_o;
+  assign f_dead = (cfg_deadtime_i < nf_pwm_pkg::MinDeadtime) ? nf_pwm_pkg::MinDeadtime : cfg_deadtime_i;
   assign f_off_d = f_on ? '0 : ((f_off_q == '1) ? f_off_q : f_off_q + DtOne);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -79,7 +82,7 @@ module nf_pwm_leg (
       f_dead_q <= DtOne;
     end else begin
       f_off_q <= f_off_d;
-      f_dead_q <= dead;
+      f_dead_q <= f_dead;
     end
   end
 
