@@ -46,6 +46,17 @@ nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${top_pkgs}
              INCLUDES ${NF_REGS_INCLUDE_DIR}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
              VERILATOR_ARGS -O3 OPT_FAST -O3)
+# The top's pins by construction (scripts/check_top_io.py): every output straight from a flop, every
+# input only into flops, but for the pins it lists with their reason and XDC constraint. About 20 s
+# of CPU (a generic Yosys synthesis of the flattened top).
+get_property(top_sources GLOBAL PROPERTY NF_RTL_BLOCK_top_SOURCES)
+if(NF_BUILD_TESTS)
+  add_test(NAME rtl.top_io COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_top_io.py --top nf_top
+                                   --include ${NF_REGS_INCLUDE_DIR} ${top_sources})
+  set_tests_properties(rtl.top_io PROPERTIES LABELS "rtl;lint" TIMEOUT 300)
+  add_test(NAME rtl.top_io.rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/top_io/check_top_io_test.py)
+  set_tests_properties(rtl.top_io.rules PROPERTIES LABELS "unit" TIMEOUT 30)
+endif()
 # The whole top's synth_xilinx takes 1-2 minutes alone here, and was seen past the blocks' 300 s
 # under a load of 9 (two builds beside the suite): it gets more room than a block's.
 set_tests_properties(rtl.yosys.top PROPERTIES TIMEOUT 900)
