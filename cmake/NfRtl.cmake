@@ -286,7 +286,8 @@ function(nf_rtl_testbench name)
   # The scoreboard must be able to fail: with one prediction corrupted on purpose (check 1000), the
   # testbench has to report exactly that mismatch in its verdict line.
   add_test(NAME rtl.tb.${name}.selfcheck COMMAND ${name} ${ARG_ARGS} --inject-mismatch 1000 --samples 2000)
-  set_tests_properties(rtl.tb.${name}.selfcheck PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT 60
+  # 120 s: a selfcheck runs the directed cases whole (tb_serial_port: 12 s of CPU, 40 s under load).
+  set_tests_properties(rtl.tb.${name}.selfcheck PROPERTIES LABELS "rtl;${ARG_LABELS}" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "FAIL: 1 mismatch in [0-9]+ checks, first at check 1000 ")
 endfunction()
 

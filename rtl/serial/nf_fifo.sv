@@ -31,7 +31,7 @@ module nf_fifo #(
 
   localparam int AddrWidth = $clog2(Depth);
 
-  logic [AddrWidth:0]    wr_q, wr_d, rd_q, rd_d, count;
+  logic [AddrWidth:0]    wr_q, wr_d, rd_q, rd_d, count_q, count_d;
   logic                  gap_q, gap_d, overrun_q, overrun_d, pushed_q, pushed_d, readable;
   logic [CountWidth-1:0] ovr_count_q, ovr_count_d;
   logic                  empty, full, pop, push, drop;
@@ -47,14 +47,15 @@ module nf_fifo #(
     rd_word_q <= mem_q[rd_next_addr];
   end
 
-  assign count   = wr_q - rd_q;
-  assign empty   = (count == '0);
-  assign full    = (count == (AddrWidth + 1)'(Depth));
+  // The occupancy as a register of its own (wr - rd, kept as they move): empty, full and the
+  // one-word test are equalities on flops, with no carry chain between the pointers and pop/push.
+  assign empty   = (count_q == '0);
+  assign full    = (count_q == (AddrWidth + 1)'(Depth));
   assign wr_addr      = wr_q[AddrWidth-1:0];
   assign rd_next_addr = rd_d[AddrWidth-1:0];
   assign wr_word      = {gap_q, wr_data_i};
   // The word written at the last edge into an otherwise empty FIFO is not in rd_word_q yet.
-  assign readable     = !empty && !(pushed_q && (count == (AddrWidth + 1)'(1)));
+  assign readable     = !empty && !(pushed_q && (count_q == (AddrWidth + 1)'(1)));
 
   always_comb begin
     pop         = rd_ready_i && readable;
@@ -66,6 +67,9 @@ module nf_fifo #(
     overrun_d   = drop || (overrun_q && !clear_overrun_i);
     ovr_count_d = drop ? ovr_count_q + 1'b1 : ovr_count_q;
     pushed_d    = push;
+    count_d     = count_q;
+    if (push && !pop) count_d = count_q + 1'b1;
+    if (pop && !push) count_d = count_q - 1'b1;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -76,6 +80,7 @@ module nf_fifo #(
       overrun_q   <= 1'b0;
       ovr_count_q <= '0;
       pushed_q    <= 1'b0;
+      count_q     <= '0;
     end else begin
       wr_q        <= wr_d;
       rd_q        <= rd_d;
@@ -83,6 +88,7 @@ module nf_fifo #(
       overrun_q   <= overrun_d;
       ovr_count_q <= ovr_count_d;
       pushed_q    <= pushed_d;
+      count_q     <= count_d;
     end
   end
 
@@ -90,7 +96,7 @@ module nf_fifo #(
   assign rd_data_o       = rd_word_q[Width-1:0];
   assign rd_gap_o        = rd_word_q[Width];
   assign full_o          = full;
-  assign count_o         = count;
+  assign count_o         = count_q;
   assign overrun_o       = overrun_q;
   assign overrun_count_o = ovr_count_q;
 
@@ -155,7 +161,7 @@ module nf_fifo #(
       if (!overrun_o) assert (!f_lost_q && (f_clear_q || !f_overrun_q));
       assert (gap_q == f_gap_q);
       // Induction strengthening: the pointers agree with the occupancy.
-      assert (pushed_q == f_accept_q);
+      assert (pushed_q == f_accept_q && count_q == wr_q - rd_q);
     end
   end
 `endif

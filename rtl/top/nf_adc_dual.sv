@@ -50,12 +50,14 @@ module nf_adc_dual #(
   logic        busy_q, busy_d, cs_n_q, cs_n_d, sclk_q, sclk_d, valid_q, valid_d;
   logic        index_q, index_d, sdo_a_q, sdo_b_q;
   logic [5:0]  bit_cnt_q, bit_cnt_d;
-  logic [15:0] timer_q, timer_d, period, shift_a_q, shift_a_d, shift_b_q, shift_b_d;
+  logic [15:0] timer_q, timer_d, period_m1, shift_a_q, shift_a_d, shift_b_q, shift_b_d;
   logic        start, shift_now, sclk_next;
   logic [5:0]  bit_cnt_next;
   logic [15:0] shift_a_in, shift_b_in;
 
-  assign period = (cfg_period_i < MinPeriodW) ? MinPeriodW : cfg_period_i;
+  // max(cfg_period_i, MinPeriod) - 1, the compare and the decrement side by side (one carry chain
+  // deep, not two).
+  assign period_m1 = (cfg_period_i < MinPeriodW) ? MinPeriodW - 16'd1 : cfg_period_i - 16'd1;
   assign start  = cfg_en_i && !busy_q && (timer_q == 16'd0);
   // Constant selects outside always_comb (Icarus 11).
   assign bit_cnt_next = bit_cnt_q + 6'd1;
@@ -80,7 +82,7 @@ module nf_adc_dual #(
       cs_n_d    = 1'b0;
       sclk_d    = 1'b0;
       bit_cnt_d = 6'd0;
-      timer_d   = period - 16'd1;
+      timer_d   = period_m1;
       index_d   = index_sync;
     end else if (busy_q) begin
       bit_cnt_d = bit_cnt_next;

@@ -41,13 +41,12 @@ module nf_frame_fifo #(
   localparam int CountW = $clog2(Depth) + 1;
   localparam int TimeCountW = $clog2(TimeDepth) + 1;
   localparam logic [CountW-1:0] DepthW = CountW'(Depth);
-  localparam logic [TimeCountW-1:0] TimeDepthW = TimeCountW'(TimeDepth);
 
   logic                  keep_q, keep_d, overflow_q, overflow_d, done_q, done_d;
   logic [15:0]           drops_q, drops_d;
   logic [31:0]           ftime_q, ftime_d;
-  logic                  fits, keep_word, push_time, word_lost;
-  logic [CountW-1:0]     count, free;
+  logic                  fits, keep_word, push_time, word_lost, push_ok;
+  logic [CountW-1:0]     count, free_q, free_d;  // free_q = Depth - count, kept beside nf_fifo's count
   logic [TimeCountW-1:0] time_count;
 
   // Data FIFO: {last, first, data}, as frame_data's bits 9, 8 and 7:0.
@@ -60,11 +59,11 @@ module nf_frame_fifo #(
   logic [31:0] t_word;
   logic [15:0] t_overrun_count;
 
-  assign free      = DepthW - count;
   // free != 0: the first word itself must fit even when cfg_frame_len_i is 0, or its time would
-  // be queued without it and every later frame_time would belong to the frame before.
-  assign fits      = (free >= {{(CountW > 7 ? CountW - 7 : 0){1'b0}}, cfg_frame_len_i})
-                     && (free != '0) && (time_count != TimeDepthW);
+  // be queued without it and every later frame_time would belong to the frame before. free is a
+  // register of its own, not Depth - count: one carry chain from a flop to the decision.
+  assign fits      = (free_q >= {{(CountW > 7 ? CountW - 7 : 0){1'b0}}, cfg_frame_len_i})
+                     && (free_q != '0) && !t_full;
   // The first word decides for the whole frame; the others follow the decision.
   assign keep_word = s_valid_i && (s_first_i ? fits : keep_q);
   assign push_time = s_valid_i && s_first_i && fits;
@@ -74,6 +73,7 @@ module nf_frame_fifo #(
   // sticky overrun_o: that is cleared by the same clear_overflow_i only at this edge, so following
   // it (one clock late) kept overflow_q set through a single clear.
   assign word_lost = keep_word && d_full && !d_pop;
+  assign push_ok   = keep_word && !word_lost;  // nf_fifo stores it
 
   nf_fifo #(.Width(10), .Depth(Depth), .CountWidth(16)) u_data (
     .clk_i,
@@ -113,6 +113,9 @@ module nf_frame_fifo #(
     overflow_d = (overflow_q && !clear_overflow_i) || word_lost;
     ftime_d    = t_pop ? t_word : ftime_q;
     done_d     = keep_word && s_last_i;
+    free_d     = free_q;
+    if (push_ok && !d_pop) free_d = free_q - {{(CountW - 1){1'b0}}, 1'b1};
+    if (d_pop && !push_ok) free_d = free_q + {{(CountW - 1){1'b0}}, 1'b1};
     if (s_valid_i && s_first_i) begin
       keep_d = fits;
       if (!fits) begin
@@ -129,12 +132,14 @@ module nf_frame_fifo #(
       overflow_q <= 1'b0;
       done_q     <= 1'b0;
       ftime_q    <= '0;
+      free_q     <= DepthW;
     end else begin
       keep_q     <= keep_d;
       drops_q    <= drops_d;
       overflow_q <= overflow_d;
       done_q     <= done_d;
       ftime_q    <= ftime_d;
+      free_q     <= free_d;
     end
   end
 
@@ -146,12 +151,12 @@ module nf_frame_fifo #(
   assign frame_done_o = done_q;
 
   // Not needed: the gap bits (a whole-frame drop is counted here, a word lost in nf_fifo sets
-  // overflow_o), the time FIFO's full flag (time_count says it), the data FIFO's sticky overrun
+  // overflow_o), the time FIFO's count (its full flag says it), the data FIFO's sticky overrun
   // (word_lost is its event), the time FIFO's overrun (it cannot overrun: a frame
   // is kept only with a free time entry), the valid of the time FIFO (a first word has its time)
   // and nf_fifo's own overrun counts (drop_count_o counts frames).
   logic unused;
-  assign unused = ^{d_gap, d_overrun, d_overrun_count, t_valid, t_gap, t_full, t_overrun, t_overrun_count};
+  assign unused = ^{d_gap, d_overrun, d_overrun_count, t_valid, t_gap, time_count, t_overrun, t_overrun_count};
 
 `ifdef FORMAL
   // Properties (docs/formal.md): proven for all time by formal.frame_fifo (Yosys, k-induction,
@@ -222,6 +227,7 @@ module nf_frame_fifo #(
       // Induction strengthening: the decision register is the monitor's; no frame is kept
       // before a first word.
       assert (keep_q == !f_dropping_q);
+      assert (free_q == DepthW - count);
       if (f_orphan_q) assert (f_dropping_q);
     end
   end
