@@ -5,6 +5,11 @@
       Yosys synth_xilinx -family xc7 (cell counts: LUT, FF, CARRY4, DSP48E1, BRAM, SRL, MUXF);
       Yosys synth_ice40 of the block alone (SB_LUT4, SB_DFF*), and synth_ice40 + nextpnr-ice40
       --hx8k of the block inside a measurement shell for an Fmax estimate.
+      The xc7 netlist is also walked for its logic depth (logic_depth(): the longest
+      register-to-register path in weighted LUT levels, with its start and end flop).
+  nf_synth_report.py depth XC7_NETLIST.json [--top T]
+      Prints logic_depth() of a `write_json` netlist of synth_xilinx (e.g. a block's
+      <workdir>/xc7.json) without running any tool.
   nf_synth_report.py doc --out docs/resources.md N1.json N2.json ...
       Writes the whole report from every block's JSON (regenerated as a whole, never edited).
 
@@ -19,6 +24,7 @@ import pathlib
 import re
 import subprocess
 import sys
+import textwrap
 
 CLOCK, RESET = "clk_i", "rst_ni"
 
@@ -76,6 +82,202 @@ def critical_endpoint(rep):
     return re.split(r"_SB_|\$", best[1])[0]
 
 
+# ---------------------------------------------------------------------------------------------
+# xc7 logic depth: the longest register-to-register path in cells of the synth_xilinx netlist.
+#
+# Yosys 0.23's `ltp -noff` walks through FDRE/FDCE/FDPE/FDSE (it only knows Yosys' internal flop
+# types), so the walk is done here on the `write_json` netlist. A path starts at a sequential
+# cell's output (or a top input port) and ends at a sequential cell's synchronous input (or a top
+# output port); every combinational cell on the way adds its weight, in LUT levels. The weights
+# follow the Artix-7 cell delays that Yosys itself carries in share/xilinx/cells_sim.v (specify
+# blocks, from prjxray-db): a LUT is 0.13..0.64 ns plus a general-routing net; a carry chain is
+# entered through S/DI/CYINIT in 0.34..0.64 ns (about one LUT level) and then hops CI->CO[3] in
+# 0.11 ns over dedicated routing (a quarter level per further CARRY4); MUXF7 adds 0.22..0.30 ns
+# and MUXF8 0.09..0.27 ns after the LUTs they combine, over dedicated wires.
+DEPTH_WEIGHTS = {"LUT": 1.0, "CARRY4": 1.0, "CARRY4_CI": 0.25, "MUXF7": 0.5, "MUXF8": 0.25}
+
+# Blocks that close 100 MHz with wide margin on the iCE40 estimate: their xc7 depth is the report's
+# reference for "shallow enough for 100 MHz".
+DEPTH_REFERENCE = ("uart_tx", "emif_bridge")
+
+_FF = re.compile(r"FD(RE|SE|CE|PE)(_1)?")
+_MEM = re.compile(r"(SRL16E|SRLC16E|SRLC32E|RAM\d+X\d+[SD](_1)?|RAM(32|64)M(16|8)?)")
+_BLOCK = re.compile(r"(RAMB18E1|RAMB36E1|FIFO18E1|FIFO36E1|DSP48E1)")
+_FREE = {"INV", "BUFG", "BUFGCTRL", "BUFH", "IBUF", "OBUF", "VCC", "GND"}  # weight 0, pass-through
+_CLOCK_PINS = re.compile(r"C|CLK|WCLK|CLKARDCLK|CLKBWRCLK|RDCLK|WRCLK|CLKA|CLKB")
+_ASYNC_PINS = {"CLR", "PRE"}  # FDCE/FDPE asynchronous reset: a recovery check, not a data path
+
+
+def _bit_names(module):
+    """Net bit -> readable name: the deepest non-hidden alias (where a register is declared, not
+    the port it leaves by), preferring names that are not ports (_i/_o/_ni), then the shortest."""
+    best = {}
+    for name, net in module.get("netnames", {}).items():
+        if net.get("hide_name"):
+            continue
+        bits = net["bits"]
+        port = re.search(r"_(i|o|ni|no)$", name) is not None
+        for k, bit in enumerate(bits):
+            if not isinstance(bit, int):
+                continue
+            label = f"{name}[{k}]" if len(bits) > 1 else name
+            key = (-name.count("."), port, len(name), name)
+            if bit not in best or key < best[bit][0]:
+                best[bit] = (key, label)
+    return {bit: label for bit, (key, label) in best.items()}
+
+
+def _carry4_arcs(conn):
+    """CARRY4 input bit -> output bits it reaches, with whether the arc enters via CI."""
+    arcs = []
+    for i in range(4):
+        outs = [conn["CO"][i]] if "CO" in conn else []
+        outs += [conn["O"][i]] if "O" in conn else []
+        for pin in ("S", "DI"):
+            for j in range(i + 1):
+                if pin in conn and j < len(conn[pin]):
+                    arcs += [(conn[pin][j], o, "CARRY4") for o in outs]
+        for pin, kind in (("CYINIT", "CARRY4"), ("CI", "CARRY4_CI")):
+            if pin in conn:
+                arcs += [(conn[pin][0], o, kind) for o in outs]
+    return arcs
+
+
+def logic_depth(netlist, top=None, weights=None):
+    """The longest paths of a synth_xilinx `write_json` netlist, in weighted LUT levels.
+
+    Returns {"reg_to_reg", "in_to_reg", "reg_to_out", "in_to_out"}: each None or a dict with depth
+    (weighted), lut / carry4 / muxf (cells of each kind on the path), start, end (design names:
+    a flop by its output net, a port as `in:name[k]` / `out:name[k]`), end_pin; plus "unmodelled"
+    (cell types treated as path breaks for lack of a model) and "loops" (net bits on
+    combinational loops, left out)."""
+    w = dict(DEPTH_WEIGHTS, **(weights or {}))
+    mods = netlist["modules"]
+    if top is None:
+        top = next(n for n, m in mods.items() if int(str(m.get("attributes", {}).get("top", "0")), 2))
+    mod = mods[top]
+    names = _bit_names(mod)
+
+    arcs = {}        # sink bit -> [(source bit, weight, kind)]
+    starts = {}      # bit -> start label (sequential output or input port)
+    ends = []        # (bit, end label, pin)
+    unmodelled = set()
+
+    def add(src, dst, kind):
+        if isinstance(src, int) and isinstance(dst, int):
+            arcs.setdefault(dst, []).append((src, w.get(kind, 0.0), kind))
+
+    for pname, port in mod.get("ports", {}).items():
+        bits = port["bits"]
+        for k, bit in enumerate(bits):
+            label = f"{pname}[{k}]" if len(bits) > 1 else pname
+            if not isinstance(bit, int):
+                continue
+            if port["direction"] in ("input", "inout"):
+                starts[bit] = "in:" + label
+            if port["direction"] in ("output", "inout"):
+                ends.append((bit, "out:" + label, None))
+
+    for cname, cell in mod.get("cells", {}).items():
+        ctype, conn = cell["type"], cell["connections"]
+        dirs = cell.get("port_directions", {})
+        ins = [p for p in conn if dirs.get(p) == "input"]
+        outs = [b for p in conn if dirs.get(p) == "output" for b in conn[p]]
+        if re.fullmatch(r"LUT[1-6]", ctype) or ctype in ("MUXF7", "MUXF8") or ctype in _FREE:
+            kind = "LUT" if ctype.startswith("LUT") else ctype
+            for p in ins:
+                for b in conn[p]:
+                    for o in outs:
+                        add(b, o, kind)
+        elif ctype == "CARRY4":
+            for src, dst, kind in _carry4_arcs(conn):
+                add(src, dst, kind)
+        else:
+            seq = _FF.fullmatch(ctype) or _MEM.fullmatch(ctype) or _BLOCK.fullmatch(ctype)
+            if not seq:
+                unmodelled.add(ctype)
+            # A sequential cell: named by its (first) output net, as the design declares it.
+            label = next((names[b] for b in outs if b in names), None)
+            if label is None:
+                label = cname if not cell.get("hide_name") else f"{ctype} {cname}"
+            for b in outs:
+                if isinstance(b, int):
+                    starts[b] = names.get(b, label) if _MEM.fullmatch(ctype) is None else label
+            for p in ins:
+                if _CLOCK_PINS.fullmatch(p) or p in _ASYNC_PINS:
+                    continue
+                for b in conn[p]:
+                    if isinstance(b, int):
+                        ends.append((b, label, p))
+                # LUTRAM / SRL: the read address reaches the data outputs through the LUT.
+                if _MEM.fullmatch(ctype) and re.match(r"A|DPRA", p):
+                    for b in conn[p]:
+                        for o in outs:
+                            add(b, o, "LUT")
+
+    # Longest path over the combinational graph, separately for paths from flops and from ports:
+    # best[origin][bit] = (depth, predecessor bit, kind of the arc into bit)
+    fanout, indeg = {}, {}
+    for dst, lst in arcs.items():
+        for src, _, _ in lst:
+            fanout.setdefault(src, []).append(dst)
+            indeg[dst] = indeg.get(dst, 0) + 1
+    nodes = set(arcs) | set(fanout)
+    best = {"reg": {}, "in": {}}
+    for bit, label in starts.items():
+        best["in" if label.startswith("in:") else "reg"][bit] = (0.0, None, None)
+    ready = [b for b in nodes | set(starts) if indeg.get(b, 0) == 0]
+    while ready:
+        bit = ready.pop()
+        for dst in fanout.get(bit, []):
+            indeg[dst] -= 1
+            if indeg[dst] == 0:
+                # A LUTRAM / SRL output is a start (the stored data) and the end of its read
+                # address path: it keeps whichever is longer.
+                for origin in best:
+                    cand = best[origin].get(dst)
+                    for src, wt, kind in arcs[dst]:
+                        if src in best[origin] and (cand is None or best[origin][src][0] + wt > cand[0]):
+                            cand = (best[origin][src][0] + wt, src, kind)
+                    if cand is not None:
+                        best[origin][dst] = cand
+                ready.append(dst)
+    loops = sum(1 for b in nodes if indeg.get(b, 0) > 0)
+
+    def trace(origin, bit):
+        counts = {"lut": 0, "carry4": 0, "muxf": 0}
+        table = best[origin]
+        while table[bit][1] is not None:
+            kind = table[bit][2]
+            if kind == "LUT":
+                counts["lut"] += 1
+            elif kind.startswith("CARRY4"):
+                counts["carry4"] += 1
+            elif kind.startswith("MUXF"):
+                counts["muxf"] += 1
+            bit = table[bit][1]
+        return bit, counts
+
+    result = {}
+    for key, origin, to_port in (("reg_to_reg", "reg", False), ("in_to_reg", "in", False),
+                                 ("reg_to_out", "reg", True), ("in_to_out", "in", True)):
+        worst = None
+        for bit, label, pin in ends:
+            if label.startswith("out:") != to_port or bit not in best[origin]:
+                continue
+            d = best[origin][bit][0]
+            if worst is None or d > worst[0]:
+                worst = (d, bit, label, pin)
+        if worst is None:
+            result[key] = None
+            continue
+        first, counts = trace(origin, worst[1])
+        result[key] = dict(depth=worst[0], **counts, start=starts[first], end=worst[2], end_pin=worst[3])
+    result["unmodelled"] = sorted(unmodelled)
+    result["loops"] = loops
+    return result
+
+
 def shell_source(top, ports):
     ins = [(n, len(p["bits"])) for n, p in ports.items() if p["direction"] == "input" and n not in (CLOCK, RESET)]
     outs = [(n, len(p["bits"])) for n, p in ports.items() if p["direction"] == "output"]
@@ -119,8 +321,10 @@ def block(args):
                      [str(pathlib.Path(s).resolve()) for s in args.sources])
 
     yosys(f"read_verilog -sv {files}; synth_xilinx -family xc7 -flatten -noiopad -top {args.top}; "
-          f"tee -q -o {work}/xc7_stat.json stat -json", work / "xc7.log")
+          f"tee -q -o {work}/xc7_stat.json stat -json; write_json {work}/xc7.json", work / "xc7.log")
     xc7 = cell_counts(work / "xc7_stat.json")
+    with open(work / "xc7.json") as f:
+        depth = logic_depth(json.load(f), args.top)
 
     yosys(f"read_verilog -sv {files}; synth_ice40 -top {args.top}; "
           f"tee -q -o {work}/ice40_stat.json stat -json", work / "ice40_block.log")
@@ -129,7 +333,7 @@ def block(args):
     # HX8K: 7680 logic cells, each one LUT4 and one DFF. A block with more of either cannot be
     # placed: no Fmax figure (the report says so), and the shell run is skipped.
     if sum_cells(ice, r"SB_LUT4") > HX8K_CELLS or sum_cells(ice, r"SB_DFF\w*") > HX8K_CELLS:
-        return write_result(args, xc7, ice, False, None, None)
+        return write_result(args, xc7, depth, ice, False, None, None)
 
     yosys(f"read_verilog -sv {files}; hierarchy -top {args.top}; proc; write_json {work}/ports.json",
           work / "ports.log")
@@ -156,10 +360,10 @@ def block(args):
         fmax = min(v["achieved"] for v in rep["fmax"].values()) if rep["fmax"] else None
         critical = critical_endpoint(rep)
 
-    write_result(args, xc7, ice, fits, fmax, critical)
+    write_result(args, xc7, depth, ice, fits, fmax, critical)
 
 
-def write_result(args, xc7, ice, fits, fmax, critical):
+def write_result(args, xc7, depth, ice, fits, fmax, critical):
     result = {
         "name": args.name,
         "top": args.top,
@@ -174,6 +378,7 @@ def write_result(args, xc7, ice, fits, fmax, critical):
             "LUTRAM": sum_cells(xc7, r"RAM(32|64|128|256)[MX0-9A-Z]*"),
             "MUXF": sum_cells(xc7, r"MUXF[78]"),
             "INV": sum_cells(xc7, r"INV"),
+            "depth": depth,
         },
         "ice40": {
             "LUT4": sum_cells(ice, r"SB_LUT4"),
@@ -197,6 +402,50 @@ def tool_version(cmd):
         return "unknown"
 
 
+def depth_text():
+    """The "How to read" bullet on the xc7 logic depth: what is walked and how it is weighted."""
+    w = DEPTH_WEIGHTS
+    text = ("xc7 logic depth (there is no 7-series place-and-route, so no xc7 Fmax): the longest path "
+            "between two registers in the `synth_xilinx -family xc7 -flatten -noiopad` netlist (the one "
+            "counted above), found by walking its `write_json` netlist (Yosys `ltp` does not stop at "
+            "FDRE/FDCE/FDPE/FDSE). Paths start at a flop's Q, a LUTRAM/SRL output or a DSP48E1/RAMB "
+            "output, and end at a flop's D, CE, R or S input or at any data, address or enable input of "
+            "the others (asynchronous CLR/PRE are not data paths; a DSP48E1 or RAMB is a path break, "
+            "its inside not counted). Depth is in LUT levels, weighted by the Artix-7 cell delays that "
+            "Yosys carries in `share/yosys/xilinx/cells_sim.v` (specify blocks from prjxray-db): "
+            f"LUT (and a LUTRAM/SRL read, address to output) = {w['LUT']:g}, CARRY4 entered at "
+            f"S/DI/CYINIT = {w['CARRY4']:g}, each further CARRY4 on the chain (through CI) = "
+            f"{w['CARRY4_CI']:g}, MUXF7 = {w['MUXF7']:g}, MUXF8 = {w['MUXF8']:g}, INV = 0 (Vivado folds "
+            "it into the flop or LUT). A LUT is 0.13-0.64 ns plus its general-routing net; entering a "
+            "carry chain (S/DI->CO) is 0.34-0.64 ns, about a LUT level, one more CARRY4 (CI->CO[3]) "
+            "0.11 ns on dedicated routing; MUXF7/F8 follow their LUTs on dedicated wires (0.22-0.30 / "
+            "0.09-0.27 ns). The LUT, CARRY4 and MUXF7/8 columns count the cells of each kind on the "
+            "path with the largest weighted depth. Ports: a top input starts and a top output ends a "
+            "path, but such paths are not in the depth column; the last column gives the worst "
+            "input-to-register and register-to-output depths, which inside the FPGA top continue in "
+            "the neighbouring block (in the top's row those are register-to-register paths, counted "
+            "whole; its I/O column is pin to register and register to pin).")
+    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ")
+
+
+def ref_text(blocks, ref, ref_depth):
+    """The "How to read" bullet on the depth calibration, from the reference blocks' rows."""
+    if ref_depth is None:
+        return "- Reference depth: no reference block (" + ", ".join(DEPTH_REFERENCE) + ") in this report."
+    deeper = [f"{b['name']} {b['xc7']['depth']['reg_to_reg']['depth']:g}" for b in blocks
+              if (b["xc7"].get("depth") or {}).get("reg_to_reg")
+              and b["xc7"]["depth"]["reg_to_reg"]["depth"] > ref_depth]
+    text = ("Reference for 100 MHz: " +
+            " and ".join(f"{b['name']} (iCE40 estimate {b['ice40']['fmax_mhz']:.1f} MHz, xc7 depth "
+                         f"{b['xc7']['depth']['reg_to_reg']['depth']:g})" for b in ref) +
+            " close 100 MHz with wide margin even on the slower iCE40 fabric, so the larger of their "
+            f"depths, {ref_depth:g}, is the calibration: a block at or below it is comfortably within "
+            "100 MHz on xc7a35t (a conservative bound, not a limit), one above it is where to look "
+            "first (deeper here: " + (", ".join(deeper) or "none") + "). Depth counts cells, not routing "
+            "or fanout: it ranks paths, it does not time them.")
+    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ")
+
+
 def doc(args):
     blocks = []
     for p in args.inputs:
@@ -217,6 +466,26 @@ def doc(args):
         x = b["xc7"]
         out.append(f"| {b['name']} | `{b['top']}` | {x['LUT']} | {x['FF']} | {x['CARRY4']} | {x['DSP48E1']} | "
                    f"{x['BRAM18']} | {x['SRL']} | {x['LUTRAM']} | {x['MUXF']} |")
+    ref = [b for b in blocks if b["name"] in DEPTH_REFERENCE and b["xc7"].get("depth", {}).get("reg_to_reg")]
+    ref_depth = max((b["xc7"]["depth"]["reg_to_reg"]["depth"] for b in ref), default=None)
+    out += ["",
+            "### xc7 logic depth: longest register-to-register path after `synth_xilinx -flatten`",
+            "",
+            "| block | depth | LUT | CARRY4 | MUXF7/8 | critical path (xc7): from | to | I/O: in->reg / reg->out |",
+            "|---|---:|---:|---:|---:|---|---|---:|"]
+    for b in blocks:
+        d = b["xc7"].get("depth")
+        if not d:
+            out.append(f"| {b['name']} | n/a | | | | | | |")
+            continue
+        r = d["reg_to_reg"]
+        io = " / ".join(f"{d[k]['depth']:g}" if d.get(k) else "-" for k in ("in_to_reg", "reg_to_out"))
+        if r is None:
+            out.append(f"| {b['name']} | - | | | | (no register-to-register path) | | {io} |")
+            continue
+        pin = f" ({r['end_pin']})" if r.get("end_pin") not in (None, "D") else ""
+        out.append(f"| {b['name']} | {r['depth']:g} | {r['lut']} | {r['carry4']} | {r['muxf']} | "
+                   f"`{r['start']}` | `{r['end']}`{pin} | {io} |")
     out += ["",
             "## Lattice iCE40 HX8K (ct256): Yosys `synth_ice40`, nextpnr-ice40 `--freq 100 --seed 1`",
             "",
@@ -239,7 +508,9 @@ def doc(args):
             "  per asynchronously reset flop for the active-low `rst_ni`, which Vivado folds into the",
             "  flop (IS_CLR_INVERTED) or into a LUT: INV cells are not counted as LUTs (per block: " +
             ", ".join(f"{b['name']} {b['xc7']['INV']}" for b in blocks) + ").",
-            "- Timing comes from the iCE40 flow only, as a relative estimate (iCE40 fabric is slower",
+            depth_text(),
+            ref_text(blocks, ref, ref_depth),
+            "- Fmax comes from the iCE40 flow only, as a relative estimate (iCE40 fabric is slower",
             "  than Artix-7: a design that closes about 100 MHz on HX8K has ample margin at 100 MHz on",
             "  xc7a35t). HX8K has no multiplier blocks: a block's multipliers become LUT arrays there",
             "  and usually set its iCE40 Fmax, while on xc7 they map to DSP48E1 with their product",
@@ -281,7 +552,15 @@ def main():
     d = sub.add_parser("doc")
     d.add_argument("--out", required=True)
     d.add_argument("inputs", nargs="+")
+    t = sub.add_parser("depth")
+    t.add_argument("netlist")
+    t.add_argument("--top")
     args = ap.parse_args()
+    if args.cmd == "depth":
+        with open(args.netlist) as f:
+            json.dump(logic_depth(json.load(f), args.top), sys.stdout, indent=2)
+        sys.stdout.write("\n")
+        return
     block(args) if args.cmd == "block" else doc(args)
 
 
