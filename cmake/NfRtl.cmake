@@ -63,7 +63,8 @@
 #     `hls.csim.<kernel>` (labels hls + LABELS). Exit code 0 means the kernel matched its refmodel.
 #
 # The `resources` target (not part of `all`: it runs Yosys and nextpnr for a minute or more per block)
-# regenerates docs/resources.md as a whole from every registered block:
+# regenerates docs/resources.md as a whole from every registered block (xc7 cell counts and logic
+# depth, iCE40 cell counts and Fmax estimate):
 #     cmake --build --preset ci --target resources
 # The `lint` target runs the lint, Icarus and Yosys tests (CTest label lint) of every block:
 #     cmake --build --preset ci --target lint
@@ -82,6 +83,15 @@ if(NF_BUILD_RTL)
 endif()
 
 set(NF_SYNTH_REPORT ${PROJECT_SOURCE_DIR}/constraints/synth/nf_synth_report.py)
+
+# The resource report's xc7 logic-depth walker on hand-made netlists with known answers (no Yosys:
+# a fast unit test, unlike the `resources` target it serves).
+if(NF_BUILD_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME synth.depth_walker
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/synth/depth_test.py --script ${NF_SYNTH_REPORT})
+  set_tests_properties(synth.depth_walker PROPERTIES LABELS unit TIMEOUT 30)
+endif()
 
 # Verilated C++ without debug information (-g0 after the build type's -g): generated code nobody
 # steps through, whose debug information is most of its compile time (the top's FST trace file:
