@@ -95,6 +95,10 @@ def critical_endpoint(rep):
 # 0.11 ns over dedicated routing (a quarter level per further CARRY4); MUXF7 adds 0.22..0.30 ns
 # and MUXF8 0.09..0.27 ns after the LUTs they combine, over dedicated wires.
 DEPTH_WEIGHTS = {"LUT": 1.0, "CARRY4": 1.0, "CARRY4_CI": 0.25, "MUXF7": 0.5, "MUXF8": 0.25}
+# A DSP48E1's own delays (cells_sim.v: setup before its first register, clock to P after its last
+# one, or input to P when it has none) in the same units: one level taken as 0.6 ns, a LUT plus a
+# short net on Artix-7 -1 (an assumption: cells_sim.v has no net delays), in quarter levels.
+DSP_PS_PER_LEVEL = 600
 
 # Blocks that close 100 MHz with wide margin on the iCE40 estimate: their xc7 depth is the report's
 # reference for "shallow enough for 100 MHz".
@@ -143,12 +147,79 @@ def _carry4_arcs(conn):
     return arcs
 
 
+def _param(cell, name, default):
+    """A cell parameter as Yosys' write_json gives it: an int as a bit string, a string as is."""
+    v = cell.get("parameters", {}).get(name)
+    if v is None:
+        return default
+    v = str(v)
+    if isinstance(default, int):
+        return int(v, 2) if v and set(v) <= {"0", "1"} else default
+    return v.rstrip()
+
+
+def _dsp48e1_timing(cell):
+    """The DSP48E1's timing as Yosys' cells_sim.v gives it to abc9 (prjxray-db figures, ps):
+    {input: ("setup", ps before its first register) or ("comb", {output: ps})} and
+    {output: ps after the clock} for P / PCOUT when any register is used."""
+    g = {k: _param(cell, k, 0) for k in ("AREG", "BREG", "CREG", "DREG", "ADREG", "MREG", "PREG")}
+    mult = _param(cell, "USE_MULT", "MULTIPLY")
+    dport = _param(cell, "USE_DPORT", "FALSE")
+    patdet = _param(cell, "USE_PATTERN_DETECT", "NO_PATDET") != "NO_PATDET"
+    m, md, nm = (mult == "MULTIPLY" and dport == "FALSE", mult == "MULTIPLY" and dport == "TRUE",
+                 mult == "NONE" and dport == "FALSE")
+    p_reg = g["PREG"] != 0
+
+    def first(*cases):
+        return next((v for c, v in cases if c), 0)
+
+    req = {
+        "A": first((g["AREG"], 254), (m and g["MREG"], 1416), (m and p_reg, 3030 if patdet else 2739),
+                   (md and g["MREG"], 2400), (md and g["ADREG"], 1283), (md and p_reg, 3723),
+                   (nm and p_reg, 1730 if patdet else 1441)),
+        "B": first((g["BREG"], 324), (g["MREG"], 1285), ((m or md) and p_reg, 2898 if patdet else 2608),
+                   (nm and p_reg, 1718 if patdet else 1428)),
+        "C": first((g["CREG"], 168), (p_reg, 1534 if patdet else 1244)),
+        "D": first((md and g["DREG"], 248), (md and g["ADREG"], 1195), (md and g["MREG"], 2310),
+                   (md and p_reg, 3925 if patdet else 3635)),
+        "PCIN": 1315 if patdet else 1025,
+    }
+    comb = {
+        "A": first((m, (2823, 2970)), (md, (3806, 3954)), (nm, (1523, 1671))),
+        "B": first((m or md, (2690, 2838)), (nm, (1509, 1658))),
+        "C": (1325, 1474),
+        "D": first((md, (3717, 3700))),
+        "PCIN": (1107, 1255),
+    }
+    is_comb = {"A": not (p_reg or g["MREG"] or g["AREG"] or g["ADREG"]),
+               "B": not (p_reg or g["MREG"] or g["BREG"]),
+               "C": not (p_reg or g["CREG"]),
+               "D": not (p_reg or g["MREG"] or g["ADREG"] or g["DREG"]),
+               "PCIN": not p_reg}
+    inputs = {}
+    for pin in req:
+        if is_comb[pin] and comb[pin]:
+            inputs[pin] = ("comb", {"P": comb[pin][0], "PCOUT": comb[pin][1]})
+        else:
+            inputs[pin] = ("setup", req[pin])
+    arrival = {}
+    if any(g.values()):
+        arrival["P"] = first((p_reg, 329), ((m or md) and g["CREG"], 1687), ((m or md) and g["MREG"], 1671),
+                             (m and g["AREG"], 2952), (md and g["AREG"], 3935), (md and g["DREG"], 3908),
+                             (md and g["ADREG"], 2958), ((m or md) and g["BREG"], 2813),
+                             (nm and g["CREG"], 1687), (nm and g["AREG"], 1632), (nm and g["BREG"], 1616))
+        arrival["PCOUT"] = arrival["P"] + (106 if p_reg else 148)
+    return inputs, arrival
+
+
 def logic_depth(netlist, top=None, weights=None):
     """The longest paths of a synth_xilinx `write_json` netlist, in weighted LUT levels.
 
     Returns {"reg_to_reg", "in_to_reg", "reg_to_out", "in_to_out"}: each None or a dict with depth
-    (weighted), lut / carry4 / muxf (cells of each kind on the path), start, end (design names:
-    a flop by its output net, a port as `in:name[k]` / `out:name[k]`), end_pin; plus "unmodelled"
+    (weighted), lut / carry4 / muxf / dsp (cells of each kind on the path, a DSP48E1 counted when
+    its own delay is), start, end (design names: a flop by its output net, a port as
+    `in:name[k]` / `out:name[k]`), start_cell / end_cell (cell types, None for a port),
+    end_pin; plus "unmodelled"
     (cell types treated as path breaks for lack of a model) and "loops" (net bits on
     combinational loops, left out)."""
     w = dict(DEPTH_WEIGHTS, **(weights or {}))
@@ -159,13 +230,16 @@ def logic_depth(netlist, top=None, weights=None):
     names = _bit_names(mod)
 
     arcs = {}        # sink bit -> [(source bit, weight, kind)]
-    starts = {}      # bit -> start label (sequential output or input port)
-    ends = []        # (bit, end label, pin)
+    starts = {}      # bit -> (start label, depth already spent at the start, a DSP48E1's output)
+    ends = []        # (bit, end label, pin, depth still to go after the pin, a DSP48E1's input)
     unmodelled = set()
 
-    def add(src, dst, kind):
+    def add(src, dst, kind, weight=None):
         if isinstance(src, int) and isinstance(dst, int):
-            arcs.setdefault(dst, []).append((src, w.get(kind, 0.0), kind))
+            arcs.setdefault(dst, []).append((src, w.get(kind, 0.0) if weight is None else weight, kind))
+
+    def levels(ps):
+        return round(ps / DSP_PS_PER_LEVEL * 4) / 4
 
     for pname, port in mod.get("ports", {}).items():
         bits = port["bits"]
@@ -174,46 +248,62 @@ def logic_depth(netlist, top=None, weights=None):
             if not isinstance(bit, int):
                 continue
             if port["direction"] in ("input", "inout"):
-                starts[bit] = "in:" + label
+                starts[bit] = ("in:" + label, 0.0, False, None)
             if port["direction"] in ("output", "inout"):
-                ends.append((bit, "out:" + label, None))
+                ends.append((bit, "out:" + label, None, 0.0, False, None))
 
     for cname, cell in mod.get("cells", {}).items():
         ctype, conn = cell["type"], cell["connections"]
         dirs = cell.get("port_directions", {})
         ins = [p for p in conn if dirs.get(p) == "input"]
-        outs = [b for p in conn if dirs.get(p) == "output" for b in conn[p]]
+        out_pins = [p for p in conn if dirs.get(p) == "output"]
+        outs = [b for p in out_pins for b in conn[p]]
         if re.fullmatch(r"LUT[1-6]", ctype) or ctype in ("MUXF7", "MUXF8") or ctype in _FREE:
             kind = "LUT" if ctype.startswith("LUT") else ctype
             for p in ins:
                 for b in conn[p]:
                     for o in outs:
                         add(b, o, kind)
-        elif ctype == "CARRY4":
+            continue
+        if ctype == "CARRY4":
             for src, dst, kind in _carry4_arcs(conn):
                 add(src, dst, kind)
-        else:
-            seq = _FF.fullmatch(ctype) or _MEM.fullmatch(ctype) or _BLOCK.fullmatch(ctype)
-            if not seq:
-                unmodelled.add(ctype)
-            # A sequential cell: named by its (first) output net, as the design declares it.
-            label = next((names[b] for b in outs if b in names), None)
-            if label is None:
-                label = cname if not cell.get("hide_name") else f"{ctype} {cname}"
-            for b in outs:
+            continue
+        mem = _MEM.fullmatch(ctype) is not None
+        dsp = ctype == "DSP48E1"
+        if not (_FF.fullmatch(ctype) or mem or _BLOCK.fullmatch(ctype)):
+            unmodelled.add(ctype)
+        # A sequential cell: named by its (first named) output net, as the design declares it.
+        label = next((names[b] for b in outs if b in names), None)
+        if label is None:
+            label = cname if not cell.get("hide_name") else f"{ctype} {cname}"
+        dsp_in, dsp_out = _dsp48e1_timing(cell) if dsp else ({}, {})
+        for p in out_pins:
+            if dsp and p in ("P", "PCOUT") and p not in dsp_out:
+                continue  # a DSP48E1 without registers: P only through its input arcs
+            init = levels(dsp_out[p]) if p in dsp_out else 0.0
+            for b in conn[p]:
                 if isinstance(b, int):
-                    starts[b] = names.get(b, label) if _MEM.fullmatch(ctype) is None else label
-            for p in ins:
-                if _CLOCK_PINS.fullmatch(p) or p in _ASYNC_PINS:
-                    continue
+                    starts[b] = (label if mem else names.get(b, label), init, dsp, ctype)
+        for p in ins:
+            if _CLOCK_PINS.fullmatch(p) or p in _ASYNC_PINS:
+                continue
+            model = dsp_in.get({"ACIN": "A", "BCIN": "B"}.get(p, p)) if dsp else None
+            if model and model[0] == "comb":
                 for b in conn[p]:
-                    if isinstance(b, int):
-                        ends.append((b, label, p))
-                # LUTRAM / SRL: the read address reaches the data outputs through the LUT.
-                if _MEM.fullmatch(ctype) and re.match(r"A|DPRA", p):
-                    for b in conn[p]:
-                        for o in outs:
-                            add(b, o, "LUT")
+                    for q, ps in model[1].items():
+                        for o in conn.get(q, []):
+                            add(b, o, "DSP48E1", levels(ps))
+                continue
+            extra = levels(model[1]) if model else 0.0
+            for b in conn[p]:
+                if isinstance(b, int):
+                    ends.append((b, label, p, extra, dsp, ctype))
+            # LUTRAM / SRL: the read address reaches the data outputs through the LUT.
+            if mem and re.match(r"A|DPRA", p):
+                for b in conn[p]:
+                    for o in outs:
+                        add(b, o, "LUT")
 
     # Longest path over the combinational graph, separately for paths from flops and from ports:
     # best[origin][bit] = (depth, predecessor bit, kind of the arc into bit)
@@ -224,16 +314,16 @@ def logic_depth(netlist, top=None, weights=None):
             indeg[dst] = indeg.get(dst, 0) + 1
     nodes = set(arcs) | set(fanout)
     best = {"reg": {}, "in": {}}
-    for bit, label in starts.items():
-        best["in" if label.startswith("in:") else "reg"][bit] = (0.0, None, None)
+    for bit, (label, init, _, _) in starts.items():
+        best["in" if label.startswith("in:") else "reg"][bit] = (init, None, None)
     ready = [b for b in nodes | set(starts) if indeg.get(b, 0) == 0]
     while ready:
         bit = ready.pop()
         for dst in fanout.get(bit, []):
             indeg[dst] -= 1
             if indeg[dst] == 0:
-                # A LUTRAM / SRL output is a start (the stored data) and the end of its read
-                # address path: it keeps whichever is longer.
+                # A LUTRAM / SRL (or registered DSP48E1) output is a start and the end of its
+                # read address (or unregistered input) path: it keeps whichever is longer.
                 for origin in best:
                     cand = best[origin].get(dst)
                     for src, wt, kind in arcs[dst]:
@@ -245,7 +335,7 @@ def logic_depth(netlist, top=None, weights=None):
     loops = sum(1 for b in nodes if indeg.get(b, 0) > 0)
 
     def trace(origin, bit):
-        counts = {"lut": 0, "carry4": 0, "muxf": 0}
+        counts = {"lut": 0, "carry4": 0, "muxf": 0, "dsp": 0}
         table = best[origin]
         while table[bit][1] is not None:
             kind = table[bit][2]
@@ -255,6 +345,8 @@ def logic_depth(netlist, top=None, weights=None):
                 counts["carry4"] += 1
             elif kind.startswith("MUXF"):
                 counts["muxf"] += 1
+            elif kind == "DSP48E1":
+                counts["dsp"] += 1
             bit = table[bit][1]
         return bit, counts
 
@@ -262,17 +354,20 @@ def logic_depth(netlist, top=None, weights=None):
     for key, origin, to_port in (("reg_to_reg", "reg", False), ("in_to_reg", "in", False),
                                  ("reg_to_out", "reg", True), ("in_to_out", "in", True)):
         worst = None
-        for bit, label, pin in ends:
+        for bit, label, pin, extra, dsp, ctype in ends:
             if label.startswith("out:") != to_port or bit not in best[origin]:
                 continue
-            d = best[origin][bit][0]
+            d = best[origin][bit][0] + extra
             if worst is None or d > worst[0]:
-                worst = (d, bit, label, pin)
+                worst = (d, bit, label, pin, extra > 0 and dsp, ctype)
         if worst is None:
             result[key] = None
             continue
         first, counts = trace(origin, worst[1])
-        result[key] = dict(depth=worst[0], **counts, start=starts[first], end=worst[2], end_pin=worst[3])
+        label, init, dsp, ctype = starts[first]
+        counts["dsp"] += int(worst[4]) + int(dsp and init > 0)
+        result[key] = dict(depth=worst[0], **counts, start=label, start_cell=ctype, end=worst[2],
+                           end_pin=worst[3], end_cell=worst[5])
     result["unmodelled"] = sorted(unmodelled)
     result["loops"] = loops
     return result
@@ -410,8 +505,8 @@ def depth_text():
             "counted above), found by walking its `write_json` netlist (Yosys `ltp` does not stop at "
             "FDRE/FDCE/FDPE/FDSE). Paths start at a flop's Q, a LUTRAM/SRL output or a DSP48E1/RAMB "
             "output, and end at a flop's D, CE, R or S input or at any data, address or enable input of "
-            "the others (asynchronous CLR/PRE are not data paths; a DSP48E1 or RAMB is a path break, "
-            "its inside not counted). Depth is in LUT levels, weighted by the Artix-7 cell delays that "
+            "the others (asynchronous CLR/PRE are not data paths). Depth is in LUT levels, weighted by "
+            "the Artix-7 cell delays that "
             "Yosys carries in `share/yosys/xilinx/cells_sim.v` (specify blocks from prjxray-db): "
             f"LUT (and a LUTRAM/SRL read, address to output) = {w['LUT']:g}, CARRY4 entered at "
             f"S/DI/CYINIT = {w['CARRY4']:g}, each further CARRY4 on the chain (through CI) = "
@@ -419,13 +514,19 @@ def depth_text():
             "it into the flop or LUT). A LUT is 0.13-0.64 ns plus its general-routing net; entering a "
             "carry chain (S/DI->CO) is 0.34-0.64 ns, about a LUT level, one more CARRY4 (CI->CO[3]) "
             "0.11 ns on dedicated routing; MUXF7/F8 follow their LUTs on dedicated wires (0.22-0.30 / "
-            "0.09-0.27 ns). The LUT, CARRY4 and MUXF7/8 columns count the cells of each kind on the "
-            "path with the largest weighted depth. Ports: a top input starts and a top output ends a "
+            "0.09-0.27 ns). A DSP48E1 adds its own delay from the same file: setup before its first "
+            "register, clock to P after its last one (1.67 ns from the M register when P is not "
+            "registered), or input to P when it has none, at "
+            f"{DSP_PS_PER_LEVEL / 1000:g} ns per level (a LUT plus a short net: an assumption, the file "
+            "has no net delays). A RAMB is a path break with no delay of its own. The LUT, CARRY4, "
+            "MUXF7/8 and DSP48E1 columns count the cells of each kind on the path with the largest "
+            "weighted depth; a start or end that is not a flop names its cell (and the end its pin if "
+            "not D). Ports: a top input starts and a top output ends a "
             "path, but such paths are not in the depth column; the last column gives the worst "
             "input-to-register and register-to-output depths, which inside the FPGA top continue in "
             "the neighbouring block (in the top's row those are register-to-register paths, counted "
             "whole; its I/O column is pin to register and register to pin).")
-    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ")
+    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ", break_on_hyphens=False)
 
 
 def ref_text(blocks, ref, ref_depth):
@@ -443,7 +544,7 @@ def ref_text(blocks, ref, ref_depth):
             "100 MHz on xc7a35t (a conservative bound, not a limit), one above it is where to look "
             "first (deeper here: " + (", ".join(deeper) or "none") + "). Depth counts cells, not routing "
             "or fanout: it ranks paths, it does not time them.")
-    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ")
+    return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ", break_on_hyphens=False)
 
 
 def doc(args):
@@ -471,21 +572,23 @@ def doc(args):
     out += ["",
             "### xc7 logic depth: longest register-to-register path after `synth_xilinx -flatten`",
             "",
-            "| block | depth | LUT | CARRY4 | MUXF7/8 | critical path (xc7): from | to | I/O: in->reg / reg->out |",
-            "|---|---:|---:|---:|---:|---|---|---:|"]
+            "| block | depth | LUT | CARRY4 | MUXF7/8 | DSP48E1 | critical path (xc7): from | to | I/O: in->reg / reg->out |",
+            "|---|---:|---:|---:|---:|---:|---|---|---:|"]
     for b in blocks:
         d = b["xc7"].get("depth")
         if not d:
-            out.append(f"| {b['name']} | n/a | | | | | | |")
+            out.append(f"| {b['name']} | n/a | | | | | | | |")
             continue
         r = d["reg_to_reg"]
         io = " / ".join(f"{d[k]['depth']:g}" if d.get(k) else "-" for k in ("in_to_reg", "reg_to_out"))
         if r is None:
-            out.append(f"| {b['name']} | - | | | | (no register-to-register path) | | {io} |")
+            out.append(f"| {b['name']} | - | | | | | (no register-to-register path) | | {io} |")
             continue
-        pin = f" ({r['end_pin']})" if r.get("end_pin") not in (None, "D") else ""
+        src = "" if not r.get("start_cell") or _FF.fullmatch(r["start_cell"]) else f" ({r['start_cell']})"
+        cell = "" if not r.get("end_cell") or _FF.fullmatch(r["end_cell"]) else f"{r['end_cell']} "
+        pin = f" ({cell}{r['end_pin']})" if cell or r.get("end_pin") not in (None, "D") else ""
         out.append(f"| {b['name']} | {r['depth']:g} | {r['lut']} | {r['carry4']} | {r['muxf']} | "
-                   f"`{r['start']}` | `{r['end']}`{pin} | {io} |")
+                   f"{r.get('dsp', 0)} | `{r['start']}`{src} | `{r['end']}`{pin} | {io} |")
     out += ["",
             "## Lattice iCE40 HX8K (ct256): Yosys `synth_ice40`, nextpnr-ice40 `--freq 100 --seed 1`",
             "",

@@ -4,10 +4,11 @@ hand-made `write_json` netlists with known answers.
 
     depth_test.py --script constraints/synth/nf_synth_report.py
 
-Each case builds a netlist of xc7 primitives (FDRE/FDCE, LUTn, CARRY4, MUXF7, INV, RAM32X1D) the
-way synth_xilinx writes them and checks the worst register-to-register path (weighted depth, the
-LUT / CARRY4 / MUXF cells on it, start and end names), and that flops break paths, ports and
-asynchronous resets are not register-to-register paths, and LUTRAM reads are timed through."""
+Each case builds a netlist of xc7 primitives (FDRE/FDCE, LUTn, CARRY4, MUXF7, INV, RAM32X1D,
+DSP48E1) the way synth_xilinx writes them and checks the worst register-to-register path (weighted
+depth, the LUT / CARRY4 / MUXF / DSP cells on it, start and end names), and that flops break paths,
+ports and asynchronous resets are not register-to-register paths, LUTRAM reads are timed through, and a
+DSP48E1 adds its own delay before / after its registers or through it when it has none."""
 
 import argparse
 import importlib.util
@@ -83,6 +84,20 @@ class Net:
                 "DPO": [dpo], "SPO": [spo]}
         self.cell("RAM32X1D", {p: "output" if p in ("DPO", "SPO") else "input" for p in conn}, conn)
         return dpo
+
+    def dsp(self, a, mreg):
+        """DSP48E1 multiplying A (bit 0 = a) by B, its M register on or off (A/B/P registers off);
+        returns P[0]."""
+        p = [self.bit() for _ in range(48)]
+        conn = {"CLK": [self.clk], "A": [a] + ["0"] * 29, "B": ["0"] * 18, "C": ["0"] * 48,
+                "CEM": ["1"], "RSTM": ["0"], "OPMODE": ["1", "0", "1", "0", "0", "0", "0"], "P": p}
+        self.cell("DSP48E1", {q: "output" if q == "P" else "input" for q in conn}, conn)
+        zero = "0" * 32
+        self.cells[list(self.cells)[-1]]["parameters"] = {
+            "AREG": zero, "BREG": zero, "CREG": zero, "DREG": zero, "ADREG": zero, "PREG": zero,
+            "MREG": "1" if mreg else zero, "USE_MULT": "MULTIPLY", "USE_DPORT": "FALSE"}
+        self.netnames["u_m.prod"] = {"hide_name": 0, "bits": p, "attributes": {}}
+        return p[0]
 
     def port(self, name, direction, bit=None):
         bit = self.bit() if bit is None else bit
@@ -174,9 +189,29 @@ def main():
     check("unknown cell", (d["unmodelled"], d["reg_to_reg"]["depth"], d["reg_to_reg"]["end"]),
           (["FOO"], 9.0, "FOO $abc$" + str(len(n.cells) - 1)), failures)
 
+    # 5: DSP48E1 with its M register: r10 -> LUT -> A then 1.416 ns to M (2.25 levels at 0.6 ns,
+    #    quarter-rounded) = 3.25 < 4; M -> P 1.671 ns (2.75) -> 2 LUT -> r11.D = 4.75 > 4 (B).
+    n = base()
+    n.ff(n.luts(n.dsp(n.luts(n.ff("0", "r10_q"), 1), mreg=True), 2), "r11_q")
+    r = rep.logic_depth(n.json())["reg_to_reg"]
+    check("dsp mreg", (r["depth"], r["lut"], r["dsp"], r["start"], r["start_cell"], r["end"]),
+          (4.75, 2, 1, "u_m.prod[0]", "DSP48E1", "r11_q"), failures)
+    n = base()
+    n.dsp(n.luts(n.ff("0", "r10_q"), 2), mreg=True)      # 2 + 2.25 = 4.25: ends at A
+    r = rep.logic_depth(n.json())["reg_to_reg"]
+    check("dsp input", (r["depth"], r["lut"], r["dsp"], r["end"], r["end_pin"], r["end_cell"]),
+          (4.25, 2, 1, "u_m.prod[0]", "A", "DSP48E1"), failures)
+
+    # 6: DSP48E1 without registers is combinational: r10 -> A -> P (2.823 ns, 4.75) -> LUT -> r11.
+    n = base()
+    n.ff(n.luts(n.dsp(n.ff("0", "r10_q"), mreg=False), 1), "r11_q")
+    r = rep.logic_depth(n.json())["reg_to_reg"]
+    check("dsp comb", (r["depth"], r["lut"], r["dsp"], r["start"], r["end"]),
+          (5.75, 1, 1, "r10_q", "r11_q"), failures)
+
     for f in failures:
         print("FAIL", f)
-    print(f"depth_test: 4 cases, {len(failures)} failures")
+    print(f"depth_test: 6 cases, {len(failures)} failures")
     return 1 if failures else 0
 
 
