@@ -219,7 +219,8 @@ def logic_depth(netlist, top=None, weights=None):
     (weighted), lut / carry4 / muxf / dsp (cells of each kind on the path, a DSP48E1 counted when
     its own delay is), start, end (design names: a flop by its output net, a port as
     `in:name[k]` / `out:name[k]`), start_cell / end_cell (cell types, None for a port),
-    end_pin; plus "unmodelled"
+    end_pin, cells (the weighted arcs in order, CARRY4_CI = one more CARRY4 on a chain); plus
+    "unmodelled"
     (cell types treated as path breaks for lack of a model) and "loops" (net bits on
     combinational loops, left out)."""
     w = dict(DEPTH_WEIGHTS, **(weights or {}))
@@ -336,9 +337,10 @@ def logic_depth(netlist, top=None, weights=None):
 
     def trace(origin, bit):
         counts = {"lut": 0, "carry4": 0, "muxf": 0, "dsp": 0}
-        table = best[origin]
+        table, kinds = best[origin], []
         while table[bit][1] is not None:
             kind = table[bit][2]
+            kinds.append(kind)
             if kind == "LUT":
                 counts["lut"] += 1
             elif kind.startswith("CARRY4"):
@@ -348,7 +350,7 @@ def logic_depth(netlist, top=None, weights=None):
             elif kind == "DSP48E1":
                 counts["dsp"] += 1
             bit = table[bit][1]
-        return bit, counts
+        return bit, counts, [k for k in reversed(kinds) if w.get(k, 1) != 0 or k == "DSP48E1"]
 
     result = {}
     for key, origin, to_port in (("reg_to_reg", "reg", False), ("in_to_reg", "in", False),
@@ -363,11 +365,12 @@ def logic_depth(netlist, top=None, weights=None):
         if worst is None:
             result[key] = None
             continue
-        first, counts = trace(origin, worst[1])
+        first, counts, kinds = trace(origin, worst[1])
         label, init, dsp, ctype = starts[first]
         counts["dsp"] += int(worst[4]) + int(dsp and init > 0)
+        kinds = ["DSP48E1"] * int(dsp and init > 0) + kinds + ["DSP48E1"] * int(worst[4])
         result[key] = dict(depth=worst[0], **counts, start=label, start_cell=ctype, end=worst[2],
-                           end_pin=worst[3], end_cell=worst[5])
+                           end_pin=worst[3], end_cell=worst[5], cells=" ".join(kinds))
     result["unmodelled"] = sorted(unmodelled)
     result["loops"] = loops
     return result

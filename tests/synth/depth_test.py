@@ -167,6 +167,7 @@ def main():
     r = rep.logic_depth(base().json(), "t", weights=unit)["reg_to_reg"]
     check("unit weights", (r["depth"], r["lut"], r["carry4"], r["muxf"], r["start"], r["end"]),
           (5.0, 2, 2, 1, "u_a.r0_q", "r2_q"), failures)
+    check("unit weights cells", r["cells"], "LUT LUT CARRY4 CARRY4_CI MUXF7", failures)
 
     # 3: a LUTRAM read address path: r7 -> 2 LUT -> DPRA0 -> DPO (a LUT level) -> 2 LUT -> r8.D = 5;
     #    its write data (r7 -> 1 LUT -> D) ends at the RAM like a flop's D.
@@ -196,6 +197,7 @@ def main():
     r = rep.logic_depth(n.json())["reg_to_reg"]
     check("dsp mreg", (r["depth"], r["lut"], r["dsp"], r["start"], r["start_cell"], r["end"]),
           (4.75, 2, 1, "u_m.prod[0]", "DSP48E1", "r11_q"), failures)
+    check("dsp mreg cells", r["cells"], "DSP48E1 LUT LUT", failures)
     n = base()
     n.dsp(n.luts(n.ff("0", "r10_q"), 2), mreg=True)      # 2 + 2.25 = 4.25: ends at A
     r = rep.logic_depth(n.json())["reg_to_reg"]
