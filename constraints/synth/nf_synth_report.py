@@ -108,7 +108,7 @@ _FF = re.compile(r"FD(RE|SE|CE|PE)(_1)?")
 _MEM = re.compile(r"(SRL16E|SRLC16E|SRLC32E|RAM\d+X\d+[SD](_1)?|RAM(32|64)M(16|8)?)")
 _BLOCK = re.compile(r"(RAMB18E1|RAMB36E1|FIFO18E1|FIFO36E1|DSP48E1)")
 _FREE = {"INV", "BUFG", "BUFGCTRL", "BUFH", "IBUF", "OBUF", "VCC", "GND"}  # weight 0, pass-through
-_CLOCK_PINS = re.compile(r"C|CLK|WCLK|CLKARDCLK|CLKBWRCLK|RDCLK|WRCLK|CLKA|CLKB")
+_CLOCK_PINS = re.compile(r"CLK|WCLK|CLKARDCLK|CLKBWRCLK|REGCLKARDRCLK|REGCLKB|RDCLK|WRCLK")  # and a flop's C
 _ASYNC_PINS = {"CLR", "PRE"}  # FDCE/FDPE asynchronous reset: a recovery check, not a data path
 
 
@@ -212,12 +212,26 @@ def _dsp48e1_timing(cell):
     return inputs, arrival
 
 
+def _ramb_timing(cell):
+    """RAMB18E1 / RAMB36E1 timing from cells_sim.v (prjxray-db, ps): setup per input pin (by
+    prefix) and clock to DO: 2.45 ns without the output register (DOx_REG = 0), 0.88 ns with it."""
+    setup = (("ADDR", 566), ("WE", 532), ("REGCE", 360), ("RSTREG", 342), ("DI", 737))
+    inputs = {p: ("setup", next((ps for pre, ps in setup if p.startswith(pre)), 0))
+              for p, d in cell.get("port_directions", {}).items() if d == "input"}
+    arrival = {}
+    for p, d in cell.get("port_directions", {}).items():
+        if d == "output" and p.startswith("DO"):
+            port = "B" if p in ("DOBDO", "DOPBDOP") else "A"
+            arrival[p] = 882 if _param(cell, f"DO{port}_REG", 0) else 2454
+    return inputs, arrival
+
+
 def logic_depth(netlist, top=None, weights=None):
     """The longest paths of a synth_xilinx `write_json` netlist, in weighted LUT levels.
 
     Returns {"reg_to_reg", "in_to_reg", "reg_to_out", "in_to_out"}: each None or a dict with depth
-    (weighted), lut / carry4 / muxf / dsp (cells of each kind on the path, a DSP48E1 counted when
-    its own delay is), start, end (design names: a flop by its output net, a port as
+    (weighted), lut / carry4 / muxf / dsp / bram (cells of each kind on the path, a DSP48E1 or
+    RAMB counted when its own delay is), start, end (design names: a flop by its output net, a port as
     `in:name[k]` / `out:name[k]`), start_cell / end_cell (cell types, None for a port),
     end_pin, cells (the weighted arcs in order, CARRY4_CI = one more CARRY4 on a chain); plus
     "unmodelled"
@@ -249,9 +263,9 @@ def logic_depth(netlist, top=None, weights=None):
             if not isinstance(bit, int):
                 continue
             if port["direction"] in ("input", "inout"):
-                starts[bit] = ("in:" + label, 0.0, False, None)
+                starts[bit] = ("in:" + label, 0.0, None)
             if port["direction"] in ("output", "inout"):
-                ends.append((bit, "out:" + label, None, 0.0, False, None))
+                ends.append((bit, "out:" + label, None, 0.0, None))
 
     for cname, cell in mod.get("cells", {}).items():
         ctype, conn = cell["type"], cell["connections"]
@@ -272,24 +286,25 @@ def logic_depth(netlist, top=None, weights=None):
             continue
         mem = _MEM.fullmatch(ctype) is not None
         dsp = ctype == "DSP48E1"
+        ramb = ctype in ("RAMB18E1", "RAMB36E1")
         if not (_FF.fullmatch(ctype) or mem or _BLOCK.fullmatch(ctype)):
             unmodelled.add(ctype)
         # A sequential cell: named by its (first named) output net, as the design declares it.
         label = next((names[b] for b in outs if b in names), None)
         if label is None:
             label = cname if not cell.get("hide_name") else f"{ctype} {cname}"
-        dsp_in, dsp_out = _dsp48e1_timing(cell) if dsp else ({}, {})
+        dsp_in, dsp_out = _dsp48e1_timing(cell) if dsp else _ramb_timing(cell) if ramb else ({}, {})
         for p in out_pins:
             if dsp and p in ("P", "PCOUT") and p not in dsp_out:
                 continue  # a DSP48E1 without registers: P only through its input arcs
             init = levels(dsp_out[p]) if p in dsp_out else 0.0
             for b in conn[p]:
                 if isinstance(b, int):
-                    starts[b] = (label if mem else names.get(b, label), init, dsp, ctype)
+                    starts[b] = (label if mem else names.get(b, label), init, ctype)
         for p in ins:
-            if _CLOCK_PINS.fullmatch(p) or p in _ASYNC_PINS:
+            if _CLOCK_PINS.fullmatch(p) or (p == "C" and _FF.fullmatch(ctype)) or p in _ASYNC_PINS:
                 continue
-            model = dsp_in.get({"ACIN": "A", "BCIN": "B"}.get(p, p)) if dsp else None
+            model = dsp_in.get({"ACIN": "A", "BCIN": "B"}.get(p, p) if dsp else p)
             if model and model[0] == "comb":
                 for b in conn[p]:
                     for q, ps in model[1].items():
@@ -299,7 +314,7 @@ def logic_depth(netlist, top=None, weights=None):
             extra = levels(model[1]) if model else 0.0
             for b in conn[p]:
                 if isinstance(b, int):
-                    ends.append((b, label, p, extra, dsp, ctype))
+                    ends.append((b, label, p, extra, ctype))
             # LUTRAM / SRL: the read address reaches the data outputs through the LUT.
             if mem and re.match(r"A|DPRA", p):
                 for b in conn[p]:
@@ -315,7 +330,7 @@ def logic_depth(netlist, top=None, weights=None):
             indeg[dst] = indeg.get(dst, 0) + 1
     nodes = set(arcs) | set(fanout)
     best = {"reg": {}, "in": {}}
-    for bit, (label, init, _, _) in starts.items():
+    for bit, (label, init, _) in starts.items():
         best["in" if label.startswith("in:") else "reg"][bit] = (init, None, None)
     ready = [b for b in nodes | set(starts) if indeg.get(b, 0) == 0]
     while ready:
@@ -336,7 +351,7 @@ def logic_depth(netlist, top=None, weights=None):
     loops = sum(1 for b in nodes if indeg.get(b, 0) > 0)
 
     def trace(origin, bit):
-        counts = {"lut": 0, "carry4": 0, "muxf": 0, "dsp": 0}
+        counts = {"lut": 0, "carry4": 0, "muxf": 0, "dsp": 0, "bram": 0}
         table, kinds = best[origin], []
         while table[bit][1] is not None:
             kind = table[bit][2]
@@ -356,19 +371,22 @@ def logic_depth(netlist, top=None, weights=None):
     for key, origin, to_port in (("reg_to_reg", "reg", False), ("in_to_reg", "in", False),
                                  ("reg_to_out", "reg", True), ("in_to_out", "in", True)):
         worst = None
-        for bit, label, pin, extra, dsp, ctype in ends:
+        for bit, label, pin, extra, ctype in ends:
             if label.startswith("out:") != to_port or bit not in best[origin]:
                 continue
             d = best[origin][bit][0] + extra
             if worst is None or d > worst[0]:
-                worst = (d, bit, label, pin, extra > 0 and dsp, ctype)
+                worst = (d, bit, label, pin, extra, ctype)
         if worst is None:
             result[key] = None
             continue
         first, counts, kinds = trace(origin, worst[1])
-        label, init, dsp, ctype = starts[first]
-        counts["dsp"] += int(worst[4]) + int(dsp and init > 0)
-        kinds = ["DSP48E1"] * int(dsp and init > 0) + kinds + ["DSP48E1"] * int(worst[4])
+        # A DSP48E1 / RAMB at either end counts when its own delay does.
+        label, init, ctype = starts[first]
+        for t, spent in ((ctype, init), (worst[5], worst[4])):
+            if spent > 0:
+                counts["dsp" if t == "DSP48E1" else "bram"] += 1
+        kinds = [ctype] * (init > 0) + kinds + [worst[5]] * (worst[4] > 0)
         result[key] = dict(depth=worst[0], **counts, start=label, start_cell=ctype, end=worst[2],
                            end_pin=worst[3], end_cell=worst[5], cells=" ".join(kinds))
     result["unmodelled"] = sorted(unmodelled)
@@ -521,8 +539,9 @@ def depth_text():
             "register, clock to P after its last one (1.67 ns from the M register when P is not "
             "registered), or input to P when it has none, at "
             f"{DSP_PS_PER_LEVEL / 1000:g} ns per level (a LUT plus a short net: an assumption, the file "
-            "has no net delays). A RAMB is a path break with no delay of its own. The LUT, CARRY4, "
-            "MUXF7/8 and DSP48E1 columns count the cells of each kind on the path with the largest "
+            "has no net delays); a RAMB18E1/36E1 likewise (setup 0.34-0.74 ns, clock to DO 2.45 ns "
+            "without its output register, 0.88 ns with it). The LUT, CARRY4, MUXF7/8, DSP48E1 and "
+            "RAMB columns count the cells of each kind on the path with the largest "
             "weighted depth; a start or end that is not a flop names its cell (and the end its pin if "
             "not D). Ports: a top input starts and a top output ends a "
             "path, but such paths are not in the depth column; the last column gives the worst "
@@ -575,23 +594,23 @@ def doc(args):
     out += ["",
             "### xc7 logic depth: longest register-to-register path after `synth_xilinx -flatten`",
             "",
-            "| block | depth | LUT | CARRY4 | MUXF7/8 | DSP48E1 | critical path (xc7): from | to | I/O: in->reg / reg->out |",
-            "|---|---:|---:|---:|---:|---:|---|---|---:|"]
+            "| block | depth | LUT | CARRY4 | MUXF7/8 | DSP48E1 | RAMB | critical path (xc7): from | to | I/O: in->reg / reg->out |",
+            "|---|---:|---:|---:|---:|---:|---:|---|---|---:|"]
     for b in blocks:
         d = b["xc7"].get("depth")
         if not d:
-            out.append(f"| {b['name']} | n/a | | | | | | | |")
+            out.append(f"| {b['name']} | n/a | | | | | | | | |")
             continue
         r = d["reg_to_reg"]
         io = " / ".join(f"{d[k]['depth']:g}" if d.get(k) else "-" for k in ("in_to_reg", "reg_to_out"))
         if r is None:
-            out.append(f"| {b['name']} | - | | | | | (no register-to-register path) | | {io} |")
+            out.append(f"| {b['name']} | - | | | | | | (no register-to-register path) | | {io} |")
             continue
         src = "" if not r.get("start_cell") or _FF.fullmatch(r["start_cell"]) else f" ({r['start_cell']})"
         cell = "" if not r.get("end_cell") or _FF.fullmatch(r["end_cell"]) else f"{r['end_cell']} "
         pin = f" ({cell}{r['end_pin']})" if cell or r.get("end_pin") not in (None, "D") else ""
         out.append(f"| {b['name']} | {r['depth']:g} | {r['lut']} | {r['carry4']} | {r['muxf']} | "
-                   f"{r.get('dsp', 0)} | `{r['start']}`{src} | `{r['end']}`{pin} | {io} |")
+                   f"{r.get('dsp', 0)} | {r.get('bram', 0)} | `{r['start']}`{src} | `{r['end']}`{pin} | {io} |")
     out += ["",
             "## Lattice iCE40 HX8K (ct256): Yosys `synth_ice40`, nextpnr-ice40 `--freq 100 --seed 1`",
             "",

@@ -5,10 +5,11 @@ hand-made `write_json` netlists with known answers.
     depth_test.py --script constraints/synth/nf_synth_report.py
 
 Each case builds a netlist of xc7 primitives (FDRE/FDCE, LUTn, CARRY4, MUXF7, INV, RAM32X1D,
-DSP48E1) the way synth_xilinx writes them and checks the worst register-to-register path (weighted
+DSP48E1, RAMB18E1) the way synth_xilinx writes them and checks the worst register-to-register path (weighted
 depth, the LUT / CARRY4 / MUXF / DSP cells on it, start and end names), and that flops break paths,
 ports and asynchronous resets are not register-to-register paths, LUTRAM reads are timed through, and a
-DSP48E1 adds its own delay before / after its registers or through it when it has none."""
+DSP48E1 or RAMB18E1 adds its own delay before / after its registers (a DSP48E1 through it when
+it has none)."""
 
 import argparse
 import importlib.util
@@ -85,11 +86,11 @@ class Net:
         self.cell("RAM32X1D", {p: "output" if p in ("DPO", "SPO") else "input" for p in conn}, conn)
         return dpo
 
-    def dsp(self, a, mreg):
-        """DSP48E1 multiplying A (bit 0 = a) by B, its M register on or off (A/B/P registers off);
-        returns P[0]."""
+    def dsp(self, a, mreg, c="0"):
+        """DSP48E1 multiplying A (bit 0 = a) by B and adding C (bit 0 = c), its M register on or off
+        (A/B/C/P registers off); returns P[0]."""
         p = [self.bit() for _ in range(48)]
-        conn = {"CLK": [self.clk], "A": [a] + ["0"] * 29, "B": ["0"] * 18, "C": ["0"] * 48,
+        conn = {"CLK": [self.clk], "A": [a] + ["0"] * 29, "B": ["0"] * 18, "C": [c] + ["0"] * 47,
                 "CEM": ["1"], "RSTM": ["0"], "OPMODE": ["1", "0", "1", "0", "0", "0", "0"], "P": p}
         self.cell("DSP48E1", {q: "output" if q == "P" else "input" for q in conn}, conn)
         zero = "0" * 32
@@ -98,6 +99,16 @@ class Net:
             "MREG": "1" if mreg else zero, "USE_MULT": "MULTIPLY", "USE_DPORT": "FALSE"}
         self.netnames["u_m.prod"] = {"hide_name": 0, "bits": p, "attributes": {}}
         return p[0]
+
+    def ramb(self, addr, doa_reg):
+        """RAMB18E1 read at ADDRARDADDR bit 0 = addr; returns DOADO[0]."""
+        do = [self.bit() for _ in range(16)]
+        conn = {"CLKARDCLK": [self.clk], "CLKBWRCLK": [self.clk], "ENARDEN": ["1"], "WEA": ["0", "0"],
+                "ADDRARDADDR": [addr] + ["0"] * 13, "DIADI": ["0"] * 16, "DOADO": do}
+        self.cell("RAMB18E1", {q: "output" if q == "DOADO" else "input" for q in conn}, conn)
+        self.cells[list(self.cells)[-1]]["parameters"] = {"DOA_REG": "1" if doa_reg else "0" * 32}
+        self.netnames["u_ram.rdata"] = {"hide_name": 0, "bits": do, "attributes": {}}
+        return do[0]
 
     def port(self, name, direction, bit=None):
         bit = self.bit() if bit is None else bit
@@ -211,9 +222,27 @@ def main():
     check("dsp comb", (r["depth"], r["lut"], r["dsp"], r["start"], r["end"]),
           (5.75, 1, 1, "r10_q", "r11_q"), failures)
 
+    # 7: the same through C (C -> P 1.325 ns, 2.25): r14 -> 3 LUT -> C -> P -> LUT -> r15 = 6.25;
+    #    the DSP48E1's C is data, not a clock (a flop's C is).
+    n = base()
+    n.ff(n.luts(n.dsp("0", mreg=False, c=n.luts(n.ff("0", "r14_q"), 3)), 1), "r15_q")
+    r = rep.logic_depth(n.json())["reg_to_reg"]
+    check("dsp C", (r["depth"], r["lut"], r["dsp"], r["start"], r["end"]), (6.25, 4, 1, "r14_q", "r15_q"),
+          failures)
+
+    # 8: RAMB18E1 without its output register: clock to DO 2.454 ns (4 levels) -> LUT -> r13 = 5;
+    #    with it 0.882 ns (1.5) -> 2.5 < 4 (B); r12 -> LUT -> ADDR (0.566 ns, 1) = 2 either way.
+    for doa_reg, want in ((False, (5.0, 1, 1, "u_ram.rdata[0]", "RAMB18E1", "RAMB18E1 LUT")),
+                          (True, (4.0, 4, 0, "u_b.cnt_q", "FDRE", "LUT LUT LUT LUT"))):
+        n = base()
+        n.ff(n.lut(n.ramb(n.lut(n.ff("0", "r12_q"), "0"), doa_reg), "0"), "r13_q")
+        r = rep.logic_depth(n.json())["reg_to_reg"]
+        check(f"ramb DOA_REG={int(doa_reg)}", (r["depth"], r["lut"], r["bram"], r["start"], r["start_cell"],
+                                               r["cells"]), want, failures)
+
     for f in failures:
         print("FAIL", f)
-    print(f"depth_test: 6 cases, {len(failures)} failures")
+    print(f"depth_test: 8 cases, {len(failures)} failures")
     return 1 if failures else 0
 
 
