@@ -365,7 +365,7 @@ def logic_depth(netlist, top=None, weights=None):
             elif kind == "DSP48E1":
                 counts["dsp"] += 1
             bit = table[bit][1]
-        return bit, counts, [k for k in reversed(kinds) if w.get(k, 1) != 0 or k == "DSP48E1"]
+        return bit, counts, [k for k in reversed(kinds) if w.get(k, 0.0) != 0 or k == "DSP48E1"]
 
     result = {}
     for key, origin, to_port in (("reg_to_reg", "reg", False), ("in_to_reg", "in", False),
@@ -547,7 +547,9 @@ def depth_text():
             "path, but such paths are not in the depth column; the last column gives the worst "
             "input-to-register and register-to-output depths, which inside the FPGA top continue in "
             "the neighbouring block (in the top's row those are register-to-register paths, counted "
-            "whole; its I/O column is pin to register and register to pin).")
+            "whole; its I/O column is pin to register and register to pin). The iCE40 figures below "
+            "come from a shell that registers every input and output, so an iCE40 critical path may "
+            "be one of these I/O paths: compare it with the largest of the three xc7 depths.")
     return textwrap.fill(text, width=96, initial_indent="- ", subsequent_indent="  ", break_on_hyphens=False)
 
 
