@@ -113,8 +113,9 @@ _ASYNC_PINS = {"CLR", "PRE"}  # FDCE/FDPE asynchronous reset: a recovery check, 
 
 
 def _bit_names(module):
-    """Net bit -> readable name: the deepest non-hidden alias (where a register is declared, not
-    the port it leaves by), preferring names that are not ports (_i/_o/_ni), then the shortest."""
+    """Net bit -> readable name: among the non-hidden aliases, one that is not a port (_i/_o/_ni:
+    the ports a register leaves or enters a module by), then the deepest (where it is declared,
+    not the parent's wire), then the shortest."""
     best = {}
     for name, net in module.get("netnames", {}).items():
         if net.get("hide_name"):
@@ -125,7 +126,7 @@ def _bit_names(module):
             if not isinstance(bit, int):
                 continue
             label = f"{name}[{k}]" if len(bits) > 1 else name
-            key = (-name.count("."), port, len(name), name)
+            key = (port, -name.count("."), len(name), name)
             if bit not in best or key < best[bit][0]:
                 best[bit] = (key, label)
     return {bit: label for bit, (key, label) in best.items()}

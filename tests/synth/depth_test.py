@@ -134,7 +134,7 @@ def base():
     n = Net()
     r0 = n.ff("0", "u_a.r0_q")
     r1 = n.ff("0", "u_b.cnt_q")
-    n.name(r1, "cnt_o", "u_b.cnt_o", "cnt_b")          # aliases: the deepest non-port name wins
+    n.name(r1, "cnt_o", "u_b.cnt_o", "cnt_b", "u_c.u_d.cnt_i")  # the deepest non-port alias wins
     co, _ = n.carry4(s0=n.luts(r0, 2))
     _, o1 = n.carry4(ci=co)
     n.ff(n.muxf7(o1), "r2_q")
