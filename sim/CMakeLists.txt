@@ -4,11 +4,13 @@
 # Boost.Random (header-only): the engine and the ziggurat normal generator of sim/random.hpp.
 find_package(Boost 1.74 REQUIRED)
 
+# The FPGA model is sim/fpga_model.cpp and one sim/fpga_model_<part>.cpp per part of the top.
+file(GLOB fpga_model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fpga_model*.cpp)
 add_library(nf_sim STATIC
   base_motion.cpp
   encoder_signal.cpp
   flicker.cpp
-  fpga_model.cpp
+  ${fpga_model_sources}
   gyro_model.cpp
   gyro_presets.cpp
   host_session.cpp

@@ -1,11 +1,8 @@
 # Tests of refmodel/: the encoder model against double precision and against independent
-# statements of its behaviour; the serial models (checksums, profiles).
-nf_add_gtest(test_refmodel_encoder SOURCES encoder_accuracy_test.cpp encoder_model_test.cpp
-             LIBS nf::refmodel)
-# The PWM model: ideal duty in double precision, safety properties, period model = cycle model.
-nf_add_gtest(test_refmodel_pwm SOURCES pwm_model_test.cpp LIBS nf::refmodel)
-nf_add_gtest(test_refmodel_serial
-             SOURCES checksum_test.cpp uart_rx_test.cpp fifo_test.cpp frame_asm_test.cpp uart_tx_test.cpp
-             LIBS nf::refmodel nf::sim)
-# The models of the FPGA top's own blocks (refmodel/top/): frame FIFO, watchdog, timebase, ADC.
-nf_add_gtest(test_refmodel_top SOURCES top_models_test.cpp LIBS nf::refmodel)
+# statements of its behaviour; the PWM model (ideal duty in double precision, safety properties,
+# period model = cycle model); the serial models (checksums, profiles); the models of the FPGA
+# top's own blocks (refmodel/top/: frame FIFO, watchdog, timebase, ADC).
+# One program for every block's model tests: each block's tests are its *_test.cpp here (a new
+# block adds its files, nothing in this list).
+file(GLOB refmodel_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+nf_add_gtest(test_refmodel SOURCES ${refmodel_tests} LIBS nf::refmodel nf::sim)
