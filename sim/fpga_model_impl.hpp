@@ -15,6 +15,7 @@
 
 #include "refmodel/encoder/encoder_interp.hpp"
 #include "refmodel/top/irq.hpp"
+#include "refmodel/top/watchdog.hpp"
 #include "sim/fpga_model.hpp"
 #include "sim/register_file.hpp"
 
@@ -145,7 +146,8 @@ struct FpgaModel::Impl final : regfile::Hardware {
   // the gates are off while that bit is set), as rtl/top's nf_watchdog and nf_top.
   bool wdog_level = false;
   std::uint64_t wdog_restart = 0;
-  ref::top::Irq irq;  // its edge detector: the fault bit's event is the rising edge of any fault
+  ref::top::Watchdog wdog;  // its contract: the kick and the expiry after a restart
+  ref::top::Irq irq;        // its edge detector: the fault bit's event is the rising edge of any fault
   std::array<Port, kPorts> ports;
   Tx tx;
   Enc enc;

@@ -87,7 +87,7 @@ void FpgaModel::Impl::pwm_turn_off_at(std::uint64_t clk) {
 std::uint64_t FpgaModel::Impl::wdog_clock() const {
   const std::uint32_t timeout = get(Id::kSysWdogTimeout);
   if (timeout == 0 || wdog_level) return kNever;
-  return wdog_restart + static_cast<std::uint64_t>(timeout) * clocks(1e-3);
+  return wdog_restart + clocks(static_cast<double>(wdog.expiry_us(static_cast<std::uint16_t>(timeout))) * 1e-6);
 }
 
 void FpgaModel::Impl::wdog_expire() {

@@ -2,8 +2,6 @@
 // the FIFOs they pop and push, the commands and the writes they take.
 #include "sim/fpga_model_impl.hpp"
 
-#include "refmodel/top/watchdog.hpp"
-
 namespace nf::sim {
 
 std::uint32_t FpgaModel::Impl::value(Id id, int p) {
@@ -96,7 +94,7 @@ std::uint16_t FpgaModel::Impl::pop(Id id, int p) {
 }
 
 void FpgaModel::Impl::push(Id id, int, std::uint16_t v) {
-  if (id == Id::kSysWdogKick && v == ref::top::Watchdog::kKickValue) {
+  if (id == Id::kSysWdogKick && ref::top::Watchdog::is_kick(v)) {
     wdog_restart = now;
     wdog_level = false;
   }

@@ -30,14 +30,18 @@ class Watchdog {
     us_ = 0;
     expired_ = false;
   }
+  // A write of `data` to sys.wdog_kick restarts the count.
+  static constexpr bool is_kick(std::uint16_t data) { return data == kKickValue; }
+  // Microseconds after a restart at which a timeout of timeout_ms expires.
+  std::uint64_t expiry_us(std::uint16_t timeout_ms) const { return std::uint64_t{timeout_ms} * us_per_ms_; }
   void tick(const WatchdogInput& in) {
-    const bool kick = in.kick && in.kick_data == kKickValue;
+    const bool kick = in.kick && is_kick(in.kick_data);
     if (kick || in.timeout == 0) {
       us_ = 0;
       if (kick) expired_ = false;
     } else if (!expired_) {
       if (in.us_tick) ++us_;
-      if (us_ / us_per_ms_ >= in.timeout) expired_ = true;
+      if (us_ >= expiry_us(in.timeout)) expired_ = true;  // floor(us / us_per_ms) >= timeout
     }
   }
   bool expired() const { return expired_; }
