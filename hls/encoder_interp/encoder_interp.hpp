@@ -7,7 +7,8 @@
 //
 // One call is one clock: with s_valid the sample goes through correction, CORDIC and tracking and
 // its results are on `m` at once (HLS schedules the pipeline; its latency is the tool's report, not
-// the RTL's 23 clocks). clear and stat_clear act in the same call. C simulation:
+// the RTL's 32 clocks). clear and stat_clear act in the same call. The RTL takes one sample per 16
+// clocks (docs/encoder.md); this kernel keeps II=1, the same arithmetic bit for bit. C simulation:
 // encoder_interp_test.cpp, against the refmodel, bit for bit.
 
 #include "nf_hls/int.hpp"

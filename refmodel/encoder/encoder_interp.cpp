@@ -166,25 +166,31 @@ Result EncoderInterp::step(const Input& in) {
 void EncoderInterpCycle::reset() {
   to_stats_.reset();
   to_output_.reset();
+  busy_ = 0;
   tracker_ = Tracker();
   stats_ = StatsTracker();
 }
 
 Result EncoderInterpCycle::tick(const Input& in) {
-  // The sample entering at this edge, computed with this edge's configuration.
+  // The sample entering at this edge, computed with this edge's configuration, if the block is
+  // not busy with the one before.
+  const bool take = in.valid && busy_ == 0;
+  busy_ = take ? Traits::kMinInterval - 1 : (busy_ > 0 ? busy_ - 1 : 0);
   InFlight f;
-  if (in.valid) {
+  if (take) {
     const Corrected c = correct(in.sample, in.cfg);
     const Polar p = cordic_vector(c.sin, c.cos);
     f = InFlight{true, in.sample.index, c.sin_g, c.cos_g, p.phase, magnitude(p.x)};
   }
-  // push() returns the sample that entered N-1 edges ago: kStatsLatency - 1 = 2 for the
-  // statistics registers, kLatency - 1 = 22 for the output registers.
+  // push() returns the sample that entered N-1 edges ago: kStatsLatency - 1 = 9 for the
+  // statistics registers, kLatency - 1 = 31 for the output registers.
   const InFlight s = to_stats_.push(f);
   const InFlight o = to_output_.push(f);
   Result r;
   r.stats = stats_.update(s.valid, s.sin_g, s.cos_g, in.stat_clear);
   r.out = tracker_.update(o.valid, o.phase, o.mag, o.index, in.cfg.amp_min, in.cfg.amp_max, in.clear);
+  r.ready = busy_ == 0;
+  r.dropped = in.valid && !take;
   return r;
 }
 

@@ -136,6 +136,10 @@ struct Input {
 struct Result {
   Output out;
   Stats stats;
+  // EncoderInterpCycle only (s_ready_o, s_drop_o after the edge): a sample in the next clock
+  // would be taken; this clock's sample was dropped because the block was busy.
+  bool ready = true;
+  bool dropped = false;
 };
 
 class EncoderInterp {
@@ -151,9 +155,13 @@ class EncoderInterp {
 // ---- Whole block, one clock per call (RTL semantics) ----------------------------------------
 //
 // tick() is one rising clock edge with `in` at the inputs; it returns the registered outputs after
-// the edge. A sample presented at edge t uses the offsets, gains and quadrature of edge t; the
-// statistics take it at edge t + 2 with stat_clear of that edge; the outputs show it after edge
-// t + 22 (kLatency = 23 cycles), where amp_min, amp_max and clear of edge t + 22 act on it.
+// the edge. The block takes a sample at edge t only if it took none at edges t - 15 .. t - 1
+// (kMinInterval = 16: its CORDIC iterates 16 clocks per sample); a sample presented earlier is
+// dropped (Result::dropped after that edge; Result::ready says whether the next edge would take
+// one). A sample taken at edge t uses the offsets, gains and quadrature of edge t; the statistics
+// take it at edge t + 9 (kStatsLatency = 10) with stat_clear of that edge; the outputs show it
+// after edge t + 31 (kLatency = 32 cycles), where amp_min, amp_max and clear of edge t + 31 act
+// on it.
 
 class EncoderInterpCycle {
  public:
@@ -171,6 +179,7 @@ class EncoderInterpCycle {
   };
   DelayLine<InFlight, Traits::kStatsLatency> to_stats_;
   DelayLine<InFlight, Traits::kLatency> to_output_;
+  int busy_ = 0;  // edges until the next sample can be taken
   Tracker tracker_;
   StatsTracker stats_;
 };

@@ -1,20 +1,30 @@
 `default_nettype none
-// Pipelined vectoring CORDIC: the angle atan2(sin, cos) (z, 2^20 per period) and the length of
-// (cos, sin) times the CORDIC gain K = 1.64676 (x, GuardBits fraction bits) of a 17-bit signed
-// vector, one vector per clock, Iterations clocks of latency.
-// Model: nf::ref::encoder::cordic_vector (refmodel/encoder/encoder_interp.cpp), before its final
-// rounding of z to the 16-bit phase (done by the consumer, nf_encoder_track).
+// Iterative vectoring CORDIC: the angle atan2(sin, cos) (z, 2^20 per period, plus 8 so that
+// z[19:4] is the rounded 16-bit phase) and the length of (cos, sin) times the CORDIC gain
+// K = 1.64676 (x, GuardBits fraction bits) of a 17-bit signed vector. One shared stage, one
+// iteration per clock: iteration 0 in the load clock (pre_i high in the clock before it), iteration
+// i in the i-th clock after it, done_o in the clock after the last; the next load at the earliest
+// in that clock (Iterations + 1 clocks after the last one).
+// Model: nf::ref::encoder::cordic_vector (refmodel/encoder/encoder_interp.cpp).
 //
-// Before the first iteration, a vector in the left half-plane (cos < 0) is turned by half a period,
-// z = 2^19: x and y are negated by their one's complement (-v - 1 in units of 2^-GuardBits, an
-// inverter instead of a carry chain; the model does the same). Iterations i = 0 .. Iterations-1
-// then cover +-99.9 deg, more than the +-90 deg left.
+// Iteration 0 takes the vector from the inputs: scaled by 2^GuardBits and, in the left half-plane
+// (cos < 0), turned by half a period (z = 2^19): x and y negated by their one's complement
+// (-v - 1, an inverter; the model does the same). Iteration i rotates by -+atan(2^-i):
+//   y >= 0: x + (y >>> i), y - (x >>> i), z + Atan[i]
+//   y <  0: x - (y >>> i), y + (x >>> i), z - Atan[i]
+// The shifts are arithmetic (floor); each add/subtract is one adder, b ^ {W{sub}} + sub. The
+// shifters select by a one-hot shift register, AND-OR in three LUT4 levels on iCE40 (a
+// logarithmic shifter by the count has four), iteration 0's unshifted operand from the inputs one
+// more term; the angle steps are bit-sliced by the count (one LUT4 per bit). The load's
+// multiplexers are on the adders' direct operands, beside the shifters; its strobe is registered
+// in copies (fanout).
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
-// overflow (tests/refmodel/encoder_accuracy_test.cpp, WholeSeventeenBitRangeDoesNotOverflow).
-// z is not accumulated in the first ZStages iterations: they carry their rotation directions (one
-// bit each, plus the fold), and in the clock of iteration ZStages-1 a table of the 2^(ZStages+1)
-// exact sums (one 6-input function per z bit, no carry chain) gives the z that enters iteration
-// ZStages. Same z, bit for bit, fewer registers and adders.
+// overflow. The model wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes
+// y in the 17-bit input range (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap),
+// so the one y register here keeps all 24 bits.
+// x_o and z_o are the working registers: they hold the final x and z from done_o until the next
+// load's edge; x_o shows every iteration's x before (nf_encoder_mag reads x after iteration 10).
+// Data registers have no reset.
 module nf_cordic_vector #(
   parameter int InWidth    = nf_encoder_pkg::CorrectedBits,
   parameter int GuardBits  = nf_encoder_pkg::GuardBits,
@@ -24,161 +34,158 @@ module nf_cordic_vector #(
 ) (
   input  logic                      clk_i,
   input  logic                      rst_ni,
-  input  logic                      valid_i,
-  input  logic                      index_i,   // carried along with the vector
-  input  logic signed [InWidth-1:0] sin_i,
+  input  logic                      pre_i,     // iteration 0 in the next clock
+  input  logic signed [InWidth-1:0] sin_i,     // read in the clock after pre_i
   input  logic signed [InWidth-1:0] cos_i,
-  output logic                      valid_o,
-  output logic                      index_o,
-  output logic signed [XyWidth-1:0] x_o,      // K * |v| * 2^GuardBits, >= 0
-  output logic        [ZWidth-1:0]  z_o       // angle, 2^ZWidth per period
+  input  logic                      cos_neg_i, // cos_i < 0, from a register
+  output logic                      done_o,    // the clock after the last iteration
+  output logic signed [XyWidth-1:0] x_o,       // K * |v| * 2^GuardBits, >= 0, once done
+  output logic        [ZWidth-1:0]  z_o        // angle + 8, 2^ZWidth per period, once done
 );
 
+  localparam int IterBits = $clog2(Iterations);
+
   // atan(2^-i) / (2 pi) * 2^20, rounded: nf_encoder_pkg::Atan (refmodel/encoder/encoder_consts.json),
-  // entry i in bits [20i+19 : 20i]. (A table, not a function: Icarus evaluates no constant function
-  // that calls another function, and the z table below needs it.)
+  // entry i in bits [20i+19 : 20i].
   localparam logic [nf_encoder_pkg::Iterations*20-1:0] AtanTable = nf_encoder_pkg::Atan;
+  localparam logic [ZWidth-1:0] ZRound = ZWidth'(1 << (nf_encoder_pkg::AngleFracBits - 1));  // half a phase LSB
 
-  // Width of y after iteration i: |y| < x * tan(atan(2^-i)) < 2^(23-i) (the residual angle after
-  // iteration i is below atan(2^-i), x < 2^23), plus one bit of margin: YBitsFirst - i = 25 - i
-  // bits, at most XyWidth (nf::ref::encoder::Traits::y_bits).
-  localparam int YBitsFirst = nf_encoder_pkg::YBitsFirst;
-  function automatic int y_width(int i);
-    y_width = (YBitsFirst - i > XyWidth) ? XyWidth : YBitsFirst - i;
-  endfunction
+  logic signed [XyWidth-1:0] x_q, x_d, y_q, y_d;
+  logic        [ZWidth-1:0]  z_q, z_d;
+  logic        [IterBits-1:0] it_q, it_d;    // iteration of this clock (0: the load clock)
+  logic        [Iterations-1:1] sh_q, sh_d;  // bit i: iteration i (none in the load clock)
+  logic                      run_q, run_d;   // iterations 1 .. Iterations-1 in progress
+  logic                      done_q, done_d;
 
-  // The vector into iteration 0: scaled by 2^GuardBits, folded into the right half-plane.
-  logic signed [XyWidth-1:0] x0, y0;
+  // The load strobe in copies, one per group of loads (Yosys merges equal flops unless kept).
+  logic ld_a_q, ld_x_q, ld_y_q, ld_z_q;
+  (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_a_q <= 1'b0; else ld_a_q <= pre_i;
+  (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_x_q <= 1'b0; else ld_x_q <= pre_i;
+  (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_y_q <= 1'b0; else ld_y_q <= pre_i;
+  (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_z_q <= 1'b0; else ld_z_q <= pre_i;
+
+  // The vector into iteration 0.
+  logic signed [XyWidth-1:0] x0, y0, cos_ext, sin_ext;
   logic        [ZWidth-1:0]  z0;
   logic                      fold;
-  logic signed [XyWidth-1:0] cos_ext, sin_ext;
   assign cos_ext = {{(XyWidth-InWidth){cos_i[InWidth-1]}}, cos_i};
   assign sin_ext = {{(XyWidth-InWidth){sin_i[InWidth-1]}}, sin_i};
-  assign fold = cos_i[InWidth-1];  // the sign bit (cos_i < 0 would build a comparator)
+  assign fold = cos_neg_i;  // cos_i's sign bit, without the logic in front of it
+  assign x0 = (cos_ext <<< GuardBits) ^ {XyWidth{fold}};
+  assign y0 = (sin_ext <<< GuardBits) ^ {XyWidth{fold}};
+  assign z0 = {fold, ZRound[ZWidth-2:0]};
+
+  logic signed [XyWidth-1:0] xs, ys, xa, ya;
+  logic        [ZWidth-1:0]  atan, za;
+  logic        [XyWidth-1:0] x_mask, x_cin, y_mask, y_cin;
+  logic        [ZWidth-1:0]  z_mask, z_cin;
+  // The angle step of iteration it_q, bit-sliced: bit j of entry i is bit j of Atan[i].
+  for (genvar j = 0; j < ZWidth; j++) begin : g_atan
+    logic [Iterations-1:0] col;
+    for (genvar i = 0; i < Iterations; i++) begin : g_entry
+      assign col[i] = AtanTable[i*20 + j];
+    end
+    assign atan[j] = col[it_q];
+  end
+  // Each shifter bit: iteration 0's operand (x0 or y0 in the load clock), eight LUTs of two AND
+  // terms (shifts 1..15 and one unused), ORs of three, and the last OR in the LUT that also applies
+  // the add/subtract mask (the pairs kept apart so that synthesis keeps the three levels).
+  (* keep *) logic [XyWidth-1:0] xs_a, xs_b, xs_c, ys_a, ys_b, ys_c;
+  for (genvar b = 0; b < XyWidth; b++) begin : g_shift
+    (* keep *) logic [Iterations/2:0] xp, yp;  // [0]: the load term; [k]: shifts 2k-1, 2k
+    assign xp[0] = ld_x_q & y0[b];  // y's adder in the load clock: x0 on the other operand
+    assign yp[0] = ld_y_q & y0[b];
+    for (genvar k = 1; k <= Iterations / 2; k++) begin : g_pair
+      localparam int S0 = (b + 2*k - 1 < XyWidth) ? b + 2*k - 1 : XyWidth - 1;  // arithmetic: sign
+      localparam int S1 = (b + 2*k < XyWidth) ? b + 2*k : XyWidth - 1;
+      if (2 * k < Iterations) begin : g_two
+        assign xp[k] = (sh_q[2*k-1] & x_q[S0]) | (sh_q[2*k] & x_q[S1]);
+        assign yp[k] = (sh_q[2*k-1] & y_q[S0]) | (sh_q[2*k] & y_q[S1]);
+      end else begin : g_one
+        assign xp[k] = sh_q[2*k-1] & x_q[S0];
+        assign yp[k] = sh_q[2*k-1] & y_q[S0];
+      end
+    end
+    assign xs_a[b] = |xp[2:0];
+    assign xs_b[b] = |xp[5:3];
+    assign xs_c[b] = |xp[8:6];
+    assign ys_a[b] = |yp[2:0];
+    assign ys_b[b] = |yp[5:3];
+    assign ys_c[b] = |yp[8:6];
+  end
+  assign xs = xs_a | xs_b | xs_c;
+  assign ys = ys_a | ys_b | ys_c;
+  // In the load clock y's adder takes y0 through the shifter's load term and x0, with the
+  // subtraction's inversion, on its direct operand: y0 - x0 = y0 + ~x0 + 1. Both operands of both
+  // adders are then three LUT levels from flops (x0 is the saturation of a register, inverted).
+  // The direction (y < 0), one LUT from flops, in a copy per adder (fanout).
+  (* keep *) logic y_neg_x, y_neg_y, y_neg_z;
+  assign y_neg_x = ld_x_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
+  assign y_neg_y = ld_y_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
+  assign y_neg_z = ld_z_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
+  assign xa = ld_a_q ? x0 : x_q;
+  assign ya = ld_a_q ? (x0 ^ {XyWidth{!y_neg_y}}) : y_q;
+  assign za = ld_z_q ? z0 : z_q;
+  // x: subtract when y < 0; y: subtract when y >= 0; z: subtract when y < 0.
+  assign x_mask = {XyWidth{y_neg_x}};
+  assign x_cin  = {{(XyWidth-1){1'b0}}, y_neg_x};
+  (* keep *) logic y_sub;  // one signal: with the three OR terms, one LUT4 per operand bit
+  assign y_sub = !ld_y_q && !y_q[XyWidth-1];  // = !y_neg_y outside the load clock
+  assign y_mask = {XyWidth{y_sub}};
+  assign y_cin  = {{(XyWidth-1){1'b0}}, !y_neg_y};
+  assign z_mask = {ZWidth{y_neg_z}};
+  assign z_cin  = {{(ZWidth-1){1'b0}}, y_neg_z};
+
+  logic [Iterations-1:1] sh_next;
+  logic signed [XyWidth-1:0] x_sum, y_sum;
+  logic        [ZWidth-1:0]  z_sum;
+  assign sh_next = {sh_q[Iterations-2:1], ld_a_q};
+  assign x_sum = xa + (ys ^ x_mask) + x_cin;
+  assign y_sum = ya + (xs ^ y_mask) + y_cin;
+  assign z_sum = za + (atan ^ z_mask) + z_cin;
+
   always_comb begin
-    x0 = cos_ext <<< GuardBits;
-    y0 = sin_ext <<< GuardBits;
-    z0 = '0;
-    if (fold) begin
-      x0 = ~x0;
-      y0 = ~y0;
-      z0 = {1'b1, {(ZWidth-1){1'b0}}};
+    x_d = x_q;
+    y_d = y_q;
+    z_d = z_q;
+    it_d = it_q;
+    sh_d = sh_q;
+    run_d = run_q;
+    done_d = 1'b0;
+    if (run_q || ld_a_q) begin
+      x_d = x_sum;
+      y_d = y_sum;
+      z_d = z_sum;
+      it_d = it_q + 1'b1;
+      sh_d = sh_next;
+      run_d = (it_q != IterBits'(Iterations - 1));
+      done_d = (it_q == IterBits'(Iterations - 1));
     end
   end
 
-  localparam int ZStages = 5;
-
-  // z after iterations 0 .. ZStages-1 from their directions: entry b of the table, with bit 0 of
-  // b the fold and bit 1+i set when iteration i rotated by +atan(2^-i) (y >= 0). Stored bit-sliced:
-  // bit j of entry b is bit j * 2^(ZStages+1) + b, so that each z bit is one constant indexed by b
-  // (a 6-input function: one LUT6), not a shifter across the whole table.
-  function automatic logic [(2**(ZStages+1))*ZWidth-1:0] z_table_of(int entries);
-    logic [(2**(ZStages+1))*ZWidth-1:0] t;
-    logic [ZWidth-1:0] z;
-    t = '0;
-    for (int b = 0; b < entries; b++) begin
-      z = (b % 2 == 1) ? {1'b1, {(ZWidth-1){1'b0}}} : '0;
-      for (int i = 0; i < ZStages; i++) begin
-        if (((b >> (i + 1)) % 2) == 1) begin
-          z = z + AtanTable[i*20 +: ZWidth];
-        end else begin
-          z = z - AtanTable[i*20 +: ZWidth];
-        end
-      end
-      for (int j = 0; j < ZWidth; j++) begin
-        t[j*entries + b] = z[j];
-      end
-    end
-    z_table_of = t;
-  endfunction
-  localparam logic [(2**(ZStages+1))*ZWidth-1:0] ZTable = z_table_of(2**(ZStages+1));
-
-  // Stage i takes slice i of x_w, y_w, z_w and drives slice i+1 (flat vectors: Yosys 0.23 reads no
-  // packed multidimensional arrays).
-  logic [(Iterations+1)*XyWidth-1:0] x_w, y_w;
-  logic [(Iterations+1)*ZWidth-1:0]  z_w;
-  assign x_w[XyWidth-1:0] = x0;
-  assign y_w[XyWidth-1:0] = y0;
-  assign z_w[ZWidth-1:0]  = z0;
-
-  // The direction bits after stage k (slice k), registered beside x and y, for k < ZStages - 1;
-  // in the clock of stage ZStages - 1 they and its own direction address the table.
-  logic [ZStages*(ZStages+1)-1:0] zb_d, zb_q;
-  for (genvar k = 0; k < ZStages; k++) begin : g_zbits
-    logic [ZStages:0] prev_bits, dir_bit;
-    if (k == 0) begin : g_first
-      assign prev_bits = {{ZStages{1'b0}}, fold};
-    end else begin : g_later
-      assign prev_bits = zb_q[(k-1)*(ZStages+1) +: (ZStages+1)];
-    end
-    assign dir_bit = {{ZStages{1'b0}}, ~y_w[k*XyWidth + XyWidth - 1]} << (k + 1);
-    assign zb_d[k*(ZStages+1) +: (ZStages+1)] = prev_bits | dir_bit;
-  end
-  logic [ZStages:0]  z_index;
-  logic [ZWidth-1:0] z_table_d, z_table_q;
-  assign z_index = zb_d[(ZStages-1)*(ZStages+1) +: (ZStages+1)];
-  for (genvar j = 0; j < ZWidth; j++) begin : g_ztable
-    // A 64-bit constant indexed by the 6-bit z_index (indexing the whole table with j * 64 +
-    // z_index instead makes Yosys spend minutes in proc_mux on a 32-bit index).
-    localparam logic [2**(ZStages+1)-1:0] Bit = ZTable[j*(2**(ZStages+1)) +: 2**(ZStages+1)];
-    assign z_table_d[j] = Bit[z_index];
-  end
   always_ff @(posedge clk_i) begin
-    zb_q <= zb_d;
-    z_table_q <= z_table_d;
+    x_q <= x_d;
+    y_q <= y_d;
+    z_q <= z_d;
   end
 
-  for (genvar i = 0; i < Iterations; i++) begin : g_stage
-    // The z input: none before ZStages (their z adders and registers are left unused and removed
-    // by synthesis), the table at ZStages, the previous stage's z after it.
-    logic [ZWidth-1:0] z_in;
-    if (i < ZStages) begin : g_no_z
-      assign z_in = '0;
-    end else if (i == ZStages) begin : g_table_z
-      assign z_in = z_table_q;
-    end else begin : g_chain_z
-      assign z_in = z_w[i*ZWidth +: ZWidth];
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      it_q   <= '0;
+      sh_q   <= '0;
+      run_q  <= 1'b0;
+      done_q <= 1'b0;
+    end else begin
+      it_q   <= it_d;
+      sh_q   <= sh_d;
+      run_q  <= run_d;
+      done_q <= done_d;
     end
-    nf_cordic_stage #(
-      .XWidth   (XyWidth),
-      .YOutWidth(y_width(i)),
-      .ZWidth   (ZWidth),
-      .Shift    (i),
-      .Atan     (AtanTable[i*20 +: ZWidth])
-    ) u_stage (
-      .clk_i,
-      .x_i(x_w[i*XyWidth +: XyWidth]),
-      .y_i(y_w[i*XyWidth +: XyWidth]),
-      .z_i(z_in),
-      .x_o(x_w[(i+1)*XyWidth +: XyWidth]),
-      .y_o(y_w[(i+1)*XyWidth +: XyWidth]),
-      .z_o(z_w[(i+1)*ZWidth +: ZWidth])
-    );
   end
 
-  // Valid (reset) and index (data, no reset) travel beside the vector.
-  logic [Iterations-1:0] valid_q, index_q;
-  nf_valid_pipe #(
-    .Depth(Iterations)
-  ) u_valid_pipe (
-    .clk_i,
-    .rst_ni,
-    .valid_i,
-    .side_i (index_i),
-    .valid_o(valid_q),
-    .side_o (index_q)
-  );
-
-  assign valid_o = valid_q[Iterations-1];
-  assign index_o = index_q[Iterations-1];
-  assign x_o = x_w[Iterations*XyWidth +: XyWidth];
-  assign z_o = z_w[Iterations*ZWidth +: ZWidth];
-
-  // y after the last iteration is the residual, not an output; z of the stages before ZStages and
-  // the z0 of the fold are replaced by the table, whose registered index is not needed.
-  logic unused_yz;
-  assign unused_yz = ^{y_w[Iterations*XyWidth +: XyWidth], z_w[(ZStages+1)*ZWidth-1:0],
-                       zb_q[(ZStages-1)*(ZStages+1) +: (ZStages+1)]};
+  assign done_o = done_q;
+  assign x_o = x_q;
+  assign z_o = z_q;
 
 endmodule
 `default_nettype wire

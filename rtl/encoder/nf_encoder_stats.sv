@@ -6,9 +6,16 @@
 // Model: nf::ref::encoder::StatsTracker (refmodel/encoder/encoder_interp.cpp).
 // With no sample since the clear, min holds the largest value and max the smallest (empty range);
 // a sample in the clearing clock is the first of the new range.
+// Three clocks per sample, each with one carry chain: the sum and difference are registered in the
+// pre_i clock, the comparisons against the held extremes in the cmp_i clock (a clear in that clock
+// sets them: the range it empties takes the sample), the extremes taken in the valid_i clock; sin_i
+// and cos_i hold the sample from the pre_i clock through the valid_i clock (nf_encoder_interp's
+// schedule, one sample per 17 clocks at most).
 module nf_encoder_stats (
   input  logic               clk_i,
   input  logic               rst_ni,
+  input  logic               pre_i,     // two clocks before valid_i
+  input  logic               cmp_i,     // the clock before valid_i
   input  logic               valid_i,
   input  logic signed [16:0] sin_i,
   input  logic signed [16:0] cos_i,
@@ -32,41 +39,50 @@ module nf_encoder_stats (
   logic signed [16:0] sin_min_q, sin_max_q, cos_min_q, cos_max_q;
   logic signed [17:0] sum_min_d, sum_max_d, diff_min_d, diff_max_d;
   logic signed [17:0] sum_min_q, sum_max_q, diff_min_q, diff_max_q;
-  logic signed [17:0] sum, diff;
+  logic signed [17:0] sum, diff, sum_d, diff_d;
+  assign sum_d  = pre_i ? 18'(sin_i) + 18'(cos_i) : sum;
+  assign diff_d = pre_i ? 18'(sin_i) - 18'(cos_i) : diff;
+  always_ff @(posedge clk_i) begin  // data: valid_i qualifies them
+    sum  <= sum_d;
+    diff <= diff_d;
+  end
 
   // In a clearing clock the new range is the sample alone (or empty); otherwise the sample widens
   // the held range. Comparing with the held value, not with the cleared one, keeps one comparator
-  // per register (a sample is always inside the empty range's bounds).
+  // per register (a sample is always inside the empty range's bounds). Written as "take" (a
+  // register's enable: clear, or a valid sample beyond the extreme) and the value taken (the
+  // sample, or the empty range's bound in a clear without one), so that one LUT follows each
+  // comparator.
+  logic [7:0] gt_q, gt_d;  // sample beyond: sin min, max, cos min, max, sum min, max, diff min, max
   always_comb begin
-    sum  = 18'(sin_i) + 18'(cos_i);
-    diff = 18'(sin_i) - 18'(cos_i);
-    sin_min_d  = sin_min_q;
-    sin_max_d  = sin_max_q;
-    cos_min_d  = cos_min_q;
-    cos_max_d  = cos_max_q;
-    sum_min_d  = sum_min_q;
-    sum_max_d  = sum_max_q;
-    diff_min_d = diff_min_q;
-    diff_max_d = diff_max_q;
-    if (clear_i) begin
-      sin_min_d  = valid_i ? sin_i : Hi17;
-      sin_max_d  = valid_i ? sin_i : Lo17;
-      cos_min_d  = valid_i ? cos_i : Hi17;
-      cos_max_d  = valid_i ? cos_i : Lo17;
-      sum_min_d  = valid_i ? sum : Hi18;
-      sum_max_d  = valid_i ? sum : Lo18;
-      diff_min_d = valid_i ? diff : Hi18;
-      diff_max_d = valid_i ? diff : Lo18;
-    end else if (valid_i) begin
-      if (sin_i < sin_min_q) sin_min_d = sin_i;
-      if (sin_i > sin_max_q) sin_max_d = sin_i;
-      if (cos_i < cos_min_q) cos_min_d = cos_i;
-      if (cos_i > cos_max_q) cos_max_d = cos_i;
-      if (sum < sum_min_q)   sum_min_d = sum;
-      if (sum > sum_max_q)   sum_max_d = sum;
-      if (diff < diff_min_q) diff_min_d = diff;
-      if (diff > diff_max_q) diff_max_d = diff;
+    gt_d = gt_q;
+    if (cmp_i) begin
+      gt_d = {diff > diff_max_q, diff < diff_min_q, sum > sum_max_q, sum < sum_min_q,
+              cos_i > cos_max_q, cos_i < cos_min_q, sin_i > sin_max_q, sin_i < sin_min_q} |
+             {8{clear_i}};
     end
+  end
+  always_ff @(posedge clk_i) begin
+    gt_q <= gt_d;
+  end
+  logic t_sin_min, t_sin_max, t_cos_min, t_cos_max, t_sum_min, t_sum_max, t_diff_min, t_diff_max;
+  assign t_sin_min  = clear_i || (valid_i && gt_q[0]);
+  assign t_sin_max  = clear_i || (valid_i && gt_q[1]);
+  assign t_cos_min  = clear_i || (valid_i && gt_q[2]);
+  assign t_cos_max  = clear_i || (valid_i && gt_q[3]);
+  assign t_sum_min  = clear_i || (valid_i && gt_q[4]);
+  assign t_sum_max  = clear_i || (valid_i && gt_q[5]);
+  assign t_diff_min = clear_i || (valid_i && gt_q[6]);
+  assign t_diff_max = clear_i || (valid_i && gt_q[7]);
+  always_comb begin
+    sin_min_d  = t_sin_min ? (valid_i ? sin_i : Hi17) : sin_min_q;
+    sin_max_d  = t_sin_max ? (valid_i ? sin_i : Lo17) : sin_max_q;
+    cos_min_d  = t_cos_min ? (valid_i ? cos_i : Hi17) : cos_min_q;
+    cos_max_d  = t_cos_max ? (valid_i ? cos_i : Lo17) : cos_max_q;
+    sum_min_d  = t_sum_min ? (valid_i ? sum : Hi18) : sum_min_q;
+    sum_max_d  = t_sum_max ? (valid_i ? sum : Lo18) : sum_max_q;
+    diff_min_d = t_diff_min ? (valid_i ? diff : Hi18) : diff_min_q;
+    diff_max_d = t_diff_max ? (valid_i ? diff : Lo18) : diff_max_q;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

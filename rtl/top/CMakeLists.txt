@@ -5,8 +5,8 @@ set(common ../common/nf_sync2.sv ../common/nf_reset_sync.sv)
 set(serial ../serial/nf_baud_gen.sv ../serial/nf_uart_rx.sv ../serial/nf_fifo.sv ../serial/nf_frame_asm.sv
            ../serial/nf_serial_port.sv ../serial/nf_uart_tx.sv)
 set(encoder ../common/nf_valid_pipe.sv
-            ../encoder/nf_cordic_stage.sv ../encoder/nf_cordic_vector.sv ../encoder/nf_encoder_correct.sv
-            ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
+            ../encoder/nf_cordic_vector.sv ../encoder/nf_encoder_correct.sv
+            ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_mag.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
 set(motor ../motor/nf_pwm_leg.sv ../motor/nf_pwm.sv)
 set(own nf_timebase.sv nf_watchdog.sv nf_emif_bridge.sv nf_adc_dual.sv nf_frame_fifo.sv nf_rx_port.sv
         nf_tx_port.sv nf_enc_port.sv nf_irq.sv)

@@ -72,7 +72,7 @@ module nf_enc_port (
     .s_index_o    (adc_index)
   );
 
-  logic               valid;
+  logic               valid, interp_ready, interp_drop;
   logic        [15:0] phase_now, mag_now;
   logic signed [16:0] st_sin_min, st_sin_max, st_cos_min, st_cos_max;
   logic signed [17:0] st_sum_min, st_sum_max, st_diff_min, st_diff_max;
@@ -93,6 +93,8 @@ module nf_enc_port (
     .cfg_amp_max_i      (amp_max_i),
     .clear_i            (cmd_clear_i || cmd_fault_clear_i),
     .stat_clear_i       (cmd_stat_clear_i),
+    .s_ready_o          (interp_ready),
+    .s_drop_o           (interp_drop),
     .m_valid_o          (valid),
     .m_phase_o          (phase_now),
     .m_position_o       (position_o),
@@ -147,10 +149,12 @@ module nf_enc_port (
   assign stat_diff_min_o        = st_diff_min[17:2];
   assign stat_diff_max_o        = st_diff_max[17:2];
 
-  // The extremes' bits below the registers' LSB.
+  // The extremes' bits below the registers' LSB; the interpolator's handshake: the ADC converts
+  // at most every 68 clocks, the interpolator takes a sample every 16 (docs/encoder.md), so it is
+  // always ready here.
   logic unused;
   assign unused = ^{st_sin_min[0], st_sin_max[0], st_cos_min[0], st_cos_max[0], st_sum_min[1:0],
-                    st_sum_max[1:0], st_diff_min[1:0], st_diff_max[1:0]};
+                    st_sum_max[1:0], st_diff_min[1:0], st_diff_max[1:0], interp_ready, interp_drop};
 
 endmodule
 `default_nettype wire

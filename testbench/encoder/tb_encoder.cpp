@@ -7,6 +7,10 @@
 // clears, a spin through the 32-bit position wrap), then the randomised part: --samples N (default
 // 10^6) samples of random trajectories, amplitudes, noise, configurations, gaps, clears, index
 // marks and raw random words, from the seed (--seed or NF_SEED, printed at start).
+// The block takes a sample at most every Traits::kMinInterval clocks: the directed cases space
+// their samples so (sample() idles until the block is ready again); the gaps-and-clears case and
+// the randomised part also present samples while it is busy, which it must drop (s_ready_o,
+// s_drop_o, and no trace of the sample on any output, checked against the model).
 //
 //   tb_encoder [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -80,7 +84,9 @@ class EncoderBench {
                           "config_change_in_flight",
                           "valid_gap",
                           "stat_clear",
-                          "back_to_back_samples"}) {
+                          "back_to_back_samples",
+                          "sample_dropped_while_busy",
+                          "sample_at_min_interval"}) {
       sb_.declare(p);
     }
     tb_.reset();
@@ -110,7 +116,9 @@ class EncoderBench {
     const auto& o = p.out;
     const auto& s = p.stats;
     const bool ok = sb_.check(cyc, outputs_, [&] { return inputs_report(cyc); },
-                              {{"m_valid_o", d.m_valid_o, o.valid},
+                              {{"s_ready_o", d.s_ready_o, p.ready},
+                               {"s_drop_o", d.s_drop_o, p.dropped},
+                               {"m_valid_o", d.m_valid_o, o.valid},
                                {"m_phase_o", d.m_phase_o, o.phase},
                                {"m_position_o", sext(d.m_position_o, 32), o.position},
                                {"m_magnitude_o", d.m_magnitude_o, o.magnitude},
@@ -133,7 +141,8 @@ class EncoderBench {
     if (o.valid) ++outputs_;
   }
 
-  // One sample with the current configuration (and optional clear flags).
+  // One sample with the current configuration (and optional clear flags), then idle clocks until
+  // the block takes the next one.
   void sample(std::int16_t sin, std::int16_t cos, bool index = false, bool clear = false) {
     Input in;
     in.valid = true;
@@ -141,6 +150,7 @@ class EncoderBench {
     in.cfg = cfg_;
     in.clear = clear;
     cycle(in);
+    idle(Traits::kMinInterval - 1);
   }
   void sample_at(double angle_periods, double amplitude, bool index = false, double noise = 0) {
     const double a = 2 * kPi * angle_periods;
@@ -188,6 +198,7 @@ class EncoderBench {
   // Coverage, from the model's view (which the DUT matched, or the check above failed).
   void observe(const Input& in, const Result& p) {
     const auto& o = p.out;
+    ++since_taken_;
     if (in.valid) {
       const auto c = nf::ref::encoder::correct(in.sample, in.cfg);
       const bool boundary = c.sin == 0 || c.cos == 0 || c.sin == c.cos || c.sin == -c.cos;
@@ -196,23 +207,34 @@ class EncoderBench {
       sb_.cover("saturated_correction", c.sin_g == 65535 || c.sin_g == -65536 || c.cos_g == 65535 || c.cos_g == -65536);
       sb_.cover("quad_correction", in.cfg.quad != 0 && c.cos != c.cos_g);
       sb_.cover("back_to_back_samples", prev_in_.valid);
+      sb_.cover("sample_dropped_while_busy", p.dropped);
+      if (!p.dropped) {
+        sb_.cover("sample_at_min_interval", since_taken_ == Traits::kMinInterval);
+        since_taken_ = 0;
+      }
     } else {
       sb_.cover("valid_gap", prev_in_.valid);
     }
-    if (in.valid && in.cfg.sin_gain != prev_in_.cfg.sin_gain && prev_in_.valid) sb_.cover("config_change_in_flight");
-    if (o.valid && prev_.out.valid) {
-      const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(o.phase - prev_.out.phase));
+    // Between consecutive samples taken (and consecutive outputs): the block takes one at most
+    // every kMinInterval clocks.
+    if (in.valid && !p.dropped) {
+      if (have_taken_ && in.cfg.sin_gain != last_taken_.cfg.sin_gain) sb_.cover("config_change_in_flight");
+      last_taken_ = in;
+      have_taken_ = true;
+    }
+    if (o.valid && have_last_out_) {
+      const nf::ref::encoder::Output& last = last_out_;
+      const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(o.phase - last.phase));
       sb_.cover("step_exactly_quarter_period", step == 16384 || step == -16384);
-      sb_.cover("wrap_phase",
-                (o.phase < 0x4000 && prev_.out.phase >= 0xC000) || (prev_.out.phase < 0x4000 && o.phase >= 0xC000));
+      sb_.cover("wrap_phase", (o.phase < 0x4000 && last.phase >= 0xC000) || (last.phase < 0x4000 && o.phase >= 0xC000));
       if (step != 0) {
         const int dir = step > 0 ? 1 : -1;
         sb_.cover("reverse_direction", last_dir_ != 0 && dir != last_dir_ && std::abs(step) > 100);
         if (std::abs(step) > 100) last_dir_ = dir;
       }
       sb_.cover("position_wrap_32bit",
-                (o.position < 0) != (prev_.out.position < 0) &&
-                    std::abs(static_cast<std::int64_t>(o.position) - prev_.out.position) > (1LL << 31));
+                (o.position < 0) != (last.position < 0) &&
+                    std::abs(static_cast<std::int64_t>(o.position) - last.position) > (1LL << 31));
     }
     sb_.cover("index_latched", o.index_seen && !prev_.out.index_seen);
     sb_.cover("index_seen_cleared", !o.index_seen && prev_.out.index_seen);
@@ -226,6 +248,10 @@ class EncoderBench {
               in.clear && (o.fault_overspeed || o.fault_amplitude || o.index_seen) &&
                   (prev_.out.fault_overspeed || prev_.out.fault_amplitude || prev_.out.index_seen));
     sb_.cover("stat_clear", in.stat_clear);
+    if (o.valid) {
+      last_out_ = o;
+      have_last_out_ = true;
+    }
   }
 
   nf::tb::Options opt_;
@@ -238,6 +264,11 @@ class EncoderBench {
   Result prev_;
   Input prev_in_;
   int last_dir_ = 0;
+  int since_taken_ = 0;  // clocks since the model took a sample (this one included)
+  Input last_taken_;     // the last sample the model took
+  bool have_taken_ = false;
+  nf::ref::encoder::Output last_out_;  // the last output sample
+  bool have_last_out_ = false;
   std::uint64_t outputs_ = 0;
   std::uint64_t first_fail_ = 0;
 };
@@ -503,6 +534,12 @@ void randomised(EncoderBench& b, std::uint64_t samples) {
         ++done;
       }
       b.cycle(in);
+      // Mostly at or above the block's rate (the ADC's is 68 clocks), sometimes faster: dropped.
+      if (in.valid) {
+        const int rest = Traits::kMinInterval - 1;
+        b.idle(r.chance(0.05) ? static_cast<int>(r.range(0, rest - 1))
+                              : rest + (r.chance(0.3) ? static_cast<int>(r.range(0, 60)) : 0));
+      }
     }
     if (b.failed()) break;  // the first mismatch is kept; no need to run on
   }

@@ -198,7 +198,8 @@ TEST(EncoderStats, ExtremesSinceTheLastClear) {
 }
 
 // With a constant configuration and no clears, the cycle model is the per-sample model delayed by
-// kLatency - 1 edges (outputs) and kStatsLatency - 1 edges (statistics), gaps included.
+// kLatency - 1 edges (outputs) and kStatsLatency - 1 edges (statistics), gaps included, when
+// samples come no faster than the block takes them (Result::ready).
 TEST(EncoderCycleModel, IsThePerSampleModelDelayedByThePipeline) {
   EncoderInterp txn;
   EncoderInterpCycle cyc;
@@ -208,14 +209,17 @@ TEST(EncoderCycleModel, IsThePerSampleModelDelayedByThePipeline) {
   std::vector<Stats> expected_stats;
   Config cfg;
   cfg.amp_min = 5000;
-  for (int n = 0; n < 5000; ++n) {
+  bool ready = true;
+  for (int n = 0; n < 50000; ++n) {
     Input in;
     in.cfg = cfg;
-    in.valid = (rng() % 4) != 0;
+    in.valid = ready && (rng() % 4) != 0;
     in.sample =
         Sample{static_cast<std::int16_t>(i16(rng) / 8), static_cast<std::int16_t>(i16(rng) / 8), (rng() % 16) == 0};
     const Result c = cyc.tick(in);
     const Result t = txn.step(in);
+    ASSERT_FALSE(c.dropped) << n;
+    ready = c.ready;
     expected.push_back(t);
     expected_stats.push_back(t.stats);
     if (n >= Traits::kLatency - 1) {
@@ -236,6 +240,44 @@ TEST(EncoderCycleModel, IsThePerSampleModelDelayedByThePipeline) {
       ASSERT_EQ(c.stats.diff.max, e.diff.max) << n;
     }
   }
+}
+
+// The block takes a sample only kMinInterval clocks after the last one it took: samples presented
+// in between are dropped (Result::dropped after that edge) and leave no trace; the ones taken
+// come out as the per-sample model gives them.
+TEST(EncoderCycleModel, DropsSamplesPresentedWhileBusy) {
+  EncoderInterp txn;
+  EncoderInterpCycle cyc;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> i16(-32768, 32767);
+  std::vector<Output> expected;  // per taken sample
+  std::size_t outputs = 0;
+  int since_taken = Traits::kMinInterval;
+  for (int n = 0; n < 20000; ++n) {
+    Input in;
+    in.valid = (rng() % 3) != 0;  // faster than the block takes them
+    in.sample = Sample{static_cast<std::int16_t>(i16(rng)), static_cast<std::int16_t>(i16(rng)), (rng() % 8) == 0};
+    const bool should_take = in.valid && since_taken >= Traits::kMinInterval;
+    const Result c = cyc.tick(in);
+    ASSERT_EQ(c.dropped, in.valid && !should_take) << n;
+    ++since_taken;
+    if (should_take) {
+      expected.push_back(txn.step(in).out);
+      since_taken = 1;
+    }
+    ASSERT_EQ(c.ready, since_taken >= Traits::kMinInterval) << n;
+    if (c.out.valid) {
+      ASSERT_LT(outputs, expected.size()) << n;
+      const Output& e = expected[outputs++];
+      ASSERT_EQ(c.out.phase, e.phase) << n;
+      ASSERT_EQ(c.out.position, e.position) << n;
+      ASSERT_EQ(c.out.magnitude, e.magnitude) << n;
+      ASSERT_EQ(c.out.index_position, e.index_position) << n;
+      ASSERT_EQ(c.out.fault_overspeed, e.fault_overspeed) << n;
+    }
+  }
+  EXPECT_GT(outputs, 1000U);
+  EXPECT_GE(expected.size(), outputs);
 }
 
 }  // namespace

@@ -51,11 +51,16 @@ struct Consts {
   // magnitude = round(x_final * inv_gain / 2^(inv_gain_frac_bits + guard_bits)), inv_gain =
   // round(2^17 / K).
   static constexpr std::int64_t kInvGain = 79594;
-  // Pipeline (RTL): a sample presented with s_valid_i before clock edge t leaves on the outputs
-  // after edge t + latency - 1, i.e. m_valid_o is high latency cycles after s_valid_i.
-  static constexpr int kLatency = 23;
+  // Schedule (RTL): a sample accepted with s_valid_i at clock edge t leaves on the outputs after
+  // edge t + latency - 1, i.e. m_valid_o is high latency cycles after s_valid_i (correction 12
+  // edges, iterative CORDIC 16, magnitude and tracking 4: docs/encoder.md).
+  static constexpr int kLatency = 32;
   // The statistics registers take the sample at edge t + stats_latency - 1.
-  static constexpr int kStatsLatency = 3;
+  static constexpr int kStatsLatency = 10;
+  // Throughput: a sample is taken at edge t only if none was taken at edges t - min_interval + 1 ..
+  // t - 1 (the CORDIC's 16 iterations); one presented earlier is dropped (s_ready_o low, s_drop_o
+  // high the clock after). The dual ADC converts at most every 68 clocks.
+  static constexpr int kMinInterval = 16;
   // |step| above this (a quarter period) is overspeed.
   static constexpr int kMaxStep = 16384;
 };

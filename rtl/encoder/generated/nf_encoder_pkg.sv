@@ -70,12 +70,18 @@ package nf_encoder_pkg;
   // round(2^17 / K).
   localparam logic [17:0] InvGain = 18'd79594;
 
-  // Pipeline (RTL): a sample presented with s_valid_i before clock edge t leaves on the outputs
-  // after edge t + latency - 1, i.e. m_valid_o is high latency cycles after s_valid_i.
-  localparam int Latency = 23;
+  // Schedule (RTL): a sample accepted with s_valid_i at clock edge t leaves on the outputs after
+  // edge t + latency - 1, i.e. m_valid_o is high latency cycles after s_valid_i (correction 12
+  // edges, iterative CORDIC 16, magnitude and tracking 4: docs/encoder.md).
+  localparam int Latency = 32;
 
   // The statistics registers take the sample at edge t + stats_latency - 1.
-  localparam int StatsLatency = 3;
+  localparam int StatsLatency = 10;
+
+  // Throughput: a sample is taken at edge t only if none was taken at edges t - min_interval + 1 ..
+  // t - 1 (the CORDIC's 16 iterations); one presented earlier is dropped (s_ready_o low, s_drop_o
+  // high the clock after). The dual ADC converts at most every 68 clocks.
+  localparam int MinInterval = 16;
 
   // |step| above this (a quarter period) is overspeed.
   localparam int MaxStep = 16384;
