@@ -65,37 +65,16 @@ COUNTER32_WHY = ("a 32-bit event counter (+1 per event, wrapping at 2^32): bit k
                  "of one kind, so bits 31:17 need 1.3x10^5 to 2.1x10^9 of them; tb_frame_asm's directed bursts "
                  "take every counter through bit 16 at a byte a clock, the same adder for every bit")
 TOGGLE_WAIVERS = [
-    # nf_encoder_interp: the CORDIC (nf_cordic_vector, nf_cordic_stage) and the tracker.
-    ("nf_cordic_stage.sv", r"\.[xyz]_cin$", "31:1",
-     "the carry-in vector of the one-adder form a + (b ^ {W{s}}) + cin is the one-bit carry s "
-     "zero-extended, {0..0, s}: bits W-1:1 are 0 for every operand (bit 0, the direction, toggles in "
-     "every iteration)"),
-    ("nf_cordic_stage.sv", r"g_stage\[[0-4]\]\.u_stage\.z_(i|d|q|o)$", None,
-     "not the design: iterations 0 to 4 take no z (z_i tied to 0: their angle comes from the direction "
-     "table at iteration 5), so their z adder only ever holds +-atan(2^-i), and synthesis removes it "
-     "(its bits that differ between the two values toggle)"),
+    # nf_encoder_interp: the CORDIC (nf_cordic_vector) and the tracker. The iterative CORDIC (one
+    # shared stage) has not had its coverage run yet: these entries are the pipelined one's.
     ("nf_cordic_vector.sv", r"u_cordic\.z0$", "18:0",
      "z0 is 0 or 2^19 (the fold), and the table replaces it"),
     ("nf_cordic_vector.sv", r"u_cordic\.x0$", "23:21",
      "the folded input has 0 <= x0 < 2^21 (|cos| of 17 bits, times 2^5)"),
-    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.x_(i|shift|shift_low)$|g_stage\[1\]\.u_stage\.x_(shift|shift_low)$",
-     "23:21",
-     "x0 < 2^21, and after iteration 0 x1 = x0 + |y0| < 2^22, so x >>> 1 into iteration 1 is below 2^21"),
-    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.x_(d|q|o)$|g_stage\[1\]\.u_stage\.x_(i|d|q|o)$|"
-     r"g_stage\[2\]\.u_stage\.x_i$", "23:22",
-     "x stays below 2^22 through iteration 1 (x1 = x0 + |y0|, x2 = x1 + |y1|/2 <= 1.5 max(x0, |y0|) + "
-     "0.5 min(x0, |y0|), with x0 < 2^21 and |y0| <= 2^21); bit 22 is first reached by iteration 2's sum, "
-     "and is there"),
-    ("nf_cordic_stage.sv|nf_cordic_vector.sv|nf_encoder_interp.sv|nf_encoder_track.sv",
+    ("nf_cordic_vector.sv|nf_encoder_interp.sv|nf_encoder_track.sv",
      r"\.u_stage\.x_(i|d|q|o)$|^nf_encoder_interp\.(cordic_x|u_cordic\.x_o|u_track\.x_i)$", "23",
      "x >= 0 and x < K sqrt(2) 2^21 < 2^23 in every iteration (the 24-bit width bound of "
      "nf_cordic_vector.sv): the sign bit is 0"),
-    ("nf_cordic_stage.sv", r"g_stage\[(?P<i>[2-9]|1[0-5])\]\.u_stage\.x_shift(_low)?$",
-     ("23:23-i (23:20 in iteration 2)", lambda m: set(range(20 if int(m["i"]) == 2 else 23 - int(m["i"]), 24))),
-     "x < 2^23 (2^22 into iteration 2), so x >>> i has its bits 23-i and up (22-i into iteration 2) at 0"),
-    ("nf_cordic_stage.sv", r"g_stage\[0\]\.u_stage\.[xy]_(d|q|o)$|g_stage\[1\]\.u_stage\.([xy]_i|y_low)$", "0",
-     "x0 and y0 have the same five guard bits (all 0, or all 1 when folded), so iteration 0's sum and "
-     "difference always have bit 0 = 0"),
     ("nf_cordic_vector.sv", r"u_cordic\.zb_(d|q)$", "23,17:16,11:9,5:2",
      "slice k of the direction bits holds the fold and the directions of iterations 0..k (bits 0..k+1): "
      "its bits k+2..5 are 0"),
