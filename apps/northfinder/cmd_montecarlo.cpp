@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -76,6 +77,10 @@ void run(const MonteCarloFlags& f) {
     std::cout << montecarlo_json(s, m).dump(2) << "\n";
   else
     std::cout << montecarlo_text(s, m);
+  // A campaign with failed runs is not a result to take on trust: its exit status says so.
+  if (m.failures > 0)
+    throw std::runtime_error(fmt::format("montecarlo: {} of {} runs failed; the first: {}", m.failures, m.runs,
+                                         m.failure_reasons.empty() ? "" : m.failure_reasons.front()));
   if (!f.plot_path.empty()) plot_dwell_sweep(s, f);
 }
 

@@ -77,6 +77,14 @@ double parse_number(std::string_view cell, const std::string& file, int line, co
   return v;
 }
 
+int parse_position(std::string_view cell, const std::string& file, int line) {
+  int v = 0;
+  const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || v < 0)
+    throw InputError(file, line, "position", fmt::format("expected a position number (0, 1, ...), got '{}'", cell));
+  return v;
+}
+
 struct Header {
   std::vector<std::string> names;
   int line = 0;
@@ -117,10 +125,12 @@ CsvLog parse_csv_log(const std::string& file, const std::string& text) {
   if (!c_rate[0] && !c_rate[1] && !c_rate[2])
     throw InputError(file, h.line, "gy_dph", "missing column (expected at least one of gx_dph, gy_dph, gz_dph)");
 
+  const std::optional<std::size_t> c_position = h.find("position");
+
   CsvLog out;
   for (std::size_t i = 0; i < h.names.size(); ++i) {
-    const bool used =
-        i == c_t || i == c_dial || i == c_pitch || i == c_roll || c_rate[0] == i || c_rate[1] == i || c_rate[2] == i;
+    const bool used = i == c_t || i == c_dial || i == c_pitch || i == c_roll || c_rate[0] == i || c_rate[1] == i ||
+                      c_rate[2] == i || c_position == i;
     if (!used) out.ignored_columns.push_back(h.names[i]);
   }
 
@@ -146,6 +156,7 @@ CsvLog parse_csv_log(const std::string& file, const std::string& text) {
       log.rate_radps[a].push_back(
           dsp::dph_to_radps(parse_number(cells[*c_rate[a]], file, number, h.names[*c_rate[a]])));
     }
+    if (c_position) log.position.push_back(parse_position(cells[*c_position], file, number));
   }
   if (log.size() == 0) throw InputError(file, h.line, "", "no data rows after the header");
   return out;
@@ -155,6 +166,8 @@ void write_csv_log(std::ostream& out, const dsp::SampleLog& log) {
   out << "t_s,dial_deg,pitch_deg,roll_deg";
   for (dsp::GyroAxis a : dsp::kAllGyroAxes)
     if (log.has(a)) out << ",g" << dsp::axis_name(a) << "_dph";
+  const bool numbered = log.position.size() == log.size() && log.size() > 0;
+  if (numbered) out << ",position";
   out << '\n';
   std::string row;
   for (std::size_t i = 0; i < log.size(); ++i) {
@@ -162,6 +175,7 @@ void write_csv_log(std::ostream& out, const dsp::SampleLog& log) {
                       dsp::rad_to_deg(log.pitch_rad[i]), dsp::rad_to_deg(log.roll_rad[i]));
     for (dsp::GyroAxis a : dsp::kAllGyroAxes)
       if (log.has(a)) row += fmt::format(",{:.9g}", dsp::radps_to_dph(log.rate_radps[dsp::axis_index(a)][i]));
+    if (numbered) row += fmt::format(",{}", log.position[i]);
     row += '\n';
     out << row;
   }

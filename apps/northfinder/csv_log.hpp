@@ -1,8 +1,10 @@
 #pragma once
 // The sample-level CSV of `northfinder solve` and `northfinder allan` (and what `simulate --log`
 // writes): a header naming the columns, then one row per gyro sample.
-//   t_s,dial_deg,pitch_deg,roll_deg,gy_dph[,gx_dph][,gz_dph]
-// Columns may come in any order; other columns are reported and ignored.
+//   t_s,dial_deg,pitch_deg,roll_deg,gy_dph[,gx_dph][,gz_dph][,position]
+// Columns may come in any order; other columns are reported and ignored. `position` (optional, an
+// integer) numbers the planned position of each sample, so that consecutive dwells at one dial
+// stay apart (dsp/northfinding/sample_log.hpp).
 
 #include <ostream>
 #include <string>

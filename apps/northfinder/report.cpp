@@ -179,6 +179,7 @@ nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
   j["runs"] = m.runs;
   j["failures"] = m.failures;
   j["failure_reasons"] = m.failure_reasons;
+  if (m.general.n == 0) return j;  // no run gave a heading: no statistics
   j["general"] = stats_json(m.general);
   j["rms_arcsec"] = rad_to_arcsec(m.general.rms);
   if (m.crb_rad) {
@@ -202,7 +203,8 @@ std::string montecarlo_text(const Scenario& s, const MonteCarloResult& m) {
   out += fmt::format("  {} runs ({} failed), {:.1f} s of gyro data per run, {:.1f} s wall\n", m.runs, m.failures,
                      m.gyro_time_s, m.wall_s);
   for (const std::string& f : m.failure_reasons) out += "  failed: " + f + "\n";
-  out += "  heading error (RMS, its 95 % interval, mean):\n";
+  if (m.general.n == 0) return out + "  no run gave a heading: no statistics\n";
+  out += fmt::format("  heading error of the {} runs with a heading (RMS, its 95 % interval, mean):\n", m.general.n);
   out += stats_line("general solver (tilt-compensated)", m.general, m.crb_rad);
   if (m.uncompensated) out += stats_line("general solver, tilt ignored", *m.uncompensated, m.crb_rad);
   if (m.paper) {

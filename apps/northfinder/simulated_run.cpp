@@ -60,9 +60,10 @@ RunResult simulate_run(const Scenario& s, const RunOptions& options) {
   const std::size_t expected =
       static_cast<std::size_t>((s.dwell_s + 5.0) * s.rate_hz * static_cast<double>(r.planned_dials_rad.size()));
   log.reserve(expected, s.axes);
-  for (double dial : r.planned_dials_rad) {
-    instrument.turn_to(dial, log);
+  for (std::size_t i = 0; i < r.planned_dials_rad.size(); ++i) {
+    instrument.turn_to(r.planned_dials_rad[i], log);
     instrument.dwell(s.dwell_s, log);
+    log.mark_position(static_cast<int>(i));  // a dwell at the dial of the one before stays its own
   }
   r.duration_s = instrument.time_s();
 

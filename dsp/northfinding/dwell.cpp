@@ -14,6 +14,7 @@ namespace {
 bool consistent_lengths(const SampleLog& log) {
   const std::size_t n = log.size();
   if (log.dial_rad.size() != n || log.pitch_rad.size() != n || log.roll_rad.size() != n) return false;
+  if (!log.position.empty() && log.position.size() != n) return false;
   return std::all_of(log.rate_radps.begin(), log.rate_radps.end(),
                      [n](const std::vector<double>& r) { return r.empty() || r.size() == n; });
 }
@@ -40,17 +41,26 @@ double mean_dial(const std::vector<double>& dial, std::size_t begin, std::size_t
   return ref + sum / static_cast<double>(end - begin);
 }
 
-// End (one past) of the rest that starts at `begin`: the dial stays within a range of `tolerance`.
-std::size_t rest_end(const std::vector<double>& dial, std::size_t begin, double tolerance) {
+struct RestEnd {
+  std::size_t end = 0;      // one past the last sample of the rest
+  bool next_moved = false;  // the rest ended because the dial moved (not at a new position number)
+};
+
+// End of the rest that starts at `begin`: the dial stays within a range of `tolerance` and, when
+// the log numbers its positions, the position number stays the same.
+RestEnd rest_end(const SampleLog& log, std::size_t begin, double tolerance) {
+  const std::vector<double>& dial = log.dial_rad;
+  const bool numbered = !log.position.empty();
   double lo = 0.0, hi = 0.0;
   std::size_t j = begin + 1;
   for (; j < dial.size(); ++j) {
     const double d = wrap_pi(dial[j] - dial[begin]);
     lo = std::min(lo, d);
     hi = std::max(hi, d);
-    if (hi - lo > tolerance) break;
+    if (hi - lo > tolerance) return {j, true};
+    if (numbered && log.position[j] != log.position[begin]) return {j, false};
   }
-  return j;
+  return {j, true};
 }
 
 PositionMeasurement summarize_span(const SampleLog& log, const DwellSpan& span, double outlier_k) {
@@ -77,14 +87,20 @@ std::vector<DwellSpan> segment_dwells(const SampleLog& log, const DwellOptions& 
   std::vector<DwellSpan> dwells;
   if (!consistent_lengths(log)) return dwells;
   const std::vector<double>& t = log.t_s;
+  // A rest that follows another at the same dial (only the position number changed) has nothing to
+  // settle: the dial never moved.
+  bool after_move = true;
   for (std::size_t begin = 0; begin < log.size();) {
-    const std::size_t end = rest_end(log.dial_rad, begin, options.dial_tolerance_rad);
-    const auto settled = static_cast<std::size_t>(std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(begin),
-                                                                   t.begin() + static_cast<std::ptrdiff_t>(end),
-                                                                   t[begin] + options.settle_s) -
-                                                  t.begin());
+    const RestEnd rest = rest_end(log, begin, options.dial_tolerance_rad);
+    const std::size_t end = rest.end;
+    const double settle_s = after_move ? options.settle_s : 0.0;
+    const auto settled =
+        static_cast<std::size_t>(std::lower_bound(t.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                  t.begin() + static_cast<std::ptrdiff_t>(end), t[begin] + settle_s) -
+                                 t.begin());
     if (settled < end && span_duration(t, settled, end) >= options.min_dwell_s)
       dwells.push_back({settled, end, mean_dial(log.dial_rad, settled, end)});
+    after_move = rest.next_moved;
     begin = end;
   }
   return dwells;

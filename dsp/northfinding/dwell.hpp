@@ -48,8 +48,10 @@ std::optional<Error> check_sample_log(const SampleLog& log);
 std::optional<Error> check_dwell_options(const DwellOptions& options);
 
 // The dwells of a log, in time order. Turn samples and settling samples belong to no dwell.
-// A rest is a maximal run of samples whose dial stays within a range of dial_tolerance_rad; after
-// dropping its first settle_s seconds it is a dwell when it still lasts min_dwell_s. Durations are
+// A rest is a maximal run of samples whose dial stays within a range of dial_tolerance_rad (and,
+// when the log numbers its positions, whose position number stays the same); after dropping its
+// first settle_s seconds (none when the rest before it was at the same dial and only the position
+// number changed) it is a dwell when it still lasts min_dwell_s. Durations are
 // sample counts times the mean sample interval. Expects a log that check_sample_log accepts (it
 // returns no dwell for arrays of different lengths).
 std::vector<DwellSpan> segment_dwells(const SampleLog& log, const DwellOptions& options);

@@ -15,7 +15,8 @@ std::optional<Error> check_values(const std::string& name, const std::vector<dou
   return detail::check_finite(name, v, 0, v.size());
 }
 
-std::optional<Error> check_length(const std::string& name, const std::vector<double>& v, std::size_t n) {
+template <class T>
+std::optional<Error> check_length(const std::string& name, const std::vector<T>& v, std::size_t n) {
   if (v.size() == n) return std::nullopt;
   return make_error(name, "has " + std::to_string(v.size()) + " samples but t_s has " + std::to_string(n));
 }
@@ -39,6 +40,8 @@ std::optional<Error> check_sample_log(const SampleLog& log) {
   if (auto e = check_length("dial_rad", log.dial_rad, n)) return e;
   if (auto e = check_length("pitch_rad", log.pitch_rad, n)) return e;
   if (auto e = check_length("roll_rad", log.roll_rad, n)) return e;
+  if (!log.position.empty())
+    if (auto e = check_length("position", log.position, n)) return e;
 
   if (auto e = check_values("t_s", log.t_s)) return e;
   for (std::size_t i = 1; i < n; ++i)

@@ -71,6 +71,20 @@ TEST(CsvLog, WriteThenReadRoundTrips) {
     EXPECT_NEAR(back.log.rate_radps[0][i], log.rate_radps[0][i], 1e-9 * std::abs(log.rate_radps[0][i]));
     EXPECT_NEAR(back.log.rate_radps[1][i], log.rate_radps[1][i], 1e-9 * std::abs(log.rate_radps[1][i]));
   }
+  EXPECT_TRUE(back.log.position.empty());  // none written, none read
+  // With position numbers: written as a column, read back exactly.
+  log.position = {0, 0, 1, 1, 2};
+  std::ostringstream numbered;
+  write_csv_log(numbered, log);
+  EXPECT_NE(numbered.str().find(",position\n"), std::string::npos);
+  EXPECT_EQ(parse_csv_log("x.csv", numbered.str()).log.position, log.position);
+}
+
+TEST(CsvLog, PositionColumnMustHoldPositionNumbers) {
+  EXPECT_EQ(error_of("t_s,dial_deg,pitch_deg,roll_deg,gy_dph,position\n0,0,0,0,1,0\n0.1,0,0,0,1,1.5\n"),
+            "log.csv:3: position: expected a position number (0, 1, ...), got '1.5'");
+  EXPECT_EQ(error_of("t_s,dial_deg,pitch_deg,roll_deg,gy_dph,position\n0,0,0,0,1,-1\n"),
+            "log.csv:2: position: expected a position number (0, 1, ...), got '-1'");
 }
 
 }  // namespace

@@ -206,6 +206,66 @@ TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
   EXPECT_NEAR(j["heading_deg"].get<double>(), heading, 0.01 * j["sigma_deg"].get<double>() + 1e-6);
 }
 
+// 0-180-180-0: the dial does not move between the middle two dwells, which stay two positions (the
+// second without a settling interval: nothing moved), in the run and in its log given to `solve`.
+TEST(NorthfinderCli, DriftCancellingOrderKeepsConsecutiveDwellsAtOneDialApart) {
+  const std::string log = temp_path("drift_cancelling.csv");
+  const Outcome o = northfinder(
+      "simulate --no-firmware --json --mode 2pos --drift-cancelling --heading-deg 30 --dwell-s 10 --seed 5 --log " +
+      log);
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  ASSERT_EQ(j["positions"].size(), 4U);
+  EXPECT_EQ(j["positions_used"].get<int>(), 4);
+  const auto dial = [&j](int i) { return j["positions"][i]["dial_deg"].get<double>(); };
+  EXPECT_NEAR(dial(0), 0.0, 0.01);  // heading 30: no 45 deg turn
+  EXPECT_NEAR(dial(1), 180.0, 0.01);
+  EXPECT_NEAR(dial(2), 180.0, 0.01);
+  EXPECT_NEAR(dial(3), 0.0, 0.01);
+  const auto duration = [&j](int i) { return j["positions"][i]["duration_s"].get<double>(); };
+  EXPECT_NEAR(duration(0), 8.0, 0.01);   // 10 s less the 2 s settling
+  EXPECT_NEAR(duration(2), 10.0, 0.01);  // the dial did not move: nothing settles
+  for (int i : {1, 3}) {                 // after a turn: the end of its ring-down, less the settling
+    EXPECT_GT(duration(i), 8.0) << i;
+    EXPECT_LT(duration(i), 11.0) << i;
+  }
+  const Outcome solved = northfinder("solve --json --latitude-deg 39.1 --coarse-heading-deg 31 --input " + log);
+  ASSERT_EQ(solved.status, 0) << solved.err;
+  const nlohmann::json js = nlohmann::json::parse(solved.out);
+  EXPECT_EQ(js["positions_used"].get<int>(), 4);
+  EXPECT_NEAR(js["heading_deg"].get<double>(), j["heading_deg"].get<double>(), 0.01 * j["sigma_deg"].get<double>());
+}
+
+TEST(NorthfinderCli, MontecarloDriftCancellingRunsGiveHeadings) {
+  for (const char* mode : {"2pos", "4pos"}) {
+    const Outcome o = northfinder(std::string("montecarlo --json --runs 4 --threads 2 --dwell-s 8 --seed 2 --mode ") +
+                                  mode + " --drift-cancelling");
+    ASSERT_EQ(o.status, 0) << mode << ": " << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    EXPECT_EQ(j["failures"].get<int>(), 0) << mode;
+    EXPECT_EQ(j["general"]["runs"].get<int>(), 4) << mode;
+    EXPECT_GT(j["rms_arcsec"].get<double>(), 0.0) << mode;
+  }
+}
+
+// Two positions cannot observe the latitude: the solver refuses every run. The campaign says so in
+// its exit status and on stderr, and has no statistics to print.
+TEST(NorthfinderCli, MontecarloInWhichEveryRunFailsFailsAndPrintsNoStatistics) {
+  const std::string args = "montecarlo --runs 3 --threads 1 --dwell-s 8 --mode 2pos --estimate-latitude";
+  const Outcome text = northfinder(args);
+  EXPECT_EQ(text.status, 1) << text.err;
+  EXPECT_NE(text.err.find("montecarlo: 3 of 3 runs failed; the first: solver: "), std::string::npos) << text.err;
+  EXPECT_NE(text.out.find("no run gave a heading: no statistics"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("RMS"), std::string::npos) << text.out;
+  const Outcome json = northfinder(args + " --json");
+  EXPECT_EQ(json.status, 1) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["failures"].get<int>(), 3);
+  EXPECT_EQ(j["runs"].get<int>(), 3);
+  for (const char* key : {"general", "rms_arcsec", "crb_arcsec", "normalized_error_rms", "reported_sigma_arcsec"})
+    EXPECT_FALSE(j.contains(key)) << key;
+}
+
 TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
   const std::string gyro = write_temp("white.json",

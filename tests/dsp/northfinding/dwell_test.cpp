@@ -212,6 +212,50 @@ TEST(SegmentDwells, SettleAndMinimumDwellOptionsAct) {
   EXPECT_TRUE(segment_dwells(s.log, o).empty());
 }
 
+// The drift-cancelling order visits one dial twice in a row (0-180-180-0): the dial never moves
+// between the two dwells, and only the log's position numbers tell them apart.
+TEST(SegmentDwells, PositionNumbersSplitConsecutiveDwellsAtOneDial) {
+  SampleLog log;
+  const auto push = [&log](double dial_deg, int position) {
+    log.t_s.push_back(static_cast<double>(log.size()) / kRateHz);
+    log.dial_rad.push_back(deg_to_rad(dial_deg));
+    log.pitch_rad.push_back(0.0);
+    log.roll_rad.push_back(0.0);
+    log.rate_radps[axis_index(GyroAxis::Y)].push_back(1e-5 * position);
+    log.position.push_back(position);
+  };
+  const auto n = static_cast<int>(10.0 * kRateHz);  // 10 s rests
+  for (int i = 0; i < n; ++i) push(0.0, 0);
+  for (int i = 0; i < n; ++i) push(0.0, 1);                      // same dial, next position
+  for (int i = 1; i <= n / 5; ++i) push(90.0 * i / (n / 5), 2);  // a 2 s turn to 90
+  for (int i = 0; i < n; ++i) push(90.0, 2);
+  for (int i = 0; i < n; ++i) push(90.0, 3);
+  DwellOptions o;  // settle 2 s, min dwell 5 s
+  const std::vector<DwellSpan> spans = segment_dwells(log, o);
+  ASSERT_EQ(spans.size(), 4U);
+  const auto settle = static_cast<std::size_t>(o.settle_s * kRateHz), rest = static_cast<std::size_t>(n);
+  const std::size_t rest2 = 2 * rest + rest / 5 - 1;  // the sample the dial reaches 90 deg
+  EXPECT_EQ(spans[0].begin, settle);
+  EXPECT_EQ(spans[0].end, rest);
+  EXPECT_EQ(spans[1].begin, rest);  // nothing to settle: the dial did not move
+  EXPECT_EQ(spans[1].end, 2 * rest);
+  EXPECT_EQ(spans[2].begin, rest2 + settle);
+  EXPECT_EQ(spans[3].begin, 3 * rest + rest / 5);
+  EXPECT_EQ(spans[3].end, log.size());
+  const auto positions = reduce_log(log, o);
+  ASSERT_TRUE(positions);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_NEAR(*(*positions)[i].rate_radps[1], 1e-5 * static_cast<double>(i), 1e-15) << i;
+  // Without the numbers the two rests at each dial are one dwell each.
+  SampleLog unnumbered = log;
+  unnumbered.position.clear();
+  EXPECT_EQ(segment_dwells(unnumbered, o).size(), 2U);
+  // Numbers of another length are refused.
+  SampleLog short_numbers = log;
+  short_numbers.position.pop_back();
+  EXPECT_EQ(reduce_log(short_numbers, o).error().field, "position");
+}
+
 TEST(SummarizeDwell, MeansSigmasDurationAndTime) {
   const SyntheticLog s = make_log(deg_to_rad(123.0), kDials, 43);
   DwellOptions o;
