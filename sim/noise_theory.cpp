@@ -26,10 +26,6 @@ double gm_mean_covariance(const GaussMarkovTerm& g, double t, double d) {
 
 }  // namespace
 
-double rrw_dphprh_to_radps_per_rts(double dphprh) {
-  return dsp::dph_to_radps(dphprh) / std::sqrt(dsp::kSecondsPerHour);
-}
-
 double gauss_markov_allan_variance(double sigma, double tau_c_s, double tau_s) {
   const GaussMarkovTerm g{tau_c_s, sigma};
   return gm_mean_variance(g, tau_s) - gm_mean_covariance(g, tau_s, tau_s);

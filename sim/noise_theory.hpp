@@ -4,12 +4,13 @@
 // Quantization (with remainder carry its Allan variance is 3 (q dt)^2 / tau^2, far below the
 // white noise at every tau here) and the constant biases (they cancel in differences) are left out.
 
+#include "dsp/math/units.hpp"
 #include "sim/gyro_model.hpp"
 
 namespace nf::sim {
 
 // Rate random walk: deg/h/sqrt(h) -> rad/s/sqrt(s).
-double rrw_dphprh_to_radps_per_rts(double dphprh);
+using dsp::rrw_dphprh_to_radps_per_rts;
 
 // Allan variance, rad^2/s^2, of one first-order Gauss-Markov term (stationary 1-sigma `sigma`,
 // correlation time `tau_c_s`) at averaging time `tau_s`.

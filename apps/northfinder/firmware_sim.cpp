@@ -31,6 +31,12 @@ int positions(const ScenarioFile& s) {
 
 }  // namespace
 
+// The scenario's gyro as the plant has it (and as the firmware's data sheet describes it).
+sim::GyroSpec gyro_of(const ScenarioFlags& f) {
+  const sim::GyroSpec g = resolve_gyro(f.gyro);
+  return f.white_noise ? white_noise_only(g) : g;
+}
+
 double dwell_s(const ScenarioFile& s, Fidelity fidelity) {
   return fidelity == Fidelity::kRtl ? s.rtl_dwell_s.value_or(kDefaultRtlDwellS) : s.flags.dwell_s;
 }
@@ -52,8 +58,7 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
   c.base.roll_rad = dsp::deg_to_rad(f.roll_deg);
   c.base.sway_amplitude_rad = dsp::deg_to_rad(f.sway_deg);
   c.base.sway_frequency_hz = f.sway_hz;
-  c.gyro = resolve_gyro(f.gyro);
-  if (f.white_noise) c.gyro = white_noise_only(c.gyro);
+  c.gyro = gyro_of(f);
   sim::apply_mounting(s.mounting, c);  // the unit's index offset, FOG axis and scale factor
   c.initial_dial_rad = std::isnan(f.initial_dial_deg) ? sim::initial_dial_from_seed(f.seed)
                                                       : dsp::wrap_two_pi(dsp::deg_to_rad(f.initial_dial_deg));
@@ -124,6 +129,8 @@ dsp::app::FirmwareConfig firmware_config(const ScenarioFile& s, Fidelity timing)
     c.homing.backoff_rad = dsp::deg_to_rad(0.3);
   }
   c.limits.gyro_rate_hz = s.flags.rate_hz;
+  // The unit's FOG data sheet, as the firmware would load it with the calibration.
+  c.gyro_drift = drift_noise_of(gyro_of(s.flags));
   c.first_position =
       s.flags.first_position == "optimal" ? dsp::FirstPositionRule::Optimal : dsp::FirstPositionRule::Paper;
   return c;

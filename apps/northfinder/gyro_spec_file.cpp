@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include "dsp/math/units.hpp"
+
 namespace nf::app {
 namespace {
 
@@ -73,6 +75,12 @@ nlohmann::json gyro_spec_to_json(const sim::GyroSpec& spec) {
   j["name"] = spec.name;
   for (const Field& field : kFields) j[field.key] = spec.*field.member;
   return j;
+}
+
+std::optional<dsp::DriftNoise> drift_noise_of(const sim::GyroSpec& spec) {
+  if (!(spec.bias_instability_dph > 0.0 || spec.rrw_dphprh > 0.0)) return std::nullopt;
+  return dsp::DriftNoise{dsp::dph_to_radps(spec.bias_instability_dph),
+                         dsp::rrw_dphprh_to_radps_per_rts(spec.rrw_dphprh)};
 }
 
 }  // namespace nf::app

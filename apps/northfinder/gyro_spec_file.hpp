@@ -4,11 +4,13 @@
 // Fields: base, name, arw_dprh, bias_instability_dph, rrw_dphprh, bias_dph, bias_repeatability_dph,
 // scale_factor_ppm, quantization_dph, temp_coeff_dph_per_c. Unspecified fields are 0 (or the base's).
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/northfinder/json_file.hpp"
+#include "dsp/northfinding/drift_noise.hpp"
 #include "sim/gyro_model.hpp"
 
 namespace nf::app {
@@ -22,5 +24,9 @@ sim::GyroSpec resolve_gyro(const std::string& preset_or_file);
 sim::GyroSpec white_noise_only(const sim::GyroSpec& spec);
 
 nlohmann::json gyro_spec_to_json(const sim::GyroSpec& spec);
+
+// The spec's Allan figures beyond white noise, as the solver counts them in its 1-sigma
+// (dsp/northfinding/drift_noise.hpp); nullopt for a white-noise gyro.
+std::optional<dsp::DriftNoise> drift_noise_of(const sim::GyroSpec& spec);
 
 }  // namespace nf::app

@@ -55,6 +55,7 @@ nlohmann::json solution_json(const dsp::Solution& sol) {
   j["heading_deg"] = rad_to_deg(sol.heading_rad);
   j["sigma_deg"] = rad_to_deg(sol.sigma_heading_rad);
   j["sigma_arcsec"] = rad_to_arcsec(sol.sigma_heading_rad);
+  j["sigma_white_arcsec"] = rad_to_arcsec(sol.sigma_heading_white_rad);  // the means' own scatter alone
   j["latitude_deg"] = rad_to_deg(sol.latitude_rad);
   j["latitude_estimated"] = sol.latitude_estimated;
   if (sol.latitude_estimated) j["sigma_latitude_deg"] = rad_to_deg(sol.sigma_latitude_rad);

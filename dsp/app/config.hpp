@@ -5,6 +5,7 @@
 // counts per dial turn, rising counter-clockwise), the single FOG's rate as the rate about g_y.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "dsp/control/encoder_angle.hpp"
@@ -13,6 +14,7 @@
 #include "dsp/hal/fpga.hpp"
 #include "dsp/math/frames.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/northfinding/drift_noise.hpp"
 #include "dsp/northfinding/installation_calibration.hpp"
 #include "dsp/northfinding/plan.hpp"
 #include "dsp/protocol/output_sentence.hpp"
@@ -80,6 +82,10 @@ struct FirmwareConfig {
   // FOG's sensitive axis is g_y).
   GyroAxis fog_axis = GyroAxis::Y;
   double fog_sign = 1.0;
+
+  // The FOG's flicker and rate random walk (its data sheet's Allan figures): the reported 1-sigma
+  // counts what they correlate across the dwells (docs/solver.md); none: white noise only.
+  std::optional<DriftNoise> gyro_drift;
 
   FirstPositionRule first_position = FirstPositionRule::Paper;
   double outlier_k = 5.0;  // the dwell's robust mean

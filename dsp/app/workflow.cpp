@@ -484,6 +484,7 @@ void Workflow::solve(double t_s) {
   o.use_axes = {false, false, false};
   o.use_axes[static_cast<std::size_t>(axis_index(cfg_.fog_axis))] = true;
   o.max_tilt_rad = cfg_.limits.max_tilt_rad;
+  o.drift_noise = cfg_.gyro_drift;
   const Expected<Solution> s = solve_heading(run_.measured, o);
   if (!s) return fail(t_s, FaultCode::kSolver);
   Result r;

@@ -27,6 +27,9 @@ constexpr double radps_to_dph(double radps) { return radps * kDegPerRad * kSecon
 inline double arw_dprh_to_radprs(double dprh) { return dph_to_radps(dprh) * std::sqrt(kSecondsPerHour); }
 inline double arw_radprs_to_dprh(double radprs) { return radps_to_dph(radprs) / std::sqrt(kSecondsPerHour); }
 
+// Rate random walk: deg/h/sqrt(h) -> rad/s/sqrt(s).
+inline double rrw_dphprh_to_radps_per_rts(double dphprh) { return dph_to_radps(dphprh) / std::sqrt(kSecondsPerHour); }
+
 // Wrap an angle to [0, 2*pi).
 inline double wrap_two_pi(double rad) {
   double r = std::fmod(rad, kTwoPi);

@@ -13,6 +13,7 @@ add_library(nf_dsp_northfinding STATIC
   sample_log_check.cpp
   dwell.cpp
   allan.cpp
-  allan_figures.cpp)
+  allan_figures.cpp
+  drift_noise.cpp)
 add_library(nf::dsp_northfinding ALIAS nf_dsp_northfinding)
 target_link_libraries(nf_dsp_northfinding PUBLIC nf::dsp_math PRIVATE nf::options)

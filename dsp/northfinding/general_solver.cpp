@@ -57,15 +57,24 @@ Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positio
                       "the iteration did not converge in " + std::to_string(options.max_iterations) + " steps");
 
   Solution s;
+  s.covariance = choice->covariance;
+  if (options.drift_noise) {
+    // Heading and latitude are contrasts of each axis' means (a bias per axis is fitted), so the
+    // drift's generalized covariance gives their variance exactly; the biases keep the white one.
+    const Eigen::MatrixXd drift = detail::drift_covariance(p, fit.x, choice->covariance, *options.drift_noise);
+    const int angles = p.estimate_latitude ? 2 : 1;
+    s.covariance.topLeftCorner(angles, angles) += drift.topLeftCorner(angles, angles);
+  }
   s.heading_rad = detail::heading_of(fit.x);
-  s.sigma_heading_rad = std::sqrt(choice->covariance(0, 0));
+  s.sigma_heading_white_rad = std::sqrt(choice->covariance(0, 0));
+  s.sigma_heading_rad = std::sqrt(s.covariance(0, 0));
   s.latitude_rad = detail::latitude_of(p, fit.x);
   s.latitude_estimated = p.estimate_latitude;
   if (p.estimate_latitude) {
     if (std::abs(s.latitude_rad) > detail::kMaxLatitudeRad)
       return make_error("latitude_rad", "the estimated latitude " + detail::degrees(s.latitude_rad) +
                                             " is beyond the +-89 deg limit of the instrument");
-    s.sigma_latitude_rad = std::sqrt(choice->covariance(1, 1));
+    s.sigma_latitude_rad = std::sqrt(s.covariance(1, 1));
   }
   for (GyroAxis a : kAllGyroAxes) {
     const int b = p.bias_of_axis[axis_index(a)];
@@ -85,7 +94,6 @@ Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positio
   s.alternative_heading_rad = choice->alternative_heading_rad;
   s.alternative_latitude_rad = choice->alternative_latitude_rad;
   s.parameter_names = p.parameter_names();
-  s.covariance = choice->covariance;
   return s;
 }
 

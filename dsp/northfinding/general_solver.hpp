@@ -17,6 +17,7 @@
 
 #include "dsp/common/expected.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/northfinding/drift_noise.hpp"
 #include "dsp/northfinding/measurement.hpp"
 
 namespace nf::dsp {
@@ -32,6 +33,11 @@ struct SolverOptions {
   std::optional<double> coarse_heading_rad;
   // 1-sigma of a mean that carries no sigma of its own: arw / sqrt(duration_s).
   std::optional<double> default_arw_radprs;
+  // The gyro's flicker and rate random walk (its Allan figures; the same on every axis, independent
+  // between axes). When set, the heading and latitude 1-sigmas count the errors they correlate
+  // across the means (the weights, and so the estimate, stay those of the white noise: a sandwich
+  // covariance, docs/solver.md); each mean's time span is mid_time_s +- duration_s / 2.
+  std::optional<DriftNoise> drift_noise;
   // Axes to use where the measurements have them (indexed by axis_index()).
   std::array<bool, 3> use_axes{true, true, true};
   // Largest |pitch| and |roll| accepted (the compensable range of the instrument).
@@ -40,9 +46,10 @@ struct SolverOptions {
 };
 
 struct Solution {
-  double heading_rad = 0.0;        // [0, 2*pi)
-  double sigma_heading_rad = 0.0;  // 1-sigma from the covariance (a-priori weights)
-  double latitude_rad = 0.0;       // the known one, or the estimate
+  double heading_rad = 0.0;              // [0, 2*pi)
+  double sigma_heading_rad = 0.0;        // 1-sigma from the covariance (a-priori weights; drift_noise included)
+  double sigma_heading_white_rad = 0.0;  // the same from the means' own sigmas alone (white noise)
+  double latitude_rad = 0.0;             // the known one, or the estimate
   bool latitude_estimated = false;
   double sigma_latitude_rad = 0.0;                          // 0 when the latitude was known
   std::array<std::optional<double>, 3> bias_radps{};        // per axis used
@@ -62,7 +69,9 @@ struct Solution {
   // northern one.
   std::optional<double> alternative_latitude_rad;
   std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x", "bias_y", "bias_z"
-  Eigen::MatrixXd covariance;                // in the order of parameter_names, SI units
+  // In the order of parameter_names, SI units; with drift_noise, its heading and latitude block
+  // counts the drift too (the bias entries stay white: a bias is no contrast of the means).
+  Eigen::MatrixXd covariance;
 };
 
 // Solves for heading. Refuses (with the field and the reason) too few positions or measurements

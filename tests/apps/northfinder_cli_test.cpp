@@ -266,6 +266,30 @@ TEST(NorthfinderCli, MontecarloInWhichEveryRunFailsFailsAndPrintsNoStatistics) {
     EXPECT_FALSE(j.contains(key)) << key;
 }
 
+// The paper's two positions on the drifting f120h-m: the white-noise sigma (the bound) falls short
+// of the error as the dwells grow (the flicker floor), the reported sigma does not. 1000 runs at
+// 10 Hz (the dwell means are what matter; about 3 s a cell): error/sigma RMS has a 95 % interval of
+// +-4.4 % there.
+TEST(NorthfinderCli, MontecarloSigmaIsHonestOnTheDriftingGyro) {
+  for (const char* dwell : {"120", "480"}) {
+    const Outcome o =
+        northfinder(std::string("montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --seed 1 --dwell-s ") + dwell);
+    ASSERT_EQ(o.status, 0) << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    EXPECT_GE(j["normalized_error_rms"].get<double>(), 0.9) << dwell;
+    EXPECT_LE(j["normalized_error_rms"].get<double>(), 1.1) << dwell;
+    if (std::string(dwell) == "480") {
+      EXPECT_GT(j["ratio_to_crb"].get<double>(), 1.12);  // a white-noise sigma would be this far off
+    }
+  }
+  // A white-noise gyro: the sigma is the bound's, and both are honest.
+  const Outcome w = northfinder("montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --dwell-s 480 --white-noise");
+  ASSERT_EQ(w.status, 0) << w.err;
+  const nlohmann::json j = nlohmann::json::parse(w.out);
+  EXPECT_NEAR(j["reported_sigma_arcsec"].get<double>() / j["crb_arcsec"].get<double>(), 1.0, 0.01);
+  EXPECT_NEAR(j["normalized_error_rms"].get<double>(), 1.0, 0.1);
+}
+
 TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
   const std::string gyro = write_temp("white.json",

@@ -13,6 +13,7 @@ nf_add_gtest(test_dsp_northfinding
     northfinding/dwell_test.cpp
     northfinding/allan_test.cpp
     northfinding/installation_calibration_test.cpp
+    northfinding/drift_noise_test.cpp
   LIBS nf::dsp_northfinding rapidcheck rapidcheck_gtest)
 target_include_directories(test_dsp_northfinding PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_dsp_northfinding PRIVATE

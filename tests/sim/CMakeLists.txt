@@ -1,6 +1,6 @@
 # Tests of sim/. Test names start with `sim.` (ctest -R sim).
 nf_add_gtest(test_sim_random SOURCES random_test.cpp LIBS nf::sim TEST_PREFIX sim.)
-nf_add_gtest(test_sim_gyro SOURCES flicker_test.cpp gyro_model_test.cpp noise_theory_test.cpp LIBS nf::sim
+nf_add_gtest(test_sim_gyro SOURCES flicker_test.cpp gyro_model_test.cpp noise_theory_test.cpp LIBS nf::sim nf::dsp_northfinding
              TEST_PREFIX sim.)
 nf_add_gtest(test_sim_instrument
   SOURCES attitude_test.cpp turntable_test.cpp inclinometer_test.cpp instrument_test.cpp

@@ -7,6 +7,7 @@
 
 #include "dsp/math/earth.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/northfinding/drift_noise.hpp"
 
 namespace nf::sim {
 namespace {
@@ -53,6 +54,25 @@ TEST(NoiseTheory, TwoPositionPredictionFromTheMeanDifference) {
   EXPECT_NEAR(p.sigma_rad, std::sqrt(2.0 * n * n / 120.0) / (2.0 * wn * std::sin(dsp::deg_to_rad(45.0))), 1e-15);
   EXPECT_NEAR(p.bias_rad, -50e-6, 1e-15);  // -s cot(45 deg)
   EXPECT_NEAR(p.rms_rad, std::hypot(p.sigma_rad, p.bias_rad), 1e-18);
+}
+
+// The solver's drift model (ideal 1/f flicker and rate random walk from the Allan figures,
+// dsp/northfinding/drift_noise.hpp) against what the simulated gyro does (flicker as a sum of
+// Gauss-Markov terms): the variance of the difference of two means agrees within the sum's
+// documented Allan ripple (-5.5 %..+1.2 %) at the paper's dwells and beyond.
+TEST(NoiseTheory, TheSolversDriftModelMatchesTheSimulatedGyro) {
+  GyroSpec g = *gyro_preset("f120h-m");
+  g.arw_dprh = 0.0;  // the drift alone
+  const dsp::DriftNoise drift{dsp::dph_to_radps(g.bias_instability_dph),
+                              dsp::rrw_dphprh_to_radps_per_rts(g.rrw_dphprh)};
+  for (double dwell : {60.0, 120.0, 480.0, 1800.0})
+    for (double gap : {0.0, 7.0, 600.0}) {
+      const double c = dwell + gap;
+      const double solver = drift.mean_covariance(0, dwell, 0, dwell) +
+                            drift.mean_covariance(c, c + dwell, c, c + dwell) -
+                            2.0 * drift.mean_covariance(0, dwell, c, c + dwell);
+      EXPECT_NEAR(solver / mean_difference_variance(g, dwell, gap), 1.0, 0.06) << dwell << " s, gap " << gap << " s";
+    }
 }
 
 }  // namespace

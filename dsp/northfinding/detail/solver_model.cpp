@@ -88,6 +88,25 @@ Eigen::MatrixXd information(const Problem& p, const Eigen::VectorXd& x) {
   return j.transpose() * j;
 }
 
+Eigen::MatrixXd drift_covariance(const Problem& p, const Eigen::VectorXd& x, const Eigen::MatrixXd& white_covariance,
+                                 const DriftNoise& drift) {
+  Eigen::MatrixXd j;
+  linearize(p, x, nullptr, &j);  // rows scaled by sqrt(weight)
+  const auto n = static_cast<Eigen::Index>(p.rows.size());
+  // A = cov J_w^T diag(sqrt(w)): the estimate's change per unit change of each row's value.
+  Eigen::MatrixXd a = white_covariance * j.transpose();
+  for (Eigen::Index r = 0; r < n; ++r) a.col(r) *= std::sqrt(p.rows[static_cast<std::size_t>(r)].weight);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index r = 0; r < n; ++r)
+    for (Eigen::Index k = 0; k <= r; ++k) {
+      const Row& u = p.rows[static_cast<std::size_t>(r)];
+      const Row& v = p.rows[static_cast<std::size_t>(k)];
+      if (u.bias != v.bias) continue;
+      c(r, k) = c(k, r) = drift.mean_covariance(u.t_begin_s, u.t_end_s, v.t_begin_s, v.t_end_s);
+    }
+  return a * c * a.transpose();
+}
+
 Expected<Eigen::MatrixXd> covariance(const Problem& p, const Eigen::MatrixXd& info) {
   const Eigen::Index n = info.rows();
   const int lat = p.estimate_latitude ? 1 : -1;

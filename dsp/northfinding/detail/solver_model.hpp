@@ -40,4 +40,11 @@ Eigen::MatrixXd information(const Problem& p, const Eigen::VectorXd& x);  // J^T
 // beyond 1 rad (no information left; the linearization means nothing there).
 Expected<Eigen::MatrixXd> covariance(const Problem& p, const Eigen::MatrixXd& information);
 
+// What `drift` adds to `white_covariance` (the covariance above at x) when the estimate keeps the
+// white-noise weights: A C A^T, A = (J^T W J)^-1 J^T W, C the drift's covariance of the rows (rows
+// of one axis only; axes independent). Valid for the parameters that are contrasts of each axis'
+// rows (heading, latitude); the bias entries it returns mean nothing.
+Eigen::MatrixXd drift_covariance(const Problem& p, const Eigen::VectorXd& x, const Eigen::MatrixXd& white_covariance,
+                                 const DriftNoise& drift);
+
 }  // namespace nf::dsp::detail

@@ -15,6 +15,10 @@ std::optional<Error> check_options(const SolverOptions& o) {
   if (o.max_iterations < 1) return make_error("max_iterations", "must be at least 1");
   if (o.default_arw_radprs && !(std::isfinite(*o.default_arw_radprs) && *o.default_arw_radprs > 0.0))
     return make_error("default_arw_radprs", "must be a positive finite number");
+  if (o.drift_noise &&
+      !(std::isfinite(o.drift_noise->bias_instability_radps) && o.drift_noise->bias_instability_radps >= 0.0 &&
+        std::isfinite(o.drift_noise->rrw_radps_per_rts) && o.drift_noise->rrw_radps_per_rts >= 0.0))
+    return make_error("drift_noise", "bias instability and rate random walk must be finite and >= 0");
   if (o.coarse_heading_rad && !std::isfinite(*o.coarse_heading_rad))
     return make_error("coarse_heading_rad", "not a finite number");
   if (!o.use_axes[0] && !o.use_axes[1] && !o.use_axes[2]) return make_error("use_axes", "no gyro axis selected");
@@ -95,6 +99,11 @@ Expected<Problem> build_problem(const std::vector<PositionMeasurement>& position
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const PositionMeasurement& p = positions[i];
     if (auto e = check_attitude(i, p, options.max_tilt_rad)) return *e;
+    if (options.drift_noise) {
+      if (!(std::isfinite(p.duration_s) && p.duration_s > 0.0))
+        return make_error(position_field(i, "duration_s"), "must be positive to count the drift (drift_noise)");
+      if (!std::isfinite(p.mid_time_s)) return make_error(position_field(i, "mid_time_s"), "not a finite number");
+    }
     const Eigen::Matrix3d tilt = dcm_nav_to_body(0.0, p.pitch_rad, p.roll_rad);
     bool used = false;
     for (GyroAxis a : kAllGyroAxes) {
@@ -110,6 +119,8 @@ Expected<Problem> build_problem(const std::vector<PositionMeasurement>& position
       row.value = use == RatesUse::Fit ? value : 0.0;
       row.weight = *weight;
       row.bias = bias;
+      row.t_begin_s = p.mid_time_s - 0.5 * p.duration_s;
+      row.t_end_s = p.mid_time_s + 0.5 * p.duration_s;
       problem.rows.push_back(row);
       used = true;
     }

@@ -31,6 +31,7 @@ struct Row {
   double value = 0.0;                                 // measured mean rate, rad/s (0 when only the geometry matters)
   double weight = 0.0;                                // 1 / sigma^2
   int bias = 0;                                       // index among the bias parameters
+  double t_begin_s = 0.0, t_end_s = 0.0;              // the mean's time span (mid_time_s +- duration_s / 2)
 };
 
 struct Problem {
