@@ -19,6 +19,11 @@ GyroSpec f120h_m() {
   s.scale_factor_ppm = 10.0;        // calibrated closed-loop FOG
   s.quantization_dph = 0.0036;      // the frame's LSB, 1e-6 deg/s (DESIGN.md)
   s.temp_coeff_dph_per_c = 0.001;   // residual after the unit's own temperature compensation
+  // Warm-up (an assumption, docs/simulation.md "Warm-up"): the bias settles from 0.02 deg/h above
+  // its settled value (twice the repeatability) with a 5-minute time constant; 30 minutes after
+  // switch-on (kDefaultGyroOnS, 6 time constants) 5e-5 deg/h is left, a tenth of the flicker floor.
+  s.warmup_dph = 0.02;
+  s.warmup_tau_s = 300.0;
   return s;
 }
 
@@ -34,6 +39,8 @@ GyroSpec tactical() {
   s.scale_factor_ppm = 100.0;
   s.quantization_dph = 0.036;
   s.temp_coeff_dph_per_c = 0.01;
+  s.warmup_dph = 0.2;
+  s.warmup_tau_s = 300.0;
   return s;
 }
 

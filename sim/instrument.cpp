@@ -74,7 +74,7 @@ struct SimulatedInstrument::Impl {
     for (dsp::GyroAxis a : dsp::kAllGyroAxes) {
       const int i = dsp::axis_index(a);
       if (!c.gyro[i]) continue;
-      gyro[i].emplace(*c.gyro[i], c.rate_hz, stream_seed(c.seed, stream::kGyroAxisBase + i));
+      gyro[i].emplace(*c.gyro[i], c.rate_hz, stream_seed(c.seed, stream::kGyroAxisBase + i), c.gyro_on_s);
       truth_buffer[i].resize(kThermalBlock);
     }
     static_earth_body = earth_in_body(c.base.pitch_rad, c.base.roll_rad);

@@ -65,7 +65,8 @@ struct InstrumentConfig {
   CompassSpec compass;
   TurntableSpec turntable;
   ThermalSpec thermal;
-  double rate_hz = 1000.0;  // gyro output rate
+  double rate_hz = 1000.0;             // gyro output rate
+  double gyro_on_s = kDefaultGyroOnS;  // how long the gyro has been on at t = 0 (its warm-up elapsed)
   std::uint64_t seed = 1;
   // When set, every turn is driven in closed loop by the motor drive (sim/motor_drive.hpp: the
   // firmware's position loop, nf_pwm, H-bridge, motor, dial, encoder) instead of following the

@@ -90,8 +90,9 @@ struct PlantConfig {
   ThermalSpec thermal;
   MotorPlantSpec motor;
   EncoderSignalSpec encoder = MotorDriveSpec::default_encoder();  // index_dial_rad: the index offset
-  FogMounting fog_mounting;       // the FOG's axis in this unit (the scale factor is gyro.scale_factor_ppm)
-  double initial_dial_rad = 0.0;  // where the dial rests at power-on
+  FogMounting fog_mounting;            // the FOG's axis in this unit (the scale factor is gyro.scale_factor_ppm)
+  double initial_dial_rad = 0.0;       // where the dial rests at power-on
+  double gyro_on_s = kDefaultGyroOnS;  // how long the FOG has been on at t = 0 (its warm-up elapsed)
   // Timing of the sensors' transmissions.
   double fog_rate_hz = 1000.0;
   double fog_latency_s = 20e-6;          // frame start after its sample interval ends

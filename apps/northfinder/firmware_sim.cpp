@@ -59,6 +59,7 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
   c.base.sway_amplitude_rad = dsp::deg_to_rad(f.sway_deg);
   c.base.sway_frequency_hz = f.sway_hz;
   c.gyro = gyro_of(f);
+  c.gyro_on_s = f.gyro_on_s;
   sim::apply_mounting(s.mounting, c);  // the unit's index offset, FOG axis and scale factor
   c.initial_dial_rad = std::isnan(f.initial_dial_deg) ? sim::initial_dial_from_seed(f.seed)
                                                       : dsp::wrap_two_pi(dsp::deg_to_rad(f.initial_dial_deg));

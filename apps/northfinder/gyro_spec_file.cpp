@@ -22,6 +22,8 @@ constexpr Field kFields[] = {
     {"scale_factor_ppm", &sim::GyroSpec::scale_factor_ppm, false},
     {"quantization_dph", &sim::GyroSpec::quantization_dph, true},
     {"temp_coeff_dph_per_c", &sim::GyroSpec::temp_coeff_dph_per_c, false},
+    {"warmup_dph", &sim::GyroSpec::warmup_dph, false},
+    {"warmup_tau_s", &sim::GyroSpec::warmup_tau_s, true},
 };
 
 std::string preset_list() {
@@ -33,8 +35,9 @@ std::string preset_list() {
 }  // namespace
 
 sim::GyroSpec read_gyro_spec(const JsonFile& f) {
-  f.only_keys("", {"base", "name", "arw_dprh", "bias_instability_dph", "rrw_dphprh", "bias_dph",
-                   "bias_repeatability_dph", "scale_factor_ppm", "quantization_dph", "temp_coeff_dph_per_c"});
+  f.only_keys("",
+              {"base", "name", "arw_dprh", "bias_instability_dph", "rrw_dphprh", "bias_dph", "bias_repeatability_dph",
+               "scale_factor_ppm", "quantization_dph", "temp_coeff_dph_per_c", "warmup_dph", "warmup_tau_s"});
   sim::GyroSpec spec;
   spec.name = f.name();
   if (f.has("/base")) {
@@ -52,6 +55,9 @@ sim::GyroSpec read_gyro_spec(const JsonFile& f) {
       spec.*field.member = *v;
     }
   }
+  if (spec.warmup_dph != 0.0 && !(spec.warmup_tau_s > 0.0))
+    f.fail(f.has("/warmup_tau_s") ? "/warmup_tau_s" : "/warmup_dph",
+           "a warm-up needs a time constant warmup_tau_s > 0");
   return spec;
 }
 

@@ -2,7 +2,9 @@
 // `--gyro FILE.json`: a gyro specification in data-sheet units, optionally starting from a preset:
 //   {"base": "f120h-m", "arw_dprh": 0.001, "bias_instability_dph": 0.004}
 // Fields: base, name, arw_dprh, bias_instability_dph, rrw_dphprh, bias_dph, bias_repeatability_dph,
-// scale_factor_ppm, quantization_dph, temp_coeff_dph_per_c. Unspecified fields are 0 (or the base's).
+// scale_factor_ppm, quantization_dph, temp_coeff_dph_per_c, warmup_dph, warmup_tau_s (the bias
+// settling after switch-on, warmup_dph * exp(-t / warmup_tau_s)). Unspecified fields are 0 (or the
+// base's).
 
 #include <optional>
 #include <string>

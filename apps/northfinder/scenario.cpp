@@ -61,6 +61,7 @@ sim::InstrumentConfig instrument_config(const Scenario& s) {
   c.compass = s.compass;
   c.turntable = s.turntable;
   c.rate_hz = s.rate_hz;
+  c.gyro_on_s = s.gyro_on_s;
   c.seed = s.seed;
   return c;
 }

@@ -25,6 +25,7 @@ struct Scenario {
   double dwell_s = 60.0;           // per position (paper section 2.2)
   double rate_hz = 1000.0;         // gyro output rate (DESIGN.md FOG frame rate)
   sim::GyroSpec gyro;
+  double gyro_on_s = sim::kDefaultGyroOnS;       // the gyro's warm-up elapsed at the start
   std::array<bool, 3> axes{false, true, false};  // the single-FOG design: g_y only
   int compass_readings = 8;                      // one second of the 8 Hz compass, averaged
   sim::InclinometerSpec inclinometer = default_inclinometer();

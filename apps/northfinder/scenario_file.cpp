@@ -29,6 +29,7 @@ constexpr NumberKey kNumbers[] = {
     {"/base/sway_deg", "--sway-deg", &ScenarioFlags::sway_deg},
     {"/base/sway_hz", "--sway-hz", &ScenarioFlags::sway_hz},
     {"/sensors/rate_hz", "--rate-hz", &ScenarioFlags::rate_hz},
+    {"/sensors/gyro_on_s", "--gyro-on-s", &ScenarioFlags::gyro_on_s},
     {"/sensors/inclinometer_noise_deg", "--inclinometer-noise-deg", &ScenarioFlags::inclinometer_noise_deg},
     {"/sensors/inclinometer_bias_deg", "--inclinometer-bias-deg", &ScenarioFlags::inclinometer_bias_deg},
     {"/sensors/compass_noise_deg", "--compass-noise-deg", &ScenarioFlags::compass_noise_deg},
@@ -199,7 +200,7 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
     f.only_keys("/instrument",
                 {"index_offset_deg", "fog_in_plane_arcsec", "fog_out_of_plane_arcsec", "fog_scale_factor_ppm"});
   if (f.has("/sensors"))
-    f.only_keys("/sensors", {"gyro", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
+    f.only_keys("/sensors", {"gyro", "gyro_on_s", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
                              "inclinometer_bias_deg", "compass_noise_deg", "gps_receiver"});
   if (f.has("/workflow"))
     f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude", "dwell_s",

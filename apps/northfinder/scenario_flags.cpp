@@ -30,6 +30,8 @@ void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("--settle-s", f.settle_s, "discarded after each turn, s")->capture_default_str();
   app.add_option("--rate-hz", f.rate_hz, "gyro output rate")->capture_default_str();
   app.add_option("--gyro", f.gyro, "gyro model: f120h-m, tactical or FILE.json")->capture_default_str();
+  app.add_option("--gyro-on-s", f.gyro_on_s, "how long the gyro has been on at the start (its warm-up; 0: cold start)")
+      ->capture_default_str();
   app.add_flag("--white-noise", f.white_noise, "keep only the gyro's white noise (ARW)");
   app.add_option("--axes", f.axes, "gyro axes present: y, xy, xyz, ...")->capture_default_str();
   app.add_option("--sway-deg", f.sway_deg, "base sway amplitude (disturbance)")->capture_default_str();
@@ -76,6 +78,9 @@ Scenario build_scenario(const ScenarioFlags& f) {
   s.rate_hz = f.rate_hz;
   s.gyro = resolve_gyro(f.gyro);
   if (f.white_noise) s.gyro = white_noise_only(s.gyro);
+  if (!(f.gyro_on_s >= 0.0 && std::isfinite(f.gyro_on_s)))
+    throw InputError("", 0, "--gyro-on-s", "expected a time >= 0 s");
+  s.gyro_on_s = f.gyro_on_s;
   s.axes = {false, false, false};
   for (char c : f.axes) {
     if (c != 'x' && c != 'y' && c != 'z')

@@ -31,6 +31,7 @@ struct ScenarioFlags {
   double settle_s = 2.0;
   double rate_hz = 1000.0;
   std::string gyro = "f120h-m";
+  double gyro_on_s = sim::kDefaultGyroOnS;  // how long the gyro has been on when the run starts (0: cold)
   bool white_noise = false;
   std::string axes = "y";
   double sway_deg = 0.0;

@@ -409,6 +409,10 @@ TEST(NorthfinderCli, BadGyroFile) {
   expect_bad_input("simulate --gyro " + path, path + ":3: arw_dprh: expected a value >= 0");
   const std::string typo = write_temp("gyro2.json", "{\"arw\": 0.001}");
   expect_bad_input("simulate --gyro " + typo, typo + ":1: arw: unknown field");
+  const std::string warm = write_temp("gyro3.json", "{\"base\": \"f120h-m\",\n \"warmup_tau_s\": 0}");
+  expect_bad_input("simulate --gyro " + warm,
+                   warm + ":2: warmup_tau_s: a warm-up needs a time constant warmup_tau_s > 0");
+  expect_bad_input("simulate --gyro-on-s -1", "--gyro-on-s: expected a time >= 0 s");
 }
 
 TEST(NorthfinderCli, BadSummaryFiles) {

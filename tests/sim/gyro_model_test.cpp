@@ -40,6 +40,50 @@ TEST(GyroModel, TemperatureCoefficientTimesOffset) {
   for (double dt : {-10.0, 0.0, 3.5, 25.0}) EXPECT_NEAR(dsp::radps_to_dph(g.sample(0.0, dt)), 0.002 * dt, 1e-15);
 }
 
+TEST(GyroModel, WarmUpIsTheExponentialIntegratedOverEachSample) {
+  GyroSpec s;
+  s.warmup_dph = 0.02;
+  s.warmup_tau_s = 300.0;
+  const double a = dsp::dph_to_radps(0.02), tau = 300.0, rate = 10.0;
+  for (double on_s : {0.0, 450.0}) {
+    GyroModel g(s, rate, 5, on_s);
+    const std::vector<double> y = run(g, 36000);  // an hour
+    // Each sample is the mean of a exp(-t / tau) over its interval; their running sum times dt is
+    // the exact integral (no angle lost).
+    double angle = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      angle += y[i] / rate;
+      if (i % 6000 == 5999) {
+        const double t = static_cast<double>(i + 1) / rate;
+        const double exact = a * tau * (std::exp(-on_s / tau) - std::exp(-(on_s + t) / tau));
+        EXPECT_NEAR(angle / exact, 1.0, 1e-9) << on_s << " s on, " << t << " s";
+      }
+    }
+    EXPECT_NEAR(y.front(), a * std::exp(-(on_s + 0.05) / tau), 1e-6 * a);  // about the middle of sample 0
+  }
+  // The default: warmed up for kDefaultGyroOnS (30 min, 6 time constants).
+  GyroModel warm(s, rate, 5);
+  EXPECT_NEAR(run(warm, 1).front() / (a * std::exp(-kDefaultGyroOnS / tau)), 1.0, 1e-3);
+}
+
+// Read by the Allan deviation of a half-hour record from switch-on (what `northfinder allan`
+// computes), f120h-m's warm-up doubles the curve where tau reaches its time constant (300 s); the
+// same gyro after its 30 minutes (kDefaultGyroOnS), with the same noise, is the noise alone.
+TEST(GyroModel, AllanDeviationShowsTheWarmUp) {
+  GyroSpec s = *gyro_preset("f120h-m");
+  const double rate = 10.0;
+  GyroModel cold(s, rate, 9, 0.0), warm(s, rate, 9);  // one seed: the same noise, with and without
+  const std::vector<double> y_cold = run(cold, 18000), y_warm = run(warm, 18000);  // half an hour each
+  const test::OverlappingAllan a_cold(y_cold), a_warm(y_warm);
+  const auto ratio = [&](double tau) {
+    const auto m = static_cast<std::size_t>(tau * rate);
+    return a_cold.deviation(m) / a_warm.deviation(m);
+  };
+  EXPECT_NEAR(ratio(10.0), 1.0, 0.01);  // short clusters see the noise alone (measured 1.0001)
+  EXPECT_GT(ratio(300.0), 1.6);         // at the time constant and beyond, the trend (measured 2.07)
+  EXPECT_GT(ratio(600.0), 1.6);         // (2.04)
+}
+
 TEST(GyroModel, TurnOnBiasHasItsMeanAndRepeatabilityAcrossSeeds) {
   GyroSpec s;
   s.bias_dph = 0.05;
