@@ -9,7 +9,7 @@ configure_file(factory_calibration.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/factory_ca
 add_library(nf_northfinder_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/factory_calibration.cpp calibration_file.cpp cmd_calibrate.cpp calibration_runs.cpp
   json_locator.cpp json_file.cpp summary_file.cpp csv_log.cpp gyro_spec_file.cpp
-  scenario.cpp scenario_flags.cpp scenario_file.cpp simulated_run.cpp firmware_sim.cpp firmware_report.cpp statistics.cpp montecarlo.cpp
+  scenario.cpp scenario_flags.cpp scenario_file.cpp simulated_run.cpp firmware_sim.cpp firmware_report.cpp statistics.cpp montecarlo.cpp montecarlo_shard.cpp
   report.cpp plot.cpp cmd_simulate.cpp cmd_solve.cpp cmd_montecarlo.cpp cmd_allan.cpp)
 target_link_libraries(nf_northfinder_core
   PUBLIC nf::sim nf::dsp_app nf::dsp_northfinding nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt Threads::Threads

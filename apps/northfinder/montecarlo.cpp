@@ -7,20 +7,12 @@
 #include <mutex>
 #include <thread>
 
+#include "apps/northfinder/report.hpp"
 #include "apps/northfinder/simulated_run.hpp"
 #include "dsp/math/units.hpp"
 
 namespace nf::app {
 namespace {
-
-struct RunOutcome {
-  bool ok = false;
-  std::string failure;
-  double error = 0.0, sigma = 0.0, crb = 0.0;
-  bool has_crb = false;
-  std::optional<double> paper, paper_uncompensated, uncompensated;
-  double gyro_time = 0.0, duration = 0.0;
-};
 
 RunOutcome one_run(const Scenario& base, int index) {
   Scenario s = base;
@@ -74,19 +66,29 @@ std::uint64_t run_seed(std::uint64_t seed, int index) {
   return z ^ (z >> 31);
 }
 
-MonteCarloResult run_montecarlo(const Scenario& scenario, const MonteCarloOptions& options,
-                                const ProgressFn& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  const int runs = std::max(options.runs, 1);
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, runs);
+CampaignLabel campaign_label(const Scenario& s) {
+  CampaignLabel c;
+  c.scenario = scenario_line(s);
+  c.mode = s.plan.mode;
+  c.positions =
+      s.plan.mode == dsp::Mode::NPosition ? s.plan.positions : (s.plan.mode == dsp::Mode::TwoPosition ? 2 : 4);
+  c.dwell_s = s.dwell_s;
+  c.seed = s.seed;
+  return c;
+}
 
+std::vector<RunOutcome> run_outcomes(const Scenario& scenario, int first, int last, int threads_wanted,
+                                     const ProgressFn& progress) {
+  const int runs = std::max(last - first, 0);
   std::vector<RunOutcome> outcomes(static_cast<std::size_t>(runs));
+  if (runs == 0) return outcomes;
+  int threads = threads_wanted > 0 ? threads_wanted : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, runs);
   std::atomic<int> next{0}, done{0};
   std::mutex progress_mutex;
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
-      outcomes[static_cast<std::size_t>(i)] = one_run(scenario, i);
+      outcomes[static_cast<std::size_t>(i)] = one_run(scenario, first + i);
       const int d = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -98,9 +100,21 @@ MonteCarloResult run_montecarlo(const Scenario& scenario, const MonteCarloOption
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  return outcomes;
+}
 
+MonteCarloResult run_montecarlo(const Scenario& scenario, const MonteCarloOptions& options,
+                                const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  MonteCarloResult m =
+      summarize_outcomes(run_outcomes(scenario, 0, std::max(options.runs, 1), options.threads, progress));
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return m;
+}
+
+MonteCarloResult summarize_outcomes(const std::vector<RunOutcome>& outcomes) {
   MonteCarloResult m;
-  m.runs = runs;
+  m.runs = static_cast<int>(outcomes.size());
   std::vector<double> errors;
   double crb2 = 0.0, sigma2 = 0.0, z2 = 0.0, gyro_time = 0.0, duration = 0.0;
   int n_crb = 0;
@@ -130,7 +144,6 @@ MonteCarloResult run_montecarlo(const Scenario& scenario, const MonteCarloOption
   m.paper = optional_stats(outcomes, &RunOutcome::paper);
   m.paper_uncompensated = optional_stats(outcomes, &RunOutcome::paper_uncompensated);
   m.uncompensated = optional_stats(outcomes, &RunOutcome::uncompensated);
-  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return m;
 }
 

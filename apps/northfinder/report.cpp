@@ -169,12 +169,11 @@ std::string run_text(const Scenario& s, const RunResult& r) {
   return out;
 }
 
-nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
+nlohmann::json montecarlo_json(const CampaignLabel& s, const MonteCarloResult& m) {
   nlohmann::json j;
-  j["scenario"] = scenario_line(s);
-  j["mode"] = mode_name(s.plan.mode);
-  j["positions"] =
-      s.plan.mode == dsp::Mode::NPosition ? s.plan.positions : (s.plan.mode == dsp::Mode::TwoPosition ? 2 : 4);
+  j["scenario"] = s.scenario;
+  j["mode"] = mode_name(s.mode);
+  j["positions"] = s.positions;
   j["dwell_s"] = s.dwell_s;
   j["seed"] = s.seed;
   j["runs"] = m.runs;
@@ -199,8 +198,8 @@ nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
   return j;
 }
 
-std::string montecarlo_text(const Scenario& s, const MonteCarloResult& m) {
-  std::string out = "northfinder montecarlo: " + scenario_line(s) + "\n";
+std::string montecarlo_text(const CampaignLabel& s, const MonteCarloResult& m) {
+  std::string out = "northfinder montecarlo: " + s.scenario + "\n";
   out += fmt::format("  {} runs ({} failed), {:.1f} s of gyro data per run, {:.1f} s wall\n", m.runs, m.failures,
                      m.gyro_time_s, m.wall_s);
   for (const std::string& f : m.failure_reasons) out += "  failed: " + f + "\n";
@@ -209,10 +208,10 @@ std::string montecarlo_text(const Scenario& s, const MonteCarloResult& m) {
   out += stats_line("general solver (tilt-compensated)", m.general, m.crb_rad);
   if (m.uncompensated) out += stats_line("general solver, tilt ignored", *m.uncompensated, m.crb_rad);
   if (m.paper) {
-    const char* label = s.plan.mode == dsp::Mode::FourPosition ? "paper eq. (8)" : "paper eq. (15) (tilt-compensated)";
+    const char* label = s.mode == dsp::Mode::FourPosition ? "paper eq. (8)" : "paper eq. (15) (tilt-compensated)";
     out += stats_line(label, *m.paper, m.crb_rad);
   }
-  if (m.paper_uncompensated && s.plan.mode == dsp::Mode::TwoPosition)
+  if (m.paper_uncompensated && s.mode == dsp::Mode::TwoPosition)
     out += stats_line("paper eq. (2) (level formula)", *m.paper_uncompensated, m.crb_rad);
   if (m.crb_rad)
     out += fmt::format("  Cramer-Rao bound (white noise)     {:9.2f}\"  ratio RMS/CRB {:.3f} [{:.3f}, {:.3f}]\n",

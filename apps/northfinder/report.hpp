@@ -23,8 +23,8 @@ std::string positions_text(const std::vector<dsp::PositionMeasurement>& position
 nlohmann::json run_json(const Scenario& scenario, const RunResult& run);
 std::string run_text(const Scenario& scenario, const RunResult& run);
 
-nlohmann::json montecarlo_json(const Scenario& scenario, const MonteCarloResult& result);
-std::string montecarlo_text(const Scenario& scenario, const MonteCarloResult& result);
+nlohmann::json montecarlo_json(const CampaignLabel& campaign, const MonteCarloResult& result);
+std::string montecarlo_text(const CampaignLabel& campaign, const MonteCarloResult& result);
 
 // Allan deviation table; `unit` names the rate unit of the curve (e.g. "deg/h").
 nlohmann::json allan_json(const std::vector<dsp::AllanPoint>& curve, const dsp::NoiseFigures& figures);

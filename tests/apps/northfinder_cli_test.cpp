@@ -290,6 +290,47 @@ TEST(NorthfinderCli, MontecarloSigmaIsHonestOnTheDriftingGyro) {
   EXPECT_NEAR(j["normalized_error_rms"].get<double>(), 1.0, 0.1);
 }
 
+// A campaign split in shards (as GNU parallel or a Slurm array runs it) and merged prints the
+// statistics of the whole campaign, bit for bit: the same JSON but for the wall time.
+TEST(NorthfinderCli, MontecarloShardsMergeToTheUnshardedStatistics) {
+  const std::string campaign = "montecarlo --runs 11 --dwell-s 10 --seed 4 --mode 4pos --threads 2";
+  const Outcome whole = northfinder(campaign + " --json");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  std::string files;
+  for (int k : {3, 1, 2}) {  // any order
+    const std::string path = temp_path("shard" + std::to_string(k) + ".json");
+    const Outcome shard = northfinder(campaign + " --shard " + std::to_string(k) + "/3 --output " + path);
+    ASSERT_EQ(shard.status, 0) << shard.err;
+    EXPECT_EQ(shard.out, "");  // a shard has no statistics of its own
+    files += " " + path;
+  }
+  const Outcome merged = northfinder("montecarlo merge --json" + files);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  nlohmann::json a = nlohmann::json::parse(whole.out), b = nlohmann::json::parse(merged.out);
+  a.erase("wall_s");
+  b.erase("wall_s");
+  EXPECT_EQ(a.dump(), b.dump());  // the text of every double: bit for bit
+  EXPECT_EQ(b["runs"].get<int>(), 11);
+  // Every shard once: a missing or repeated one is refused.
+  const std::string one = temp_path("shard1.json"), two = temp_path("shard2.json");
+  expect_bad_input("montecarlo merge " + one + " " + two, "FILES: shard 3/3 is missing");
+  expect_bad_input("montecarlo merge " + one + " " + one, "shard: shard 1/3 is also " + one);
+  expect_bad_input(campaign + " --shard 4/3 --output x.json", "--shard: '4/3': expected K/N with 1 <= K <= N");
+  expect_bad_input(campaign + " --shard 1/3", "--output: --shard writes its runs to --output FILE");
+}
+
+// Merged, a campaign whose runs all fail fails as the unsharded one does.
+TEST(NorthfinderCli, MontecarloMergeOfFailedRunsFails) {
+  const std::string campaign = "montecarlo --runs 4 --dwell-s 8 --mode 2pos --estimate-latitude --threads 1";
+  const std::string a = temp_path("failed1.json"), b = temp_path("failed2.json");
+  ASSERT_EQ(northfinder(campaign + " --shard 1/2 --output " + a).status, 0);
+  ASSERT_EQ(northfinder(campaign + " --shard 2/2 --output " + b).status, 0);
+  const Outcome merged = northfinder("montecarlo merge " + a + " " + b);
+  EXPECT_EQ(merged.status, 1);
+  EXPECT_NE(merged.err.find("montecarlo: 4 of 4 runs failed; the first: solver: "), std::string::npos) << merged.err;
+  EXPECT_NE(merged.out.find("no statistics"), std::string::npos) << merged.out;
+}
+
 TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
   const std::string gyro = write_temp("white.json",
