@@ -50,6 +50,8 @@ sim::PlantConfig plant_config(const ScenarioFile& s, Fidelity timing) {
                      "the firmware takes the latitude from the GPS or the host (use --no-firmware to estimate it)");
   if (f.drift_cancelling)
     throw InputError(s.name, 0, "workflow.drift_cancelling", "the firmware has no drift-cancelling order yet");
+  if (f.estimate_drift)
+    throw InputError(s.name, 0, "workflow.estimate_drift", "the firmware estimates no drift yet (use --no-firmware)");
   sim::PlantConfig c;
   c.latitude_rad = dsp::deg_to_rad(f.latitude_deg);
   c.longitude_rad = dsp::deg_to_rad(s.longitude_deg);

@@ -44,10 +44,11 @@ std::string scenario_line(const Scenario& s) {
   if (s.plan.mode == dsp::Mode::NPosition) mode = fmt::format("{}-position", s.plan.positions);
   return fmt::format(
       "{}, gyro {} (axes {}), latitude {:.4f} deg, base heading {:.4f} deg pitch {:.3f} roll {:.3f} deg, "
-      "{:g} s dwells at {:g} Hz{}{}",
+      "{:g} s dwells at {:g} Hz{}{}{}",
       mode, s.gyro.name, axes_name(s.axes), rad_to_deg(s.latitude_rad), rad_to_deg(s.heading_rad),
       rad_to_deg(s.pitch_rad), rad_to_deg(s.roll_rad), s.dwell_s, s.rate_hz,
-      s.plan.drift_cancelling ? ", drift-cancelling order" : "", s.estimate_latitude ? ", latitude estimated" : "");
+      s.plan.drift_cancelling ? ", drift-cancelling order" : "", s.estimate_latitude ? ", latitude estimated" : "",
+      s.estimate_drift ? ", drift estimated" : "");
 }
 
 nlohmann::json solution_json(const dsp::Solution& sol) {
@@ -67,6 +68,17 @@ nlohmann::json solution_json(const dsp::Solution& sol) {
   }
   j["bias_dph"] = bias;
   j["sigma_bias_dph"] = sigma_bias;
+  nlohmann::json drift = nlohmann::json::object(), sigma_drift = nlohmann::json::object();
+  for (dsp::GyroAxis a : dsp::kAllGyroAxes) {
+    const std::size_t i = static_cast<std::size_t>(dsp::axis_index(a));
+    const std::string key(1, dsp::axis_name(a));
+    if (sol.drift_radps_per_s[i]) drift[key] = radps_to_dph(*sol.drift_radps_per_s[i]) * 3600.0;
+    if (sol.sigma_drift_radps_per_s[i]) sigma_drift[key] = radps_to_dph(*sol.sigma_drift_radps_per_s[i]) * 3600.0;
+  }
+  if (!drift.empty()) {
+    j["drift_dph_per_h"] = drift;  // with --estimate-drift: the bias's change per hour
+    j["sigma_drift_dph_per_h"] = sigma_drift;
+  }
   j["residual_rms_dph"] = radps_to_dph(sol.residual_rms_radps);
   j["chi2"] = sol.chi2;
   j["dof"] = sol.dof;

@@ -22,6 +22,7 @@ struct Scenario {
   double roll_rad = dsp::deg_to_rad(-3.0);
   double latitude_rad = dsp::deg_to_rad(39.1);
   bool estimate_latitude = false;  // solve for latitude instead of using the known one
+  bool estimate_drift = false;     // solve for a linear bias drift too
   double dwell_s = 60.0;           // per position (paper section 2.2)
   double rate_hz = 1000.0;         // gyro output rate (DESIGN.md FOG frame rate)
   sim::GyroSpec gyro;

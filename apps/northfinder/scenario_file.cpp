@@ -57,6 +57,7 @@ constexpr BoolKey kBools[] = {
     {"/sensors/white_noise", "--white-noise", &ScenarioFlags::white_noise},
     {"/workflow/drift_cancelling", "--drift-cancelling", &ScenarioFlags::drift_cancelling},
     {"/workflow/estimate_latitude", "--estimate-latitude", &ScenarioFlags::estimate_latitude},
+    {"/workflow/estimate_drift", "--estimate-drift", &ScenarioFlags::estimate_drift},
 };
 
 struct KindName {
@@ -203,8 +204,8 @@ ScenarioFile read_scenario_file(const JsonFile& f) {
     f.only_keys("/sensors", {"gyro", "gyro_on_s", "white_noise", "axes", "rate_hz", "inclinometer_noise_deg",
                              "inclinometer_bias_deg", "compass_noise_deg", "gps_receiver"});
   if (f.has("/workflow"))
-    f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude", "dwell_s",
-                              "settle_s", "rtl_dwell_s"});
+    f.only_keys("/workflow", {"mode", "positions", "first_position", "drift_cancelling", "estimate_latitude",
+                              "estimate_drift", "dwell_s", "settle_s", "rtl_dwell_s"});
   if (f.has("/expect")) f.only_keys("/expect", {"state", "fault"});
 
   ScenarioFile s;

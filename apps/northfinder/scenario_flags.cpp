@@ -26,6 +26,8 @@ void add_scenario_flags(CLI::App& app, ScenarioFlags& f) {
   app.add_option("--latitude-deg", f.latitude_deg, "site latitude (known to the solver unless --estimate-latitude)")
       ->capture_default_str();
   app.add_flag("--estimate-latitude", f.estimate_latitude, "solve for the latitude too (needs 3+ positions)");
+  app.add_flag("--estimate-drift", f.estimate_drift,
+               "solve for a bias drift linear in time too (needs a mean more; with --drift-cancelling)");
   app.add_option("--dwell-s", f.dwell_s, "dwell at each position, s")->capture_default_str();
   app.add_option("--settle-s", f.settle_s, "discarded after each turn, s")->capture_default_str();
   app.add_option("--rate-hz", f.rate_hz, "gyro output rate")->capture_default_str();
@@ -72,6 +74,7 @@ Scenario build_scenario(const ScenarioFlags& f) {
   s.roll_rad = dsp::deg_to_rad(f.roll_deg);
   s.latitude_rad = dsp::deg_to_rad(f.latitude_deg);
   s.estimate_latitude = f.estimate_latitude;
+  s.estimate_drift = f.estimate_drift;
   s.dwell_s = f.dwell_s;
   s.dwell_options.settle_s = f.settle_s;
   if (!(f.settle_s >= 0.0)) throw InputError("", 0, "--settle-s", "expected a time >= 0 s");

@@ -27,6 +27,7 @@ struct ScenarioFlags {
   double initial_dial_deg = std::numeric_limits<double>::quiet_NaN();
   double latitude_deg = 39.1;
   bool estimate_latitude = false;
+  bool estimate_drift = false;
   double dwell_s = 60.0;
   double settle_s = 2.0;
   double rate_hz = 1000.0;

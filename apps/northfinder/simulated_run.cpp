@@ -45,6 +45,7 @@ dsp::SolverOptions solver_options(const Scenario& s, double coarse_heading_rad) 
   o.estimate_latitude = s.estimate_latitude;
   o.coarse_heading_rad = coarse_heading_rad;
   o.use_axes = s.axes;
+  o.estimate_drift = s.estimate_drift;
   o.drift_noise = drift_noise_of(s.gyro);  // the 1-sigma counts the gyro's drift
   return o;
 }

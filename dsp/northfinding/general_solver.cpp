@@ -82,6 +82,11 @@ Expected<Solution> solve_heading(const std::vector<PositionMeasurement>& positio
     const int k = p.bias_param(b);
     s.bias_radps[axis_index(a)] = fit.x[k];
     s.sigma_bias_radps[axis_index(a)] = std::sqrt(choice->covariance(k, k));
+    if (p.estimate_drift) {
+      const int d = p.drift_param(b);
+      s.drift_radps_per_s[axis_index(a)] = fit.x[d];
+      s.sigma_drift_radps_per_s[axis_index(a)] = std::sqrt(choice->covariance(d, d));
+    }
   }
   s.residual_rms_radps = detail::residual_rms(p, fit.x);
   s.chi2 = fit.chi2;

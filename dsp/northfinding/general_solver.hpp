@@ -38,6 +38,9 @@ struct SolverOptions {
   // across the means (the weights, and so the estimate, stay those of the white noise: a sandwich
   // covariance, docs/solver.md); each mean's time span is mid_time_s +- duration_s / 2.
   std::optional<DriftNoise> drift_noise;
+  // Estimate a bias drift linear in time per axis beside the bias (each mean at its mid_time_s):
+  // with a forward-backward order (0-180-180-0) it costs little; it needs a mean more per axis.
+  bool estimate_drift = false;
   // Axes to use where the measurements have them (indexed by axis_index()).
   std::array<bool, 3> use_axes{true, true, true};
   // Largest |pitch| and |roll| accepted (the compensable range of the instrument).
@@ -54,9 +57,12 @@ struct Solution {
   double sigma_latitude_rad = 0.0;                          // 0 when the latitude was known
   std::array<std::optional<double>, 3> bias_radps{};        // per axis used
   std::array<std::optional<double>, 3> sigma_bias_radps{};  // per axis used
-  double residual_rms_radps = 0.0;                          // RMS of the unweighted residuals
-  double chi2 = 0.0;                                        // weighted residual sum of squares
-  int dof = 0;                                              // measurements - parameters
+  // With estimate_drift: the bias's rate of change per axis (rad/s per s) and its 1-sigma (white).
+  std::array<std::optional<double>, 3> drift_radps_per_s{};
+  std::array<std::optional<double>, 3> sigma_drift_radps_per_s{};
+  double residual_rms_radps = 0.0;  // RMS of the unweighted residuals
+  double chi2 = 0.0;                // weighted residual sum of squares
+  int dof = 0;                      // measurements - parameters
   int iterations = 0;
   bool converged = false;
   int positions_used = 0;
@@ -68,7 +74,7 @@ struct Solution {
   // well with the same heading (a level base observes only |latitude|); latitude_rad is then the
   // northern one.
   std::optional<double> alternative_latitude_rad;
-  std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x", "bias_y", "bias_z"
+  std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x".."bias_z", "drift_x".."drift_z"
   // In the order of parameter_names, SI units; with drift_noise, its heading and latitude block
   // counts the drift too (the bias entries stay white: a bias is no contrast of the means).
   Eigen::MatrixXd covariance;

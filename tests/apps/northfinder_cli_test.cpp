@@ -290,6 +290,21 @@ TEST(NorthfinderCli, MontecarloSigmaIsHonestOnTheDriftingGyro) {
   EXPECT_NEAR(j["normalized_error_rms"].get<double>(), 1.0, 0.1);
 }
 
+// From a cold start (the warm-up's trend), four minutes as 0-180-180-0 with the drift estimated
+// against the paper's 2 x 120 s: under half its error, with an honest sigma (10 Hz, 1000 runs each).
+TEST(NorthfinderCli, DriftCancellingOrderWithTheDriftEstimatedBeatsTheWarmUp) {
+  const std::string common = "montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --gyro-on-s 0";
+  const Outcome dc = northfinder(common + " --dwell-s 60 --drift-cancelling --estimate-drift");
+  const Outcome paper = northfinder(common + " --dwell-s 120");
+  ASSERT_EQ(dc.status, 0) << dc.err;
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  const nlohmann::json a = nlohmann::json::parse(dc.out), b = nlohmann::json::parse(paper.out);
+  EXPECT_LT(a["rms_arcsec"].get<double>(), 0.5 * b["rms_arcsec"].get<double>());  // measured 34.7" / 82.8"
+  EXPECT_GE(a["normalized_error_rms"].get<double>(), 0.9);
+  EXPECT_LE(a["normalized_error_rms"].get<double>(), 1.1);
+  EXPECT_NE(a["scenario"].get<std::string>().find("drift estimated"), std::string::npos);
+}
+
 // A campaign split in shards (as GNU parallel or a Slurm array runs it) and merged prints the
 // statistics of the whole campaign, bit for bit: the same JSON but for the wall time.
 TEST(NorthfinderCli, MontecarloShardsMergeToTheUnshardedStatistics) {

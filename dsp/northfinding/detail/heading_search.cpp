@@ -51,11 +51,29 @@ BiasFreeQuadratic bias_free_quadratic(const Problem& p) {
     r_mean[b] /= w_sum[b];
     m_mean[b] /= w_sum[b];
   }
+  // With a drift per axis, also the part along u (the centred time) is removed: a projection onto
+  // the complement of [1, u], u orthogonal to 1 under the weights.
+  std::vector<Eigen::RowVector3d> r_u(nb, Eigen::RowVector3d::Zero());
+  std::vector<double> m_u(nb, 0.0), uu(nb, 0.0);
+  if (p.estimate_drift) {
+    for (const Row& row : p.rows) {
+      const auto b = static_cast<std::size_t>(row.bias);
+      const double u = p.u(row);
+      r_u[b] += row.weight * u * row.r;
+      m_u[b] += row.weight * u * row.value;
+      uu[b] += row.weight * u * u;
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      r_u[b] /= uu[b];
+      m_u[b] /= uu[b];
+    }
+  }
   BiasFreeQuadratic q;
   for (const Row& row : p.rows) {
     const auto b = static_cast<std::size_t>(row.bias);
-    const Eigen::Vector3d rc = (row.r - r_mean[b]).transpose();
-    const double mc = row.value - m_mean[b];
+    const double u = p.u(row);
+    const Eigen::Vector3d rc = (row.r - r_mean[b] - u * r_u[b]).transpose();
+    const double mc = row.value - m_mean[b] - u * m_u[b];
     q.h += row.weight * rc * rc.transpose();
     q.g += row.weight * mc * rc;
     q.c += row.weight * mc * mc;

@@ -36,16 +36,25 @@ LevelEarthRate level_earth_rate(double heading_rad, double latitude_rad) {
 
 Eigen::VectorXd with_best_biases(const Problem& p, double heading_rad, double latitude_rad) {
   const Eigen::Vector3d w = level_earth_rate(heading_rad, latitude_rad).w;
-  std::vector<double> num(static_cast<std::size_t>(p.n_bias), 0.0), den(num);
+  // Per axis, weighted least squares of the residuals on [1, u]; u is centred on the weighted mean
+  // time, so the two normal equations are apart.
+  std::vector<double> num(static_cast<std::size_t>(p.n_bias), 0.0), den(num), num_u(num), den_u(num);
   for (const Row& row : p.rows) {
-    num[static_cast<std::size_t>(row.bias)] += row.weight * (row.value - row.r.dot(w));
-    den[static_cast<std::size_t>(row.bias)] += row.weight;
+    const auto b = static_cast<std::size_t>(row.bias);
+    const double e = row.value - row.r.dot(w), u = p.u(row);
+    num[b] += row.weight * e;
+    den[b] += row.weight;
+    num_u[b] += row.weight * u * e;
+    den_u[b] += row.weight * u * u;
   }
   Eigen::VectorXd x(p.n_params());
   x[0] = heading_rad;
   if (p.estimate_latitude) x[1] = latitude_rad;
-  for (int b = 0; b < p.n_bias; ++b)
-    x[p.bias_param(b)] = num[static_cast<std::size_t>(b)] / den[static_cast<std::size_t>(b)];
+  for (int b = 0; b < p.n_bias; ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    x[p.bias_param(b)] = num[i] / den[i];
+    if (p.estimate_drift) x[p.drift_param(b)] = num_u[i] / den_u[i];
+  }
   return x;
 }
 
@@ -59,11 +68,14 @@ void linearize(const Problem& p, const Eigen::VectorXd& x, Eigen::VectorXd* weig
     const Row& row = p.rows[static_cast<std::size_t>(j)];
     const double s = std::sqrt(row.weight);
     const int bias = p.bias_param(row.bias);
-    if (weighted_residual) (*weighted_residual)[j] = s * (row.value - row.r.dot(e.w) - x[bias]);
+    const double u = p.u(row);
+    const double drift = p.estimate_drift ? x[p.drift_param(row.bias)] * u : 0.0;
+    if (weighted_residual) (*weighted_residual)[j] = s * (row.value - row.r.dot(e.w) - x[bias] - drift);
     if (weighted_jacobian) {
       (*weighted_jacobian)(j, 0) = s * row.r.dot(e.d_heading);
       if (p.estimate_latitude) (*weighted_jacobian)(j, 1) = s * row.r.dot(e.d_latitude);
       (*weighted_jacobian)(j, bias) = s;
+      if (p.estimate_drift) (*weighted_jacobian)(j, p.drift_param(row.bias)) = s * u;
     }
   }
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Internal to the general solver: the measurement model of general_solver.hpp on the rows of a
 // Problem, its weighted residuals and Jacobian, and the covariance with an observability check.
-// Parameter vector x = [K, (latitude when estimated), bias_0, ..., bias_{n_bias-1}].
+// Parameter vector x = [K, (latitude when estimated), bias_0, ..., bias_{n_bias-1}, (drift_0, ... when
+// estimate_drift)].
 
 #include <Eigen/Core>
 

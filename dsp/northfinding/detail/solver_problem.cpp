@@ -73,6 +73,9 @@ std::vector<std::string> Problem::parameter_names() const {
   if (estimate_latitude) names.emplace_back("latitude");
   for (GyroAxis a : kAllGyroAxes)
     if (bias_of_axis[axis_index(a)] >= 0) names.push_back(std::string("bias_") + axis_name(a));
+  if (estimate_drift)
+    for (GyroAxis a : kAllGyroAxes)
+      if (bias_of_axis[axis_index(a)] >= 0) names.push_back(std::string("drift_") + axis_name(a));
   return names;
 }
 
@@ -99,9 +102,10 @@ Expected<Problem> build_problem(const std::vector<PositionMeasurement>& position
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const PositionMeasurement& p = positions[i];
     if (auto e = check_attitude(i, p, options.max_tilt_rad)) return *e;
-    if (options.drift_noise) {
+    if (options.drift_noise || options.estimate_drift) {
       if (!(std::isfinite(p.duration_s) && p.duration_s > 0.0))
-        return make_error(position_field(i, "duration_s"), "must be positive to count the drift (drift_noise)");
+        return make_error(position_field(i, "duration_s"),
+                          "must be positive to count or estimate the drift (drift_noise, estimate_drift)");
       if (!std::isfinite(p.mid_time_s)) return make_error(position_field(i, "mid_time_s"), "not a finite number");
     }
     const Eigen::Matrix3d tilt = dcm_nav_to_body(0.0, p.pitch_rad, p.roll_rad);
@@ -121,18 +125,32 @@ Expected<Problem> build_problem(const std::vector<PositionMeasurement>& position
       row.bias = bias;
       row.t_begin_s = p.mid_time_s - 0.5 * p.duration_s;
       row.t_end_s = p.mid_time_s + 0.5 * p.duration_s;
+      row.t_mid_s = p.mid_time_s;
       problem.rows.push_back(row);
       used = true;
     }
     if (used) ++problem.positions_used;
   }
   if (problem.rows.empty()) return make_error("positions", "no mean on a gyro axis selected by use_axes");
+  problem.estimate_drift = options.estimate_drift;
+  if (problem.estimate_drift) {
+    std::vector<double> tw(static_cast<std::size_t>(problem.n_bias), 0.0), w(tw), spread(tw);
+    for (const Row& row : problem.rows) {
+      tw[static_cast<std::size_t>(row.bias)] += row.weight * row.t_mid_s;
+      w[static_cast<std::size_t>(row.bias)] += row.weight;
+    }
+    for (std::size_t b = 0; b < tw.size(); ++b) problem.t_ref.push_back(tw[b] / w[b]);
+    for (const Row& row : problem.rows) spread[static_cast<std::size_t>(row.bias)] += std::abs(problem.u(row));
+    for (double s : spread)
+      if (!(s > 0.0)) return make_error("positions", "the means of an axis share one time: no drift to estimate");
+  }
 
   const auto n_rows = static_cast<int>(problem.rows.size());
   if (n_rows < problem.n_params()) {
     const std::string counts = std::to_string(n_rows) + " means cannot fit " + std::to_string(problem.n_params()) +
                                " parameters (heading" + (problem.estimate_latitude ? ", latitude" : "") + ", " +
-                               std::to_string(problem.n_bias) + " bias)";
+                               std::to_string(problem.n_bias) + " bias" +
+                               (problem.estimate_drift ? ", " + std::to_string(problem.n_bias) + " drift" : "") + ")";
     if (!problem.latitude_given) return make_error("latitude_rad", "not given, and " + counts + "; give the latitude");
     return make_error("positions", counts + "; use more positions or axes");
   }

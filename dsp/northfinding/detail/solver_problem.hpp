@@ -32,6 +32,7 @@ struct Row {
   double weight = 0.0;                                // 1 / sigma^2
   int bias = 0;                                       // index among the bias parameters
   double t_begin_s = 0.0, t_end_s = 0.0;              // the mean's time span (mid_time_s +- duration_s / 2)
+  double t_mid_s = 0.0;                               // mid_time_s
 };
 
 struct Problem {
@@ -42,9 +43,17 @@ struct Problem {
   std::array<int, 3> bias_of_axis{-1, -1, -1};  // bias index per axis_index(), -1 when unused
   int n_bias = 0;
   int positions_used = 0;
+  // With estimate_drift each axis' bias drifts linearly: bias + drift * (t - t_ref[bias]), t the
+  // mean's mid time and t_ref the axis' weighted mean time (so bias and drift decouple).
+  bool estimate_drift = false;
+  std::vector<double> t_ref;
 
-  int n_params() const { return 1 + (estimate_latitude ? 1 : 0) + n_bias; }
+  int n_params() const { return 1 + (estimate_latitude ? 1 : 0) + n_bias * (estimate_drift ? 2 : 1); }
   int bias_param(int bias) const { return 1 + (estimate_latitude ? 1 : 0) + bias; }
+  int drift_param(int bias) const { return bias_param(n_bias) + bias; }
+  double u(const Row& row) const {
+    return estimate_drift ? row.t_mid_s - t_ref[static_cast<std::size_t>(row.bias)] : 0.0;
+  }
   std::vector<std::string> parameter_names() const;
 };
 

@@ -116,5 +116,35 @@ TEST(GeneralSolver, RefusesBadDriftNoiseAndMeansWithoutATimeSpan) {
   EXPECT_EQ(solve_heading(pos, o).error().field, "positions[2].duration_s");
 }
 
+// A bias drifting linearly in time: the forward-backward order with the drift estimated gives the
+// heading exactly and the drift's rate; the plain order with a constant bias does not.
+TEST(GeneralSolver, EstimatesALinearBiasDriftBesideTheHeading) {
+  const double k = deg_to_rad(60.0), lat = test::kLatitude39, rate = 2e-10;  // 0.00004 deg/h per s
+  SolverOptions o = test::known_latitude(lat);
+  o.coarse_heading_rad = k;
+  const auto drifting = [&](std::vector<double> dials) {
+    std::vector<PositionMeasurement> pos =
+        test::make_positions(Truth{k, deg_to_rad(4.0), deg_to_rad(-3.0), lat}, dials, {GyroAxis::Y}, 1e-8);
+    for (PositionMeasurement& p : pos) *p.rate_radps[1] += 3e-7 + rate * p.mid_time_s;
+    return pos;
+  };
+  o.estimate_drift = true;
+  const Expected<Solution> s = solve_heading(drifting({0.0, kPi, kPi, 0.0}), o);
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_NEAR(wrap_pi(s->heading_rad - k), 0.0, 1e-9);
+  EXPECT_NEAR(*s->drift_radps_per_s[1], rate, 1e-15);
+  EXPECT_GT(*s->sigma_drift_radps_per_s[1], 0.0);
+  EXPECT_EQ(s->parameter_names.back(), "drift_y");
+  // Without the drift, the plain two-position order reads the drift between its dwells as heading.
+  o.estimate_drift = false;
+  const Expected<Solution> plain = solve_heading(drifting({0.0, kPi}), o);
+  ASSERT_TRUE(plain) << plain.error().message;
+  // rate x 125 s between the dwells / (2 wN sin 60 deg) = 2.6e-4 rad (53").
+  EXPECT_GT(std::abs(wrap_pi(plain->heading_rad - k)), 2e-4);
+  // Two means cannot hold a heading, a bias and a drift.
+  o.estimate_drift = true;
+  EXPECT_EQ(solve_heading(drifting({0.0, kPi}), o).error().field, "positions");
+}
+
 }  // namespace
 }  // namespace nf::dsp
