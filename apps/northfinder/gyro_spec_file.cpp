@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include "dsp/math/units.hpp"
+
 namespace nf::app {
 namespace {
 
@@ -20,6 +22,8 @@ constexpr Field kFields[] = {
     {"scale_factor_ppm", &sim::GyroSpec::scale_factor_ppm, false},
     {"quantization_dph", &sim::GyroSpec::quantization_dph, true},
     {"temp_coeff_dph_per_c", &sim::GyroSpec::temp_coeff_dph_per_c, false},
+    {"warmup_dph", &sim::GyroSpec::warmup_dph, false},
+    {"warmup_tau_s", &sim::GyroSpec::warmup_tau_s, true},
 };
 
 std::string preset_list() {
@@ -31,8 +35,9 @@ std::string preset_list() {
 }  // namespace
 
 sim::GyroSpec read_gyro_spec(const JsonFile& f) {
-  f.only_keys("", {"base", "name", "arw_dprh", "bias_instability_dph", "rrw_dphprh", "bias_dph",
-                   "bias_repeatability_dph", "scale_factor_ppm", "quantization_dph", "temp_coeff_dph_per_c"});
+  f.only_keys("",
+              {"base", "name", "arw_dprh", "bias_instability_dph", "rrw_dphprh", "bias_dph", "bias_repeatability_dph",
+               "scale_factor_ppm", "quantization_dph", "temp_coeff_dph_per_c", "warmup_dph", "warmup_tau_s"});
   sim::GyroSpec spec;
   spec.name = f.name();
   if (f.has("/base")) {
@@ -50,6 +55,9 @@ sim::GyroSpec read_gyro_spec(const JsonFile& f) {
       spec.*field.member = *v;
     }
   }
+  if (spec.warmup_dph != 0.0 && !(spec.warmup_tau_s > 0.0))
+    f.fail(f.has("/warmup_tau_s") ? "/warmup_tau_s" : "/warmup_dph",
+           "a warm-up needs a time constant warmup_tau_s > 0");
   return spec;
 }
 
@@ -73,6 +81,12 @@ nlohmann::json gyro_spec_to_json(const sim::GyroSpec& spec) {
   j["name"] = spec.name;
   for (const Field& field : kFields) j[field.key] = spec.*field.member;
   return j;
+}
+
+std::optional<dsp::DriftNoise> drift_noise_of(const sim::GyroSpec& spec) {
+  if (!(spec.bias_instability_dph > 0.0 || spec.rrw_dphprh > 0.0)) return std::nullopt;
+  return dsp::DriftNoise{dsp::dph_to_radps(spec.bias_instability_dph),
+                         dsp::rrw_dphprh_to_radps_per_rts(spec.rrw_dphprh)};
 }
 
 }  // namespace nf::app

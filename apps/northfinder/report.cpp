@@ -44,10 +44,11 @@ std::string scenario_line(const Scenario& s) {
   if (s.plan.mode == dsp::Mode::NPosition) mode = fmt::format("{}-position", s.plan.positions);
   return fmt::format(
       "{}, gyro {} (axes {}), latitude {:.4f} deg, base heading {:.4f} deg pitch {:.3f} roll {:.3f} deg, "
-      "{:g} s dwells at {:g} Hz{}{}",
+      "{:g} s dwells at {:g} Hz{}{}{}",
       mode, s.gyro.name, axes_name(s.axes), rad_to_deg(s.latitude_rad), rad_to_deg(s.heading_rad),
       rad_to_deg(s.pitch_rad), rad_to_deg(s.roll_rad), s.dwell_s, s.rate_hz,
-      s.plan.drift_cancelling ? ", drift-cancelling order" : "", s.estimate_latitude ? ", latitude estimated" : "");
+      s.plan.drift_cancelling ? ", drift-cancelling order" : "", s.estimate_latitude ? ", latitude estimated" : "",
+      s.estimate_drift ? ", drift estimated" : "");
 }
 
 nlohmann::json solution_json(const dsp::Solution& sol) {
@@ -55,6 +56,7 @@ nlohmann::json solution_json(const dsp::Solution& sol) {
   j["heading_deg"] = rad_to_deg(sol.heading_rad);
   j["sigma_deg"] = rad_to_deg(sol.sigma_heading_rad);
   j["sigma_arcsec"] = rad_to_arcsec(sol.sigma_heading_rad);
+  j["sigma_white_arcsec"] = rad_to_arcsec(sol.sigma_heading_white_rad);  // the means' own scatter alone
   j["latitude_deg"] = rad_to_deg(sol.latitude_rad);
   j["latitude_estimated"] = sol.latitude_estimated;
   if (sol.latitude_estimated) j["sigma_latitude_deg"] = rad_to_deg(sol.sigma_latitude_rad);
@@ -66,6 +68,17 @@ nlohmann::json solution_json(const dsp::Solution& sol) {
   }
   j["bias_dph"] = bias;
   j["sigma_bias_dph"] = sigma_bias;
+  nlohmann::json drift = nlohmann::json::object(), sigma_drift = nlohmann::json::object();
+  for (dsp::GyroAxis a : dsp::kAllGyroAxes) {
+    const std::size_t i = static_cast<std::size_t>(dsp::axis_index(a));
+    const std::string key(1, dsp::axis_name(a));
+    if (sol.drift_radps_per_s[i]) drift[key] = radps_to_dph(*sol.drift_radps_per_s[i]) * 3600.0;
+    if (sol.sigma_drift_radps_per_s[i]) sigma_drift[key] = radps_to_dph(*sol.sigma_drift_radps_per_s[i]) * 3600.0;
+  }
+  if (!drift.empty()) {
+    j["drift_dph_per_h"] = drift;  // with --estimate-drift: the bias's change per hour
+    j["sigma_drift_dph_per_h"] = sigma_drift;
+  }
   j["residual_rms_dph"] = radps_to_dph(sol.residual_rms_radps);
   j["chi2"] = sol.chi2;
   j["dof"] = sol.dof;
@@ -168,17 +181,17 @@ std::string run_text(const Scenario& s, const RunResult& r) {
   return out;
 }
 
-nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
+nlohmann::json montecarlo_json(const CampaignLabel& s, const MonteCarloResult& m) {
   nlohmann::json j;
-  j["scenario"] = scenario_line(s);
-  j["mode"] = mode_name(s.plan.mode);
-  j["positions"] =
-      s.plan.mode == dsp::Mode::NPosition ? s.plan.positions : (s.plan.mode == dsp::Mode::TwoPosition ? 2 : 4);
+  j["scenario"] = s.scenario;
+  j["mode"] = mode_name(s.mode);
+  j["positions"] = s.positions;
   j["dwell_s"] = s.dwell_s;
   j["seed"] = s.seed;
   j["runs"] = m.runs;
   j["failures"] = m.failures;
   j["failure_reasons"] = m.failure_reasons;
+  if (m.general.n == 0) return j;  // no run gave a heading: no statistics
   j["general"] = stats_json(m.general);
   j["rms_arcsec"] = rad_to_arcsec(m.general.rms);
   if (m.crb_rad) {
@@ -197,19 +210,20 @@ nlohmann::json montecarlo_json(const Scenario& s, const MonteCarloResult& m) {
   return j;
 }
 
-std::string montecarlo_text(const Scenario& s, const MonteCarloResult& m) {
-  std::string out = "northfinder montecarlo: " + scenario_line(s) + "\n";
+std::string montecarlo_text(const CampaignLabel& s, const MonteCarloResult& m) {
+  std::string out = "northfinder montecarlo: " + s.scenario + "\n";
   out += fmt::format("  {} runs ({} failed), {:.1f} s of gyro data per run, {:.1f} s wall\n", m.runs, m.failures,
                      m.gyro_time_s, m.wall_s);
   for (const std::string& f : m.failure_reasons) out += "  failed: " + f + "\n";
-  out += "  heading error (RMS, its 95 % interval, mean):\n";
+  if (m.general.n == 0) return out + "  no run gave a heading: no statistics\n";
+  out += fmt::format("  heading error of the {} runs with a heading (RMS, its 95 % interval, mean):\n", m.general.n);
   out += stats_line("general solver (tilt-compensated)", m.general, m.crb_rad);
   if (m.uncompensated) out += stats_line("general solver, tilt ignored", *m.uncompensated, m.crb_rad);
   if (m.paper) {
-    const char* label = s.plan.mode == dsp::Mode::FourPosition ? "paper eq. (8)" : "paper eq. (15) (tilt-compensated)";
+    const char* label = s.mode == dsp::Mode::FourPosition ? "paper eq. (8)" : "paper eq. (15) (tilt-compensated)";
     out += stats_line(label, *m.paper, m.crb_rad);
   }
-  if (m.paper_uncompensated && s.plan.mode == dsp::Mode::TwoPosition)
+  if (m.paper_uncompensated && s.mode == dsp::Mode::TwoPosition)
     out += stats_line("paper eq. (2) (level formula)", *m.paper_uncompensated, m.crb_rad);
   if (m.crb_rad)
     out += fmt::format("  Cramer-Rao bound (white noise)     {:9.2f}\"  ratio RMS/CRB {:.3f} [{:.3f}, {:.3f}]\n",

@@ -27,10 +27,12 @@ struct ScenarioFlags {
   double initial_dial_deg = std::numeric_limits<double>::quiet_NaN();
   double latitude_deg = 39.1;
   bool estimate_latitude = false;
+  bool estimate_drift = false;
   double dwell_s = 60.0;
   double settle_s = 2.0;
   double rate_hz = 1000.0;
   std::string gyro = "f120h-m";
+  double gyro_on_s = sim::kDefaultGyroOnS;  // how long the gyro has been on when the run starts (0: cold)
   bool white_noise = false;
   std::string axes = "y";
   double sway_deg = 0.0;

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "apps/northfinder/gyro_spec_file.hpp"
+
 #include "dsp/math/units.hpp"
 #include "dsp/northfinding/dwell.hpp"
 #include "dsp/northfinding/paper_formulas.hpp"
@@ -43,6 +45,8 @@ dsp::SolverOptions solver_options(const Scenario& s, double coarse_heading_rad) 
   o.estimate_latitude = s.estimate_latitude;
   o.coarse_heading_rad = coarse_heading_rad;
   o.use_axes = s.axes;
+  o.estimate_drift = s.estimate_drift;
+  o.drift_noise = drift_noise_of(s.gyro);  // the 1-sigma counts the gyro's drift
   return o;
 }
 
@@ -60,9 +64,10 @@ RunResult simulate_run(const Scenario& s, const RunOptions& options) {
   const std::size_t expected =
       static_cast<std::size_t>((s.dwell_s + 5.0) * s.rate_hz * static_cast<double>(r.planned_dials_rad.size()));
   log.reserve(expected, s.axes);
-  for (double dial : r.planned_dials_rad) {
-    instrument.turn_to(dial, log);
+  for (std::size_t i = 0; i < r.planned_dials_rad.size(); ++i) {
+    instrument.turn_to(r.planned_dials_rad[i], log);
     instrument.dwell(s.dwell_s, log);
+    log.mark_position(static_cast<int>(i));  // a dwell at the dial of the one before stays its own
   }
   r.duration_s = instrument.time_s();
 

@@ -17,6 +17,7 @@
 
 #include "dsp/common/expected.hpp"
 #include "dsp/math/units.hpp"
+#include "dsp/northfinding/drift_noise.hpp"
 #include "dsp/northfinding/measurement.hpp"
 
 namespace nf::dsp {
@@ -32,6 +33,14 @@ struct SolverOptions {
   std::optional<double> coarse_heading_rad;
   // 1-sigma of a mean that carries no sigma of its own: arw / sqrt(duration_s).
   std::optional<double> default_arw_radprs;
+  // The gyro's flicker and rate random walk (its Allan figures; the same on every axis, independent
+  // between axes). When set, the heading and latitude 1-sigmas count the errors they correlate
+  // across the means (the weights, and so the estimate, stay those of the white noise: a sandwich
+  // covariance, docs/solver.md); each mean's time span is mid_time_s +- duration_s / 2.
+  std::optional<DriftNoise> drift_noise;
+  // Estimate a bias drift linear in time per axis beside the bias (each mean at its mid_time_s):
+  // with a forward-backward order (0-180-180-0) it costs little; it needs a mean more per axis.
+  bool estimate_drift = false;
   // Axes to use where the measurements have them (indexed by axis_index()).
   std::array<bool, 3> use_axes{true, true, true};
   // Largest |pitch| and |roll| accepted (the compensable range of the instrument).
@@ -40,16 +49,20 @@ struct SolverOptions {
 };
 
 struct Solution {
-  double heading_rad = 0.0;        // [0, 2*pi)
-  double sigma_heading_rad = 0.0;  // 1-sigma from the covariance (a-priori weights)
-  double latitude_rad = 0.0;       // the known one, or the estimate
+  double heading_rad = 0.0;              // [0, 2*pi)
+  double sigma_heading_rad = 0.0;        // 1-sigma from the covariance (a-priori weights; drift_noise included)
+  double sigma_heading_white_rad = 0.0;  // the same from the means' own sigmas alone (white noise)
+  double latitude_rad = 0.0;             // the known one, or the estimate
   bool latitude_estimated = false;
   double sigma_latitude_rad = 0.0;                          // 0 when the latitude was known
   std::array<std::optional<double>, 3> bias_radps{};        // per axis used
   std::array<std::optional<double>, 3> sigma_bias_radps{};  // per axis used
-  double residual_rms_radps = 0.0;                          // RMS of the unweighted residuals
-  double chi2 = 0.0;                                        // weighted residual sum of squares
-  int dof = 0;                                              // measurements - parameters
+  // With estimate_drift: the bias's rate of change per axis (rad/s per s) and its 1-sigma (white).
+  std::array<std::optional<double>, 3> drift_radps_per_s{};
+  std::array<std::optional<double>, 3> sigma_drift_radps_per_s{};
+  double residual_rms_radps = 0.0;  // RMS of the unweighted residuals
+  double chi2 = 0.0;                // weighted residual sum of squares
+  int dof = 0;                      // measurements - parameters
   int iterations = 0;
   bool converged = false;
   int positions_used = 0;
@@ -61,8 +74,10 @@ struct Solution {
   // well with the same heading (a level base observes only |latitude|); latitude_rad is then the
   // northern one.
   std::optional<double> alternative_latitude_rad;
-  std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x", "bias_y", "bias_z"
-  Eigen::MatrixXd covariance;                // in the order of parameter_names, SI units
+  std::vector<std::string> parameter_names;  // "heading", "latitude", "bias_x".."bias_z", "drift_x".."drift_z"
+  // In the order of parameter_names, SI units; with drift_noise, its heading and latitude block
+  // counts the drift too (the bias entries stay white: a bias is no contrast of the means).
+  Eigen::MatrixXd covariance;
 };
 
 // Solves for heading. Refuses (with the field and the reason) too few positions or measurements

@@ -206,6 +206,146 @@ TEST(NorthfinderCli, SolveReproducesSimulateFromItsSummaryAndItsLog) {
   EXPECT_NEAR(j["heading_deg"].get<double>(), heading, 0.01 * j["sigma_deg"].get<double>() + 1e-6);
 }
 
+// 0-180-180-0: the dial does not move between the middle two dwells, which stay two positions (the
+// second without a settling interval: nothing moved), in the run and in its log given to `solve`.
+TEST(NorthfinderCli, DriftCancellingOrderKeepsConsecutiveDwellsAtOneDialApart) {
+  const std::string log = temp_path("drift_cancelling.csv");
+  const Outcome o = northfinder(
+      "simulate --no-firmware --json --mode 2pos --drift-cancelling --heading-deg 30 --dwell-s 10 --seed 5 --log " +
+      log);
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  ASSERT_EQ(j["positions"].size(), 4U);
+  EXPECT_EQ(j["positions_used"].get<int>(), 4);
+  const auto dial = [&j](int i) { return j["positions"][i]["dial_deg"].get<double>(); };
+  EXPECT_NEAR(dial(0), 0.0, 0.01);  // heading 30: no 45 deg turn
+  EXPECT_NEAR(dial(1), 180.0, 0.01);
+  EXPECT_NEAR(dial(2), 180.0, 0.01);
+  EXPECT_NEAR(dial(3), 0.0, 0.01);
+  const auto duration = [&j](int i) { return j["positions"][i]["duration_s"].get<double>(); };
+  EXPECT_NEAR(duration(0), 8.0, 0.01);   // 10 s less the 2 s settling
+  EXPECT_NEAR(duration(2), 10.0, 0.01);  // the dial did not move: nothing settles
+  for (int i : {1, 3}) {                 // after a turn: the end of its ring-down, less the settling
+    EXPECT_GT(duration(i), 8.0) << i;
+    EXPECT_LT(duration(i), 11.0) << i;
+  }
+  const Outcome solved = northfinder("solve --json --latitude-deg 39.1 --coarse-heading-deg 31 --input " + log);
+  ASSERT_EQ(solved.status, 0) << solved.err;
+  const nlohmann::json js = nlohmann::json::parse(solved.out);
+  EXPECT_EQ(js["positions_used"].get<int>(), 4);
+  EXPECT_NEAR(js["heading_deg"].get<double>(), j["heading_deg"].get<double>(), 0.01 * j["sigma_deg"].get<double>());
+}
+
+TEST(NorthfinderCli, MontecarloDriftCancellingRunsGiveHeadings) {
+  for (const char* mode : {"2pos", "4pos"}) {
+    const Outcome o = northfinder(std::string("montecarlo --json --runs 4 --threads 2 --dwell-s 8 --seed 2 --mode ") +
+                                  mode + " --drift-cancelling");
+    ASSERT_EQ(o.status, 0) << mode << ": " << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    EXPECT_EQ(j["failures"].get<int>(), 0) << mode;
+    EXPECT_EQ(j["general"]["runs"].get<int>(), 4) << mode;
+    EXPECT_GT(j["rms_arcsec"].get<double>(), 0.0) << mode;
+  }
+}
+
+// Two positions cannot observe the latitude: the solver refuses every run. The campaign says so in
+// its exit status and on stderr, and has no statistics to print.
+TEST(NorthfinderCli, MontecarloInWhichEveryRunFailsFailsAndPrintsNoStatistics) {
+  const std::string args = "montecarlo --runs 3 --threads 1 --dwell-s 8 --mode 2pos --estimate-latitude";
+  const Outcome text = northfinder(args);
+  EXPECT_EQ(text.status, 1) << text.err;
+  EXPECT_NE(text.err.find("montecarlo: 3 of 3 runs failed; the first: solver: "), std::string::npos) << text.err;
+  EXPECT_NE(text.out.find("no run gave a heading: no statistics"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("RMS"), std::string::npos) << text.out;
+  const Outcome json = northfinder(args + " --json");
+  EXPECT_EQ(json.status, 1) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["failures"].get<int>(), 3);
+  EXPECT_EQ(j["runs"].get<int>(), 3);
+  for (const char* key : {"general", "rms_arcsec", "crb_arcsec", "normalized_error_rms", "reported_sigma_arcsec"})
+    EXPECT_FALSE(j.contains(key)) << key;
+}
+
+// The paper's two positions on the drifting f120h-m: the white-noise sigma (the bound) falls short
+// of the error as the dwells grow (the flicker floor), the reported sigma does not. 1000 runs at
+// 10 Hz (the dwell means are what matter; about 3 s a cell): error/sigma RMS has a 95 % interval of
+// +-4.4 % there.
+TEST(NorthfinderCli, MontecarloSigmaIsHonestOnTheDriftingGyro) {
+  for (const char* dwell : {"120", "480"}) {
+    const Outcome o =
+        northfinder(std::string("montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --seed 1 --dwell-s ") + dwell);
+    ASSERT_EQ(o.status, 0) << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    EXPECT_GE(j["normalized_error_rms"].get<double>(), 0.9) << dwell;
+    EXPECT_LE(j["normalized_error_rms"].get<double>(), 1.1) << dwell;
+    if (std::string(dwell) == "480") {
+      EXPECT_GT(j["ratio_to_crb"].get<double>(), 1.12);  // a white-noise sigma would be this far off
+    }
+  }
+  // A white-noise gyro: the sigma is the bound's, and both are honest.
+  const Outcome w = northfinder("montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --dwell-s 480 --white-noise");
+  ASSERT_EQ(w.status, 0) << w.err;
+  const nlohmann::json j = nlohmann::json::parse(w.out);
+  EXPECT_NEAR(j["reported_sigma_arcsec"].get<double>() / j["crb_arcsec"].get<double>(), 1.0, 0.01);
+  EXPECT_NEAR(j["normalized_error_rms"].get<double>(), 1.0, 0.1);
+}
+
+// From a cold start (the warm-up's trend), four minutes as 0-180-180-0 with the drift estimated
+// against the paper's 2 x 120 s: under half its error, with an honest sigma (10 Hz, 1000 runs each).
+TEST(NorthfinderCli, DriftCancellingOrderWithTheDriftEstimatedBeatsTheWarmUp) {
+  const std::string common = "montecarlo --json --runs 1000 --rate-hz 10 --threads 2 --gyro-on-s 0";
+  const Outcome dc = northfinder(common + " --dwell-s 60 --drift-cancelling --estimate-drift");
+  const Outcome paper = northfinder(common + " --dwell-s 120");
+  ASSERT_EQ(dc.status, 0) << dc.err;
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  const nlohmann::json a = nlohmann::json::parse(dc.out), b = nlohmann::json::parse(paper.out);
+  EXPECT_LT(a["rms_arcsec"].get<double>(), 0.5 * b["rms_arcsec"].get<double>());  // measured 34.7" / 82.8"
+  EXPECT_GE(a["normalized_error_rms"].get<double>(), 0.9);
+  EXPECT_LE(a["normalized_error_rms"].get<double>(), 1.1);
+  EXPECT_NE(a["scenario"].get<std::string>().find("drift estimated"), std::string::npos);
+}
+
+// A campaign split in shards (as GNU parallel or a Slurm array runs it) and merged prints the
+// statistics of the whole campaign, bit for bit: the same JSON but for the wall time.
+TEST(NorthfinderCli, MontecarloShardsMergeToTheUnshardedStatistics) {
+  const std::string campaign = "montecarlo --runs 11 --dwell-s 10 --seed 4 --mode 4pos --threads 2";
+  const Outcome whole = northfinder(campaign + " --json");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  std::string files;
+  for (int k : {3, 1, 2}) {  // any order
+    const std::string path = temp_path("shard" + std::to_string(k) + ".json");
+    const Outcome shard = northfinder(campaign + " --shard " + std::to_string(k) + "/3 --output " + path);
+    ASSERT_EQ(shard.status, 0) << shard.err;
+    EXPECT_EQ(shard.out, "");  // a shard has no statistics of its own
+    files += " " + path;
+  }
+  const Outcome merged = northfinder("montecarlo merge --json" + files);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  nlohmann::json a = nlohmann::json::parse(whole.out), b = nlohmann::json::parse(merged.out);
+  a.erase("wall_s");
+  b.erase("wall_s");
+  EXPECT_EQ(a.dump(), b.dump());  // the text of every double: bit for bit
+  EXPECT_EQ(b["runs"].get<int>(), 11);
+  // Every shard once: a missing or repeated one is refused.
+  const std::string one = temp_path("shard1.json"), two = temp_path("shard2.json");
+  expect_bad_input("montecarlo merge " + one + " " + two, "FILES: shard 3/3 is missing");
+  expect_bad_input("montecarlo merge " + one + " " + one, "shard: shard 1/3 is also " + one);
+  expect_bad_input(campaign + " --shard 4/3 --output x.json", "--shard: '4/3': expected K/N with 1 <= K <= N");
+  expect_bad_input(campaign + " --shard 1/3", "--output: --shard writes its runs to --output FILE");
+}
+
+// Merged, a campaign whose runs all fail fails as the unsharded one does.
+TEST(NorthfinderCli, MontecarloMergeOfFailedRunsFails) {
+  const std::string campaign = "montecarlo --runs 4 --dwell-s 8 --mode 2pos --estimate-latitude --threads 1";
+  const std::string a = temp_path("failed1.json"), b = temp_path("failed2.json");
+  ASSERT_EQ(northfinder(campaign + " --shard 1/2 --output " + a).status, 0);
+  ASSERT_EQ(northfinder(campaign + " --shard 2/2 --output " + b).status, 0);
+  const Outcome merged = northfinder("montecarlo merge " + a + " " + b);
+  EXPECT_EQ(merged.status, 1);
+  EXPECT_NE(merged.err.find("montecarlo: 4 of 4 runs failed; the first: solver: "), std::string::npos) << merged.err;
+  EXPECT_NE(merged.out.find("no statistics"), std::string::npos) << merged.out;
+}
+
 TEST(NorthfinderCli, AllanOfARunLogUsesItsLongestDwell) {
   // A white-noise gyro file, so the ARW read off the curve has one true value to meet.
   const std::string gyro = write_temp("white.json",
@@ -325,6 +465,10 @@ TEST(NorthfinderCli, BadGyroFile) {
   expect_bad_input("simulate --gyro " + path, path + ":3: arw_dprh: expected a value >= 0");
   const std::string typo = write_temp("gyro2.json", "{\"arw\": 0.001}");
   expect_bad_input("simulate --gyro " + typo, typo + ":1: arw: unknown field");
+  const std::string warm = write_temp("gyro3.json", "{\"base\": \"f120h-m\",\n \"warmup_tau_s\": 0}");
+  expect_bad_input("simulate --gyro " + warm,
+                   warm + ":2: warmup_tau_s: a warm-up needs a time constant warmup_tau_s > 0");
+  expect_bad_input("simulate --gyro-on-s -1", "--gyro-on-s: expected a time >= 0 s");
 }
 
 TEST(NorthfinderCli, BadSummaryFiles) {

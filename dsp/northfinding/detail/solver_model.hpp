@@ -1,7 +1,8 @@
 #pragma once
 // Internal to the general solver: the measurement model of general_solver.hpp on the rows of a
 // Problem, its weighted residuals and Jacobian, and the covariance with an observability check.
-// Parameter vector x = [K, (latitude when estimated), bias_0, ..., bias_{n_bias-1}].
+// Parameter vector x = [K, (latitude when estimated), bias_0, ..., bias_{n_bias-1}, (drift_0, ... when
+// estimate_drift)].
 
 #include <Eigen/Core>
 
@@ -39,5 +40,12 @@ Eigen::MatrixXd information(const Problem& p, const Eigen::VectorXd& x);  // J^T
 // scaling to unit diagonal, reciprocal condition below 1e-12), or a heading / latitude 1-sigma
 // beyond 1 rad (no information left; the linearization means nothing there).
 Expected<Eigen::MatrixXd> covariance(const Problem& p, const Eigen::MatrixXd& information);
+
+// What `drift` adds to `white_covariance` (the covariance above at x) when the estimate keeps the
+// white-noise weights: A C A^T, A = (J^T W J)^-1 J^T W, C the drift's covariance of the rows (rows
+// of one axis only; axes independent). Valid for the parameters that are contrasts of each axis'
+// rows (heading, latitude); the bias entries it returns mean nothing.
+Eigen::MatrixXd drift_covariance(const Problem& p, const Eigen::VectorXd& x, const Eigen::MatrixXd& white_covariance,
+                                 const DriftNoise& drift);
 
 }  // namespace nf::dsp::detail
