@@ -35,43 +35,45 @@
 module nf_encoder_interp (
   input  logic               clk_i,
   input  logic               rst_ni,
-  input  logic               s_valid_i,
-  input  logic signed [15:0] s_sin_i,
-  input  logic signed [15:0] s_cos_i,
-  input  logic               s_index_i,
-  input  logic signed [15:0] cfg_sin_offset_i,
-  input  logic signed [15:0] cfg_cos_offset_i,
-  input  logic        [15:0] cfg_sin_gain_i,
-  input  logic        [15:0] cfg_cos_gain_i,
-  input  logic signed [15:0] cfg_quad_i,
-  input  logic        [15:0] cfg_amp_min_i,
-  input  logic        [15:0] cfg_amp_max_i,
-  input  logic               clear_i,
-  input  logic               stat_clear_i,
-  output logic               s_ready_o,   // a sample presented now is taken
-  output logic               s_drop_o,    // the sample of the last clock was dropped (busy)
-  output logic               m_valid_o,
-  output logic        [15:0] m_phase_o,
-  output logic signed [31:0] m_position_o,
-  output logic        [15:0] m_magnitude_o,
-  output logic signed [31:0] m_index_position_o,
-  output logic               m_index_seen_o,
-  output logic               fault_amplitude_o,
-  output logic               fault_overspeed_o,
-  output logic signed [16:0] stat_sin_min_o,
-  output logic signed [16:0] stat_sin_max_o,
-  output logic signed [16:0] stat_cos_min_o,
-  output logic signed [16:0] stat_cos_max_o,
-  output logic signed [17:0] stat_sum_min_o,
-  output logic signed [17:0] stat_sum_max_o,
-  output logic signed [17:0] stat_diff_min_o,
-  output logic signed [17:0] stat_diff_max_o
+  input  logic                                        s_valid_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]           s_sin_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]           s_cos_i,
+  input  logic                                        s_index_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]           cfg_sin_offset_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]           cfg_cos_offset_i,
+  input  logic        [nf_encoder_pkg::GainFracBits+1:0]        cfg_sin_gain_i,    // Q2.14
+  input  logic        [nf_encoder_pkg::GainFracBits+1:0]        cfg_cos_gain_i,
+  input  logic signed [nf_encoder_pkg::QuadFracBits:0]          cfg_quad_i,        // Q1.15
+  input  logic        [nf_encoder_pkg::MagnitudeBits-1:0]       cfg_amp_min_i,
+  input  logic        [nf_encoder_pkg::MagnitudeBits-1:0]       cfg_amp_max_i,
+  input  logic                                        clear_i,
+  input  logic                                        stat_clear_i,
+  output logic                                        s_ready_o,   // a sample presented now is taken
+  output logic                                        s_drop_o,    // the last clock's sample was dropped (busy)
+  output logic                                        m_valid_o,
+  output logic        [nf_encoder_pkg::PhaseBits-1:0]           m_phase_o,
+  output logic signed [nf_encoder_pkg::PositionBits-1:0]        m_position_o,
+  output logic        [nf_encoder_pkg::MagnitudeBits-1:0]       m_magnitude_o,
+  output logic signed [nf_encoder_pkg::PositionBits-1:0]        m_index_position_o,
+  output logic                                        m_index_seen_o,
+  output logic                                        fault_amplitude_o,
+  output logic                                        fault_overspeed_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0]       stat_sin_min_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0]       stat_sin_max_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0]       stat_cos_min_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0]       stat_cos_max_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0]             stat_sum_min_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0]             stat_sum_max_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0]             stat_diff_min_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0]             stat_diff_max_o
 );
 
   localparam int XyWidth   = nf_encoder_pkg::CordicBits;  // refmodel/encoder/encoder_consts.json
   localparam int ZWidth    = nf_encoder_pkg::AngleBits;
   localparam int Depth     = nf_encoder_pkg::Latency - 1;   // ph_q[0 .. 29]
   localparam int MinGap    = nf_encoder_pkg::MinInterval;   // 16
+  localparam int CorW      = nf_encoder_pkg::CorrectedBits;
+  localparam int PhW       = nf_encoder_pkg::PhaseBits;
 
   // The schedule: one token per sample taken, shifted one place per clock, with its index bit.
   logic [Depth-1:0] ph, idx;
@@ -99,7 +101,7 @@ module nf_encoder_interp (
   assign s_ready_o = ready;
   assign s_drop_o  = drop_q;
 
-  logic signed [16:0] cor_sin, cor_cos, tap_sin, tap_cos;
+  logic signed [CorW-1:0] cor_sin, cor_cos, tap_sin, tap_cos;
   logic               cor_cos_neg;
 
   nf_encoder_correct u_correct (
@@ -144,11 +146,11 @@ module nf_encoder_interp (
   logic        [ZWidth-1:0]  cordic_z;
 
   nf_cordic_vector #(
-    .InWidth   (17),
-    .GuardBits (5),
+    .InWidth   (CorW),
+    .GuardBits (nf_encoder_pkg::GuardBits),
     .XyWidth   (XyWidth),
     .ZWidth    (ZWidth),
-    .Iterations(16)
+    .Iterations(nf_encoder_pkg::Iterations)
   ) u_cordic (
     .clk_i,
     .rst_ni,
@@ -161,7 +163,7 @@ module nf_encoder_interp (
     .z_o    (cordic_z)
   );
 
-  logic [15:0] mag;
+  logic [nf_encoder_pkg::MagnitudeBits-1:0] mag;
 
   nf_encoder_mag #(
     .XyWidth(XyWidth)
@@ -179,7 +181,7 @@ module nf_encoder_interp (
     .rst_ni,
     .valid_i           (cordic_done),
     .index_i           (idx[27]),
-    .phase_i           (cordic_z[ZWidth-1:ZWidth-16]),
+    .phase_i           (cordic_z[ZWidth-1:ZWidth-PhW]),
     .step_i            (ph[28]),
     .out_i             (ph[30]),
     .mag_i             (mag),
@@ -199,7 +201,7 @@ module nf_encoder_interp (
   // The index bit is read once, at E28; the CORDIC's places E12..E22 need no strobe of their own;
   // z's low bits are below the phase LSB.
   logic unused_sched;
-  assign unused_sched = ^{idx[Depth-1:28], idx[26:0], ph[21:11], ph[26:23], cordic_z[ZWidth-17:0]};
+  assign unused_sched = ^{idx[Depth-1:28], idx[26:0], ph[21:11], ph[26:23], cordic_z[ZWidth-PhW-1:0]};
 
 endmodule
 `default_nettype wire
