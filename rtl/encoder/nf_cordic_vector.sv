@@ -47,7 +47,7 @@ module nf_cordic_vector #(
 
   // atan(2^-i) / (2 pi) * 2^20, rounded: nf_encoder_pkg::Atan (refmodel/encoder/encoder_consts.json),
   // entry i in bits [20i+19 : 20i].
-  localparam logic [nf_encoder_pkg::Iterations*20-1:0] AtanTable = nf_encoder_pkg::Atan;
+  localparam logic [Iterations*ZWidth-1:0] AtanTable = nf_encoder_pkg::Atan;  // ZWidth bits an entry
   localparam logic [ZWidth-1:0] ZRound = ZWidth'(1 << (nf_encoder_pkg::AngleFracBits - 1));  // half a phase LSB
 
   logic signed [XyWidth-1:0] x_q, x_d, y_q, y_d;
@@ -83,7 +83,7 @@ module nf_cordic_vector #(
   for (genvar j = 0; j < ZWidth; j++) begin : g_atan
     logic [Iterations-1:0] col;
     for (genvar i = 0; i < Iterations; i++) begin : g_entry
-      assign col[i] = AtanTable[i*20 + j];
+      assign col[i] = AtanTable[i*ZWidth + j];
     end
     assign atan[j] = col[it_q];
   end

@@ -17,26 +17,28 @@
 // (L + H is exact up to the low bits shifted out of L, which cannot change the floor.) Every
 // configuration input is taken at E0, with the sample. The data registers have no reset.
 module nf_encoder_correct (
-  input  logic               clk_i,
-  input  logic               load_i,            // E0: take the sample and the configuration
-  input  logic [10:0]        ph_i,              // ph_i[k]: the clock after edge E_k
-  input  logic signed [15:0] sin_i,
-  input  logic signed [15:0] cos_i,
-  input  logic signed [15:0] cfg_sin_offset_i,
-  input  logic signed [15:0] cfg_cos_offset_i,
-  input  logic        [15:0] cfg_sin_gain_i,    // Q2.14
-  input  logic        [15:0] cfg_cos_gain_i,
-  input  logic signed [15:0] cfg_quad_i,        // Q1.15
+  input  logic                                         clk_i,
+  input  logic                                         load_i,     // E0: take sample and configuration
+  input  logic        [10:0]                           ph_i,       // ph_i[k]: the clock after edge E_k
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]     sin_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]     cos_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]     cfg_sin_offset_i,
+  input  logic signed [nf_encoder_pkg::InputBits-1:0]     cfg_cos_offset_i,
+  input  logic        [nf_encoder_pkg::GainFracBits+1:0]  cfg_sin_gain_i,    // Q2.14
+  input  logic        [nf_encoder_pkg::GainFracBits+1:0]  cfg_cos_gain_i,
+  input  logic signed [nf_encoder_pkg::QuadFracBits:0]    cfg_quad_i,        // Q1.15
   // After E6 to the next load: the offset- and gain-corrected pair (the statistics take it).
-  output logic signed [16:0] tap_sin_o,
-  output logic signed [16:0] tap_cos_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] tap_sin_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] tap_cos_o,
   // After E11: sin_o = sin_g and cos_o = the quadrature-corrected cos (the CORDIC takes them at
   // E12; cos_o is saturated combinationally from a register).
-  output logic signed [16:0] sin_o,
-  output logic signed [16:0] cos_o,
-  output logic               cos_neg_o          // cos_o < 0, straight from a register
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] sin_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] cos_o,
+  output logic                                         cos_neg_o   // cos_o < 0, from a register
 );
 
+  // The schedule below (radix-4 Booth, two digits a clock over a 16-bit gain) and its widths are
+  // written for nf_encoder_pkg's 16-bit samples and gains and 17-bit corrected values.
   localparam int LoW = 20;  // |L + pp| < 2^18
   localparam int HiW = 26;  // |H| <= 2^25 at every step (docs/encoder.md)
 

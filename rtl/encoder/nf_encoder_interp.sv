@@ -20,9 +20,9 @@
 // so every output comes after a fixed latency of 32 clocks (s_valid_i before edge t, m_valid_o
 // after edge t + 31), in input order. The stages overlap: a sample is taken (s_ready_o high)
 // when none was taken at the 15 edges before (the CORDIC's 16 iterations), so one every 16
-// clocks at most (6.25 MS/s at 100 MHz, 4.25 times the ADC's fastest rate). A sample presented while s_ready_o is low is
-// dropped: it reaches neither the outputs nor the statistics, and s_drop_o is high in the clock
-// after it.
+// clocks at most (6.25 MS/s at 100 MHz, 4.25 times the ADC's fastest rate). A sample presented
+// while s_ready_o is low is dropped: it reaches neither the outputs nor the statistics, and
+// s_drop_o is high in the clock after it.
 //
 // Configuration: offsets, gains and quadrature act on the sample that enters with them; the
 // amplitude window and clear_i act in the output clock. The statistics outputs (extremes of the
@@ -49,7 +49,7 @@ module nf_encoder_interp (
   input  logic                                        clear_i,
   input  logic                                        stat_clear_i,
   output logic                                        s_ready_o,   // a sample presented now is taken
-  output logic                                        s_drop_o,    // the last clock's sample was dropped (busy)
+  output logic                                        s_drop_o,    // last clock's sample dropped (busy)
   output logic                                        m_valid_o,
   output logic        [nf_encoder_pkg::PhaseBits-1:0]           m_phase_o,
   output logic signed [nf_encoder_pkg::PositionBits-1:0]        m_position_o,

@@ -22,14 +22,17 @@
 module nf_encoder_mag #(
   parameter int XyWidth = nf_encoder_pkg::CordicBits
 ) (
-  input  logic                      clk_i,
-  input  logic                      load_i,
-  input  logic                      final_i,
-  input  logic                      sat_i,
-  input  logic signed [XyWidth-1:0] x_i,
-  output logic [15:0]               mag_o
+  input  logic                                    clk_i,
+  input  logic                                    load_i,
+  input  logic                                    final_i,
+  input  logic                                    sat_i,
+  input  logic signed [XyWidth-1:0]               x_i,
+  output logic [nf_encoder_pkg::MagnitudeBits-1:0] mag_o
 );
 
+  localparam int MagW = nf_encoder_pkg::MagnitudeBits;
+  // The accumulator and the remainder table are sized for the package's 24-bit CORDIC x and
+  // 16-bit magnitude (docs/encoder.md).
   localparam int AccW = 39;
   localparam int HalfGain = 32'(nf_encoder_pkg::InvGain) / 2;  // 39797
   localparam int MagShift = nf_encoder_pkg::InvGainFracBits + nf_encoder_pkg::GuardBits - 1;  // 21
@@ -89,12 +92,12 @@ module nf_encoder_mag #(
   // after the register (a data path: as a synchronous set it would be routed as a global net).
   logic [AccW-MagShift:0] mag_full;
   logic over_q, over_d;
-  logic [15:0] raw_q, raw_d;
+  logic [MagW-1:0] raw_q, raw_d;
   assign mag_full = total[AccW:MagShift];
-  logic [15:0] mag_low;
+  logic [MagW-1:0] mag_low;
   logic mag_high;
-  assign mag_low = mag_full[15:0];
-  assign mag_high = |mag_full[AccW-MagShift:16];
+  assign mag_low = mag_full[MagW-1:0];
+  assign mag_high = |mag_full[AccW-MagShift:MagW];
 
   always_comb begin
     acc_d = acc_q;
@@ -122,7 +125,7 @@ module nf_encoder_mag #(
     sel8_q <= sel8_d;
   end
 
-  assign mag_o = over_q ? 16'hFFFF : raw_q;
+  assign mag_o = over_q ? '1 : raw_q;
 
   // total's low MagShift bits are below the magnitude's LSB; x's sign bit is 0; the last step's
   // place only ends the shift register.

@@ -17,31 +17,34 @@ module nf_encoder_stats (
   input  logic               pre_i,     // two clocks before valid_i
   input  logic               cmp_i,     // the clock before valid_i
   input  logic               valid_i,
-  input  logic signed [16:0] sin_i,
-  input  logic signed [16:0] cos_i,
+  input  logic signed [nf_encoder_pkg::CorrectedBits-1:0] sin_i,
+  input  logic signed [nf_encoder_pkg::CorrectedBits-1:0] cos_i,
   input  logic               clear_i,
-  output logic signed [16:0] sin_min_o,
-  output logic signed [16:0] sin_max_o,
-  output logic signed [16:0] cos_min_o,
-  output logic signed [16:0] cos_max_o,
-  output logic signed [17:0] sum_min_o,
-  output logic signed [17:0] sum_max_o,
-  output logic signed [17:0] diff_min_o,
-  output logic signed [17:0] diff_max_o
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] sin_min_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] sin_max_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] cos_min_o,
+  output logic signed [nf_encoder_pkg::CorrectedBits-1:0] cos_max_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0] sum_min_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0] sum_max_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0] diff_min_o,
+  output logic signed [nf_encoder_pkg::SumBits-1:0] diff_max_o
 );
 
-  localparam logic signed [16:0] Hi17 = 17'sh0FFFF;
-  localparam logic signed [16:0] Lo17 = 17'sh10000;
-  localparam logic signed [17:0] Hi18 = 18'sh1FFFF;
-  localparam logic signed [17:0] Lo18 = 18'sh20000;
+  // Widths (nf_encoder_pkg) and the empty range's bounds: the largest and the smallest value.
+  localparam int CW = nf_encoder_pkg::CorrectedBits;
+  localparam int SW = nf_encoder_pkg::SumBits;
+  localparam logic signed [CW-1:0] HiC = {1'b0, {(CW - 1){1'b1}}};
+  localparam logic signed [CW-1:0] LoC = {1'b1, {(CW - 1){1'b0}}};
+  localparam logic signed [SW-1:0] HiS = {1'b0, {(SW - 1){1'b1}}};
+  localparam logic signed [SW-1:0] LoS = {1'b1, {(SW - 1){1'b0}}};
 
-  logic signed [16:0] sin_min_d, sin_max_d, cos_min_d, cos_max_d;
-  logic signed [16:0] sin_min_q, sin_max_q, cos_min_q, cos_max_q;
-  logic signed [17:0] sum_min_d, sum_max_d, diff_min_d, diff_max_d;
-  logic signed [17:0] sum_min_q, sum_max_q, diff_min_q, diff_max_q;
-  logic signed [17:0] sum, diff, sum_d, diff_d;
-  assign sum_d  = pre_i ? 18'(sin_i) + 18'(cos_i) : sum;
-  assign diff_d = pre_i ? 18'(sin_i) - 18'(cos_i) : diff;
+  logic signed [CW-1:0] sin_min_d, sin_max_d, cos_min_d, cos_max_d;
+  logic signed [CW-1:0] sin_min_q, sin_max_q, cos_min_q, cos_max_q;
+  logic signed [SW-1:0] sum_min_d, sum_max_d, diff_min_d, diff_max_d;
+  logic signed [SW-1:0] sum_min_q, sum_max_q, diff_min_q, diff_max_q;
+  logic signed [SW-1:0] sum, diff, sum_d, diff_d;
+  assign sum_d  = pre_i ? SW'(sin_i) + SW'(cos_i) : sum;
+  assign diff_d = pre_i ? SW'(sin_i) - SW'(cos_i) : diff;
   always_ff @(posedge clk_i) begin  // data: valid_i qualifies them
     sum  <= sum_d;
     diff <= diff_d;
@@ -75,26 +78,26 @@ module nf_encoder_stats (
   assign t_diff_min = clear_i || (valid_i && gt_q[6]);
   assign t_diff_max = clear_i || (valid_i && gt_q[7]);
   always_comb begin
-    sin_min_d  = t_sin_min ? (valid_i ? sin_i : Hi17) : sin_min_q;
-    sin_max_d  = t_sin_max ? (valid_i ? sin_i : Lo17) : sin_max_q;
-    cos_min_d  = t_cos_min ? (valid_i ? cos_i : Hi17) : cos_min_q;
-    cos_max_d  = t_cos_max ? (valid_i ? cos_i : Lo17) : cos_max_q;
-    sum_min_d  = t_sum_min ? (valid_i ? sum : Hi18) : sum_min_q;
-    sum_max_d  = t_sum_max ? (valid_i ? sum : Lo18) : sum_max_q;
-    diff_min_d = t_diff_min ? (valid_i ? diff : Hi18) : diff_min_q;
-    diff_max_d = t_diff_max ? (valid_i ? diff : Lo18) : diff_max_q;
+    sin_min_d  = t_sin_min ? (valid_i ? sin_i : HiC) : sin_min_q;
+    sin_max_d  = t_sin_max ? (valid_i ? sin_i : LoC) : sin_max_q;
+    cos_min_d  = t_cos_min ? (valid_i ? cos_i : HiC) : cos_min_q;
+    cos_max_d  = t_cos_max ? (valid_i ? cos_i : LoC) : cos_max_q;
+    sum_min_d  = t_sum_min ? (valid_i ? sum : HiS) : sum_min_q;
+    sum_max_d  = t_sum_max ? (valid_i ? sum : LoS) : sum_max_q;
+    diff_min_d = t_diff_min ? (valid_i ? diff : HiS) : diff_min_q;
+    diff_max_d = t_diff_max ? (valid_i ? diff : LoS) : diff_max_q;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      sin_min_q  <= Hi17;
-      sin_max_q  <= Lo17;
-      cos_min_q  <= Hi17;
-      cos_max_q  <= Lo17;
-      sum_min_q  <= Hi18;
-      sum_max_q  <= Lo18;
-      diff_min_q <= Hi18;
-      diff_max_q <= Lo18;
+      sin_min_q  <= HiC;
+      sin_max_q  <= LoC;
+      cos_min_q  <= HiC;
+      cos_max_q  <= LoC;
+      sum_min_q  <= HiS;
+      sum_max_q  <= LoS;
+      diff_min_q <= HiS;
+      diff_max_q <= LoS;
     end else begin
       sin_min_q  <= sin_min_d;
       sin_max_q  <= sin_max_d;

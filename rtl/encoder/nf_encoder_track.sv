@@ -11,32 +11,35 @@
 // Model: nf::ref::encoder::Tracker (refmodel/encoder/encoder_interp.cpp). The outputs hold the last
 // sample's values between samples; m_valid_o marks the clock of a new one.
 module nf_encoder_track (
-  input  logic                      clk_i,
-  input  logic                      rst_ni,
-  input  logic                      valid_i,
-  input  logic                      index_i,
-  input  logic        [15:0]        phase_i,  // z[19:4] of the CORDIC
-  input  logic                      step_i,
-  input  logic                      out_i,
-  input  logic        [15:0]        mag_i,
-  input  logic        [15:0]        cfg_amp_min_i,
-  input  logic        [15:0]        cfg_amp_max_i,
-  input  logic                      clear_i,
-  output logic                      m_valid_o,
-  output logic        [15:0]        m_phase_o,
-  output logic signed [31:0]        m_position_o,
-  output logic        [15:0]        m_magnitude_o,
-  output logic signed [31:0]        m_index_position_o,
-  output logic                      m_index_seen_o,
-  output logic                      fault_amplitude_o,
-  output logic                      fault_overspeed_o
+  input  logic                                  clk_i,
+  input  logic                                  rst_ni,
+  input  logic                                  valid_i,
+  input  logic                                  index_i,
+  input  logic        [nf_encoder_pkg::PhaseBits-1:0]     phase_i,  // z's top PhaseBits of the CORDIC
+  input  logic                                  step_i,
+  input  logic                                  out_i,
+  input  logic        [nf_encoder_pkg::MagnitudeBits-1:0] mag_i,
+  input  logic        [nf_encoder_pkg::MagnitudeBits-1:0] cfg_amp_min_i,
+  input  logic        [nf_encoder_pkg::MagnitudeBits-1:0] cfg_amp_max_i,
+  input  logic                                  clear_i,
+  output logic                                  m_valid_o,
+  output logic        [nf_encoder_pkg::PhaseBits-1:0]     m_phase_o,
+  output logic signed [nf_encoder_pkg::PositionBits-1:0]  m_position_o,
+  output logic        [nf_encoder_pkg::MagnitudeBits-1:0] m_magnitude_o,
+  output logic signed [nf_encoder_pkg::PositionBits-1:0]  m_index_position_o,
+  output logic                                  m_index_seen_o,
+  output logic                                  fault_amplitude_o,
+  output logic                                  fault_overspeed_o
 );
 
-  // The overspeed step: nf_encoder_pkg (refmodel/encoder/encoder_consts.json).
-  localparam logic signed [15:0] MaxStep = 16'(nf_encoder_pkg::MaxStep);
+  // Widths and the overspeed step: nf_encoder_pkg (refmodel/encoder/encoder_consts.json).
+  localparam int PhW = nf_encoder_pkg::PhaseBits;
+  localparam int PosW = nf_encoder_pkg::PositionBits;
+  localparam int MagW = nf_encoder_pkg::MagnitudeBits;
+  localparam logic signed [PhW-1:0] MaxStep = PhW'(nf_encoder_pkg::MaxStep);
 
   // ---- edge 1 ----
-  logic [15:0] phase1_d, phase1_q;
+  logic [PhW-1:0] phase1_d, phase1_q;
   logic index1_d, index1_q;
   always_comb begin
     phase1_d = phase1_q;
@@ -48,8 +51,8 @@ module nf_encoder_track (
   end
 
   // ---- edge 2 ----
-  logic [15:0] phase2_d, phase2_q, prev_phase_d, prev_phase_q;
-  logic signed [15:0] step_d, step_q;
+  logic [PhW-1:0] phase2_d, phase2_q, prev_phase_d, prev_phase_q;
+  logic signed [PhW-1:0] step_d, step_q;
   logic has_prev_d, has_prev_q, first2_d, first2_q;
   logic overspeed2_d, overspeed2_q, index_edge2_d, index_edge2_q;
   logic prev_index_d, prev_index_q;
@@ -75,8 +78,9 @@ module nf_encoder_track (
   end
 
   // ---- edge 3 ----
-  logic signed [31:0] position_d, position_q, index_position_d, index_position_q;
-  logic [15:0] phase_d, phase_q, mag_d, mag_q;
+  logic signed [PosW-1:0] position_d, position_q, index_position_d, index_position_q;
+  logic [PhW-1:0] phase_d, phase_q;
+  logic [MagW-1:0] mag_d, mag_q;
   logic index_seen_d, index_seen_q, fault_amp_d, fault_amp_q, fault_os_d, fault_os_q;
   logic amp_event, os_event, index_event;
   always_comb begin
@@ -87,7 +91,7 @@ module nf_encoder_track (
     phase_d = phase_q;
     mag_d = mag_q;
     if (out_i) begin
-      position_d = first2_q ? $signed({16'b0, phase2_q}) : position_q + 32'(step_q);
+      position_d = first2_q ? $signed({{(PosW - PhW){1'b0}}, phase2_q}) : position_q + PosW'(step_q);
       phase_d = phase2_q;
       mag_d = mag_i;
     end
