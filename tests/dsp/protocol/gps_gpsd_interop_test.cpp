@@ -6,8 +6,8 @@
 // latitude, so that the difference is known and docs/protocols.md stays true.
 // gpsfake needs about 2 s per log, mostly waiting: the logs run 8 at a time, each gpsd on a port
 // of its own (gpsfake's own choice of a free port races between instances started together: a
-// clash lost one in about a hundred runs); a log that got no answer from gpsd at all is run again
-// alone.
+// clash lost one in about a hundred runs); a log that got no answer or no latitude from gpsd is
+// run again alone.
 
 #include <unistd.h>
 
@@ -60,6 +60,18 @@ std::string finish(FILE* pipe) {
   return out;
 }
 
+// The last TPV latitude in gpsd's output, or nothing.
+std::optional<double> last_latitude(const std::string& output) {
+  std::optional<double> lat;
+  for (std::size_t at = 0; (at = output.find("{\"class\":\"TPV\"", at)) != std::string::npos; ++at) {
+    const std::size_t end = output.find('\n', at);
+    const std::string tpv = output.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    const std::size_t l = tpv.find("\"lat\":");
+    if (l != std::string::npos) lat = std::strtod(tpv.c_str() + l + 6, nullptr);
+  }
+  return lat;
+}
+
 // For each sentence, the last TPV latitude gpsd reports for a log holding it alone, or nothing.
 std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>& sentences) {
   const std::filesystem::path dir =
@@ -78,14 +90,11 @@ std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>
     for (std::size_t k = 0; k < runs.size(); ++k) {
       GpsdRun& r = runs[k];
       r.output = finish(r.pipe);
-      if (r.output.find("{\"class\":\"VERSION\"") == std::string::npos)  // gpsd never answered: again, alone
-        r.output = finish(start_gpsfake(r.log, port(first + k)));
-      for (std::size_t at = 0; (at = r.output.find("{\"class\":\"TPV\"", at)) != std::string::npos; ++at) {
-        const std::size_t end = r.output.find('\n', at);
-        const std::string tpv = r.output.substr(at, end == std::string::npos ? std::string::npos : end - at);
-        const std::size_t l = tpv.find("\"lat\":");
-        if (l != std::string::npos) lat[first + k] = std::strtod(tpv.c_str() + l + 6, nullptr);
-      }
+      lat[first + k] = last_latitude(r.output);
+      // gpsd never answered, or gave no latitude (under load gpsfake can end before gpsd's report):
+      // again, alone. A sentence gpsd really gives no latitude for stays without one.
+      if (r.output.find("{\"class\":\"VERSION\"") == std::string::npos || !lat[first + k])
+        lat[first + k] = last_latitude(finish(start_gpsfake(r.log, port(first + k))));
     }
   }
   std::filesystem::remove_all(dir);
