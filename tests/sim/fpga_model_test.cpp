@@ -15,14 +15,20 @@
 #include "dsp/protocol/inclinometer_frame.hpp"
 #include "dsp/protocol/nmea.hpp"
 #include "refmodel/serial/frame_profile.hpp"
+#include "refmodel/top/watchdog.hpp"
 #include "sim/fpga_model.hpp"
 #include "sim/fpga_regs.hpp"
 #include "sim/plant.hpp"
+#include "sim/register_file.hpp"
 
 namespace nf::sim {
 namespace {
 
 namespace r = fpga_regs;
+namespace g = nf::dsp::hal::reg;
+namespace fd = g::uart::frame_data;
+constexpr std::uint16_t kKick = ref::top::Watchdog::kKickValue;
+constexpr std::uint16_t kExpired = g::sys::wdog_status::kExpired;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 PlantConfig quiet_plant() {
@@ -70,15 +76,15 @@ std::vector<Frame> drain_frames(FpgaModel& f, int port) {
   std::vector<Frame> out;
   for (;;) {
     const std::uint16_t w = f.read(r::uart::addr(port, r::uart::kFrameData));
-    if (!(w & 0x8000u)) break;
-    if (w & 0x100u) {
+    if (!(w & fd::kValid)) break;
+    if (w & fd::kFirst) {
       out.push_back({});
       out.back().time_us = get32(f, r::uart::addr(port, r::uart::kFrameTimeLo));
     }
     if (out.empty())
       ADD_FAILURE() << "a frame word before any first word";
     else
-      out.back().bytes.push_back(static_cast<std::uint8_t>(w & 0xFFu));
+      out.back().bytes.push_back(static_cast<std::uint8_t>(w & fd::kDataMask));
   }
   return out;
 }
@@ -87,8 +93,8 @@ std::string drain_bytes(FpgaModel& f, int port) {
   std::string s;
   for (;;) {
     const std::uint16_t w = f.read(r::uart::addr(port, r::uart::kRxData));
-    if (!(w & 0x8000u)) break;
-    s.push_back(static_cast<char>(w & 0xFFu));
+    if (!(w & g::uart::rx_data::kValid)) break;
+    s.push_back(static_cast<char>(w & g::uart::rx_data::kDataMask));
   }
   return s;
 }
@@ -108,13 +114,13 @@ std::vector<Frame> collect_fog(FpgaModel& f, double seconds) {
 TEST(FpgaModel, IdentityScratchAndTimeLatch) {
   Plant plant(quiet_plant());
   FpgaModel f(plant);
-  EXPECT_EQ(f.read(r::sys::kId), 0x4E53);
-  EXPECT_EQ(f.read(r::sys::kVersion), 0x0100);
+  EXPECT_EQ(f.read(r::sys::kId), g::sys::kIdReset);
+  EXPECT_EQ(f.read(r::sys::kVersion), g::sys::kVersionReset);
   f.write(r::sys::kScratch, 0xBEEF);
   EXPECT_EQ(f.read(r::sys::kScratch), 0xBEEF);
   EXPECT_EQ(f.read(r::sys::kIrqEnable), 0);
-  EXPECT_EQ(f.read(r::enc::kBase + r::enc::kSinGain), 0x4000);
-  EXPECT_EQ(f.read(r::pwm::kBase + r::pwm::kTop), 0x09C4);
+  EXPECT_EQ(f.read(r::enc::kBase + r::enc::kSinGain), g::enc::kSinGainReset);
+  EXPECT_EQ(f.read(r::pwm::kBase + r::pwm::kTop), g::pwm::kTopReset);
   // No interrupt enabled: the wait runs to its timeout and time advances by it exactly.
   EXPECT_FALSE(f.wait_for_interrupt(70'000'000));  // 70 s: past 2^16 us, so the high word counts
   EXPECT_EQ(f.clock(), 7'000'000'000ull);
@@ -199,15 +205,15 @@ TEST(FpgaModel, FrameDataPopsExactlyOnce) {
   const std::uint16_t fifo = f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameFifoCount));
   ASSERT_EQ(fifo, 19u);
   EXPECT_EQ(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameDropCount)), 0u);
-  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kFog, r::uart::kStatus)) & 0x400u);
+  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kFog, r::uart::kStatus)) & g::uart::status::kFrameValid);
   std::vector<std::uint16_t> w;
   for (int i = 0; i < 20; ++i) w.push_back(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameData)));
-  EXPECT_EQ(w[0], 0x8000u | 0x100u | 0xEBu);
-  EXPECT_EQ(w[1], 0x8000u | 0x90u);
-  EXPECT_EQ(w[18] & 0xFE00u, 0x8000u | 0x200u);
+  EXPECT_EQ(w[0], fd::kValid | fd::kFirst | 0xEBu);
+  EXPECT_EQ(w[1], fd::kValid | 0x90u);
+  EXPECT_EQ(w[18] & (fd::kValid | fd::kFirst | fd::kLast), fd::kValid | fd::kLast);
   EXPECT_EQ(w[19], 0u);  // empty: nothing popped, not valid
   EXPECT_EQ(f.read(r::uart::addr(r::uart::kFog, r::uart::kFrameFifoCount)), 0u);
-  EXPECT_FALSE(f.read(r::uart::addr(r::uart::kFog, r::uart::kStatus)) & 0x400u);
+  EXPECT_FALSE(f.read(r::uart::addr(r::uart::kFog, r::uart::kStatus)) & g::uart::status::kFrameValid);
   EXPECT_FALSE(f.read(r::sys::kIrqRaw) & r::sys::kIrqFog);
 }
 
@@ -223,7 +229,7 @@ TEST(FpgaModel, InclinometerCompassAndGpsPorts) {
   std::vector<Frame> frames = drain_frames(f, r::uart::kIncl);
   // The frame FIFO holds 64 words: 5 frames of 12 bytes; the rest were dropped whole, counted.
   EXPECT_EQ(frames.size(), 5u);
-  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kIncl, r::uart::kStatus)) & 0x800u);
+  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kIncl, r::uart::kStatus)) & g::uart::status::kFrameOverflow);
   EXPECT_EQ(f.read(r::uart::addr(r::uart::kIncl, r::uart::kFrameDropCount)) + frames.size(),
             get32(f, r::uart::addr(r::uart::kIncl, r::uart::kCntGoodLo)));
   for (const Frame& fr : frames) {
@@ -236,7 +242,7 @@ TEST(FpgaModel, InclinometerCompassAndGpsPorts) {
   EXPECT_GT(incl, 0);
   // The byte-mode FIFOs (16 bytes) overran: the overrun bit and count, and the gap bit on the
   // first byte after the loss.
-  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kCompass, r::uart::kStatus)) & 0x100u);
+  EXPECT_TRUE(f.read(r::uart::addr(r::uart::kCompass, r::uart::kStatus)) & g::uart::status::kOverrun);
   EXPECT_GT(f.read(r::uart::addr(r::uart::kCompass, r::uart::kOverrunCount)), 0u);
   const std::string first = drain_bytes(f, r::uart::kCompass);
   EXPECT_EQ(first.size(), 16u);
@@ -306,9 +312,14 @@ TEST(FpgaModel, DutyTakesEffectAtThePeriodStartAndTurnsTheDial) {
   f.write(r::sys::kIrqEnable, 0);
   f.wait_for_interrupt(2'000'000);
   EXPECT_TRUE(plant.motor_at_rest());
-  const std::uint8_t count_before = static_cast<std::uint8_t>(f.read(r::enc::kBase + r::enc::kStatus) >> 8);
+  namespace es = g::enc::status;
+  auto sample_count = [&f] {
+    return static_cast<std::uint8_t>(
+        regfile::field(f.read(r::enc::kBase + r::enc::kStatus), es::kSampleCountMask, es::kSampleCountShift));
+  };
+  const std::uint8_t count_before = sample_count();
   f.wait_for_interrupt(1000);  // 20 conversions at rest, counted lazily
-  const std::uint8_t count_after = static_cast<std::uint8_t>(f.read(r::enc::kBase + r::enc::kStatus) >> 8);
+  const std::uint8_t count_after = sample_count();
   EXPECT_EQ(static_cast<std::uint8_t>(count_after - count_before), 20);
   const auto pos2 = static_cast<std::int32_t>(get32(f, r::enc::kBase + r::enc::kPositionLo));
   EXPECT_NEAR((pos2 - phase0_counts) / counts_per_rad, plant.dial_rad(), 0.01 * kDeg);
@@ -349,7 +360,7 @@ TEST(FpgaModel, TransmitterDrainsAtTheLineRate) {
   const std::string text = "$HEHDT,123.4,T*00\r\n";
   for (char ch : text) f.write(r::tx::kData, static_cast<std::uint8_t>(ch));
   EXPECT_EQ(f.read(r::tx::kStatus) & 0xFFu, 128u - (text.size() - 1));
-  EXPECT_TRUE(f.read(r::tx::kStatus) & 0x100u);
+  EXPECT_TRUE(f.read(r::tx::kStatus) & g::tx::status::kBusy);
   // Half the time: about half the bytes.
   const double byte_s = 10.0 / 115200.0;
   f.write(r::sys::kIrqStatus, r::sys::kIrqTxEmpty);
@@ -361,8 +372,8 @@ TEST(FpgaModel, TransmitterDrainsAtTheLineRate) {
   f.write(r::sys::kIrqStatus, r::sys::kIrqTxEmpty);
   f.wait_for_interrupt(static_cast<std::uint32_t>(byte_s * 1e6) + 1);
   EXPECT_EQ(f.host_received(), text);
-  EXPECT_TRUE(f.read(r::tx::kStatus) & 0x200u);
-  EXPECT_FALSE(f.read(r::tx::kStatus) & 0x100u);
+  EXPECT_TRUE(f.read(r::tx::kStatus) & g::tx::status::kEmpty);
+  EXPECT_FALSE(f.read(r::tx::kStatus) & g::tx::status::kBusy);
 }
 
 TEST(FpgaModel, HostLineReachesTheHostPort) {
@@ -388,20 +399,20 @@ TEST(FpgaModel, WatchdogsTurnTheGatesOffAndRaiseTheFault) {
   f.write(r::sys::kIrqEnable, r::sys::kIrqFault);
   EXPECT_TRUE(f.wait_for_interrupt(10000));
   EXPECT_EQ(f.clock(), 500000u);
-  EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), kExpired);
   // The bit is set again while the watchdog stays expired: only a kick ends that.
-  f.write(r::sys::kWdogStatus, 1);
-  EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
+  f.write(r::sys::kWdogStatus, kExpired);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), kExpired);
   f.write(r::sys::kWdogKick, 0x1234);  // not the key: ignored
-  f.write(r::sys::kWdogStatus, 1);
-  EXPECT_EQ(f.read(r::sys::kWdogStatus), 1u);
-  f.write(r::sys::kWdogKick, 0xA5C3);
-  f.write(r::sys::kWdogStatus, 1);
+  f.write(r::sys::kWdogStatus, kExpired);
+  EXPECT_EQ(f.read(r::sys::kWdogStatus), kExpired);
+  f.write(r::sys::kWdogKick, kKick);
+  f.write(r::sys::kWdogStatus, kExpired);
   EXPECT_EQ(f.read(r::sys::kWdogStatus), 0u);
   f.write(r::sys::kIrqStatus, r::sys::kIrqFault);
   for (int i = 0; i < 10; ++i) {
     EXPECT_FALSE(f.wait_for_interrupt(4000));
-    f.write(r::sys::kWdogKick, 0xA5C3);
+    f.write(r::sys::kWdogKick, kKick);
   }
   f.write(r::sys::kWdogTimeout, 0);
   // The PWM watchdog: 4 periods without a duty write.
