@@ -8,7 +8,7 @@ target_compile_definitions(tb_top PRIVATE NF_REGMAP_JSON="${PROJECT_SOURCE_DIR}/
 # The top's own blocks, each against its refmodel (refmodel/top/), every output every clock.
 # tb_frame_fifo: the 16-bit drop count wrapped (6.6*10^4 clocks), then 4*10^6 clocks (about 1.5 s)
 # of random frames, reads, overflows and resets.
-nf_rtl_testbench(tb_frame_fifo BLOCK frame_fifo SOURCES tb_frame_fifo.cpp LIBS nf::refmodel TIMEOUT 120)
+nf_rtl_testbench(tb_frame_fifo BLOCK frame_fifo SOURCES tb_frame_fifo.cpp LIBS nf::refmodel nf::regmap TIMEOUT 120)
 # tb_emif_bridge: 10^6 random EMIF accesses (about 2.2*10^7 clocks, about 2 s) from a bus master of the pin
 # contract, with a popping register file.
 nf_rtl_testbench(tb_emif_bridge BLOCK emif_bridge SOURCES tb_emif_bridge.cpp LIBS nf::refmodel TIMEOUT 120)

@@ -27,6 +27,7 @@
 #include <sstream>
 #include <string>
 
+#include "dsp/hal/registers.hpp"
 #include "refmodel/top/frame_fifo.hpp"
 #include "testbench/common/options.hpp"
 #include "testbench/common/rng.hpp"
@@ -92,12 +93,14 @@ class FrameFifoBench {
                {"frame_done_o", d.frame_done_o, o.frame_done}});
 
     // The transaction view: what was popped against what was sent.
-    const bool pop = in.rd && (before.rd_word & 0x8000u) != 0;
+    // rd_word_o is laid out as the frame_data register (rtl/top/regmap.json) that it feeds.
+    namespace fd = nf::dsp::hal::reg::uart::frame_data;
+    const bool pop = in.rd && (before.rd_word & fd::kValid) != 0;
     if (pop) {
-      const std::uint16_t got = before.rd_word & 0x3FFu;
+      const auto got = static_cast<std::uint16_t>(before.rd_word & (fd::kLast | fd::kFirst | fd::kDataMask));
       const SentWord want = expect_.empty() ? SentWord{0xFFFF, 0} : expect_.front();
       if (!expect_.empty()) expect_.pop_front();
-      const bool first = (got & 0x100u) != 0;
+      const bool first = (got & fd::kFirst) != 0;
       sb_.check(cyc, index_, inputs,
                 {{"popped_word", got, want.word},
                  {"frame_time_after_first", first ? d.frame_time_o : 0, first ? want.time : 0}});
