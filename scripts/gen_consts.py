@@ -26,7 +26,7 @@ import re
 import sys
 from string import Template
 
-from gen_output import read, write_if_changed
+from gen_output import check_or_write, read
 
 SCRIPT = "scripts/gen_consts.py"
 REFRESH = "cmake --build --preset ci --target consts_files"
@@ -266,16 +266,7 @@ def main(argv):
             return 2
         outputs.append((args.header or os.path.join(args.root, m["header"]), gen_header(m)))
         outputs.append((args.pkg or os.path.join(args.root, m["pkg"]), gen_pkg(m)))
-    if args.check:
-        stale = [p for p, text in outputs if not os.path.exists(p) or read(p) != text]
-        for p in stale:
-            print(f"gen_consts: {p} is stale against its json; refresh it with\n  {REFRESH}", file=sys.stderr)
-        if not stale:
-            print(f"gen_consts: {len(outputs)} outputs current")
-        return 1 if stale else 0
-    for path, text in outputs:
-        write_if_changed(path, text)
-    return 0
+    return check_or_write("gen_consts", outputs, args.check, "its json", REFRESH)
 
 
 if __name__ == "__main__":

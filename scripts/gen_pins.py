@@ -21,7 +21,7 @@ import sys
 import textwrap
 from string import Template
 
-from gen_output import read, write_if_changed
+from gen_output import check_or_write, read
 
 SCRIPT = "scripts/gen_pins.py"
 SOURCE = "rtl/top/pins.json"
@@ -536,16 +536,7 @@ def main(argv):
         for line in str(e).splitlines():
             print(f"gen_pins: {args.json}: {line}", file=sys.stderr)
         return 2
-    if args.check:
-        stale = [p for p, text in outputs if not os.path.exists(p) or read(p) != text]
-        for p in stale:
-            print(f"gen_pins: {p} is stale against {SOURCE}; refresh it with\n  {REFRESH}", file=sys.stderr)
-        if not stale:
-            print(f"gen_pins: {len(outputs)} outputs current against {SOURCE}")
-        return 1 if stale else 0
-    for path, text in outputs:
-        write_if_changed(path, text)
-    return 0
+    return check_or_write("gen_pins", outputs, args.check, SOURCE, REFRESH)
 
 
 if __name__ == "__main__":
