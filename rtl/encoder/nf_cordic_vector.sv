@@ -87,32 +87,39 @@ module nf_cordic_vector #(
     end
     assign atan[j] = col[it_q];
   end
-  // Each shifter bit: iteration 0's operand (x0 or y0 in the load clock), eight LUTs of two AND
-  // terms (shifts 1..15 and one unused), ORs of three, and the last OR in the LUT that also applies
-  // the add/subtract mask (the pairs kept apart so that synthesis keeps the three levels).
+  // The shifters: iteration 0's operand (y0 in the load clock), the pair terms of shifts 2k-1 and
+  // 2k (bit b: two AND terms, one LUT4; shift 15 alone), ORs of three, and the last OR in the LUT
+  // that also applies the add/subtract mask (the terms kept apart so that synthesis keeps the three
+  // levels). Written a word at a time: the same gates as bit by bit, and a simulator evaluates a
+  // term in a few word operations instead of one per bit (the Verilated top evaluates every assign
+  // every clock).
+  localparam int Pairs = Iterations / 2;
+  // v >>> n as an unsigned word (an arithmetic shift inside an unsigned expression would be
+  // logical: the expression's signedness reaches its operands).
+  function automatic logic [XyWidth-1:0] asr(logic signed [XyWidth-1:0] v, int n);
+    asr = v >>> n;
+  endfunction
   (* keep *) logic [XyWidth-1:0] xs_a, xs_b, xs_c, ys_a, ys_b, ys_c;
-  for (genvar b = 0; b < XyWidth; b++) begin : g_shift
-    (* keep *) logic [Iterations/2:0] xp, yp;  // [0]: the load term; [k]: shifts 2k-1, 2k
-    assign xp[0] = ld_x_q & y0[b];  // y's adder in the load clock: x0 on the other operand
-    assign yp[0] = ld_y_q & y0[b];
-    for (genvar k = 1; k <= Iterations / 2; k++) begin : g_pair
-      localparam int S0 = (b + 2*k - 1 < XyWidth) ? b + 2*k - 1 : XyWidth - 1;  // arithmetic: sign
-      localparam int S1 = (b + 2*k < XyWidth) ? b + 2*k : XyWidth - 1;
-      if (2 * k < Iterations) begin : g_two
-        assign xp[k] = (sh_q[2*k-1] & x_q[S0]) | (sh_q[2*k] & x_q[S1]);
-        assign yp[k] = (sh_q[2*k-1] & y_q[S0]) | (sh_q[2*k] & y_q[S1]);
-      end else begin : g_one
-        assign xp[k] = sh_q[2*k-1] & x_q[S0];
-        assign yp[k] = sh_q[2*k-1] & y_q[S0];
-      end
+  // Term k in bits [k*W +: W] (term 0: the load; term k: shifts 2k-1 and 2k).
+  localparam int W = XyWidth;
+  (* keep *) logic [(Pairs+1)*W-1:0] xp, yp;
+  assign xp[0 +: W] = {W{ld_x_q}} & y0;  // y's adder in the load clock: x0 on the other operand
+  assign yp[0 +: W] = {W{ld_y_q}} & y0;
+  for (genvar k = 1; k <= Pairs; k++) begin : g_pair
+    if (2 * k < Iterations) begin : g_two
+      assign xp[k*W +: W] = ({W{sh_q[2*k-1]}} & asr(x_q, 2*k-1)) | ({W{sh_q[2*k]}} & asr(x_q, 2*k));
+      assign yp[k*W +: W] = ({W{sh_q[2*k-1]}} & asr(y_q, 2*k-1)) | ({W{sh_q[2*k]}} & asr(y_q, 2*k));
+    end else begin : g_one
+      assign xp[k*W +: W] = {W{sh_q[2*k-1]}} & asr(x_q, 2*k-1);
+      assign yp[k*W +: W] = {W{sh_q[2*k-1]}} & asr(y_q, 2*k-1);
     end
-    assign xs_a[b] = |xp[2:0];
-    assign xs_b[b] = |xp[5:3];
-    assign xs_c[b] = |xp[8:6];
-    assign ys_a[b] = |yp[2:0];
-    assign ys_b[b] = |yp[5:3];
-    assign ys_c[b] = |yp[8:6];
   end
+  assign xs_a = xp[0*W +: W] | xp[1*W +: W] | xp[2*W +: W];
+  assign xs_b = xp[3*W +: W] | xp[4*W +: W] | xp[5*W +: W];
+  assign xs_c = xp[6*W +: W] | xp[7*W +: W] | xp[8*W +: W];
+  assign ys_a = yp[0*W +: W] | yp[1*W +: W] | yp[2*W +: W];
+  assign ys_b = yp[3*W +: W] | yp[4*W +: W] | yp[5*W +: W];
+  assign ys_c = yp[6*W +: W] | yp[7*W +: W] | yp[8*W +: W];
   assign xs = xs_a | xs_b | xs_c;
   assign ys = ys_a | ys_b | ys_c;
   // In the load clock y's adder takes y0 through the shifter's load term and x0, with the
