@@ -156,6 +156,13 @@ module nf_uart_rx #(
     end
   end
 
+  // valid_q every clock; the rest changes only on a tick (the process above assigns them under
+  // `if (tick)`): a clock enable, which a simulator skips between ticks.
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) valid_q <= 1'b0;
+    else         valid_q <= valid_d;
+  end
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q     <= StIdle;
@@ -168,13 +175,12 @@ module nf_uart_rx #(
       any_high_q  <= 1'b0;
       noise_q     <= 1'b0;
       data_q      <= 8'd0;
-      valid_q     <= 1'b0;
       ferr_q      <= 1'b0;
       perr_q      <= 1'b0;
       brk_q       <= 1'b0;
       noise_out_q <= 1'b0;
       time_q      <= '0;
-    end else begin
+    end else if (tick) begin
       state_q     <= state_d;
       phase_q     <= phase_d;
       bit_q       <= bit_d;
@@ -185,7 +191,6 @@ module nf_uart_rx #(
       any_high_q  <= any_high_d;
       noise_q     <= noise_d;
       data_q      <= data_d;
-      valid_q     <= valid_d;
       ferr_q      <= ferr_d;
       perr_q      <= perr_d;
       brk_q       <= brk_d;
