@@ -18,7 +18,8 @@ const { run, log, lines } = simulate(o);
 // made again, at most three times, and says so.
 function play() {
   try {
-    return execFileSync('gpsfake', ['-1', '-q', '-p', log], { encoding: 'utf8', timeout: 60000,
+    // SIGKILL at the timeout: a hung gpsfake can ignore SIGTERM.
+    return execFileSync('gpsfake', ['-1', '-q', '-p', log], { encoding: 'utf8', timeout: 30000, killSignal: 'SIGKILL',
                                                              stdio: ['ignore', 'pipe', 'ignore'] });
   } catch (e) {
     return e.stdout || '';
