@@ -47,8 +47,8 @@ int port(std::size_t i) {
 FILE* start_gpsfake(const std::string& log, int port) {
   // gpsd is in /usr/sbin, which a user's PATH may lack. gpsfake takes about 2 s; one that hangs
   // (seen under load: its gpsd gone, gpsfake deaf to SIGTERM) is killed 5 s after the TERM.
-  const std::string cmd =
-      "PATH=\"$PATH:/usr/sbin:/sbin\" timeout -k 5 30 gpsfake -1 -q -P " + std::to_string(port) + " -p '" + log + "' 2>&1";
+  const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout -k 5 30 gpsfake -1 -q -P " + std::to_string(port) +
+                          " -p '" + log + "' 2>&1";
   return ::popen(cmd.c_str(), "r");
 }
 
