@@ -112,7 +112,7 @@ if(NF_BUILD_TESTS)
              COMMAND ${NF_IVERILOG} -g2012 -Wall -s nf_regs -o ${CMAKE_CURRENT_BINARY_DIR}/nf_regs.vvp
                      ${NF_REGMAP_PKG_SV} ${NF_REGS_SV})
     add_test(NAME regmap.lint.yosys
-             COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}; synth_xilinx -family xc7 -flatten -noiopad -top nf_regs; check -assert")
+             COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${NF_REGMAP_PKG_SV} ${NF_REGS_SV}; synth -flatten -top nf_regs; check -assert")
     set_tests_properties(regmap.lint.verilator regmap.lint.icarus regmap.lint.yosys PROPERTIES
                          LABELS "rtl;lint" TIMEOUT 300 FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror|ERROR"
                          REQUIRED_FILES "${NF_REGMAP_PKG_SV};${NF_REGS_SV}")

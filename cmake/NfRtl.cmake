@@ -2,7 +2,7 @@
 # See docs/fpga-flow.md for the whole recipe (refmodel, hls, rtl, testbench).
 #
 #   nf_rtl_block(<name> TOP <module> SOURCES <file.sv>... [PACKAGES <pkg.sv>...]
-#                [VERILATOR_ARGS <arg>...] [OPT_FAST <flag>...] [NO_RESOURCES] [CHECKS_ONLY] [SYSTEMC])
+#                [VERILATOR_ARGS <arg>...] [OPT_FAST <flag>...] [NO_RESOURCES] [CHECKS_ONLY] [SYSTEMC] [XC7_CHECK])
 #     SOURCES are every file of the block, shared submodules (rtl/common/...) included; one module
 #     per file, the file named after the module. It creates:
 #       - nf_rtl_<name> (alias nf::rtl_<name>): static library with the Verilated model V<TOP>
@@ -11,8 +11,10 @@
 #         warnings-as-errors never apply to generated code;
 #       - CTest `rtl.lint.<module>` per file: verilator --lint-only -Wall (labels rtl, lint);
 #       - CTest `rtl.icarus.<module>` per file: iverilog -g2012, any warning fails (labels rtl, lint);
-#       - CTest `rtl.yosys.<name>`: Yosys read_verilog -sv + synth_xilinx -family xc7 + check -assert,
-#         any warning fails (labels rtl, lint);
+#       - CTest `rtl.yosys.<name>`: Yosys read_verilog -sv + a flattened generic `synth` + check -assert,
+#         any warning fails (labels rtl, lint); with XC7_CHECK (the top, which holds every block)
+#         `synth_xilinx -family xc7` instead (2-3 times the time: the xc7 mapping of every block is
+#         checked once, in the top, and counted by the `resources` target);
 #       - an entry in the `resources` target (xc7 cell counts, iCE40 Fmax -> docs/resources.md),
 #         unless NO_RESOURCES.
 #     A file shared by several blocks is linted and compiled once. CHECKS_ONLY: only the lint, Icarus
@@ -162,7 +164,7 @@ function(_nf_rtl_sources out_sources out_ydirs)
 endfunction()
 
 function(nf_rtl_block name)
-  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC" "TOP" "SOURCES;PACKAGES;INCLUDES;VERILATOR_ARGS;OPT_FAST"
+  cmake_parse_arguments(ARG "NO_RESOURCES;CHECKS_ONLY;SYSTEMC;XC7_CHECK" "TOP" "SOURCES;PACKAGES;INCLUDES;VERILATOR_ARGS;OPT_FAST"
                         ${ARGN})
   set(opt_fast "")
   if(ARG_OPT_FAST)
@@ -241,13 +243,17 @@ function(nf_rtl_block name)
                          LABELS "rtl;lint" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "[Ww]arning|[Ss]orry|[Ee]rror")
   endforeach()
 
-  # Yosys: the subset it reads, and a clean synth_xilinx (no multiple drivers, no loops, no warnings).
+  # Yosys: the subset it reads, and a clean synthesis (no multiple drivers, no loops, no warnings).
   list(JOIN pkgs " " pkg_files)
   list(JOIN sources " " src_files)
   list(JOIN incs " " inc_flags)
   string(STRIP "${inc_flags} ${pkg_files} ${src_files}" files)
+  set(synth "synth -flatten")
+  if(ARG_XC7_CHECK)
+    set(synth "synth_xilinx -family xc7 -flatten -noiopad")
+  endif()
   add_test(NAME rtl.yosys.${name}
-           COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${files}; synth_xilinx -family xc7 -flatten -noiopad -top ${ARG_TOP}; check -assert")
+           COMMAND ${NF_YOSYS} -q -p "read_verilog -sv ${files}; ${synth} -top ${ARG_TOP}; check -assert")
   set_tests_properties(rtl.yosys.${name} PROPERTIES LABELS "rtl;lint" TIMEOUT 300
                        FAIL_REGULAR_EXPRESSION "[Ww]arning|ERROR")
 

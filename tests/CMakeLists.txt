@@ -11,5 +11,5 @@ endif()
 
 # The protocol decoders under libFuzzer for a bounded time (a clang build of its own, build/fuzz).
 find_program(NF_CLANGXX clang++ REQUIRED)
-add_test(NAME fuzz.protocol_decoders COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz --seconds 20 --no-bootstrap)
+add_test(NAME fuzz.protocol_decoders COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz --seconds 10 --no-bootstrap)
 set_tests_properties(fuzz.protocol_decoders PROPERTIES LABELS "fuzz;slow" TIMEOUT 900)

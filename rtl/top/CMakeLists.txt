@@ -45,7 +45,7 @@ set(top_pkgs ${NF_REGMAP_PKG_SV} ${NF_CONSTS_PKGS})
 nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${top_pkgs}
              INCLUDES ${NF_REGS_INCLUDE_DIR}
              SOURCES ${common} ${serial} ${encoder} ${motor} ${own} ${NF_REGS_SV} nf_top.sv
-             VERILATOR_ARGS -O3 OPT_FAST -O3)
+             VERILATOR_ARGS -O3 OPT_FAST -O3 XC7_CHECK)
 # The top's pins by construction (scripts/check_top_io.py): every output straight from a flop, every
 # input only into flops, but for the pins it lists with their reason and XDC constraint. About 20 s
 # of CPU (a generic Yosys synthesis of the flattened top).

@@ -1,8 +1,19 @@
 # The serial blocks: RTL against the refmodel, every output every cycle (docs/protocols.md).
-# tb_uart_rx: directed cases and 7e5 random bytes, about 5e8 cycles (~60 s here).
-nf_rtl_testbench(tb_uart_rx BLOCK uart_rx SOURCES tb_uart_rx.cpp LIBS nf::refmodel nf::sim TIMEOUT 600)
-# tb_serial_port: line -> frames and counters; directed cases and 3.5e5 random bytes.
-nf_rtl_testbench(tb_serial_port BLOCK serial_port SOURCES tb_serial_port.cpp LIBS nf::refmodel nf::sim TIMEOUT 600)
+# The two longest regressions run a shorter random part in CI (a new seed every run) and their full
+# default by hand and in the coverage build (docs/coverage.md's figures).
+set(uart_rx_samples --samples 400000)
+set(serial_port_samples --samples 200000)
+if(NF_COVERAGE)
+  set(uart_rx_samples "")
+  set(serial_port_samples "")
+endif()
+# tb_uart_rx: directed cases and random bytes: 4e5 in CI (about 30 s here), 7e5 by default (5e8 cycles).
+nf_rtl_testbench(tb_uart_rx BLOCK uart_rx SOURCES tb_uart_rx.cpp LIBS nf::refmodel nf::sim ARGS ${uart_rx_samples}
+                 TIMEOUT 600)
+# tb_serial_port: line -> frames and counters; directed cases and random bytes: 2e5 in CI (about 30 s),
+# 3.5e5 by default.
+nf_rtl_testbench(tb_serial_port BLOCK serial_port SOURCES tb_serial_port.cpp LIBS nf::refmodel nf::sim
+                 ARGS ${serial_port_samples} TIMEOUT 600)
 # tb_frame_asm: byte-level, full speed to sparse, 10^6 bytes (a few seconds).
 nf_rtl_testbench(tb_frame_asm BLOCK frame_asm SOURCES tb_frame_asm.cpp LIBS nf::refmodel nf::sim TIMEOUT 300)
 # tb_fifo: 2*10^6 clocks of random traffic plus the directed overrun cases.
