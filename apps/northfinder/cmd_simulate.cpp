@@ -165,7 +165,7 @@ void add_simulate_command(CLI::App& app) {
                   "none, or CAL.json (northfinder calibrate); beside --scenario it replaces the file's");
   cmd->add_option("--rtl-dwell-s", flags->rtl_dwell_s,
                   "the dwell per position at rtl fidelity and --rtl-timing (default: the scenario's rtl_dwell_s, "
-                  "else 0.5 s; a second of instrument time costs about 100 s of CPU at rtl fidelity)");
+                  "else 0.5 s; a second of instrument time costs about 70 s of CPU at rtl fidelity)");
   cmd->add_option("--trace", flags->trace_path, "rtl fidelity: write an FST waveform of the FPGA top (GTKWave)");
   cmd->add_flag("--quiet", flags->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", flags->json, "print one JSON object");

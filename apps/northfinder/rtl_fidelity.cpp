@@ -65,7 +65,7 @@ FirmwareRun run_rtl_fidelity(const ScenarioFile& s, const RtlOptions& o, const P
   if (progress) {
     progress(
         fmt::format("rtl fidelity: {:.2f} s of instrument time (its model twin's), {:.2g} FPGA clocks: "
-                    "about {} of CPU here at {:.1g} clocks per CPU second",
+                    "about {} of CPU here at {:.2g} clocks per CPU second",
                     expected_s, expected_s * dsp::hal::kFpgaClockHz,
                     minutes(expected_s * dsp::hal::kFpgaClockHz / kRtlClocksPerCpuS), kRtlClocksPerCpuS));
     const double cpu0 = cpu_seconds();

@@ -11,9 +11,9 @@
 
 namespace nf::app {
 
-// The platform's speed on this machine (docs/vp.md: 0.97-1.0e6 FPGA clocks per CPU second): the
-// estimate a run prints before it starts; its progress then uses its own rate.
-inline constexpr double kRtlClocksPerCpuS = 1.0e6;
+// The platform's speed on this machine (docs/vp.md: 1.6e6 FPGA clocks per CPU second in CI's runs,
+// less under load): the estimate a run prints before it starts; its progress then uses its own rate.
+inline constexpr double kRtlClocksPerCpuS = 1.5e6;
 
 struct RtlOptions {
   std::string trace_path;  // FST waveform of the top, when not empty
