@@ -13,9 +13,10 @@ const { options, simulate, check } = require('./host_stream');
 const o = options(process.argv);
 const { run, log, lines } = simulate(o);
 // -1 once, -q quiet, -p watch and print to stdout; gpsd's own stderr (no D-Bus here) is dropped.
-// Under load gpsfake now and then never starts its gpsd and waits to its timeout (seen once in a
-// suite run beside two rtl runs; alone it takes 2 s): such an attempt, with no VERSION report, is
-// made again, at most three times, and says so.
+// Under load gpsfake now and then gets no answer from its gpsd: it connects once gpsd's control
+// socket exists, which gpsd makes before it listens ("Connection refused", about one run in twenty
+// with both cores busy), or waits to its timeout (seen once beside two rtl runs; alone it takes
+// 2 s). Such an attempt, with no VERSION report, is made again, at most three times, and says so.
 function play() {
   try {
     // SIGKILL at the timeout: a hung gpsfake can ignore SIGTERM.

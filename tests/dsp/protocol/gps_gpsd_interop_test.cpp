@@ -6,8 +6,13 @@
 // latitude, so that the difference is known and docs/protocols.md stays true.
 // gpsfake needs about 2 s per log, mostly waiting: the logs run 8 at a time, each gpsd on a port
 // of its own (gpsfake's own choice of a free port races between instances started together: a
-// clash lost one in about a hundred runs); a log that got no answer or no latitude from gpsd is
-// run again alone.
+// clash lost one in about a hundred runs). gpsfake itself races its gpsd: it connects to the TCP
+// port once the daemon's control socket exists, which gpsd creates before it listens; under load
+// "socket error [Errno 111] Connection refused" ends about one run in twenty (17 of 320 with the
+// two cores busy; a single solo retry still lost a log in about one CI run in ten). So a log that
+// got no answer from gpsd is run again alone, up to kAttempts times, and one that got an answer
+// but no latitude once more; each gpsfake gets a TMPDIR of its own, so that a control socket left
+// by a killed gpsfake of a reused pid is never taken for a fresh one.
 
 #include <unistd.h>
 
@@ -32,6 +37,7 @@ namespace {
 using Entry = test::GpsCorpusEntry;
 
 constexpr std::size_t kAtOnce = 8;
+constexpr int kAttempts = 6;
 
 struct GpsdRun {
   std::string log;
@@ -44,11 +50,15 @@ int port(std::size_t i) {
   return 20000 + static_cast<int>((static_cast<unsigned>(::getpid()) % 900u) * 16u) + static_cast<int>(i % kAtOnce);
 }
 
+// gpsfake's control socket goes to $TMPDIR; the log's own directory (made by gpsd_latitudes) is
+// one that no other gpsfake uses at the same time.
 FILE* start_gpsfake(const std::string& log, int port) {
   // gpsd is in /usr/sbin, which a user's PATH may lack. gpsfake takes about 2 s; one that hangs
   // (seen under load: its gpsd gone, gpsfake deaf to SIGTERM) is killed 5 s after the TERM.
-  const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" timeout -k 5 30 gpsfake -1 -q -P " + std::to_string(port) +
-                          " -p '" + log + "' 2>&1";
+  const std::string tmpdir = std::filesystem::path(log).replace_extension(".d").string();
+  std::filesystem::create_directories(tmpdir);
+  const std::string cmd = "PATH=\"$PATH:/usr/sbin:/sbin\" TMPDIR='" + tmpdir + "' timeout -k 5 30 gpsfake -1 -q -P " +
+                          std::to_string(port) + " -p '" + log + "' 2>&1";
   return ::popen(cmd.c_str(), "r");
 }
 
@@ -73,12 +83,24 @@ std::optional<double> last_latitude(const std::string& output) {
   return lat;
 }
 
+// An answer is gpsd's report, or gpsfake's refusal of a log in which gpsd's own packet lexer
+// (gpsfake runs it before it starts gpsd) finds no sentence: a talker gpsd does not know.
+bool gpsd_answered(const std::string& output) {
+  return output.find("{\"class\":\"VERSION\"") != std::string::npos ||
+         output.find("gpsfake: zero-length packet from") != std::string::npos;
+}
+
+struct GpsdAnswer {
+  std::optional<double> latitude;
+  std::string output;  // gpsfake's and gpsd's last output, for a failure message
+};
+
 // For each sentence, the last TPV latitude gpsd reports for a log holding it alone, or nothing.
-std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>& sentences) {
+std::vector<GpsdAnswer> gpsd_latitudes(const std::vector<std::string>& sentences) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("nf_gpsd_interop_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::vector<std::optional<double>> lat(sentences.size());
+  std::vector<GpsdAnswer> lat(sentences.size());
   for (std::size_t first = 0; first < sentences.size(); first += kAtOnce) {
     std::vector<GpsdRun> runs;
     for (std::size_t i = first; i < std::min(sentences.size(), first + kAtOnce); ++i) {
@@ -91,11 +113,18 @@ std::vector<std::optional<double>> gpsd_latitudes(const std::vector<std::string>
     for (std::size_t k = 0; k < runs.size(); ++k) {
       GpsdRun& r = runs[k];
       r.output = finish(r.pipe);
-      lat[first + k] = last_latitude(r.output);
-      // gpsd never answered, or gave no latitude (under load gpsfake can end before gpsd's report):
-      // again, alone. A sentence gpsd really gives no latitude for stays without one.
-      if (r.output.find("{\"class\":\"VERSION\"") == std::string::npos || !lat[first + k])
-        lat[first + k] = last_latitude(finish(start_gpsfake(r.log, port(first + k))));
+      // gpsd never answered (the race above): again, alone, a few times.
+      for (int attempt = 1; attempt < kAttempts && !gpsd_answered(r.output); ++attempt) {
+        std::printf("%s: no answer from gpsd at attempt %d, again\n", r.log.c_str(), attempt);
+        r.output = finish(start_gpsfake(r.log, port(first + k)));
+      }
+      // An answer without a latitude (under load gpsfake can end before gpsd's report): once more.
+      // A sentence gpsd really gives no latitude for stays without one.
+      if (gpsd_answered(r.output) && !last_latitude(r.output)) {
+        const std::string again = finish(start_gpsfake(r.log, port(first + k)));
+        if (gpsd_answered(again)) r.output = again;
+      }
+      lat[first + k] = {last_latitude(r.output), r.output};
     }
   }
   std::filesystem::remove_all(dir);
@@ -117,7 +146,7 @@ TEST(GpsdInterop, EveryUsableCorpusLatitudeIsGpsds) {
       sentences.push_back(e.sentence);
     }
   ASSERT_EQ(entries.size(), 41u);
-  const std::vector<std::optional<double>> gpsd = gpsd_latitudes(sentences);
+  const std::vector<GpsdAnswer> gpsd = gpsd_latitudes(sentences);
   int compared = 0;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     SCOPED_TRACE("gps_corpus.txt:" + std::to_string(entries[i].line) + " (" + entries[i].note + "): " + sentences[i]);
@@ -126,12 +155,12 @@ TEST(GpsdInterop, EveryUsableCorpusLatitudeIsGpsds) {
       ADD_FAILURE() << "not a usable fix for the decoder";
       continue;
     }
-    if (!gpsd[i]) {
-      ADD_FAILURE() << "gpsd reported no latitude";
+    if (!gpsd[i].latitude) {
+      ADD_FAILURE() << "gpsd reported no latitude; gpsfake printed:\n" << gpsd[i].output;
       continue;
     }
     // gpsd prints 9 decimals of a degree.
-    EXPECT_NEAR(rad_to_deg(*ours->latitude_rad), *gpsd[i], 1e-9);
+    EXPECT_NEAR(rad_to_deg(*ours->latitude_rad), *gpsd[i].latitude, 1e-9);
     ++compared;
   }
   EXPECT_EQ(compared, 41);
@@ -148,9 +177,12 @@ TEST(GpsdInterop, GpsdGivesNoLatitudeWhereTheCorpusSaysItDiffers) {
   ASSERT_EQ(too_long.size(), 1u);  // 103 characters: over gpsd's NMEA_MAX as over ours
   std::vector<std::string> all = differs;
   all.insert(all.end(), too_long.begin(), too_long.end());
-  const std::vector<std::optional<double>> gpsd = gpsd_latitudes(all);
+  const std::vector<GpsdAnswer> gpsd = gpsd_latitudes(all);
   for (std::size_t i = 0; i < all.size(); ++i) {
-    EXPECT_FALSE(gpsd[i]) << all[i] << ": gpsd reads it now; correct its corpus line";
+    // No latitude must be gpsd's answer, not gpsfake's failure to start it.
+    EXPECT_TRUE(gpsd_answered(gpsd[i].output)) << all[i] << ": gpsd never answered; gpsfake printed:\n"
+                                               << gpsd[i].output;
+    EXPECT_FALSE(gpsd[i].latitude) << all[i] << ": gpsd reads it now; correct its corpus line";
     const Expected<GpsFix> ours = decode_gps_sentence(all[i]);
     // For the instrument a usable fix all the same, but the one too long.
     EXPECT_EQ(ours && ours->valid, i < differs.size()) << all[i];
