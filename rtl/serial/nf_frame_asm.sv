@@ -108,10 +108,18 @@ module nf_frame_asm #(
   // not in the read register yet: the scanner waits a clock for it (took_q). Its process is the
   // one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p). The scanner reads
   // only entries written since reset.
-  logic [EntryWidth-1:0] ring_q [nf_serial_pkg::RingSize];
+  // A read at the address being written is never used (avail waits for took_q), so the collision
+  // is no one's concern: no_rw_check spares synthesis the emulation of a read-first block RAM (a
+  // delayed write, a bypass and an address compare on the scanner's path).
+  (* no_rw_check *) logic [EntryWidth-1:0] ring_q [nf_serial_pkg::RingSize];
   logic                  take, took_q, took_d;
   logic [EntryWidth-1:0] wr_entry, rd_entry, rd_mem_q;
-  logic [5:0]            p_next;  // the ring address of the next clock's s + k
+  // s + k, a register of its own: the process sets it for each way it moves s and k (from
+  // registers: p, p + 1, s, s + 1, s + frame_len), so the ring's next address is a choice, not a
+  // sum after the choice.
+  logic [6:0]            p_q, p_d;
+  logic [5:0]            p_next;    // the ring address of the next clock's s + k
+  logic [6:0]            wr_prev_q; // wr_q a clock ago: wr_q - 1 after a take
 
   always_ff @(posedge clk_i) begin
     if (take) ring_q[wr_q[5:0]] <= wr_entry;
@@ -121,38 +129,72 @@ module nf_frame_asm #(
   // ---- Decoded profile and the byte under the scanner (outside the process: Icarus does not take
   // part-selects into an always_comb's sensitivity) -------------------------------------------------
 
-  logic [6:0]           p, held, last_k, cs_start, cs_size;
-  logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, cs_match;
+  logic [6:0]           p, held;
+  logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, at_last, at_zero, cs_first,
+                        cs_match;
   logic [7:0]           b_data, sync_byte, cs_top;
   logic [TimeWidth-1:0] b_time;
   logic [31:0]          cs_in, cs_shifted;
   logic [CountWidth-1:0] k_count;
+  logic [6:0]           last_k_d, cs_start_d;
+  logic [2:0]           cs_size_d;
+
+  // The profile's derived values, registered: they take the subtractions off the scanner's path
+  // (and the checksum kind's decode off the CRC's: in the top cfg_* are register-map flops).
+  // The profile is constant while bytes come in (the model's contract) and no byte is scanned in
+  // the first two clocks after a reset, so the clock they lag behind cfg_* is never seen.
+  logic [6:0]  last_k_q, cs_start_q;
+  logic [2:0]  cs_size_q;  // 1, 2 or 4
+  logic [31:0] cs_init_q;  // two flops after synthesis: 0, 0xFFFF or 0xFFFFFFFF
+
+  // What the scanner asks of k (is it in the header, at the checksum, the last byte, ...) as
+  // registers beside k: computed for the next clock's k + 1 and 0 from registers only and chosen
+  // with k, so the decision waits on no comparison of k. While k stays they stay, but at k = 0
+  // they are computed again in the clock after a byte came in, before it can be scanned: that
+  // follows a profile set after a reset or between frames (it is constant while bytes come in),
+  // and a simulator does not compute them in every idle clock.
+  localparam int KfSync = 0, KfAtCs = 1, KfCsFirst = 2, KfLast = 3, KfInSum = 4, KfZero = 5;
+  localparam int KfByte = 6;  // bits 13:6: the sync byte at k (0 beyond the fourth)
+  // Shifts, no constant selects: it is called in the process (Icarus 11), so that a simulator
+  // computes k + 1's flags only in a clock that moves k there.
+  function automatic logic [13:0] k_flags(logic [5:0] k, logic [2:0] sync_len, logic [31:0] sync,
+                                          logic [6:0] cs_start, logic [6:0] last_k, logic [5:0] from);
+    k_flags = (14'(k < {3'd0, sync_len}) << KfSync) | (14'({1'b0, k} >= cs_start) << KfAtCs) |
+              (14'({1'b0, k} == cs_start) << KfCsFirst) | (14'({1'b0, k} == last_k) << KfLast) |
+              (14'(k >= from) << KfInSum) | (14'(k == 6'd0) << KfZero) |
+              ((k >= 6'd4) ? 14'd0 : (14'(8'(sync >> {k, 3'b000})) << KfByte));
+  endfunction
+
+  logic [13:0] kf_q, kf_d;
+  logic        k_inc, k_zero;  // the process's choice: k + 1, or 0 (else k stays)
+
 
   assign take     = s_valid_i && s_ready_o;
   assign wr_entry = {s_gap_i, s_err_i, s_time_i, s_data_i};
-  assign p        = s_q + {1'b0, k_q};
-  assign p_next   = s_d[5:0] + k_d;
+  assign p        = p_q;
+  assign p_next   = p_d[5:0];
+  assign cs_size_d  = (cfg_checksum_i == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
+                    : (cfg_checksum_i == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
+  assign last_k_d   = cfg_frame_len_i - 7'd1;
+  assign cs_start_d = cfg_frame_len_i - {4'd0, cs_size_d};
   assign rd_entry = rd_mem_q;
   assign b_data   = rd_entry[7:0];
   assign b_time   = rd_entry[8 +: TimeWidth];
   assign b_err    = rd_entry[TimeWidth + 8];
   assign b_gap    = rd_entry[TimeWidth + 9];
   assign held     = wr_q - s_q;
-  assign avail    = (p != wr_q) && !(took_q && (p == wr_q - 7'd1));
+  assign avail    = (p != wr_q) && !(took_q && (p == wr_prev_q));
 
-  assign cs_size  = (cfg_checksum_i == nf_serial_pkg::ChecksumCrc16Ccitt) ? 7'd2
-                  : (cfg_checksum_i == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 7'd4 : 7'd1;
-  assign last_k   = cfg_frame_len_i - 7'd1;
-  assign cs_start = cfg_frame_len_i - cs_size;
-  assign sync_byte = (k_q >= 6'd4)    ? 8'd0 :
-                     (k_q[1:0] == 2'd0) ? cfg_sync_i[7:0] :
-                     (k_q[1:0] == 2'd1) ? cfg_sync_i[15:8] :
-                     (k_q[1:0] == 2'd2) ? cfg_sync_i[23:16] : cfg_sync_i[31:24];
-  assign sync_mismatch = (k_q < {3'd0, cfg_sync_len_i}) && (b_data != sync_byte);
-  assign at_cs    = ({1'b0, k_q} >= cs_start);
-  assign in_sum   = (k_q >= cfg_checksum_from_i);
-  assign cs_in    = (k_q == 6'd0) ? checksum_initial(cfg_checksum_i) : cs_q;
-  assign cs_top   = (cs_size == 7'd4) ? cs_in[31:24] : (cs_size == 7'd2) ? cs_in[15:8] : cs_in[7:0];
+  assign sync_byte = kf_q[KfByte +: 8];
+  assign sync_mismatch = kf_q[KfSync] && (b_data != sync_byte);
+  assign at_cs    = kf_q[KfAtCs];
+  assign in_sum   = kf_q[KfInSum];
+  assign at_last  = kf_q[KfLast];
+  assign at_zero  = kf_q[KfZero];
+  assign cs_first = kf_q[KfCsFirst];
+  assign cs_in    = at_zero ? cs_init_q : cs_q;
+  // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs_q.
+  assign cs_top   = (cs_size_q == 3'd4) ? cs_q[31:24] : (cs_size_q == 3'd2) ? cs_q[15:8] : cs_q[7:0];
   assign cs_match = (b_data == cs_top);
   assign cs_shifted = {cs_in[23:0], 8'd0};
   assign k_count  = CountWidth'(k_q);
@@ -176,6 +218,9 @@ module nf_frame_asm #(
     ovr_d   = ovr_q;
     lerr_d  = lerr_q;
     took_d  = take;
+    p_d     = p_q;
+    k_inc   = 1'b0;
+    k_zero  = 1'b0;
 
 `ifdef __ICARUS__
     case (state_q)
@@ -185,36 +230,48 @@ module nf_frame_asm #(
       StEmit: begin
         valid_d = 1'b1;
         data_d  = b_data;
-        first_d = (k_q == 6'd0);
-        last_d  = ({1'b0, k_q} == last_k);
+        first_d = at_zero;
+        last_d  = at_last;
         time_d  = ftime_q;
-        if ({1'b0, k_q} == last_k) begin
+        if (at_last) begin
           state_d = StScan;
           s_d     = s_q + cfg_frame_len_i;
           k_d     = 6'd0;
+          k_zero  = 1'b1;
           good_d  = good_q + 1'b1;
+          p_d     = s_q + cfg_frame_len_i;
         end else begin
-          k_d = k_q + 6'd1;
+          k_d    = k_q + 6'd1;
+          k_inc  = 1'b1;
+          p_d    = p_q + 7'd1;
         end
       end
       StScan: begin
+        // The time of the byte at k = 0, whatever becomes of it: a frame is sent only after a
+        // scan from k = 0, so the time it leaves with is that of its first byte (and the enable
+        // is two flops, not the scanner's decision).
+        if (at_zero) ftime_d = b_time;
         if (avail) begin
-          if (b_gap && (k_q != 6'd0)) begin
+          if (b_gap && !at_zero) begin
             skip_d = skip_q + k_count;        // bytes dropped before this one: restart here
             s_d    = p;
             k_d    = 6'd0;
+            k_zero = 1'b1;
           end else if (b_err) begin
             skip_d = skip_q + k_count + 1'b1; // no frame can hold this byte
             s_d    = p + 7'd1;
             k_d    = 6'd0;
+            k_zero = 1'b1;
+            p_d    = p_q + 7'd1;
           end else if (sync_mismatch) begin
             skip_d = skip_q + 1'b1;           // not a header here
             s_d    = s_q + 7'd1;
             k_d    = 6'd0;
+            k_zero = 1'b1;
+            p_d    = s_q + 7'd1;
           end else begin
-            if (k_q == 6'd0) ftime_d = b_time;
             if (at_cs) begin
-              cs_ok_d = ((({1'b0, k_q} == cs_start) || cs_ok_q) && cs_match);
+              cs_ok_d = ((cs_first || cs_ok_q) && cs_match);
               cs_d    = cs_shifted;
             end else if (in_sum) begin
               // The CRC's eight steps here, not in a continuous assign: a simulator runs them
@@ -223,24 +280,37 @@ module nf_frame_asm #(
             end else begin
               cs_d = cs_in;
             end
-            if ({1'b0, k_q} == last_k) begin
+            if (at_last) begin
               if (cs_ok_d) begin
                 state_d = StEmit;
                 k_d     = 6'd0;
+                k_zero  = 1'b1;
+                p_d     = s_q;
               end else begin
                 cks_d  = cks_q + 1'b1;
                 skip_d = skip_q + 1'b1;
                 s_d    = s_q + 7'd1;
                 k_d    = 6'd0;
+                k_zero = 1'b1;
+                p_d    = s_q + 7'd1;
               end
             end else begin
-              k_d = k_q + 6'd1;
+              k_d    = k_q + 6'd1;
+              k_inc  = 1'b1;
+              p_d    = p_q + 7'd1;
             end
           end
         end
       end
       default: state_d = StScan;
     endcase
+
+    if (k_inc)
+      kf_d = k_flags(k_q + 6'd1, cfg_sync_len_i, cfg_sync_i, cs_start_q, last_k_q, cfg_checksum_from_i);
+    else if (k_zero || (at_zero && took_q))
+      kf_d = k_flags(6'd0, cfg_sync_len_i, cfg_sync_i, cs_start_q, last_k_q, cfg_checksum_from_i);
+    else
+      kf_d = kf_q;
 
     // The input side: a byte is taken unless the ring is full.
     if (take) begin
@@ -270,6 +340,13 @@ module nf_frame_asm #(
       ovr_q   <= '0;
       lerr_q  <= '0;
       took_q  <= 1'b0;
+      kf_q       <= 14'd1 << KfZero;
+      p_q        <= 7'd0;
+      wr_prev_q  <= 7'd0;
+      last_k_q   <= 7'd0;
+      cs_start_q <= 7'd0;
+      cs_size_q  <= 3'd1;
+      cs_init_q  <= 32'd0;
     end else begin
       state_q <= state_d;
       wr_q    <= wr_d;
@@ -289,6 +366,13 @@ module nf_frame_asm #(
       ovr_q   <= ovr_d;
       lerr_q  <= lerr_d;
       took_q  <= took_d;
+      kf_q       <= kf_d;
+      p_q        <= p_d;
+      wr_prev_q  <= wr_q;
+      last_k_q   <= last_k_d;
+      cs_start_q <= cs_start_d;
+      cs_size_q  <= cs_size_d;
+      cs_init_q  <= checksum_initial(cfg_checksum_i);
     end
   end
 
