@@ -106,10 +106,11 @@ void pwm(const nf::hls::pwm::Config& cfg, nf::hls::pwm::duty_t duty, bool duty_v
   // The period's modulation, at its first edge.
   if (wrap) {
     const top_t top_new = cfg.top < Traits::kMinTop ? top_t(Traits::kMinTop) : cfg.top;
-    const uint_t<17> mag = duty_in < 0 ? uint_t<17>(-int_t<17>(duty_in)) : uint_t<17>(duty_in);
+    // The duty stored before this edge (one written in it takes the next period).
+    const uint_t<17> mag = pending < 0 ? uint_t<17>(-int_t<17>(pending)) : uint_t<17>(pending);
     top = top_new;
     cmp = mag > top_new ? top_new : top_t(mag);
-    neg = duty_in < 0;
+    neg = pending < 0;
   }
   pending = duty_in;
   sync = meta;

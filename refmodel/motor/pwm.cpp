@@ -101,7 +101,7 @@ Output PwmCycle::tick(const Input& in) {
   const bool fault = line_low || (fault_ && !(in.fault_clear && sync_));
 
   // The edge.
-  if (wrap) mod_ = modulation(duty_in, in.top);
+  if (wrap) mod_ = modulation(pending_, in.top);  // the duty stored before this edge
   pending_ = duty_in;
   sync_ = meta_;
   meta_ = in.fault_n;

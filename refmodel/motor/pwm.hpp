@@ -9,7 +9,8 @@
 //     clocks (f_pwm = f_clk / (2 top)). The period starts in the clock after the counter turns up
 //     at 0; period_start_o is high in that first clock.
 //   - Shadow registers: duty_i is stored on duty_valid_i; at the edge that begins a period the
-//     stored duty (or one written in that same edge) and cfg_top_i become the period's duty and top.
+//     duty stored before that edge and cfg_top_i become the period's duty and top (a duty written
+//     in that edge itself takes the period after: the RTL's 100 MHz on iCE40, docs/motor.md).
 //     A duty outside -top..+top is clamped to it. top below Traits::kMinTop is taken as kMinTop.
 //   - Modulation, sign and magnitude: with duty d > 0 leg A switches (its high side on while
 //     cnt + |d| >= top: 2|d| clocks centred on the middle of the period) and leg B's low side is on;

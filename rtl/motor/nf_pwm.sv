@@ -7,8 +7,10 @@
 // the counter turns up at 0; period_start_o is high in its first clock (the firmware's control
 // interrupt and the ADC trigger: the middle of both legs' low-side conduction).
 //
-// duty_i (signed, -top..+top, clamped beyond) is stored on duty_valid_i; the stored value (or one
-// written in that very edge) and cfg_top_i become the period's duty and top at its first edge.
+// duty_i (signed, -top..+top, clamped beyond) is stored on duty_valid_i; the value stored before
+// a period's first edge and cfg_top_i become the period's duty and top at that edge (a duty
+// written in the first edge itself takes the period after: the write strobe is not in front of
+// the threshold's subtraction, for 100 MHz on iCE40).
 // Sign and magnitude: duty > 0, leg A switches (high side while cnt + |duty| >= top, i.e. 2|duty|
 // clocks centred on the middle of the period) and leg B's low side is on; duty < 0 the same with
 // A and B exchanged; duty = 0 both low sides on. Each leg (nf_pwm_leg) enforces the dead time.
@@ -75,37 +77,53 @@ module nf_pwm (
   logic                 neg_d, neg_q;     // the period's duty < 0: leg B switches
   logic signed [DW-1:0] pend_d, pend_q;   // shadow of duty_i
   logic                 pstart_d, pstart_q;
+  logic                 sw_high_d, sw_high_q; // cnt >= thr as a register: the compare's carry
+                                              // chain ends at a flop, not in the legs' next state
   logic        [WW-1:0] wd_cnt_d, wd_cnt_q;
   logic               wd_d, wd_q;
   logic               fault_d, fault_q;
 
-  logic               wrap, kill, sw_high, wd_trip, duty_neg;
+  logic               wrap, kill, sw_high, wd_trip, pend_neg;
   logic signed [DW-1:0] duty_in;
   logic        [TW-1:0] top_new, thr_new;
   logic        [TW+1:0] top_less_mag, cfg_less_mag, min_less_mag;
   logic        [TW-1:0] last_new;
   logic                 top_small;
   logic                 mag_over;
+  logic        [TW+1:0] cfg_zero_chk, min_zero_chk;  // top - |duty| - 1: negative iff thr_new == 0
+  logic                 thr_new_zero, ge_now, ge_up, ge_down;
   logic        [1:0]    sw_want, want_a, want_b;
 
   // The duty the period would take. Bit selects stay outside always_comb: Icarus 11 does not take
   // constant selects there.
   assign duty_in = duty_valid_i ? duty_i : pend_q;
-  assign duty_neg = duty_in[DW-1];
+  assign pend_neg = pend_q[DW-1];
   // The period's top, and top - min(|duty|, top) for the comparison with the count: one
   // subtraction gives both the difference and the clamp (its sign is |duty| > top). Written for
   // TopBits == DutyBits. Every chain side by side, none after another: top - |duty| as top + duty
   // or top - duty by the sign, for cfg_top_i and for MinTop, chosen by cfg_top_i < MinTop.
   assign top_small = cfg_top_i < nf_pwm_pkg::MinTop;
   assign top_new = top_small ? nf_pwm_pkg::MinTop : cfg_top_i;
-  assign cfg_less_mag = duty_neg ? {2'b00, cfg_top_i} + {{2{duty_in[DW-1]}}, duty_in}
-                                 : {2'b00, cfg_top_i} - {2'b00, duty_in};
-  assign min_less_mag = duty_neg ? {2'b00, nf_pwm_pkg::MinTop} + {{2{duty_in[DW-1]}}, duty_in}
-                                 : {2'b00, nf_pwm_pkg::MinTop} - {2'b00, duty_in};
+  assign cfg_less_mag = pend_neg ? {2'b00, cfg_top_i} + {{2{pend_q[DW-1]}}, pend_q}
+                                 : {2'b00, cfg_top_i} - {2'b00, pend_q};
+  assign min_less_mag = pend_neg ? {2'b00, nf_pwm_pkg::MinTop} + {{2{pend_q[DW-1]}}, pend_q}
+                                 : {2'b00, nf_pwm_pkg::MinTop} - {2'b00, pend_q};
   assign top_less_mag = top_small ? min_less_mag : cfg_less_mag;
   assign last_new = top_small ? nf_pwm_pkg::MinTop - TopOne : cfg_top_i - TopOne;
   assign mag_over = top_less_mag[TW+1];
   assign thr_new = mag_over ? '0 : top_less_mag[TW-1:0];
+  // thr_new == 0 (|duty| >= top) as the sign of top - |duty| - 1, a chain beside the others (no
+  // zero test after one): top + ~duty for duty >= 0, (top - 1) + duty for duty < 0.
+  assign cfg_zero_chk = pend_neg ? {2'b00, cfg_top_i - TopOne} + {{2{pend_q[DW-1]}}, pend_q}
+                                 : {2'b00, cfg_top_i} + ~{{2{pend_q[DW-1]}}, pend_q};
+  assign min_zero_chk = pend_neg ? {2'b00, nf_pwm_pkg::MinTop - TopOne} + {{2{pend_q[DW-1]}}, pend_q}
+                                 : {2'b00, nf_pwm_pkg::MinTop} + ~{{2{pend_q[DW-1]}}, pend_q};
+  assign thr_new_zero = top_small ? min_zero_chk[TW+1] : cfg_zero_chk[TW+1];
+  // The next clock's cnt >= thr, for each way the count moves (at a period's first edge the count
+  // stays at 0 and the threshold is the new one).
+  assign ge_now  = cnt_q >= thr_q;
+  assign ge_up   = ({1'b0, cnt_q} + {1'b0, TopOne}) >= {1'b0, thr_q};
+  assign ge_down = cnt_q > thr_q;
 
   always_comb begin
     wrap = !up_q && (cnt_q == '0);  // this edge begins a period
@@ -120,7 +138,7 @@ module nf_pwm (
       top_d = top_new;
       last_d = last_new;
       thr_d = thr_new;
-      neg_d = duty_neg;
+      neg_d = pend_neg;
     end
     pstart_d = wrap;
 
@@ -145,7 +163,13 @@ module nf_pwm (
     wd_trip = (cfg_watchdog_i != '0) && wrap && !duty_valid_i && (wd_cnt_q >= cfg_watchdog_i);
 
     // Modulation and turn-off.
-    sw_high = cnt_q >= thr_q;  // cnt + |duty| >= top
+    sw_high = sw_high_q;  // cnt + |duty| >= top
+    if (wrap)
+      sw_high_d = thr_new_zero;
+    else if (up_q)
+      sw_high_d = (cnt_q == last_q) ? ge_now : ge_up;
+    else
+      sw_high_d = ge_down;
     sw_want = sw_high ? LegHigh : LegLow;
     kill = !fault_sync || fault_q || !enable_i || wd_q || wd_trip;
     want_a = kill ? LegOff : (neg_q ? LegLow : sw_want);
@@ -173,6 +197,7 @@ module nf_pwm (
       neg_q <= 1'b0;
       pend_q <= '0;
       pstart_q <= 1'b0;
+      sw_high_q <= 1'b0;  // cnt 0 < thr 1
       wd_cnt_q <= '0;
       wd_q <= 1'b0;
       fault_q <= 1'b0;
@@ -185,6 +210,7 @@ module nf_pwm (
       neg_q <= neg_d;
       pend_q <= pend_d;
       pstart_q <= pstart_d;
+      sw_high_q <= sw_high_d;
       wd_cnt_q <= wd_cnt_d;
       wd_q <= wd_d;
       fault_q <= fault_d;
@@ -228,7 +254,7 @@ module nf_pwm (
 
   assign f_gates = ah_o || al_o || bh_o || bl_o;
   assign f_write = duty_valid_i || fault_clear_i;
-  assign f_mag = duty_in[DW-1] ? '0 - {1'b1, duty_in} : {1'b0, duty_in};
+  assign f_mag = pend_q[DW-1] ? '0 - {1'b1, pend_q} : {1'b0, pend_q};
   assign f_seen = (period_start_o && !f_write_q && f_starts_q != '1) ? f_starts_q + WdOne : f_starts_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -281,12 +307,13 @@ module nf_pwm (
       // period's first edge as min(|duty|, top): thr = top - min(|duty|, top) in 0..top.
       assert (top_q != '0 && thr_q <= top_q);
       if (wrap) assert (top_d == top_new && thr_d == top_new - ((f_mag > {1'b0, top_new}) ? top_new : f_mag[TW-1:0])
-                        && neg_d == duty_in[DW-1]);
+                        && neg_d == pend_q[DW-1]);
       // Induction strengthening: the counter stays below the period's top, and the watchdog's
       // count is the monitor's.
       assert (cnt_q < top_q && last_q == top_q - TopOne);
       assert (wd_cnt_q == f_seen);
       if (wrap) assert (!period_start_o);
+      assert (sw_high_q == (cnt_q >= thr_q));
     end
   end
 `endif

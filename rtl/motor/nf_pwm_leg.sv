@@ -24,7 +24,10 @@ module nf_pwm_leg (
   localparam int DtW = nf_pwm_pkg::DeadtimeBits;
   localparam logic [DtW-1:0] DtOne = 1;
 
-  logic [DtW-1:0] off_d, off_q;   // clocks shown "both off" so far (saturating)
+  // Clocks shown "both off" so far (saturating), valid in LegOff: its next value is taken from
+  // the present state alone (1 after a clock with a switch on, whether or not the leg turns off),
+  // so that it does not wait on want_i and the dead-time decision.
+  logic [DtW-1:0] off_d, off_q;
   logic           dead_done;      // off_q >= max(cfg_deadtime_i, MinDeadtime)
 
   // Two compares side by side rather than the max and then a compare: one carry chain deep.
@@ -42,9 +45,7 @@ module nf_pwm_leg (
       end
       default: state_d = LegOff;  // 2'b11 is unreachable; should it appear, both gates go off
     endcase
-    if (state_d != LegOff) begin
-      off_d = '0;
-    end else if (state_q != LegOff) begin
+    if (state_q != LegOff) begin
       off_d = DtOne;
     end else begin
       off_d = (off_q == '1) ? off_q : off_q + DtOne;
@@ -100,7 +101,6 @@ module nf_pwm_leg (
       // Induction strengthening: the state is one of the three, and the leg's own count of
       // clocks off never runs ahead of the one seen on the gates.
       assert (state_q != 2'b11);
-      if (state_q != LegOff) assert (off_q == '0);
       if (state_q == LegOff) assert (off_q <= f_off_q + 8'd1 || f_off_q == 8'hFF);
     end
   end

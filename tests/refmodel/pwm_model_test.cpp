@@ -162,6 +162,32 @@ TEST(PwmCycle, DutyTakesEffectAtTheNextPeriodStartOnly) {
   EXPECT_EQ(after.ah, 0);
 }
 
+TEST(PwmCycle, DutyWrittenInAPeriodsFirstEdgeTakesThePeriodAfter) {
+  PwmCycle m;
+  Input in = running(50, 4);
+  in.duty = 20;
+  in.duty_valid = true;
+  m.tick(in);
+  in.duty_valid = false;
+  to_period_start(m, in);
+  // A period at duty 20 whose last edge, the one that begins the next period, writes -45.
+  const int clocks = 2 * in.top;
+  for (int i = 0; i < clocks; ++i) {
+    Input w = in;
+    if (i == clocks - 1) {
+      w.duty = -45;
+      w.duty_valid = true;
+    }
+    EXPECT_EQ(m.tick(w).period_start, i == clocks - 1) << i;
+  }
+  const GateCounts next = one_period(m, in);  // still 20
+  EXPECT_EQ(next.ah, 2 * 20 - 4);
+  EXPECT_EQ(next.bh, 0);
+  const GateCounts after = one_period(m, in);  // -45 from the period after
+  EXPECT_EQ(after.bh, 2 * 45 - 4);
+  EXPECT_EQ(after.ah, 0);
+}
+
 // Never both switches of a leg on; every switch turn-on preceded by at least max(D, 1) clocks with
 // both off, D the value at the turn-on edge; random duty, top and dead time changing at any clock.
 TEST(PwmCycle, SafetyPropertiesHoldOnRandomStimulus) {
@@ -337,8 +363,9 @@ TEST(PwmPeriod, EqualsTheCycleModelClockForClock) {
     const bool pulse = !fault_latched && event == 1 && at + Traits::kFaultSyncStages < clocks;
     if (pulse) off_from = at + Traits::kFaultSyncStages;  // fault
     const bool clear_at_end = fault_latched && rng() % 3 == 0;
-    // The next period's duty and top, written at a random edge of this one.
-    const std::uint32_t write_at = static_cast<std::uint32_t>(rng() % clocks);
+    // The next period's duty and top, written at a random edge of this one but its last (the next
+    // period's first: a duty written there takes the period after, DutyWrittenInAPeriodsFirstEdge...).
+    const std::uint32_t write_at = static_cast<std::uint32_t>(rng() % (clocks - 1));
     const auto next_duty = static_cast<std::int16_t>(static_cast<int>(rng() % 160) - 80);
     const auto next_top = static_cast<std::uint16_t>(rng() % 8 == 0 ? rng() % 80 : top);
     const PeriodPattern pat = per.run(duty, top, in.deadtime, off_from);
