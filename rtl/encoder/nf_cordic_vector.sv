@@ -19,7 +19,8 @@
 // multiplexers are on the adders' direct operands, beside the shifters; its strobe is registered
 // in copies (fanout).
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
-// overflow. The model wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes
+// overflow; x >= 0 (iteration 0 folds the vector into the right half-plane, each iteration adds
+// |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. The model wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes
 // y in the 17-bit input range (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap),
 // so the one y register here keeps all 24 bits.
 // x_o and z_o are the working registers: they hold the final x and z from done_o until the next
@@ -50,7 +51,10 @@ module nf_cordic_vector #(
   localparam logic [Iterations*ZWidth-1:0] AtanTable = nf_encoder_pkg::Atan;  // ZWidth bits an entry
   localparam logic [ZWidth-1:0] ZRound = ZWidth'(1 << (nf_encoder_pkg::AngleFracBits - 1));  // half a phase LSB
 
-  logic signed [XyWidth-1:0] x_q, x_d, y_q, y_d;
+  // x >= 0 below 2^23 (widths above): its register leaves out the sign bit, always 0, so that x's
+  // adder is a bit shorter and the shifted x's top bits are constant zeros for synthesis.
+  logic        [XyWidth-2:0] xm_q, xm_d;  // x's magnitude bits
+  logic signed [XyWidth-1:0] x_q, y_q, y_d;
   logic        [ZWidth-1:0]  z_q, z_d;
   logic        [IterBits-1:0] it_q, it_d;    // iteration of this clock (0: the load clock)
   logic        [Iterations-1:1] sh_q, sh_d;  // bit i: iteration i (none in the load clock)
@@ -144,15 +148,16 @@ module nf_cordic_vector #(
   assign z_cin  = {{(ZWidth-1){1'b0}}, y_neg_z};
 
   logic [Iterations-1:1] sh_next;
-  logic signed [XyWidth-1:0] x_sum, y_sum;
+  logic        [XyWidth-2:0] x_sum;
+  logic signed [XyWidth-1:0] y_sum;
   logic        [ZWidth-1:0]  z_sum;
   assign sh_next = {sh_q[Iterations-2:1], ld_a_q};
-  assign x_sum = xa + (ys ^ x_mask) + x_cin;
+  assign x_sum = (XyWidth - 1)'(xa + (ys ^ x_mask) + x_cin);
   assign y_sum = ya + (xs ^ y_mask) + y_cin;
   assign z_sum = za + (atan ^ z_mask) + z_cin;
 
   always_comb begin
-    x_d = x_q;
+    xm_d = xm_q;
     y_d = y_q;
     z_d = z_q;
     it_d = it_q;
@@ -160,7 +165,7 @@ module nf_cordic_vector #(
     run_d = run_q;
     done_d = 1'b0;
     if (run_q || ld_a_q) begin
-      x_d = x_sum;
+      xm_d = x_sum;
       y_d = y_sum;
       z_d = z_sum;
       it_d = it_q + 1'b1;
@@ -171,7 +176,7 @@ module nf_cordic_vector #(
   end
 
   always_ff @(posedge clk_i) begin
-    x_q <= x_d;
+    xm_q <= xm_d;
     y_q <= y_d;
     z_q <= z_d;
   end
@@ -190,6 +195,7 @@ module nf_cordic_vector #(
     end
   end
 
+  assign x_q    = {1'b0, xm_q};
   assign done_o = done_q;
   assign x_o = x_q;
   assign z_o = z_q;
