@@ -131,7 +131,7 @@ module nf_frame_asm #(
 
   logic [6:0]           p, held;
   logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, at_last, at_zero, cs_first,
-                        cs_match;
+                        at_end, cs_match;
   logic [7:0]           b_data, sync_byte, cs_top;
   logic [TimeWidth-1:0] b_time;
   logic [31:0]          cs_in, cs_shifted;
@@ -154,20 +154,20 @@ module nf_frame_asm #(
   // follows a profile set after a reset or between frames (it is constant while bytes come in),
   // and a simulator does not compute them in every idle clock.
   localparam int KfSync = 0, KfAtCs = 1, KfCsFirst = 2, KfLast = 3, KfInSum = 4, KfZero = 5;
-  localparam int KfByte = 6;  // bits 13:6: the sync byte at k (0 beyond the fourth)
+  localparam int KfEnd  = 6;  // k = 63: k + 1 wraps to 0 (only with a profile that is not valid)
+  localparam int KfByte = 7;  // bits 14:7: the sync byte at k (0 beyond the fourth)
   // Shifts, no constant selects: it is called in the process (Icarus 11), so that a simulator
   // computes k + 1's flags only in a clock that moves k there.
-  function automatic logic [13:0] k_flags(logic [5:0] k, logic [2:0] sync_len, logic [31:0] sync,
+  function automatic logic [14:0] k_flags(logic [5:0] k, logic [2:0] sync_len, logic [31:0] sync,
                                           logic [6:0] cs_start, logic [6:0] last_k, logic [5:0] from);
-    k_flags = (14'(k < {3'd0, sync_len}) << KfSync) | (14'({1'b0, k} >= cs_start) << KfAtCs) |
-              (14'({1'b0, k} == cs_start) << KfCsFirst) | (14'({1'b0, k} == last_k) << KfLast) |
-              (14'(k >= from) << KfInSum) | (14'(k == 6'd0) << KfZero) |
-              ((k >= 6'd4) ? 14'd0 : (14'(8'(sync >> {k, 3'b000})) << KfByte));
+    k_flags = (15'(k < {3'd0, sync_len}) << KfSync) | (15'({1'b0, k} >= cs_start) << KfAtCs) |
+              (15'({1'b0, k} == cs_start) << KfCsFirst) | (15'({1'b0, k} == last_k) << KfLast) |
+              (15'(k >= from) << KfInSum) | (15'(k == 6'd0) << KfZero) | (15'(k == 6'd63) << KfEnd) |
+              ((k >= 6'd4) ? 15'd0 : (15'(8'(sync >> {k, 3'b000})) << KfByte));
   endfunction
 
-  logic [13:0] kf_q, kf_d;
+  logic [14:0] kf_q, kf_d;
   logic        k_inc, k_zero;  // the process's choice: k + 1, or 0 (else k stays)
-
 
   assign take     = s_valid_i && s_ready_o;
   assign wr_entry = {s_gap_i, s_err_i, s_time_i, s_data_i};
@@ -192,6 +192,7 @@ module nf_frame_asm #(
   assign at_last  = kf_q[KfLast];
   assign at_zero  = kf_q[KfZero];
   assign cs_first = kf_q[KfCsFirst];
+  assign at_end   = kf_q[KfEnd];
   assign cs_in    = at_zero ? cs_init_q : cs_q;
   // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs_q.
   assign cs_top   = (cs_size_q == 3'd4) ? cs_q[31:24] : (cs_size_q == 3'd2) ? cs_q[15:8] : cs_q[7:0];
@@ -243,7 +244,7 @@ module nf_frame_asm #(
         end else begin
           k_d    = k_q + 6'd1;
           k_inc  = 1'b1;
-          p_d    = p_q + 7'd1;
+          p_d    = at_end ? s_q : p_q + 7'd1;  // s + k with k's wrap (a profile not valid)
         end
       end
       StScan: begin
@@ -297,7 +298,7 @@ module nf_frame_asm #(
             end else begin
               k_d    = k_q + 6'd1;
               k_inc  = 1'b1;
-              p_d    = p_q + 7'd1;
+              p_d    = at_end ? s_q : p_q + 7'd1;  // as above
             end
           end
         end
@@ -340,7 +341,7 @@ module nf_frame_asm #(
       ovr_q   <= '0;
       lerr_q  <= '0;
       took_q  <= 1'b0;
-      kf_q       <= 14'd1 << KfZero;
+      kf_q       <= 15'd1 << KfZero;
       p_q        <= 7'd0;
       wr_prev_q  <= 7'd0;
       last_k_q   <= 7'd0;

@@ -65,7 +65,8 @@ class AsmBench {
       : tb_(opt, argc, argv), sb_("nf_frame_asm", opt.inject_mismatch), rng_(opt.seed) {
     for (const char* p :
          {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall", "crc16",
-          "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4", "frame_len_64", "truth_segment"}) {
+          "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4", "frame_len_64", "truth_segment",
+          "invalid_profile_recovered"}) {
       sb_.declare(p);
     }
   }
@@ -152,6 +153,40 @@ class AsmBench {
                {"truth.frame_times", time_ok, 1}});
     sb_.cover("truth_segment");
     bytes_ += bytes.size();
+  }
+
+  // The register map's reset profile (frame_len 0, not valid: no frame can end, so on a ring of
+  // sync bytes the scanner runs k through its 6-bit wrap, again and again), then the short profile
+  // written without a reset: frames must come out. The RTL alone: the model's contract keeps the profile
+  // valid and constant while bytes come in. (An s + k register that missed k's wrap left the
+  // scanner at the ring's end and the port jammed until reset.)
+  void recovers_after_an_invalid_profile() {
+    tb_.reset();
+    auto& d = tb_.dut();
+    auto clock = [&](const FrameAsmConfig& c, bool valid) {
+      d.s_valid_i = valid;
+      d.s_data_i = 0x81;
+      d.s_time_i = 0;
+      d.s_err_i = 0;
+      d.s_gap_i = 0;
+      d.cfg_sync_i = c.sync;
+      d.cfg_sync_len_i = c.sync_len;
+      d.cfg_frame_len_i = c.frame_len;
+      d.cfg_checksum_i = c.checksum;
+      d.cfg_checksum_from_i = c.checksum_from;
+      tb_.tick();
+    };
+    const FrameAsmConfig good = FrameAsmConfig::from(kShortProfile);  // 81 81: a frame
+    FrameAsmConfig reset_value = good;
+    reset_value.frame_len = 0;
+    for (int i = 0; i < 1000; ++i) clock(reset_value, true);
+    const std::int64_t stalled = d.s_ready_o ? 0 : 1, good_before = d.cnt_good_o;
+    for (int i = 0; i < 10; ++i) clock(good, false);
+    for (int i = 0; i < 1000; ++i) clock(good, i % 2 == 0);
+    const std::int64_t found = static_cast<std::int64_t>(d.cnt_good_o) - good_before;
+    sb_.check(tb_.cycle(), 0, [&] { return "frames after the reset profile: " + std::to_string(found); },
+              {{"ring_full_under_reset_profile", stalled, 1}, {"recovered", found >= 200, 1}});
+    sb_.cover("invalid_profile_recovered", found >= 200);
   }
 
   nf::tb::Rng& rng() { return rng_; }
@@ -262,5 +297,6 @@ int main(int argc, char** argv) {
   b.expect_at_least("burst.cnt_overrun_o", b.counts().overruns, 1 << 16);
   b.expect_at_least("burst.cnt_line_err_o", b.counts().line_errors, 1 << 16);
   b.expect_at_least("burst.cnt_skipped_o", b.counts().skipped, 1 << 16);
+  b.recovers_after_an_invalid_profile();
   return b.finish();
 }
