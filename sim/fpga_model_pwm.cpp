@@ -57,7 +57,9 @@ void FpgaModel::Impl::pwm_period_start() {
   pwm.start = p;
   pwm.end = p + pwm_len();
   pwm.off_from = off ? 0 : ref::pwm::PwmPeriod::kNoTurnOff;
-  pwm.run_duty = static_cast<std::int16_t>(get(Id::kPwmDuty));  // the duty written last: taken now
+  // The duty written before this event: taken now. (The RTL takes one written in the period
+  // start's own edge a period later, docs/motor.md; the firmware writes after period_start_o.)
+  pwm.run_duty = static_cast<std::int16_t>(get(Id::kPwmDuty));
   pwm.run_top = pwm_top();
   pwm.run_dead = pwm_dead();
   pwm.latched_at_start = pwm.fault_latched;

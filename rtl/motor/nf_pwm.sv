@@ -245,8 +245,9 @@ module nf_pwm (
   // (Verilator --assert). The monitors look at the ports: f_fault_q holds fault_ni of the
   // last three clocks (bit 0 the last), f_en_q enable_i and f_clear_q fault_clear_i of the last
   // clock, f_seen the period starts seen on period_start_o since the last duty write or clear,
-  // this clock's included (saturating at 255; a start in the clock after a write is the write's
-  // own period). NF_SELFCHECK_PWM asks the fault turn-off one clock sooner, which must fail.
+  // this clock's included (saturating at 255; a start in the clock after a write is not counted:
+  // the write's edge clears the count). NF_SELFCHECK_PWM asks the fault turn-off one clock sooner,
+  // which must fail.
   logic [2:0]  f_fault_q;
   logic        f_en_q, f_clear_q, f_write_q, f_gates, f_write, f_latched_q, f_wd_q, f_kill_q;
   logic [WW-1:0] f_starts_q, f_seen;

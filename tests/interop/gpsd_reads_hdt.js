@@ -16,7 +16,7 @@ const { run, log, lines } = simulate(o);
 // Under load gpsfake now and then gets no answer from its gpsd: it connects once gpsd's control
 // socket exists, which gpsd makes before it listens ("Connection refused", about one run in twenty
 // with both cores busy), or waits to its timeout (seen once beside two rtl runs; alone it takes
-// 2 s). Such an attempt, with no VERSION report, is made again, at most three times, and says so.
+// 2 s). Such an attempt, with no VERSION report, is made again, three attempts in all, and says so.
 function play() {
   try {
     // SIGKILL at the timeout: a hung gpsfake can ignore SIGTERM.

@@ -10,7 +10,7 @@
 // port once the daemon's control socket exists, which gpsd creates before it listens; under load
 // "socket error [Errno 111] Connection refused" ends about one run in twenty (17 of 320 with the
 // two cores busy; a single solo retry still lost a log in about one CI run in ten). So a log that
-// got no answer from gpsd is run again alone, up to kAttempts times, and one that got an answer
+// got no answer from gpsd is run again alone, kAttempts runs in all, and one that got an answer
 // but no latitude once more; each gpsfake gets a TMPDIR of its own, so that a control socket left
 // by a killed gpsfake of a reused pid is never taken for a fresh one.
 
