@@ -34,6 +34,17 @@ void to_period_start(PwmCycle& m, Input in) {
   FAIL() << "no period start";
 }
 
+// Top 50, dead time 4: duty written and taken; returns at the clock after the next period start.
+Input running_at_duty(PwmCycle& m, std::int16_t duty) {
+  Input in = running(50, 4);
+  in.duty = duty;
+  in.duty_valid = true;
+  m.tick(in);
+  in.duty_valid = false;
+  to_period_start(m, in);
+  return in;
+}
+
 struct GateCounts {
   int ah = 0, al = 0, bh = 0, bl = 0, a_off = 0, b_off = 0;
 };
@@ -129,12 +140,7 @@ TEST(PwmCycle, AverageOutputIsTheIdealDutyLessTheStatedDeadTimeEffect) {
 
 TEST(PwmCycle, DutyTakesEffectAtTheNextPeriodStartOnly) {
   PwmCycle m;
-  Input in = running(50, 4);
-  in.duty = 20;
-  in.duty_valid = true;
-  m.tick(in);
-  in.duty_valid = false;
-  to_period_start(m, in);
+  const Input in = running_at_duty(m, 20);
   const GateCounts before = one_period(m, in);
   EXPECT_EQ(before.ah, 2 * 20 - 4);
   // A new duty written in the middle of a period changes nothing before the next period start.
@@ -164,12 +170,7 @@ TEST(PwmCycle, DutyTakesEffectAtTheNextPeriodStartOnly) {
 
 TEST(PwmCycle, DutyWrittenInAPeriodsFirstEdgeTakesThePeriodAfter) {
   PwmCycle m;
-  Input in = running(50, 4);
-  in.duty = 20;
-  in.duty_valid = true;
-  m.tick(in);
-  in.duty_valid = false;
-  to_period_start(m, in);
+  const Input in = running_at_duty(m, 20);
   // A period at duty 20 whose last edge, the one that begins the next period, writes -45.
   const int clocks = 2 * in.top;
   for (int i = 0; i < clocks; ++i) {
