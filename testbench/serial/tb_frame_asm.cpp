@@ -63,10 +63,9 @@ class AsmBench {
  public:
   AsmBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_frame_asm", opt.inject_mismatch), rng_(opt.seed) {
-    for (const char* p :
-         {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall", "crc16",
-          "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4", "frame_len_64", "truth_segment",
-          "invalid_profile_recovered"}) {
+    for (const char* p : {"good_frame", "checksum_error", "rescan_finds_frame", "line_error", "gap", "ring_full_stall",
+                          "crc16", "crc32", "sum255", "sum256", "xor", "sync1", "sync2", "sync3", "sync4",
+                          "frame_len_64", "truth_segment", "invalid_profile_recovered"}) {
       sb_.declare(p);
     }
   }
