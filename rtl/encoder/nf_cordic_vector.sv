@@ -20,8 +20,9 @@
 // in copies (fanout).
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow; x >= 0 (iteration 0 folds the vector into the right half-plane, each iteration adds
-// |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. The model wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes
-// y in the 17-bit input range (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap),
+// |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. The model
+// wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes y in the 17-bit
+// input range (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap),
 // so the one y register here keeps all 24 bits.
 // x_o and z_o are the working registers: they hold the final x and z from done_o until the next
 // load's edge; x_o shows every iteration's x before (nf_encoder_mag reads x after iteration 10).

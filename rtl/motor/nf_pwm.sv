@@ -87,7 +87,8 @@ module nf_pwm (
   logic signed [DW-1:0] duty_in;
   logic        [TW-1:0] top_new, thr_new;
   logic        [TW+1:0] top_less_mag, cfg_less_mag, min_less_mag;
-  logic        [TW-1:0] last_new;
+  logic        [TW-1:0] last_new, cfg_last;  // cfg_last: cfg_top_i - 1
+  logic        [TW+1:0] pend_ext;            // pend_q sign-extended to the chains' width
   logic                 top_small;
   logic                 mag_over;
   logic        [TW+1:0] cfg_zero_chk, min_zero_chk;  // top - |duty| - 1: negative iff thr_new == 0
@@ -98,26 +99,27 @@ module nf_pwm (
   // constant selects there.
   assign duty_in = duty_valid_i ? duty_i : pend_q;
   assign pend_neg = pend_q[DW-1];
+  assign pend_ext = {{2{pend_q[DW-1]}}, pend_q};
+  assign cfg_last = cfg_top_i - TopOne;
   // The period's top, and top - min(|duty|, top) for the comparison with the count: one
   // subtraction gives both the difference and the clamp (its sign is |duty| > top). Written for
   // TopBits == DutyBits. Every chain side by side, none after another: top - |duty| as top + duty
   // or top - duty by the sign, for cfg_top_i and for MinTop, chosen by cfg_top_i < MinTop.
   assign top_small = cfg_top_i < nf_pwm_pkg::MinTop;
   assign top_new = top_small ? nf_pwm_pkg::MinTop : cfg_top_i;
-  assign cfg_less_mag = pend_neg ? {2'b00, cfg_top_i} + {{2{pend_q[DW-1]}}, pend_q}
+  assign cfg_less_mag = pend_neg ? {2'b00, cfg_top_i} + pend_ext
                                  : {2'b00, cfg_top_i} - {2'b00, pend_q};
-  assign min_less_mag = pend_neg ? {2'b00, nf_pwm_pkg::MinTop} + {{2{pend_q[DW-1]}}, pend_q}
+  assign min_less_mag = pend_neg ? {2'b00, nf_pwm_pkg::MinTop} + pend_ext
                                  : {2'b00, nf_pwm_pkg::MinTop} - {2'b00, pend_q};
   assign top_less_mag = top_small ? min_less_mag : cfg_less_mag;
-  assign last_new = top_small ? nf_pwm_pkg::MinTop - TopOne : cfg_top_i - TopOne;
+  assign last_new = top_small ? nf_pwm_pkg::MinTop - TopOne : cfg_last;
   assign mag_over = top_less_mag[TW+1];
   assign thr_new = mag_over ? '0 : top_less_mag[TW-1:0];
   // thr_new == 0 (|duty| >= top) as the sign of top - |duty| - 1, a chain beside the others (no
   // zero test after one): top + ~duty for duty >= 0, (top - 1) + duty for duty < 0.
-  assign cfg_zero_chk = pend_neg ? {2'b00, cfg_top_i - TopOne} + {{2{pend_q[DW-1]}}, pend_q}
-                                 : {2'b00, cfg_top_i} + ~{{2{pend_q[DW-1]}}, pend_q};
-  assign min_zero_chk = pend_neg ? {2'b00, nf_pwm_pkg::MinTop - TopOne} + {{2{pend_q[DW-1]}}, pend_q}
-                                 : {2'b00, nf_pwm_pkg::MinTop} + ~{{2{pend_q[DW-1]}}, pend_q};
+  assign cfg_zero_chk = pend_neg ? {2'b00, cfg_last} + pend_ext : {2'b00, cfg_top_i} + ~pend_ext;
+  assign min_zero_chk = pend_neg ? {2'b00, nf_pwm_pkg::MinTop - TopOne} + pend_ext
+                                 : {2'b00, nf_pwm_pkg::MinTop} + ~pend_ext;
   assign thr_new_zero = top_small ? min_zero_chk[TW+1] : cfg_zero_chk[TW+1];
   // The next clock's cnt >= thr, for each way the count moves (at a period's first edge the count
   // stays at 0 and the threshold is the new one).

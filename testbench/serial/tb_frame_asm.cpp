@@ -82,18 +82,24 @@ class AsmBench {
     sb_.cover("frame_len_64", p.frame_len == 64);
   }
 
-  void cycle(const FrameAsmInput& in) {
+  // The DUT's inputs for the next edge.
+  void drive(const FrameAsmInput& in, const FrameAsmConfig& c) {
     auto& d = tb_.dut();
     d.s_valid_i = in.valid;
     d.s_data_i = in.data;
     d.s_time_i = in.time;
     d.s_err_i = in.err;
     d.s_gap_i = in.gap;
-    d.cfg_sync_i = cfg_.sync;
-    d.cfg_sync_len_i = cfg_.sync_len;
-    d.cfg_frame_len_i = cfg_.frame_len;
-    d.cfg_checksum_i = cfg_.checksum;
-    d.cfg_checksum_from_i = cfg_.checksum_from;
+    d.cfg_sync_i = c.sync;
+    d.cfg_sync_len_i = c.sync_len;
+    d.cfg_frame_len_i = c.frame_len;
+    d.cfg_checksum_i = c.checksum;
+    d.cfg_checksum_from_i = c.checksum_from;
+  }
+
+  void cycle(const FrameAsmInput& in) {
+    auto& d = tb_.dut();
+    drive(in, cfg_);
     const FrameAsmOutput before = model_.output();
     const std::uint64_t cyc = tb_.cycle();
     tb_.tick();
@@ -163,16 +169,7 @@ class AsmBench {
     tb_.reset();
     auto& d = tb_.dut();
     auto clock = [&](const FrameAsmConfig& c, bool valid) {
-      d.s_valid_i = valid;
-      d.s_data_i = 0x81;
-      d.s_time_i = 0;
-      d.s_err_i = 0;
-      d.s_gap_i = 0;
-      d.cfg_sync_i = c.sync;
-      d.cfg_sync_len_i = c.sync_len;
-      d.cfg_frame_len_i = c.frame_len;
-      d.cfg_checksum_i = c.checksum;
-      d.cfg_checksum_from_i = c.checksum_from;
+      drive(FrameAsmInput{valid, 0x81, 0, false, false}, c);
       tb_.tick();
     };
     const FrameAsmConfig good = FrameAsmConfig::from(kShortProfile);  // 81 81: a frame
