@@ -20,7 +20,8 @@
 #     A file shared by several blocks is linted and compiled once. CHECKS_ONLY: only the lint, Icarus
 #     and Yosys tests (a shared module with no testbench of its own yet), no Verilated library.
 #     INCLUDES: folders of `included files (-I for Verilator, Icarus and Yosys; e.g. the generated
-#     nf_regs_wiring.svh's NF_REGS_INCLUDE_DIR).
+#     nf_regs_wiring.svh's NF_REGS_INCLUDE_DIR). The folder of every source is one already (e.g.
+#     rtl/serial/nf_frame_scan.svh, which nf_frame_asm and nf_frame_engine include).
 #     PACKAGES: SystemVerilog packages the sources import (e.g. the generated nf_regmap_pkg.sv): read
 #     first by every tool, and put before each file of the block in its lint and Icarus tests (the
 #     tools do not find a package through -y); they get no per-file test of their own here.
@@ -177,6 +178,11 @@ function(nf_rtl_block name)
     message(FATAL_ERROR "nf_rtl_block(${name}) needs NF_BUILD_RTL=ON")
   endif()
   _nf_rtl_sources(sources ydirs ${ARG_SOURCES})
+  foreach(src IN LISTS sources)
+    get_filename_component(dir "${src}" DIRECTORY)
+    list(APPEND ARG_INCLUDES "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES ARG_INCLUDES)
   set_property(GLOBAL PROPERTY NF_RTL_MODULE_${name} ${ARG_TOP})  # the block's top module, by block name
   set(incs "")
   foreach(dir IN LISTS ARG_INCLUDES)

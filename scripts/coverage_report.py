@@ -51,8 +51,10 @@ WAIVERS = [
      "the encoding 2'd3 is unreachable: formal.uart_rx proves state_q != 2'd3"),
     ("nf_emif_bridge.sv", r"^default: state_d = StIdle",
      "encodings 6 and 7 are unreachable: formal.emif_bridge_pins proves state_q <= StHold"),
-    ("nf_frame_asm.sv", r"^default: (v = state|state_d = StScan)",
+    ("nf_frame_asm.sv", r"^default: state_d = StScan",
      "the case covers every value the state register takes (written only with the enum's values)"),
+    ("nf_frame_scan.svh", r"^default: v = state",
+     "checksum kinds 5-7 make a profile that is not valid (profile_is_valid): no testbench drives one"),
 ]
 
 

@@ -52,7 +52,8 @@ nf_rtl_block(top TOP nf_top ${nf_top_systemc} PACKAGES ${top_pkgs}
 get_property(top_sources GLOBAL PROPERTY NF_RTL_BLOCK_top_SOURCES)
 if(NF_BUILD_TESTS)
   add_test(NAME rtl.top_io COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_top_io.py --top nf_top
-                                   --include ${NF_REGS_INCLUDE_DIR} ${top_sources})
+                                   --include ${NF_REGS_INCLUDE_DIR}
+                                   --include ${CMAKE_CURRENT_SOURCE_DIR}/../serial ${top_sources})
   set_tests_properties(rtl.top_io PROPERTIES LABELS "rtl;lint" TIMEOUT 300)
   add_test(NAME rtl.top_io.rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/top_io/check_top_io_test.py)
   set_tests_properties(rtl.top_io.rules PROPERTIES LABELS "unit" TIMEOUT 30)
@@ -73,7 +74,8 @@ add_test(NAME rtl.lint.nf_board
          COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module nf_board ${board_dirs} -y ${regs_dir} -I${regs_dir}
                  ${top_pkgs} ${NF_BOARD_SV})
 add_test(NAME rtl.icarus.nf_board
-         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -I${regs_dir} -s nf_board
+         COMMAND ${NF_IVERILOG} -g2012 -Wall -Y .sv ${board_dirs} -y ${regs_dir} -I${regs_dir}
+                 -I${CMAKE_CURRENT_SOURCE_DIR}/../serial -s nf_board
                  -o ${CMAKE_CURRENT_BINARY_DIR}/nf_board.vvp ${top_pkgs} ${NF_BOARD_SV})
 add_test(NAME rtl.yosys.board
          COMMAND bash -c "set -o pipefail; ${NF_YOSYS} -q -p 'read_verilog -sv -lib -I${regs_dir} ${NF_REGMAP_PKG_SV} ${NF_TOP_PKG_SV} ${CMAKE_CURRENT_SOURCE_DIR}/nf_top.sv; read_verilog -sv ${NF_BOARD_SV}; synth_xilinx -family xc7 -flatten -iopad -top nf_board; check -assert' 2>&1 | { grep -v 'only limited support for tri-state' || true; }")
