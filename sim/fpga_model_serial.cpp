@@ -33,13 +33,15 @@ void FpgaModel::Impl::queue_bytes(int port, const std::uint8_t* data, std::size_
 }
 
 // The clock of the port's next line event: its next byte (byte mode) or its burst's last byte and
-// the assembler's latency (frame mode).
+// the assembler's latency (frame mode): nf_frame_engine serves the kPorts ports in turn, so its
+// last byte is scanned about three slots after it is readable and the frame leaves at one byte a
+// slot (rtl/serial/nf_frame_engine.sv).
 std::uint64_t FpgaModel::Impl::line_event(int port) const {
   const Port& pt = ports[static_cast<std::size_t>(port)];
   if (pt.line.empty()) return kNever;
   const Burst& b = pt.line.front();
   if (!frame_en(port)) return b.bytes[b.next].ready;
-  return b.bytes.back().ready + frame_len(port) + 3;
+  return b.bytes.back().ready + static_cast<std::uint64_t>(kPorts) * (frame_len(port) + 3);
 }
 
 void FpgaModel::Impl::line_deliver(int port) {

@@ -77,6 +77,7 @@ if(NF_VP_SC_ENGINE AND NF_BUILD_TESTS)
   verilate(nf_vp_serial_port_sc SYSTEMC PREFIX Vnf_serial_port_sc TOP_MODULE nf_serial_port
            SOURCES ${NF_SERIAL_PKG_SV} ${PROJECT_SOURCE_DIR}/rtl/common/nf_sync2.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_baud_gen.sv
                    ${PROJECT_SOURCE_DIR}/rtl/serial/nf_uart_rx.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_fifo.sv
+                   ${PROJECT_SOURCE_DIR}/rtl/serial/nf_serial_rx.sv
                    ${PROJECT_SOURCE_DIR}/rtl/serial/nf_frame_asm.sv ${PROJECT_SOURCE_DIR}/rtl/serial/nf_serial_port.sv
            VERILATOR_ARGS -y ${PROJECT_SOURCE_DIR}/rtl/common -y ${PROJECT_SOURCE_DIR}/rtl/serial -Wno-fatal
                           --x-assign fast --x-initial fast -O3)

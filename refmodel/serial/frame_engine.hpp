@@ -1,6 +1,6 @@
 #pragma once
 // Cycle-accurate model of the frame engine nf_frame_engine (rtl/serial/nf_frame_engine.sv): the
-// frame assemblers of `ports` receive ports (2 to 8) in one time-shared scanner. It is defined by
+// frame assemblers of `ports` receive ports (4 to 8: the RTL's pipeline) in one time-shared scanner. It is defined by
 // the single-port model: port j is a FrameAsm that is ticked only at the edges of its slot (slot
 // 0, 1, ..., ports - 1, 0, ... from reset), so every profile, scan, checksum, counter and
 // overflow rule is FrameAsm's, at 1/ports of its rate. What the sharing adds:
@@ -19,7 +19,7 @@
 
 namespace nf::ref::serial {
 
-inline constexpr unsigned kFrameEngineMinPorts = 2;
+inline constexpr unsigned kFrameEngineMinPorts = 4;
 inline constexpr unsigned kFrameEngineMaxPorts = 8;
 
 struct FrameEngineCounters {

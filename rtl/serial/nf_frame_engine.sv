@@ -1,7 +1,8 @@
 `default_nettype none
 // Frame engine: the frame assemblers of NPorts receive ports in one time-shared scanner. The bytes
 // of a serial port arrive hundreds of clocks apart (921600 baud: 1085 clocks at 100 MHz), so one
-// scanner serves the ports in turn, one port a clock (slot 0, 1, ..., NPorts - 1, 0, ...), and
+// scanner serves the ports in turn, one port a clock (slot 0, 1, ..., NPorts - 1, 0, ...; NPorts
+// 4 to 8), and
 // every port's rings share one block RAM. Each port behaves exactly as an nf_frame_asm that sees a
 // clock edge only in its slot: the same profile, scan, checksum, counter and overflow rules
 // (refmodel/serial/frame_asm.hpp), at 1/NPorts of the rate: a port takes at most one byte and
@@ -14,17 +15,21 @@
 //     the last byte sent (of any port) while m_valid_o is low.
 //   - Port j's counters change at the edge after its slot's edge (they are added from registered
 //     increments, off the scanner's path).
-// Two stages, both in every clock:
-//   P (prepare) for the next slot's port, from its context (which its last slot left, NPorts - 1
-//     edges ago) and its profile: the ring read at s + k, s + k itself, wr - 1, the ring's room,
-//     k's flags and the profile's derived values, all registered;
-//   E (execute) for this slot's port: nf_frame_asm's decision on these registers, the byte from the
-//     ring and the port's input; its new context goes to the end of the rotation.
-// The contexts (state, pointers, checksum, frame time: 87 bits) rotate through NPorts registers, so
-// the one in slot is always at the head, with no multiplexer; the profile of the port two slots
-// ahead is taken into a register (the profile is constant while bytes come in, as for
-// nf_frame_asm: it is seen two clocks late). The ring: NPorts x 64 entries of {gap, err, time,
-// data}, written by E at {port, wr} and read by P at {next port, s + k}: two ports, never one entry.
+// A port's context (state, pointers, checksum, frame time: 87 bits) does not change between its
+// slots, so its step is computed over the three clocks before its slot, one stage a clock, each
+// stage of every clock working for another port:
+//   R (3 edges ahead): the ring read at s + k; the port's profile into a register;
+//   Q (2 ahead): the ring's output into a register (the block RAM's clock-to-output off the
+//     logic); s + k; k's flags; the checksum register or its initial value (k = 0);
+//   P (1 ahead): the byte's tests (gap, line error, sync byte, checksum byte), the checksum's
+//     next value, the ring's room, and the candidates for s and k;
+//   E (its slot): nf_frame_asm's decision on these registers and the port's input byte (taken
+//     into the ring at {port, wr}); the new context goes to the end of the rotation.
+// The contexts rotate through NPorts registers, so each stage finds its port's at a fixed place
+// (E at 0, P at 1, Q at 2, R at 3), with no multiplexer; hence NPorts >= 4. The profile is
+// taken three clocks before the slot (it is constant while bytes come in, as for nf_frame_asm).
+// The ring: NPorts x 64 entries of {gap, err, time, data}, written by E at {port slot, wr} and
+// read by R at {port slot + 3, s + k}: two ports, never one entry.
 // Model: nf::ref::serial::FrameEngine (refmodel/serial/frame_engine.hpp).
 module nf_frame_engine #(
   parameter int NPorts     = 6,
@@ -82,139 +87,194 @@ module nf_frame_engine #(
     logic                 cs_ok;   // the checksum bytes so far matched
     logic [TimeWidth-1:0] ftime;   // time of the byte at s
   } ctx_t;
-
-  logic [PortW-1:0] slot_q, slot_next, slot_ahead2;  // the port of this clock's edge, of the next, of the one after
   localparam int CtxW = TimeWidth + 55;  // $bits(ctx_t), which Yosys 0.23 does not take (checked below)
+
+  // The port of E's next edge (slot_q, also one-hot) and of R's (slot + 3): registers that count
+  // in turn, so that no stage decodes or adds to a port number.
+  logic [PortW-1:0]  slot_q, slot_r_q;
+  logic [NPorts-1:0] e_oh_q, r_oh_q, e_oh_next;
   // The contexts as one vector (Yosys 0.23 takes an unpacked array of them for a memory): the
   // context of port slot + i in slice i.
   logic [NPorts*CtxW-1:0] ctx_q;
-  ctx_t             ctx_d;                            // E's result for port slot
-  ctx_t             c;                                // ctx_q[0]: port slot's
+  ctx_t                   ctx_d;  // E's result for port slot
   /* verilator lint_off UNUSEDSIGNAL */
-  ctx_t             c1;                               // ctx_q[1]: port slot_next's (P reads wr, s, k)
+  // Slices 0 .. 3: the contexts of E's, P's, Q's and R's port (each stage reads some fields).
+  ctx_t                   ce, cp, cq, cr;
   /* verilator lint_on UNUSEDSIGNAL */
+
+  function automatic logic [PortW-1:0] next_port(logic [PortW-1:0] j);
+    next_port = (j == LastPort) ? '0 : j + 1'b1;
+  endfunction
+
+  assign e_oh_next = {e_oh_q[NPorts-2:0], e_oh_q[NPorts-1]};
+  assign ce      = ctx_q[0 +: CtxW];
+  assign cp      = ctx_q[CtxW +: CtxW];
+  assign cq      = ctx_q[2 * CtxW +: CtxW];
+  assign cr      = ctx_q[3 * CtxW +: CtxW];
 
   // The fields, outside the processes (Icarus 11 takes no member or part selects into an
   // always_comb's sensitivity).
-  logic                 c_emit, c_took, c_cs_ok;
-  logic [6:0]           c_wr, c_s, n_wr, n_s;
-  logic [5:0]           c_k, n_k;
+  logic                 c_emit, c_cs_ok;
+  logic [6:0]           c_wr, c_s;
+  logic [5:0]           c_k;
   logic [31:0]          c_cs;
   logic [TimeWidth-1:0] c_ftime;
+  assign c_emit  = ce.emit;
+  assign c_cs_ok = ce.cs_ok;
+  assign c_wr    = ce.wr;
+  assign c_s     = ce.s;
+  assign c_k     = ce.k;
+  assign c_cs    = ce.cs;
+  assign c_ftime = ce.ftime;
+
+  // ---- R: the ring read and the profile, for port slot + 3 ---------------------------------------
+
+  // Every port's 64 entries in one memory. Written by E for port slot, read by R for port slot + 3:
+  // two ports, so a read never meets the write of its own entry (no_rw_check: no read-first
+  // emulation). R's port took its last byte at least one edge before (its slot, NPorts >= 4 edges
+  // before E's next). Two memories of one address, 32 bits wide each, the times and the rest
+  // ({gap, err, data} and 22 zeros): Yosys 0.23's xc7 block-RAM mapping warns of mis-sized ports
+  // for a 512-deep memory of any width we tried but 32 and 36, and synth_ice40 drops the zeros
+  // (2 SB_RAM40_4K for the byte memory, as for 10 bits).
+  (* no_rw_check *) logic [TimeWidth-1:0] ring_time_q [2 ** RingAddrW];
+  (* no_rw_check *) logic [31:0]          ring_byte_q [2 ** RingAddrW];
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [31:0]           rd_byte_q;  // bits 31:10 are the zeros
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [TimeWidth-1:0]  rd_time_q;
+  logic                  take;
+  logic [EntryWidth-1:0] wr_entry, rd_mem_q;
+  logic [RingAddrW-1:0]  wr_addr, rd_addr;
+  logic [5:0]            r_addr;  // (s + k) mod 64
+
+  assign r_addr  = cr.s[5:0] + cr.k;
+  assign wr_addr = {slot_q, c_wr[5:0]};
+  assign rd_addr = {slot_r_q, r_addr};
+
+  always_ff @(posedge clk_i) begin
+    if (take) ring_time_q[wr_addr] <= wr_entry[8 +: TimeWidth];
+    rd_time_q <= ring_time_q[rd_addr];
+  end
+  always_ff @(posedge clk_i) begin
+    if (take) ring_byte_q[wr_addr] <= {22'd0, wr_entry[EntryWidth-1 -: 2], wr_entry[7:0]};
+    rd_byte_q <= ring_byte_q[rd_addr];
+  end
+  assign rd_mem_q = {rd_byte_q[9:8], rd_time_q, rd_byte_q[7:0]};
+
+  logic [31:0] pf_sync_q, r_sync;
+  logic [2:0]  pf_sync_len_q, pf_kind_q, r_sync_len, r_kind;
+  logic [6:0]  pf_frame_len_q, r_frame_len;
+  logic [5:0]  pf_from_q, r_from;
+
+  nf_onehot_mux #(.N(NPorts), .W(32)) u_r_sync (.sel_i(r_oh_q), .in_i(cfg_sync_i), .out_o(r_sync));
+  nf_onehot_mux #(.N(NPorts), .W(3)) u_r_sync_len (.sel_i(r_oh_q), .in_i(cfg_sync_len_i), .out_o(r_sync_len));
+  nf_onehot_mux #(.N(NPorts), .W(7)) u_r_frame_len (.sel_i(r_oh_q), .in_i(cfg_frame_len_i),
+                                                    .out_o(r_frame_len));
+  nf_onehot_mux #(.N(NPorts), .W(3)) u_r_kind (.sel_i(r_oh_q), .in_i(cfg_checksum_i), .out_o(r_kind));
+  nf_onehot_mux #(.N(NPorts), .W(6)) u_r_from (.sel_i(r_oh_q), .in_i(cfg_checksum_from_i), .out_o(r_from));
+
+  // ---- Q: for port slot + 2 ------------------------------------------------------------------------
+
+  logic [2:0]  q_cs_size;
+  logic [6:0]  q_last_k, q_cs_start;
+  logic [31:0] q_cs_in;
+  logic [7:0]  q_cs_top;
+
+  assign q_cs_size  = (pf_kind_q == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
+                    : (pf_kind_q == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
+  assign q_last_k   = pf_frame_len_q - 7'd1;
+  assign q_cs_start = pf_frame_len_q - {4'd0, q_cs_size};
+  assign q_cs_in    = (cq.k == 6'd0) ? checksum_initial(pf_kind_q) : cq.cs;
+  // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs itself.
+  assign q_cs_top   = (q_cs_size == 3'd4) ? cq.cs[31:24] : (q_cs_size == 3'd2) ? cq.cs[15:8] : cq.cs[7:0];
+
+  logic [EntryWidth-1:0] qr_rd_q;      // the ring's byte at s + k
+  logic [6:0]            qr_p_q;       // s + k
+  logic [14:0]           qr_kf_q;      // k's flags
+  logic [31:0]           qr_cs_in_q;   // the checksum before this byte
+  logic [7:0]            qr_cs_top_q;  // the checksum byte this byte must match (at the checksum)
+  logic [2:0]            qr_kind_q;
+  logic [6:0]            qr_frame_len_q;
+
+  // ---- P: for port slot + 1 ------------------------------------------------------------------------
+
+  logic [7:0]           p_data;
+  logic [TimeWidth-1:0] p_time;
+  logic                 p_err, p_gap, p_avail, p_in_sum;
+  logic [31:0]          p_cs_upd;
+
+  assign p_data = qr_rd_q[7:0];
+  assign p_time = qr_rd_q[8 +: TimeWidth];
+  assign p_err  = qr_rd_q[TimeWidth + 8];
+  assign p_gap  = qr_rd_q[TimeWidth + 9];
+  assign p_avail  = (qr_p_q != cp.wr) && !(cp.took && (qr_p_q == cp.wr - 7'd1));
+  assign p_in_sum = qr_kf_q[KfInSum];
+  // The checksum updated by this byte (E chooses it in the sum). The CRC's eight steps in the
+  // process, for a byte that will be scanned in the sum only: a simulator runs them only then.
+  always_comb begin
+    if (p_in_sum && p_avail) p_cs_upd = checksum_update(qr_kind_q, qr_cs_in_q, p_data);
+    else                     p_cs_upd = qr_cs_in_q;
+  end
+
+  logic                 pr_ready_q;    // the ring has room
+  logic                 pr_avail_q;    // the byte at s + k is in the ring, not taken at the last slot
+  logic                 pr_gap_q;      // it carries the gap bit and k > 0: restart at it
+  logic                 pr_err_q;      // it has a line error
+  logic                 pr_mismatch_q; // it is not the sync byte at k
+  logic                 pr_at_cs_q, pr_at_last_q, pr_at_zero_q;
+  logic                 pr_cs_ok_q;    // at the checksum: every checksum byte so far and this one matched
+  logic                 pr_in_sum_q;
+  logic [31:0]          pr_cs_in_q, pr_cs_upd_q;  // the checksum before this byte, and updated by it
+  logic [31:0]          pr_cs_next;               // after it (shifted, updated or kept)
+  logic [7:0]           pr_data_q;
+  logic [TimeWidth-1:0] pr_time_q;
+  logic [6:0]           pr_p_q, pr_p1_q, pr_s1_q, pr_s_end_q;  // s + k, s + k + 1, s + 1, s + frame_len
+  logic [6:0]           pr_k1_q;                                 // k + 1 (1 .. 64)
+  logic [5:0]           pr_k1_k;                                 // k's next value (k + 1 mod 64)
+  assign pr_k1_k = pr_k1_q[5:0];
+
+  // ---- E: nf_frame_asm's step for port slot ------------------------------------------------------
+
+  logic                 in_valid, in_err, in_gap;
+  logic [7:0]           in_data;
+  logic [TimeWidth-1:0] in_time;
+
+  // Port slot's input byte.
+  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_valid (.sel_i(e_oh_q), .in_i(s_valid_i), .out_o(in_valid));
+  nf_onehot_mux #(.N(NPorts), .W(8)) u_in_data (.sel_i(e_oh_q), .in_i(s_data_i), .out_o(in_data));
+  nf_onehot_mux #(.N(NPorts), .W(TimeWidth)) u_in_time (.sel_i(e_oh_q), .in_i(s_time_i), .out_o(in_time));
+  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_err (.sel_i(e_oh_q), .in_i(s_err_i), .out_o(in_err));
+  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_gap (.sel_i(e_oh_q), .in_i(s_gap_i), .out_o(in_gap));
+  assign take     = in_valid && pr_ready_q;
+  assign wr_entry = {in_gap, in_err, in_time, in_data};
+
   // E's new context, field by field.
   logic                 emit_d, cs_ok_d;
   logic [6:0]           wr_d, s_d;
   logic [5:0]           k_d;
   logic [31:0]          cs_d;
   logic [TimeWidth-1:0] ftime_d;
-
-  assign c       = ctx_q[0 +: CtxW];
-  assign c1      = ctx_q[CtxW +: CtxW];
-  assign c_emit  = c.emit;
-  assign c_took  = c.took;
-  assign c_wr    = c.wr;
-  assign c_s     = c.s;
-  assign c_k     = c.k;
-  assign c_cs    = c.cs;
-  assign c_cs_ok = c.cs_ok;
-  assign c_ftime = c.ftime;
-  assign n_wr    = c1.wr;
-  assign n_s     = c1.s;
-  assign n_k     = c1.k;
-  assign ctx_d   = {emit_d, take, wr_d, s_d, k_d, cs_d, cs_ok_d, ftime_d};  // ctx_t's field order
-
-  assign slot_next   = (slot_q == LastPort) ? '0 : slot_q + 1'b1;
-  assign slot_ahead2 = (slot_next == LastPort) ? '0 : slot_next + 1'b1;
-
-  // ---- The ring: every port's 64 entries in one memory -------------------------------------------
-
-  // Written by E for port slot (the byte it takes), read by P for port slot_next: two ports, so
-  // a read never meets the write of its own entry (no_rw_check: no read-first emulation).
-  (* no_rw_check *) logic [EntryWidth-1:0] ring_q [2 ** RingAddrW];
-  logic                  take;
-  logic [EntryWidth-1:0] wr_entry, rd_mem_q;
-  logic [6:0]            p_ahead;  // s + k of port slot_next
-
-  assign p_ahead = n_s + {1'b0, n_k};
-
-  always_ff @(posedge clk_i) begin
-    if (take) ring_q[{slot_q, c_wr[5:0]}] <= wr_entry;
-    rd_mem_q <= ring_q[{slot_next, p_ahead[5:0]}];
-  end
-
-  // ---- P: the profile two slots ahead, then the next slot's prepared values ----------------------
-
-  logic [31:0] pf_sync_q;
-  logic [2:0]  pf_sync_len_q, pf_checksum_q;
-  logic [6:0]  pf_frame_len_q;
-  logic [5:0]  pf_from_q;
-  logic [2:0]  pf_cs_size;
-  logic [6:0]  pf_last_k, pf_cs_start;
-
-  assign pf_cs_size  = (pf_checksum_q == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
-                     : (pf_checksum_q == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
-  assign pf_last_k   = pf_frame_len_q - 7'd1;
-  assign pf_cs_start = pf_frame_len_q - {4'd0, pf_cs_size};
-
-  // Prepared for port slot (by P at the last edge).
-  logic [6:0]  pr_p_q, pr_wrm1_q, pr_frame_len_q;
-  logic        pr_ready_q;
-  logic [14:0] pr_kf_q;
-  logic [2:0]  pr_kind_q, pr_cs_size_q;
-  logic [31:0] pr_cs_init_q;  // two flops after synthesis: 0, 0xFFFF or 0xFFFFFFFF
-
-  // ---- E: nf_frame_asm's step for port slot ----------------------------------------------------------
-
-  logic                 in_valid, in_err, in_gap;
-  logic [7:0]           in_data;
-  logic [TimeWidth-1:0] in_time;
-  logic                 avail, b_err, b_gap, sync_mismatch, at_cs, in_sum, at_last, at_zero, cs_first, cs_match;
-  logic [7:0]           b_data, sync_byte, cs_top;
-  logic [TimeWidth-1:0] b_time;
-  logic [31:0]          cs_in, cs_shifted;
-
-  // Port slot's input byte.
-  assign in_valid = s_valid_i[slot_q];
-  assign in_data  = s_data_i[slot_q * 8 +: 8];
-  assign in_time  = s_time_i[slot_q * TimeWidth +: TimeWidth];
-  assign in_err   = s_err_i[slot_q];
-  assign in_gap   = s_gap_i[slot_q];
-  assign take     = in_valid && pr_ready_q;
-  assign wr_entry = {in_gap, in_err, in_time, in_data};
-
-  assign b_data   = rd_mem_q[7:0];
-  assign b_time   = rd_mem_q[8 +: TimeWidth];
-  assign b_err    = rd_mem_q[TimeWidth + 8];
-  assign b_gap    = rd_mem_q[TimeWidth + 9];
-  assign avail    = (pr_p_q != c_wr) && !(c_took && (pr_p_q == pr_wrm1_q));
-  assign sync_byte     = pr_kf_q[KfByte +: 8];
-  assign sync_mismatch = pr_kf_q[KfSync] && (b_data != sync_byte);
-  assign at_cs    = pr_kf_q[KfAtCs];
-  assign in_sum   = pr_kf_q[KfInSum];
-  assign at_last  = pr_kf_q[KfLast];
-  assign at_zero  = pr_kf_q[KfZero];
-  assign cs_first = pr_kf_q[KfCsFirst];
-  assign cs_in    = at_zero ? pr_cs_init_q : c_cs;
-  assign cs_top   = (pr_cs_size_q == 3'd4) ? c_cs[31:24] : (pr_cs_size_q == 3'd2) ? c_cs[15:8] : c_cs[7:0];
-  assign cs_match = (b_data == cs_top);
-  assign cs_shifted = {cs_in[23:0], 8'd0};
+  assign ctx_d = {emit_d, take, wr_d, s_d, k_d, cs_d, cs_ok_d, ftime_d};  // ctx_t's field order
 
   // The shared output stream and the counters' increments (for port slot, added at the next edge).
   logic                 valid_q, valid_d, first_q, first_d, last_q, last_d;
   logic [7:0]           data_q, data_d;
   logic [TimeWidth-1:0] time_q, time_d;
   logic [PortW-1:0]     port_q;
-  logic                 inc_good_q, inc_good_d, inc_cks_q, inc_cks_d, inc_ovr_q, inc_ovr_d, inc_lerr_q, inc_lerr_d;
+  logic                 inc_good_q, inc_good_d, inc_cks_q, inc_cks_d;
+  logic                 inc_ovr_q, inc_ovr_d, inc_lerr_q, inc_lerr_d;
   logic [6:0]           inc_skip_q, inc_skip_d;  // 0 .. 64
 
+  assign pr_cs_next = pr_at_cs_q  ? {pr_cs_in_q[23:0], 8'd0}
+                    : pr_in_sum_q ? pr_cs_upd_q : pr_cs_in_q;
+
   always_comb begin
-    emit_d = c_emit;
-    wr_d = c_wr;
-    s_d = c_s;
-    k_d = c_k;
-    cs_d = c_cs;
-    cs_ok_d = c_cs_ok;
-    ftime_d = c_ftime;
+    emit_d     = c_emit;
+    s_d        = c_s;
+    k_d        = c_k;
+    cs_d       = c_cs;
+    cs_ok_d    = c_cs_ok;
+    ftime_d    = c_ftime;
     valid_d    = 1'b0;
     first_d    = first_q;
     last_d     = last_q;
@@ -226,85 +286,101 @@ module nf_frame_engine #(
 
     if (c_emit) begin
       valid_d = 1'b1;
-      data_d  = b_data;
-      first_d = at_zero;
-      last_d  = at_last;
+      data_d  = pr_data_q;
+      first_d = pr_at_zero_q;
+      last_d  = pr_at_last_q;
       time_d  = c_ftime;
-      if (at_last) begin
-        emit_d = 1'b0;
-        s_d = c_s + pr_frame_len_q;
-        k_d = 6'd0;
+      if (pr_at_last_q) begin
+        emit_d     = 1'b0;
+        s_d        = pr_s_end_q;
+        k_d        = 6'd0;
         inc_good_d = 1'b1;
       end else begin
-        k_d = c_k + 6'd1;
+        k_d = pr_k1_k;
       end
     end else begin
       // The time of the byte at k = 0, whatever becomes of it (as nf_frame_asm).
-      if (at_zero) ftime_d = b_time;
-      if (avail) begin
-        if (b_gap && !at_zero) begin
-          inc_skip_d = {1'b0, c_k};        // bytes dropped before this one: restart here
-          s_d = pr_p_q;
-          k_d = 6'd0;
-        end else if (b_err) begin
-          inc_skip_d = {1'b0, c_k} + 7'd1; // no frame can hold this byte
-          s_d = pr_p_q + 7'd1;
-          k_d = 6'd0;
-        end else if (sync_mismatch) begin
-          inc_skip_d = 7'd1;               // not a header here
-          s_d = c_s + 7'd1;
-          k_d = 6'd0;
+      if (pr_at_zero_q) ftime_d = pr_time_q;
+      if (pr_avail_q) begin
+        if (pr_gap_q) begin
+          inc_skip_d = {1'b0, c_k};      // bytes dropped before this one: restart here
+          s_d        = pr_p_q;
+          k_d        = 6'd0;
+        end else if (pr_err_q) begin
+          inc_skip_d = pr_k1_q;          // no frame can hold this byte
+          s_d        = pr_p1_q;
+          k_d        = 6'd0;
+        end else if (pr_mismatch_q) begin
+          inc_skip_d = 7'd1;             // not a header here
+          s_d        = pr_s1_q;
+          k_d        = 6'd0;
         end else begin
-          if (at_cs) begin
-            cs_ok_d = ((cs_first || c_cs_ok) && cs_match);
-            cs_d = cs_shifted;
-          end else if (in_sum) begin
-            cs_d = checksum_update(pr_kind_q, cs_in, b_data);
-          end else begin
-            cs_d = cs_in;
-          end
-          if (at_last) begin
+          cs_d = pr_cs_next;
+          if (pr_at_cs_q) cs_ok_d = pr_cs_ok_q;
+          if (pr_at_last_q) begin
             if (cs_ok_d) begin
               emit_d = 1'b1;
-              k_d = 6'd0;
+              k_d    = 6'd0;
             end else begin
               inc_cks_d  = 1'b1;
               inc_skip_d = 7'd1;
-              s_d = c_s + 7'd1;
-              k_d = 6'd0;
+              s_d        = pr_s1_q;
+              k_d        = 6'd0;
             end
           end else begin
-            k_d = c_k + 6'd1;
+            k_d = pr_k1_k;
           end
         end
       end
     end
-
-    // The input side: a byte is taken unless the ring is full.
-    if (take) wr_d = c_wr + 7'd1;
-    inc_ovr_d  = take && in_gap;
-    inc_lerr_d = take && in_err;
   end
 
+  // The input side: a byte is taken unless the ring is full.
+  assign wr_d       = c_wr + {6'd0, take};
+  assign inc_ovr_d  = take && in_gap;
+  assign inc_lerr_d = take && in_err;
+
   // ---- Registers ------------------------------------------------------------------------------------
+
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       slot_q         <= '0;
+      slot_r_q       <= PortW'(3);
+      e_oh_q         <= NPorts'(1);
+      r_oh_q         <= NPorts'(1) << 3;
       ctx_q          <= '0;
       pf_sync_q      <= '0;
       pf_sync_len_q  <= '0;
       pf_frame_len_q <= '0;
-      pf_checksum_q  <= '0;
+      pf_kind_q      <= '0;
       pf_from_q      <= '0;
-      pr_p_q         <= '0;
-      pr_wrm1_q      <= '1;
+      qr_rd_q        <= '0;
+      qr_p_q         <= '0;
+      qr_kf_q        <= 15'd1 << KfZero;
+      qr_cs_in_q     <= '0;
+      qr_cs_top_q    <= '0;
+      qr_kind_q      <= '0;
+      qr_frame_len_q <= '0;
       pr_ready_q     <= 1'b1;
-      pr_kf_q        <= 15'd1 << KfZero;
-      pr_frame_len_q <= '0;
-      pr_kind_q      <= '0;
-      pr_cs_size_q   <= 3'd1;
-      pr_cs_init_q   <= '0;
+      pr_avail_q     <= 1'b0;
+      pr_gap_q       <= 1'b0;
+      pr_err_q       <= 1'b0;
+      pr_mismatch_q  <= 1'b0;
+      pr_at_cs_q     <= 1'b0;
+      pr_at_last_q   <= 1'b0;
+      pr_at_zero_q   <= 1'b1;
+      pr_cs_ok_q     <= 1'b0;
+      pr_in_sum_q    <= 1'b0;
+      pr_cs_in_q     <= '0;
+      pr_cs_upd_q    <= '0;
+      pr_data_q      <= '0;
+      pr_time_q      <= '0;
+      pr_p_q         <= '0;
+      pr_p1_q        <= 7'd1;
+      pr_s1_q        <= 7'd1;
+      pr_s_end_q     <= '0;
+      pr_k1_q        <= 7'd1;
       valid_q        <= 1'b0;
       first_q        <= 1'b0;
       last_q         <= 1'b0;
@@ -317,23 +393,45 @@ module nf_frame_engine #(
       inc_ovr_q      <= 1'b0;
       inc_lerr_q     <= 1'b0;
     end else begin
-      slot_q <= slot_next;
+      slot_q   <= next_port(slot_q);
+      slot_r_q <= next_port(slot_r_q);
+      e_oh_q   <= e_oh_next;
+      r_oh_q   <= {r_oh_q[NPorts-2:0], r_oh_q[NPorts-1]};
       ctx_q  <= {ctx_d, ctx_q[NPorts*CtxW-1:CtxW]};  // every context a slice down, E's to the end
-      // The profile of the port two slots ahead: P uses it at the next edge.
-      pf_sync_q      <= cfg_sync_i[slot_ahead2 * 32 +: 32];
-      pf_sync_len_q  <= cfg_sync_len_i[slot_ahead2 * 3 +: 3];
-      pf_frame_len_q <= cfg_frame_len_i[slot_ahead2 * 7 +: 7];
-      pf_checksum_q  <= cfg_checksum_i[slot_ahead2 * 3 +: 3];
-      pf_from_q      <= cfg_checksum_from_i[slot_ahead2 * 6 +: 6];
-      // P for port slot_next (its context is ctx_q[1], final since its last slot).
-      pr_p_q         <= p_ahead;
-      pr_wrm1_q      <= n_wr - 7'd1;
-      pr_ready_q     <= (n_wr - n_s) != 7'(nf_serial_pkg::RingSize);
-      pr_kf_q        <= k_flags(n_k, pf_sync_len_q, pf_sync_q, pf_cs_start, pf_last_k, pf_from_q);
-      pr_frame_len_q <= pf_frame_len_q;
-      pr_kind_q      <= pf_checksum_q;
-      pr_cs_size_q   <= pf_cs_size;
-      pr_cs_init_q   <= checksum_initial(pf_checksum_q);
+      // R: the profile of port slot + 3.
+      pf_sync_q      <= r_sync;
+      pf_sync_len_q  <= r_sync_len;
+      pf_frame_len_q <= r_frame_len;
+      pf_kind_q      <= r_kind;
+      pf_from_q      <= r_from;
+      // Q, for port slot + 2.
+      qr_rd_q        <= rd_mem_q;
+      qr_p_q         <= cq.s + {1'b0, cq.k};
+      qr_kf_q        <= k_flags(cq.k, pf_sync_len_q, pf_sync_q, q_cs_start, q_last_k, pf_from_q);
+      qr_cs_in_q     <= q_cs_in;
+      qr_cs_top_q    <= q_cs_top;
+      qr_kind_q      <= pf_kind_q;
+      qr_frame_len_q <= pf_frame_len_q;
+      // P, for port slot + 1.
+      pr_ready_q     <= (cp.wr - cp.s) != 7'(nf_serial_pkg::RingSize);
+      pr_avail_q     <= p_avail;
+      pr_gap_q       <= p_gap && !qr_kf_q[KfZero];
+      pr_err_q       <= p_err;
+      pr_mismatch_q  <= qr_kf_q[KfSync] && (p_data != qr_kf_q[KfByte +: 8]);
+      pr_at_cs_q     <= qr_kf_q[KfAtCs];
+      pr_at_last_q   <= qr_kf_q[KfLast];
+      pr_at_zero_q   <= qr_kf_q[KfZero];
+      pr_cs_ok_q     <= (qr_kf_q[KfCsFirst] || cp.cs_ok) && (p_data == qr_cs_top_q);
+      pr_in_sum_q    <= p_in_sum;
+      pr_cs_in_q     <= qr_cs_in_q;
+      pr_cs_upd_q    <= p_cs_upd;
+      pr_data_q      <= p_data;
+      pr_time_q      <= p_time;
+      pr_p_q         <= qr_p_q;
+      pr_p1_q        <= qr_p_q + 7'd1;
+      pr_s1_q        <= cp.s + 7'd1;
+      pr_s_end_q     <= cp.s + qr_frame_len_q;
+      pr_k1_q        <= {1'b0, cp.k} + 7'd1;
       // E's outputs.
       valid_q    <= valid_d;
       first_q    <= first_d;
@@ -374,9 +472,9 @@ module nf_frame_engine #(
     assign cnt_skipped_o[j * CountWidth +: CountWidth]  = skip_q;
     assign cnt_overrun_o[j * CountWidth +: CountWidth]  = ovr_q;
     assign cnt_line_err_o[j * CountWidth +: CountWidth] = lerr_q;
-    assign s_ready_o[j]      = (slot_q == PortW'(j)) && pr_ready_q;
   end
 
+  assign s_ready_o = pr_ready_q ? e_oh_q : '0;  // port slot's FIFO pops at the edge if its ring has room
   assign m_valid_o = valid_q;
   assign m_port_o  = port_q;
   assign m_data_o  = data_q;
@@ -385,7 +483,7 @@ module nf_frame_engine #(
   assign m_time_o  = time_q;
 
 `ifndef SYNTHESIS
-  initial assert (NPorts >= 2 && NPorts <= 8) else $error("nf_frame_engine: NPorts must be 2 to 8");
+  initial assert (NPorts >= 4 && NPorts <= 8) else $error("nf_frame_engine: NPorts must be 4 to 8");
   initial assert ($bits(ctx_t) == CtxW) else $error("nf_frame_engine: CtxW is not the context's width");
 `endif
 

@@ -16,14 +16,16 @@
 
   function automatic logic [31:0] checksum_update(logic [2:0] kind, logic [31:0] state, logic [7:0] b);
     logic [31:0] v;
-    logic [8:0]  sum;
-    logic [7:0]  sub;
+    logic [7:0]  sum;
+    logic [8:0]  sum1;
     logic [15:0] c16;
     logic [31:0] c32;
     // Casts and masks, no constant part-selects: the call is inside the always_comb (Icarus
     // does not take part-selects in an always_* process).
-    sum = 9'(state & 32'h0000_00FF) + 9'(b);
-    sub = 8'(sum) + 8'd1;  // sum - 255 when sum >= 255
+    // Sum mod 255 without a compare after the add: the sum is >= 255 exactly when sum + 1 carries
+    // out of 8 bits, and then sum - 255 is sum + 1's low byte.
+    sum  = 8'(state & 32'h0000_00FF) + b;
+    sum1 = 9'(state & 32'h0000_00FF) + 9'(b) + 9'd1;
     c16 = 16'(state) ^ (16'(b) << 8);
     c32 = state ^ (32'(b) << 24);
     for (int i = 0; i < 8; i++) begin
@@ -31,11 +33,11 @@
       c32 = ((c32 & 32'h8000_0000) != 32'd0) ? ((c32 << 1) ^ nf_serial_pkg::Crc32Poly) : (c32 << 1);
     end
     case (kind)
-      nf_serial_pkg::ChecksumSum256:     v = 32'(8'(sum));                              // sum mod 256
-      nf_serial_pkg::ChecksumSum255:     v = {24'd0, (sum >= 9'd255) ? sub : 8'(sum)};  // sum mod 255
-      nf_serial_pkg::ChecksumXor8:       v = state ^ 32'(b);                            // XOR
-      nf_serial_pkg::ChecksumCrc16Ccitt: v = 32'(c16);                                  // CRC-16/CCITT-FALSE
-      nf_serial_pkg::ChecksumCrc32Mpeg2: v = c32;                                       // CRC-32/MPEG-2
+      nf_serial_pkg::ChecksumSum256:     v = 32'(sum);                                    // mod 256
+      nf_serial_pkg::ChecksumSum255:     v = {24'd0, (sum1 >= 9'd256) ? 8'(sum1) : sum};  // mod 255
+      nf_serial_pkg::ChecksumXor8:       v = state ^ 32'(b);                              // XOR
+      nf_serial_pkg::ChecksumCrc16Ccitt: v = 32'(c16);                                    // CRC-16/CCITT-FALSE
+      nf_serial_pkg::ChecksumCrc32Mpeg2: v = c32;                                         // CRC-32/MPEG-2
       default:                           v = state;
     endcase
     checksum_update = v;

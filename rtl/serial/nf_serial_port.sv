@@ -1,5 +1,5 @@
 `default_nettype none
-// One receive port: nf_uart_rx -> nf_fifo -> nf_frame_asm.
+// One receive port: nf_serial_rx (nf_uart_rx -> nf_fifo) -> nf_frame_asm.
 //   - Byte mode (cfg_frame_en_i = 0: ASCII ports, the compass, the GPS, host commands): the DSP
 //     reads the FIFO through m_byte_* (valid/ready), each byte with its flags, its start-bit time
 //     and the gap bit (bytes lost to an overrun just before it).
@@ -7,8 +7,8 @@
 //     FIFO and sends good frames out of m_frame_* (no back-pressure; a frame buffer takes them).
 // time_us_i is the FPGA's free-running microsecond counter: every byte carries its start-bit time
 // (nf_uart_rx latches it at tick 1 of the start bit), a frame the time of its first byte.
-// FIFO word: {time, noise, break, parity error, framing error, data}. A byte with a framing or
-// parity error or a break is a line error for the frame assembler.
+// The FPGA top's ports share one nf_frame_engine instead (nf_rx_port); this block is the port
+// with an assembler of its own, as its model composes it.
 // Model: nf::ref::serial::SerialPort (refmodel/serial/serial_port.hpp).
 module nf_serial_port #(
   parameter int FifoDepth = 2 ** nf_serial_pkg::PortFifoDepthLog2
@@ -53,57 +53,32 @@ module nf_serial_port #(
   output logic [31:0]             cnt_line_err_o
 );
 
-  localparam int WordWidth = nf_serial_pkg::PortWordWidth;  // refmodel/serial/serial_consts.json
-
-  logic        rx_valid, rx_ferr, rx_perr, rx_brk, rx_noise;
-  logic [7:0]  rx_data;
-  logic [31:0] rx_time;
-
-  nf_uart_rx #(.TimeWidth(32)) u_rx (
-    .clk_i,
-    .rst_ni,
-    .rxd_i,
-    .cfg_baud_inc_i,
-    .cfg_parity_i,
-    .cfg_stop2_i,
-    .time_i         (time_us_i),
-    .m_valid_o      (rx_valid),
-    .m_data_o       (rx_data),
-    .m_frame_err_o  (rx_ferr),
-    .m_parity_err_o (rx_perr),
-    .m_break_o      (rx_brk),
-    .m_noise_o      (rx_noise),
-    .m_time_o       (rx_time)
-  );
-
-  logic                 fifo_valid, fifo_ready, fifo_gap, fifo_full, asm_ready;
-  logic [WordWidth-1:0] fifo_word;
-
-  nf_fifo #(.Width(WordWidth), .Depth(FifoDepth), .CountWidth(16)) u_fifo (
-    .clk_i,
-    .rst_ni,
-    .wr_valid_i      (rx_valid),
-    .wr_data_i       ({rx_time, rx_noise, rx_brk, rx_perr, rx_ferr, rx_data}),
-    .rd_ready_i      (fifo_ready),
-    .clear_overrun_i,
-    .rd_valid_o      (fifo_valid),
-    .rd_data_o       (fifo_word),
-    .rd_gap_o        (fifo_gap),
-    .full_o          (fifo_full),
-    .count_o         (fifo_count_o),
-    .overrun_o,
-    .overrun_count_o
-  );
-
-  logic        word_err;
+  logic        fifo_valid, fifo_ready, fifo_gap, word_err, asm_ready;
   logic [7:0]  word_data;
   logic [3:0]  word_flags;
   logic [31:0] word_time;
 
-  assign word_data  = fifo_word[7:0];
-  assign word_flags = fifo_word[11:8];
-  assign word_time  = fifo_word[43:12];
-  assign word_err   = fifo_word[8] | fifo_word[9] | fifo_word[10];
+  nf_serial_rx #(.FifoDepth(FifoDepth)) u_rx (
+    .clk_i,
+    .rst_ni,
+    .rxd_i,
+    .time_us_i,
+    .cfg_baud_inc_i,
+    .cfg_parity_i,
+    .cfg_stop2_i,
+    .clear_overrun_i,
+    .m_valid_o       (fifo_valid),
+    .m_ready_i       (fifo_ready),
+    .m_data_o        (word_data),
+    .m_flags_o       (word_flags),
+    .m_err_o         (word_err),
+    .m_gap_o         (fifo_gap),
+    .m_time_o        (word_time),
+    .fifo_count_o,
+    .overrun_o,
+    .overrun_count_o
+  );
+
   assign fifo_ready = cfg_frame_en_i ? asm_ready : m_byte_ready_i;
 
   nf_frame_asm #(.TimeWidth(32), .CountWidth(32)) u_asm (
@@ -137,10 +112,6 @@ module nf_serial_port #(
   assign m_byte_flags_o = word_flags;
   assign m_byte_gap_o   = fifo_gap;
   assign m_byte_time_o  = word_time;
-
-  // full_o is read through fifo_count_o; unused here.
-  logic unused_full;
-  assign unused_full = fifo_full;
 
 endmodule
 `default_nettype wire

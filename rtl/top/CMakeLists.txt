@@ -2,8 +2,8 @@
 # nf_regs and its package generated from rtl/top/regmap.json (cmake/NfRegmap.cmake).
 
 set(common ../common/nf_sync2.sv ../common/nf_reset_sync.sv)
-set(serial ../serial/nf_baud_gen.sv ../serial/nf_uart_rx.sv ../serial/nf_fifo.sv ../serial/nf_frame_asm.sv
-           ../serial/nf_serial_port.sv ../serial/nf_uart_tx.sv)
+set(serial_rx ../serial/nf_baud_gen.sv ../serial/nf_uart_rx.sv ../serial/nf_fifo.sv ../serial/nf_serial_rx.sv)
+set(serial ${serial_rx} ../common/nf_onehot_mux.sv ../serial/nf_frame_engine.sv ../serial/nf_uart_tx.sv)
 set(encoder ../common/nf_valid_pipe.sv
             ../encoder/nf_cordic_vector.sv ../encoder/nf_encoder_correct.sv
             ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_mag.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
@@ -25,7 +25,7 @@ nf_rtl_block(frame_fifo TOP nf_frame_fifo PACKAGES ${NF_TOP_PKG_SV} SOURCES ../s
 nf_rtl_block(tx_port TOP nf_tx_port PACKAGES ${NF_SERIAL_PKG_SV} ${NF_TOP_PKG_SV} SOURCES ../serial/nf_fifo.sv ../serial/nf_baud_gen.sv ../serial/nf_uart_tx.sv
              nf_tx_port.sv NO_RESOURCES)
 nf_rtl_block(rx_port TOP nf_rx_port PACKAGES ${NF_REGMAP_PKG_SV} ${NF_SERIAL_PKG_SV} ${NF_TOP_PKG_SV}
-             SOURCES ${common} ${serial} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
+             SOURCES ${common} ${serial_rx} nf_frame_fifo.sv nf_rx_port.sv CHECKS_ONLY)
 nf_rtl_block(enc_port TOP nf_enc_port PACKAGES ${NF_ENCODER_PKG_SV} ${NF_TOP_PKG_SV}
              SOURCES ../common/nf_sync2.sv nf_adc_dual.sv ${encoder} nf_enc_port.sv CHECKS_ONLY)
 

@@ -1,11 +1,14 @@
 `default_nettype none
 // One serial receive port as the register map shows it (block `uart`, one instance per port):
-// nf_serial_port (UART, receive FIFO, frame assembler) and nf_frame_fifo, one port per register
-// field (nf_regs' ports of the field, this instance's slice), so that nf_top only wires names.
+// nf_serial_rx (UART and receive FIFO) and nf_frame_fifo, one port per register field (nf_regs'
+// ports of the field, this instance's slice), so that nf_top only wires names. The frame
+// assembler is not here: the ports share one nf_frame_engine (in nf_top), which reads this port's
+// FIFO through asm_* in its slot and writes its good frames into fr_*.
 //   - Byte mode (ctrl.frame_en = 0): a read of rx_data pops one byte (rx_data_re_i, in the clock
 //     of the bus read, with rx_data_o showing the FIFO's head in that clock); its start-bit time
 //     moves to byte_time_o.
-//   - Frame mode: good frames go into the frame FIFO; a read of frame_data pops one word.
+//   - Frame mode: the engine takes the bytes; good frames go into the frame FIFO; a read of
+//     frame_data pops one word.
 // The interrupt: irq_event_o is high for one clock when a word became readable (frame mode: a
 // kept frame's last word was written; byte mode: rx_data's valid rose); irq_level_o is the
 // source now (a word is waiting), for sys.irq_raw. The firmware reads until valid = 0.
@@ -22,11 +25,7 @@ module nf_rx_port #(
   input  logic        ctrl_stop2_i,
   input  logic        ctrl_frame_en_i,
   input  logic [nf_regmap_pkg::UART_BAUD_BITS-1:0] baud_i,
-  input  logic [31:0] sync_i,
-  input  logic [2:0]  frame_cfg_sync_len_i,
   input  logic [6:0]  frame_cfg_frame_len_i,
-  input  logic [2:0]  frame_cfg_checksum_i,
-  input  logic [nf_regmap_pkg::UART_CHECKSUM_FROM_BITS-1:0] checksum_from_i,
   input  logic        cmd_clear_overrun_i,
   input  logic        cmd_clear_frame_overflow_i,
   // Read side: the fields of status, rx_data and frame_data, and the registers without fields.
@@ -48,13 +47,20 @@ module nf_rx_port #(
   output logic        frame_data_valid_o,
   output logic [31:0] frame_time_o,
   output logic [15:0] overrun_count_o,
-  output logic [31:0] cnt_good_o,
-  output logic [31:0] cnt_checksum_o,
-  output logic [31:0] cnt_skipped_o,
-  output logic [31:0] cnt_overrun_o,
-  output logic [31:0] cnt_line_err_o,
   output logic [15:0] frame_fifo_count_o,
   output logic [15:0] frame_drop_count_o,
+  // The frame engine's slot of this port: the FIFO's bytes (frame mode only), its good frames.
+  output logic        asm_valid_o,
+  input  logic        asm_ready_i,
+  output logic [7:0]  asm_data_o,
+  output logic [31:0] asm_time_o,
+  output logic        asm_err_o,
+  output logic        asm_gap_o,
+  input  logic        fr_valid_i,
+  input  logic [7:0]  fr_data_i,
+  input  logic        fr_first_i,
+  input  logic        fr_last_i,
+  input  logic [31:0] fr_time_i,
   // Interrupt source.
   output logic        irq_event_o,
   output logic        irq_level_o
@@ -63,51 +69,41 @@ module nf_rx_port #(
   localparam int FifoCountW  = $clog2(FifoDepth) + 1;
   localparam int FrameCountW = $clog2(FrameDepth) + 1;
 
-  logic                  byte_valid, byte_gap;
+  logic                  byte_valid, byte_gap, byte_err, fifo_ready;
   logic [7:0]            byte_data;
   logic [3:0]            byte_flags;
   logic [31:0]           byte_time;
-  logic                  fr_valid, fr_first, fr_last;
-  logic [7:0]            fr_data;
-  logic [31:0]           fr_time;
   logic [FifoCountW-1:0] fifo_count;
-  logic                  overrun;
+  logic                  overrun, fifo_valid;
 
-  nf_serial_port #(.FifoDepth(FifoDepth)) u_port (
+  nf_serial_rx #(.FifoDepth(FifoDepth)) u_rx (
     .clk_i,
     .rst_ni,
     .rxd_i,
     .time_us_i,
-    .cfg_baud_inc_i      (baud_i),
-    .cfg_parity_i        (ctrl_parity_i),
-    .cfg_stop2_i         (ctrl_stop2_i),
-    .cfg_frame_en_i      (ctrl_frame_en_i),
-    .cfg_sync_i          (sync_i),
-    .cfg_sync_len_i      (frame_cfg_sync_len_i),
-    .cfg_frame_len_i     (frame_cfg_frame_len_i),
-    .cfg_checksum_i      (frame_cfg_checksum_i),
-    .cfg_checksum_from_i (checksum_from_i),
-    .clear_overrun_i     (cmd_clear_overrun_i),
-    .m_byte_valid_o      (byte_valid),
-    .m_byte_ready_i      (rx_data_re_i),
-    .m_byte_data_o       (byte_data),
-    .m_byte_flags_o      (byte_flags),
-    .m_byte_gap_o        (byte_gap),
-    .m_byte_time_o       (byte_time),
-    .m_frame_valid_o     (fr_valid),
-    .m_frame_data_o      (fr_data),
-    .m_frame_first_o     (fr_first),
-    .m_frame_last_o      (fr_last),
-    .m_frame_time_o      (fr_time),
-    .fifo_count_o        (fifo_count),
-    .overrun_o           (overrun),
-    .overrun_count_o,
-    .cnt_good_o,
-    .cnt_checksum_o,
-    .cnt_skipped_o,
-    .cnt_overrun_o,
-    .cnt_line_err_o
+    .cfg_baud_inc_i  (baud_i),
+    .cfg_parity_i    (ctrl_parity_i),
+    .cfg_stop2_i     (ctrl_stop2_i),
+    .clear_overrun_i (cmd_clear_overrun_i),
+    .m_valid_o       (fifo_valid),
+    .m_ready_i       (fifo_ready),
+    .m_data_o        (byte_data),
+    .m_flags_o       (byte_flags),
+    .m_err_o         (byte_err),
+    .m_gap_o         (byte_gap),
+    .m_time_o        (byte_time),
+    .fifo_count_o    (fifo_count),
+    .overrun_o       (overrun),
+    .overrun_count_o
   );
+
+  assign fifo_ready  = ctrl_frame_en_i ? asm_ready_i : rx_data_re_i;
+  assign byte_valid  = fifo_valid && !ctrl_frame_en_i;
+  assign asm_valid_o = fifo_valid && ctrl_frame_en_i;
+  assign asm_data_o  = byte_data;
+  assign asm_time_o  = byte_time;
+  assign asm_err_o   = byte_err;
+  assign asm_gap_o   = byte_gap;
 
   logic [15:0]            frame_word;
   logic [FrameCountW-1:0] frame_count;
@@ -116,11 +112,11 @@ module nf_rx_port #(
   nf_frame_fifo #(.Depth(FrameDepth)) u_frames (
     .clk_i,
     .rst_ni,
-    .s_valid_i        (fr_valid),
-    .s_data_i         (fr_data),
-    .s_first_i        (fr_first),
-    .s_last_i         (fr_last),
-    .s_time_i         (fr_time),
+    .s_valid_i        (fr_valid_i),
+    .s_data_i         (fr_data_i),
+    .s_first_i        (fr_first_i),
+    .s_last_i         (fr_last_i),
+    .s_time_i         (fr_time_i),
     .cfg_frame_len_i  (frame_cfg_frame_len_i),
     .rd_i             (frame_data_re_i),
     .clear_overflow_i (cmd_clear_frame_overflow_i),

@@ -9,8 +9,8 @@
 //   fields by name:
 //     sys:  nf_timebase (microsecond counter, sys.time, the stamp of every byte), nf_irq,
 //           nf_watchdog (sys.wdog_*: its expiry forces the PWM gates off);
-//     uart: one nf_rx_port (nf_serial_port + nf_frame_fifo) per instance: fog, incl, compass,
-//           gps, spare, host;
+//     uart: one nf_rx_port (nf_serial_rx + nf_frame_fifo) per instance: fog, incl, compass,
+//           gps, spare, host; one nf_frame_engine, the frame assembler of all six in turn;
 //     tx:   nf_tx_port (transmit FIFO + nf_uart_tx) on host_txd_o;
 //     enc:  nf_enc_port (nf_adc_dual, the dual SPI ADC -> nf_encoder_interp);
 //     pwm:  nf_pwm on the H-bridge gates.
@@ -107,11 +107,47 @@ module nf_top #(
   // [i * W +: W] with W = nf_regmap_pkg::UART_<REGISTER>[_<FIELD>]_WIDTH.
 `include "nf_regs_wiring.svh"
 
-  // ---- Serial receive ports: one nf_rx_port per uart instance --------------------------------
+  // ---- Serial receive ports: one nf_rx_port per uart instance, one nf_frame_engine for all ----
 
   localparam int NPorts = nf_regmap_pkg::UART_COUNT;
 
   logic [NPorts-1:0] rxd, rx_irq_event, rx_irq_level;
+  // The engine's side of each port (port i in slice i) and its one frame stream.
+  logic [NPorts-1:0]    asm_valid, asm_ready, asm_err, asm_gap, fr_valid;
+  logic [NPorts*8-1:0]  asm_data;
+  logic [NPorts*32-1:0] asm_time;
+  logic                 fe_valid, fe_first, fe_last;
+  logic [$clog2(NPorts)-1:0] fe_port;
+  logic [7:0]           fe_data;
+  logic [31:0]          fe_time;
+
+  // The profiles and counters are the uart fields' nets as they are: instance i in slice i.
+  nf_frame_engine #(.NPorts(NPorts)) u_frames (
+    .clk_i,
+    .rst_ni              (rst_n),
+    .s_valid_i           (asm_valid),
+    .s_ready_o           (asm_ready),
+    .s_data_i            (asm_data),
+    .s_time_i            (asm_time),
+    .s_err_i             (asm_err),
+    .s_gap_i             (asm_gap),
+    .cfg_sync_i          (uart_sync_q),
+    .cfg_sync_len_i      (uart_frame_cfg_sync_len_q),
+    .cfg_frame_len_i     (uart_frame_cfg_frame_len_q),
+    .cfg_checksum_i      (uart_frame_cfg_checksum_q),
+    .cfg_checksum_from_i (uart_checksum_from_q),
+    .m_valid_o           (fe_valid),
+    .m_port_o            (fe_port),
+    .m_data_o            (fe_data),
+    .m_first_o           (fe_first),
+    .m_last_o            (fe_last),
+    .m_time_o            (fe_time),
+    .cnt_good_o          (uart_cnt_good),
+    .cnt_checksum_o      (uart_cnt_checksum),
+    .cnt_skipped_o       (uart_cnt_skipped),
+    .cnt_overrun_o       (uart_cnt_overrun),
+    .cnt_line_err_o      (uart_cnt_line_err)
+  );
 
   // Instance order: nf_regmap_pkg::UART_<NAME>_IDX.
   assign rxd[nf_regmap_pkg::UART_FOG_IDX]     = fog_rxd_i;
@@ -125,11 +161,7 @@ module nf_top #(
     // Field widths (nf_regmap_pkg): instance i's slice of a field's net is [i * W +: W].
     localparam int WPar = nf_regmap_pkg::UART_CTRL_PARITY_WIDTH;
     localparam int WBaud = nf_regmap_pkg::UART_BAUD_BITS;
-    localparam int WSync = nf_regmap_pkg::UART_SYNC_WIDTH;
-    localparam int WFrom = nf_regmap_pkg::UART_CHECKSUM_FROM_BITS;
-    localparam int WSyn = nf_regmap_pkg::UART_FRAME_CFG_SYNC_LEN_WIDTH;
     localparam int WLen = nf_regmap_pkg::UART_FRAME_CFG_FRAME_LEN_WIDTH;
-    localparam int WChk = nf_regmap_pkg::UART_FRAME_CFG_CHECKSUM_WIDTH;
     localparam int WCnt = nf_regmap_pkg::UART_STATUS_FIFO_COUNT_WIDTH;
     localparam int WDat = nf_regmap_pkg::UART_RX_DATA_DATA_WIDTH;
     localparam int WFlg = nf_regmap_pkg::UART_RX_DATA_FLAGS_WIDTH;
@@ -144,11 +176,7 @@ module nf_top #(
       .ctrl_stop2_i               (uart_ctrl_stop2_q[i]),
       .ctrl_frame_en_i            (uart_ctrl_frame_en_q[i]),
       .baud_i                     (uart_baud_q[i*WBaud +: WBaud]),
-      .sync_i                     (uart_sync_q[i*WSync +: WSync]),
-      .frame_cfg_sync_len_i       (uart_frame_cfg_sync_len_q[i*WSyn +: WSyn]),
       .frame_cfg_frame_len_i      (uart_frame_cfg_frame_len_q[i*WLen +: WLen]),
-      .frame_cfg_checksum_i       (uart_frame_cfg_checksum_q[i*WChk +: WChk]),
-      .checksum_from_i            (uart_checksum_from_q[i*WFrom +: WFrom]),
       .cmd_clear_overrun_i        (uart_cmd_clear_overrun_pulse[i]),
       .cmd_clear_frame_overflow_i (uart_cmd_clear_frame_overflow_pulse[i]),
       .rx_data_re_i               (uart_rx_data_re[i]),
@@ -169,16 +197,23 @@ module nf_top #(
       .frame_data_valid_o         (uart_frame_data_valid[i]),
       .frame_time_o               (uart_frame_time[i*32 +: 32]),
       .overrun_count_o            (uart_overrun_count[i*16 +: 16]),
-      .cnt_good_o                 (uart_cnt_good[i*32 +: 32]),
-      .cnt_checksum_o             (uart_cnt_checksum[i*32 +: 32]),
-      .cnt_skipped_o              (uart_cnt_skipped[i*32 +: 32]),
-      .cnt_overrun_o              (uart_cnt_overrun[i*32 +: 32]),
-      .cnt_line_err_o             (uart_cnt_line_err[i*32 +: 32]),
       .frame_fifo_count_o         (uart_frame_fifo_count[i*16 +: 16]),
       .frame_drop_count_o         (uart_frame_drop_count[i*16 +: 16]),
+      .asm_valid_o                (asm_valid[i]),
+      .asm_ready_i                (asm_ready[i]),
+      .asm_data_o                 (asm_data[i*8 +: 8]),
+      .asm_time_o                 (asm_time[i*32 +: 32]),
+      .asm_err_o                  (asm_err[i]),
+      .asm_gap_o                  (asm_gap[i]),
+      .fr_valid_i                 (fr_valid[i]),
+      .fr_data_i                  (fe_data),
+      .fr_first_i                 (fe_first),
+      .fr_last_i                  (fe_last),
+      .fr_time_i                  (fe_time),
       .irq_event_o                (rx_irq_event[i]),
       .irq_level_o                (rx_irq_level[i])
     );
+    assign fr_valid[i] = fe_valid && (fe_port == $clog2(NPorts)'(i));
   end
 
   // ---- Output port -----------------------------------------------------------------------------
