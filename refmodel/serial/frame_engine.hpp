@@ -10,7 +10,7 @@
 //     valid is low and data, first, last and time hold the last byte sent by any port;
 //   - port j's counters show its FrameAsm's counters from the edge after its slot's edge.
 // The profiles must be valid and constant while bytes come in (FrameAsm's contract; the RTL takes
-// a port's profile two clocks before its slot).
+// a port's profile three clocks before its slot).
 
 #include <cstdint>
 #include <vector>

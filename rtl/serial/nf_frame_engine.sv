@@ -2,11 +2,10 @@
 // Frame engine: the frame assemblers of NPorts receive ports in one time-shared scanner. The bytes
 // of a serial port arrive hundreds of clocks apart (921600 baud: 1085 clocks at 100 MHz), so one
 // scanner serves the ports in turn, one port a clock (slot 0, 1, ..., NPorts - 1, 0, ...; NPorts
-// 4 to 8), and
-// every port's rings share one block RAM. Each port behaves exactly as an nf_frame_asm that sees a
-// clock edge only in its slot: the same profile, scan, checksum, counter and overflow rules
-// (refmodel/serial/frame_asm.hpp), at 1/NPorts of the rate: a port takes at most one byte and
-// sends at most one frame byte every NPorts clocks.
+// 4 to 8), and every port's rings share one block RAM. Each port behaves exactly as an
+// nf_frame_asm that sees a clock edge only in its slot: the same profile, scan, checksum, counter
+// and overflow rules (refmodel/serial/frame_asm.hpp), at 1/NPorts of the rate: a port takes at
+// most one byte and sends at most one frame byte every NPorts clocks.
 //   - s_ready_o[j] is high only in the clock before port j's edge (and while its ring has room):
 //     port j's FIFO pops at that edge, as it would with a stand-alone assembler.
 //   - The frame bytes of every port leave on one stream: m_valid_o for one clock per byte, with
@@ -28,6 +27,8 @@
 // The contexts rotate through NPorts registers, so each stage finds its port's at a fixed place
 // (E at 0, P at 1, Q at 2, R at 3), with no multiplexer; hence NPorts >= 4. The profile is
 // taken three clocks before the slot (it is constant while bytes come in, as for nf_frame_asm).
+// A port with no work (not sending, no byte from s + k on) is skipped by R, Q and P: E sees no
+// byte, and a simulator runs none of their logic for it.
 // The ring: NPorts x 64 entries of {gap, err, time, data}, written by E at {port slot, wr} and
 // read by R at {port slot + 3, s + k}: two ports, never one entry.
 // Model: nf::ref::serial::FrameEngine (refmodel/serial/frame_engine.hpp).
@@ -67,7 +68,6 @@ module nf_frame_engine #(
   output logic [NPorts*CountWidth-1:0]         cnt_line_err_o
 );
 
-  localparam int EntryWidth = TimeWidth + 10;  // {gap, err, time, data}
   localparam int PortW      = $clog2(NPorts);
   localparam int RingAddrW  = PortW + 6;
   localparam logic [PortW-1:0] LastPort = PortW'(NPorts - 1);
@@ -129,6 +129,26 @@ module nf_frame_engine #(
 
   // ---- R: the ring read and the profile, for port slot + 3 ---------------------------------------
 
+  // Port j's slice of a vector of per-port fields of w bits (w <= 32), for the one-hot j in oh (0 to
+  // 8 ports, zero-extended): one AND-OR level per port after synthesis, no index arithmetic.
+  // Shifts, no part-selects: it is called in the processes (Icarus 11).
+  function automatic logic [31:0] pick(logic [8*32-1:0] v, logic [7:0] oh, int w);
+    logic [31:0] r;
+    r = '0;
+    for (int j = 0; j < 8; j++) begin
+      if (oh[j]) r = r | 32'(v >> (w * j));
+    end
+    pick = (w >= 32) ? r : (r & ((32'd1 << w) - 32'd1));
+  endfunction
+
+  // A port has work in its slot only while it sends a frame or has bytes from s + k on; without
+  // (the ring scanned to its end, most slots) the stages skip it: P makes E see no byte, E takes
+  // input only, and a simulator runs none of the stages' logic.
+  logic [6:0] r_p;
+  logic       r_live;
+  assign r_p    = cr.s + {1'b0, cr.k};
+  assign r_live = cr.emit || (r_p != cr.wr);
+
   // Every port's 64 entries in one memory. Written by E for port slot, read by R for port slot + 3:
   // two ports, so a read never meets the write of its own entry (no_rw_check: no read-first
   // emulation). R's port took its last byte at least one edge before (its slot, NPorts >= 4 edges
@@ -143,52 +163,40 @@ module nf_frame_engine #(
   /* verilator lint_on UNUSEDSIGNAL */
   logic [TimeWidth-1:0]  rd_time_q;
   logic                  take;
-  logic [EntryWidth-1:0] wr_entry, rd_mem_q;
   logic [RingAddrW-1:0]  wr_addr, rd_addr;
-  logic [5:0]            r_addr;  // (s + k) mod 64
+  logic [7:0]            in_data;
+  logic [TimeWidth-1:0]  in_time;
+  logic                  in_valid, in_err, in_gap;
 
-  assign r_addr  = cr.s[5:0] + cr.k;
   assign wr_addr = {slot_q, c_wr[5:0]};
-  assign rd_addr = {slot_r_q, r_addr};
+  assign rd_addr = {slot_r_q, r_p[5:0]};
 
   always_ff @(posedge clk_i) begin
-    if (take) ring_time_q[wr_addr] <= wr_entry[8 +: TimeWidth];
-    rd_time_q <= ring_time_q[rd_addr];
+    if (take) ring_time_q[wr_addr] <= in_time;
+    if (r_live) rd_time_q <= ring_time_q[rd_addr];
   end
   always_ff @(posedge clk_i) begin
-    if (take) ring_byte_q[wr_addr] <= {22'd0, wr_entry[EntryWidth-1 -: 2], wr_entry[7:0]};
-    rd_byte_q <= ring_byte_q[rd_addr];
+    if (take) ring_byte_q[wr_addr] <= {22'd0, in_gap, in_err, in_data};
+    if (r_live) rd_byte_q <= ring_byte_q[rd_addr];
   end
-  assign rd_mem_q = {rd_byte_q[9:8], rd_time_q, rd_byte_q[7:0]};
 
-  logic [31:0] pf_sync_q, r_sync;
-  logic [2:0]  pf_sync_len_q, pf_kind_q, r_sync_len, r_kind;
-  logic [6:0]  pf_frame_len_q, r_frame_len;
-  logic [5:0]  pf_from_q, r_from;
-
-  nf_onehot_mux #(.N(NPorts), .W(32)) u_r_sync (.sel_i(r_oh_q), .in_i(cfg_sync_i), .out_o(r_sync));
-  nf_onehot_mux #(.N(NPorts), .W(3)) u_r_sync_len (.sel_i(r_oh_q), .in_i(cfg_sync_len_i), .out_o(r_sync_len));
-  nf_onehot_mux #(.N(NPorts), .W(7)) u_r_frame_len (.sel_i(r_oh_q), .in_i(cfg_frame_len_i),
-                                                    .out_o(r_frame_len));
-  nf_onehot_mux #(.N(NPorts), .W(3)) u_r_kind (.sel_i(r_oh_q), .in_i(cfg_checksum_i), .out_o(r_kind));
-  nf_onehot_mux #(.N(NPorts), .W(6)) u_r_from (.sel_i(r_oh_q), .in_i(cfg_checksum_from_i), .out_o(r_from));
+  // The profile of R's port, taken while it has work.
+  logic        pf_live_q;
+  logic [31:0] pf_sync_q;
+  logic [2:0]  pf_sync_len_q, pf_kind_q;
+  logic [6:0]  pf_frame_len_q;
+  logic [5:0]  pf_from_q;
 
   // ---- Q: for port slot + 2 ------------------------------------------------------------------------
 
   logic [2:0]  q_cs_size;
   logic [6:0]  q_last_k, q_cs_start;
-  logic [31:0] q_cs_in;
   logic [7:0]  q_cs_top;
 
-  assign q_cs_size  = (pf_kind_q == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
-                    : (pf_kind_q == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
-  assign q_last_k   = pf_frame_len_q - 7'd1;
-  assign q_cs_start = pf_frame_len_q - {4'd0, q_cs_size};
-  assign q_cs_in    = (cq.k == 6'd0) ? checksum_initial(pf_kind_q) : cq.cs;
-  // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs itself.
-  assign q_cs_top   = (q_cs_size == 3'd4) ? cq.cs[31:24] : (q_cs_size == 3'd2) ? cq.cs[15:8] : cq.cs[7:0];
-
-  logic [EntryWidth-1:0] qr_rd_q;      // the ring's byte at s + k
+  logic                  qr_live_q;
+  logic [7:0]            qr_data_q;    // the ring's byte at s + k
+  logic [TimeWidth-1:0]  qr_time_q;
+  logic                  qr_err_q, qr_gap_q;
   logic [6:0]            qr_p_q;       // s + k
   logic [14:0]           qr_kf_q;      // k's flags
   logic [31:0]           qr_cs_in_q;   // the checksum before this byte
@@ -198,23 +206,8 @@ module nf_frame_engine #(
 
   // ---- P: for port slot + 1 ------------------------------------------------------------------------
 
-  logic [7:0]           p_data;
-  logic [TimeWidth-1:0] p_time;
-  logic                 p_err, p_gap, p_avail, p_in_sum;
+  logic                 p_avail;
   logic [31:0]          p_cs_upd;
-
-  assign p_data = qr_rd_q[7:0];
-  assign p_time = qr_rd_q[8 +: TimeWidth];
-  assign p_err  = qr_rd_q[TimeWidth + 8];
-  assign p_gap  = qr_rd_q[TimeWidth + 9];
-  assign p_avail  = (qr_p_q != cp.wr) && !(cp.took && (qr_p_q == cp.wr - 7'd1));
-  assign p_in_sum = qr_kf_q[KfInSum];
-  // The checksum updated by this byte (E chooses it in the sum). The CRC's eight steps in the
-  // process, for a byte that will be scanned in the sum only: a simulator runs them only then.
-  always_comb begin
-    if (p_in_sum && p_avail) p_cs_upd = checksum_update(qr_kind_q, qr_cs_in_q, p_data);
-    else                     p_cs_upd = qr_cs_in_q;
-  end
 
   logic                 pr_ready_q;    // the ring has room
   logic                 pr_avail_q;    // the byte at s + k is in the ring, not taken at the last slot
@@ -235,18 +228,21 @@ module nf_frame_engine #(
 
   // ---- E: nf_frame_asm's step for port slot ------------------------------------------------------
 
-  logic                 in_valid, in_err, in_gap;
-  logic [7:0]           in_data;
-  logic [TimeWidth-1:0] in_time;
-
-  // Port slot's input byte.
-  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_valid (.sel_i(e_oh_q), .in_i(s_valid_i), .out_o(in_valid));
-  nf_onehot_mux #(.N(NPorts), .W(8)) u_in_data (.sel_i(e_oh_q), .in_i(s_data_i), .out_o(in_data));
-  nf_onehot_mux #(.N(NPorts), .W(TimeWidth)) u_in_time (.sel_i(e_oh_q), .in_i(s_time_i), .out_o(in_time));
-  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_err (.sel_i(e_oh_q), .in_i(s_err_i), .out_o(in_err));
-  nf_onehot_mux #(.N(NPorts), .W(1)) u_in_gap (.sel_i(e_oh_q), .in_i(s_gap_i), .out_o(in_gap));
-  assign take     = in_valid && pr_ready_q;
-  assign wr_entry = {in_gap, in_err, in_time, in_data};
+  // Port slot's input byte (its fields picked only when it is taken).
+  always_comb begin
+    in_valid = |(s_valid_i & e_oh_q);
+    take     = in_valid && pr_ready_q;
+    in_data  = '0;
+    in_time  = '0;
+    in_err   = 1'b0;
+    in_gap   = 1'b0;
+    if (take) begin
+      in_data = 8'(pick(256'(s_data_i), 8'(e_oh_q), 8));
+      in_time = TimeWidth'(pick(256'(s_time_i), 8'(e_oh_q), TimeWidth));
+      in_err  = pick(256'(s_err_i), 8'(e_oh_q), 1) != 32'd0;
+      in_gap  = pick(256'(s_gap_i), 8'(e_oh_q), 1) != 32'd0;
+    end
+  end
 
   // E's new context, field by field.
   logic                 emit_d, cs_ok_d;
@@ -298,38 +294,37 @@ module nf_frame_engine #(
       end else begin
         k_d = pr_k1_k;
       end
-    end else begin
-      // The time of the byte at k = 0, whatever becomes of it (as nf_frame_asm).
+    end else if (pr_avail_q) begin
+      // The time of the byte at k = 0, whatever becomes of it: a frame is sent only after a scan
+      // from k = 0, so it leaves with its first byte's time.
       if (pr_at_zero_q) ftime_d = pr_time_q;
-      if (pr_avail_q) begin
-        if (pr_gap_q) begin
-          inc_skip_d = {1'b0, c_k};      // bytes dropped before this one: restart here
-          s_d        = pr_p_q;
-          k_d        = 6'd0;
-        end else if (pr_err_q) begin
-          inc_skip_d = pr_k1_q;          // no frame can hold this byte
-          s_d        = pr_p1_q;
-          k_d        = 6'd0;
-        end else if (pr_mismatch_q) begin
-          inc_skip_d = 7'd1;             // not a header here
-          s_d        = pr_s1_q;
-          k_d        = 6'd0;
-        end else begin
-          cs_d = pr_cs_next;
-          if (pr_at_cs_q) cs_ok_d = pr_cs_ok_q;
-          if (pr_at_last_q) begin
-            if (cs_ok_d) begin
-              emit_d = 1'b1;
-              k_d    = 6'd0;
-            end else begin
-              inc_cks_d  = 1'b1;
-              inc_skip_d = 7'd1;
-              s_d        = pr_s1_q;
-              k_d        = 6'd0;
-            end
+      if (pr_gap_q) begin
+        inc_skip_d = {1'b0, c_k};      // bytes dropped before this one: restart here
+        s_d        = pr_p_q;
+        k_d        = 6'd0;
+      end else if (pr_err_q) begin
+        inc_skip_d = pr_k1_q;          // no frame can hold this byte
+        s_d        = pr_p1_q;
+        k_d        = 6'd0;
+      end else if (pr_mismatch_q) begin
+        inc_skip_d = 7'd1;             // not a header here
+        s_d        = pr_s1_q;
+        k_d        = 6'd0;
+      end else begin
+        cs_d = pr_cs_next;
+        if (pr_at_cs_q) cs_ok_d = pr_cs_ok_q;
+        if (pr_at_last_q) begin
+          if (cs_ok_d) begin
+            emit_d = 1'b1;
+            k_d    = 6'd0;
           end else begin
-            k_d = pr_k1_k;
+            inc_cks_d  = 1'b1;
+            inc_skip_d = 7'd1;
+            s_d        = pr_s1_q;
+            k_d        = 6'd0;
           end
+        end else begin
+          k_d = pr_k1_k;
         end
       end
     end
@@ -337,11 +332,10 @@ module nf_frame_engine #(
 
   // The input side: a byte is taken unless the ring is full.
   assign wr_d       = c_wr + {6'd0, take};
-  assign inc_ovr_d  = take && in_gap;
-  assign inc_lerr_d = take && in_err;
+  assign inc_ovr_d  = in_gap;  // 0 unless taken
+  assign inc_lerr_d = in_err;
 
   // ---- Registers ------------------------------------------------------------------------------------
-
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -350,12 +344,17 @@ module nf_frame_engine #(
       e_oh_q         <= NPorts'(1);
       r_oh_q         <= NPorts'(1) << 3;
       ctx_q          <= '0;
+      pf_live_q      <= 1'b0;
       pf_sync_q      <= '0;
       pf_sync_len_q  <= '0;
       pf_frame_len_q <= '0;
       pf_kind_q      <= '0;
       pf_from_q      <= '0;
-      qr_rd_q        <= '0;
+      qr_live_q      <= 1'b0;
+      qr_data_q      <= '0;
+      qr_time_q      <= '0;
+      qr_err_q       <= 1'b0;
+      qr_gap_q       <= 1'b0;
       qr_p_q         <= '0;
       qr_kf_q        <= 15'd1 << KfZero;
       qr_cs_in_q     <= '0;
@@ -397,41 +396,52 @@ module nf_frame_engine #(
       slot_r_q <= next_port(slot_r_q);
       e_oh_q   <= e_oh_next;
       r_oh_q   <= {r_oh_q[NPorts-2:0], r_oh_q[NPorts-1]};
-      ctx_q  <= {ctx_d, ctx_q[NPorts*CtxW-1:CtxW]};  // every context a slice down, E's to the end
-      // R: the profile of port slot + 3.
-      pf_sync_q      <= r_sync;
-      pf_sync_len_q  <= r_sync_len;
-      pf_frame_len_q <= r_frame_len;
-      pf_kind_q      <= r_kind;
-      pf_from_q      <= r_from;
+      ctx_q    <= {ctx_d, ctx_q[NPorts*CtxW-1:CtxW]};  // every context a slice down, E's to the end
+      // R, for port slot + 3: its profile (the ring read is above).
+      pf_live_q <= r_live;
+      if (r_live) begin
+        pf_sync_q      <= pick(256'(cfg_sync_i), 8'(r_oh_q), 32);
+        pf_sync_len_q  <= 3'(pick(256'(cfg_sync_len_i), 8'(r_oh_q), 3));
+        pf_frame_len_q <= 7'(pick(256'(cfg_frame_len_i), 8'(r_oh_q), 7));
+        pf_kind_q      <= 3'(pick(256'(cfg_checksum_i), 8'(r_oh_q), 3));
+        pf_from_q      <= 6'(pick(256'(cfg_checksum_from_i), 8'(r_oh_q), 6));
+      end
       // Q, for port slot + 2.
-      qr_rd_q        <= rd_mem_q;
-      qr_p_q         <= cq.s + {1'b0, cq.k};
-      qr_kf_q        <= k_flags(cq.k, pf_sync_len_q, pf_sync_q, q_cs_start, q_last_k, pf_from_q);
-      qr_cs_in_q     <= q_cs_in;
-      qr_cs_top_q    <= q_cs_top;
-      qr_kind_q      <= pf_kind_q;
-      qr_frame_len_q <= pf_frame_len_q;
-      // P, for port slot + 1.
-      pr_ready_q     <= (cp.wr - cp.s) != 7'(nf_serial_pkg::RingSize);
-      pr_avail_q     <= p_avail;
-      pr_gap_q       <= p_gap && !qr_kf_q[KfZero];
-      pr_err_q       <= p_err;
-      pr_mismatch_q  <= qr_kf_q[KfSync] && (p_data != qr_kf_q[KfByte +: 8]);
-      pr_at_cs_q     <= qr_kf_q[KfAtCs];
-      pr_at_last_q   <= qr_kf_q[KfLast];
-      pr_at_zero_q   <= qr_kf_q[KfZero];
-      pr_cs_ok_q     <= (qr_kf_q[KfCsFirst] || cp.cs_ok) && (p_data == qr_cs_top_q);
-      pr_in_sum_q    <= p_in_sum;
-      pr_cs_in_q     <= qr_cs_in_q;
-      pr_cs_upd_q    <= p_cs_upd;
-      pr_data_q      <= p_data;
-      pr_time_q      <= p_time;
-      pr_p_q         <= qr_p_q;
-      pr_p1_q        <= qr_p_q + 7'd1;
-      pr_s1_q        <= cp.s + 7'd1;
-      pr_s_end_q     <= cp.s + qr_frame_len_q;
-      pr_k1_q        <= {1'b0, cp.k} + 7'd1;
+      qr_live_q <= pf_live_q;
+      if (pf_live_q) begin
+        qr_data_q      <= rd_byte_q[7:0];
+        qr_time_q      <= rd_time_q;
+        qr_err_q       <= rd_byte_q[8];
+        qr_gap_q       <= rd_byte_q[9];
+        qr_p_q         <= cq.s + {1'b0, cq.k};
+        qr_kf_q        <= k_flags(cq.k, pf_sync_len_q, pf_sync_q, q_cs_start, q_last_k, pf_from_q);
+        qr_cs_in_q     <= (cq.k == 6'd0) ? checksum_initial(pf_kind_q) : cq.cs;
+        qr_cs_top_q    <= q_cs_top;
+        qr_kind_q      <= pf_kind_q;
+        qr_frame_len_q <= pf_frame_len_q;
+      end
+      // P, for port slot + 1: its room always (E takes its input), the rest while it has work.
+      pr_ready_q <= (cp.wr - cp.s) != 7'(nf_serial_pkg::RingSize);
+      pr_avail_q <= qr_live_q && p_avail;
+      if (qr_live_q) begin
+        pr_gap_q      <= qr_gap_q && !qr_kf_q[KfZero];
+        pr_err_q      <= qr_err_q;
+        pr_mismatch_q <= qr_kf_q[KfSync] && (qr_data_q != qr_kf_q[KfByte +: 8]);
+        pr_at_cs_q    <= qr_kf_q[KfAtCs];
+        pr_at_last_q  <= qr_kf_q[KfLast];
+        pr_at_zero_q  <= qr_kf_q[KfZero];
+        pr_cs_ok_q    <= (qr_kf_q[KfCsFirst] || cp.cs_ok) && (qr_data_q == qr_cs_top_q);
+        pr_in_sum_q   <= qr_kf_q[KfInSum];
+        pr_cs_in_q    <= qr_cs_in_q;
+        pr_cs_upd_q   <= p_cs_upd;
+        pr_data_q     <= qr_data_q;
+        pr_time_q     <= qr_time_q;
+        pr_p_q        <= qr_p_q;
+        pr_p1_q       <= qr_p_q + 7'd1;
+        pr_s1_q       <= cp.s + 7'd1;
+        pr_s_end_q    <= cp.s + qr_frame_len_q;
+        pr_k1_q       <= {1'b0, cp.k} + 7'd1;
+      end
       // E's outputs.
       valid_q    <= valid_d;
       first_q    <= first_d;
@@ -445,6 +455,24 @@ module nf_frame_engine #(
       inc_ovr_q  <= inc_ovr_d;
       inc_lerr_q <= inc_lerr_d;
     end
+  end
+
+  // Q's profile-derived values (outside the processes: part-selects, Icarus 11).
+  assign q_cs_size  = (pf_kind_q == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
+                    : (pf_kind_q == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
+  assign q_last_k   = pf_frame_len_q - 7'd1;
+  assign q_cs_start = pf_frame_len_q - {4'd0, q_cs_size};
+  // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs itself.
+  assign q_cs_top   = (q_cs_size == 3'd4) ? cq.cs[31:24] : (q_cs_size == 3'd2) ? cq.cs[15:8] : cq.cs[7:0];
+  // P: the byte is in the ring and was not taken at the port's last slot.
+  assign p_avail    = (qr_p_q != cp.wr) && !(cp.took && (qr_p_q == cp.wr - 7'd1));
+  // The checksum updated by this byte (E chooses it in the sum). The CRC's eight steps in the
+  // process, for a byte that will be scanned in the sum only: a simulator runs them only then.
+  logic p_scan_in_sum;
+  assign p_scan_in_sum = qr_live_q && qr_kf_q[KfInSum] && p_avail;
+  always_comb begin
+    if (p_scan_in_sum) p_cs_upd = checksum_update(qr_kind_q, qr_cs_in_q, qr_data_q);
+    else               p_cs_upd = qr_cs_in_q;
   end
 
   // The counters: port_q's take last edge's increments.
@@ -485,6 +513,7 @@ module nf_frame_engine #(
 `ifndef SYNTHESIS
   initial assert (NPorts >= 4 && NPorts <= 8) else $error("nf_frame_engine: NPorts must be 4 to 8");
   initial assert ($bits(ctx_t) == CtxW) else $error("nf_frame_engine: CtxW is not the context's width");
+  initial assert (TimeWidth <= 32) else $error("nf_frame_engine: TimeWidth above 32 (pick)");
 `endif
 
 endmodule

@@ -3,7 +3,7 @@
 
 set(common ../common/nf_sync2.sv ../common/nf_reset_sync.sv)
 set(serial_rx ../serial/nf_baud_gen.sv ../serial/nf_uart_rx.sv ../serial/nf_fifo.sv ../serial/nf_serial_rx.sv)
-set(serial ${serial_rx} ../common/nf_onehot_mux.sv ../serial/nf_frame_engine.sv ../serial/nf_uart_tx.sv)
+set(serial ${serial_rx} ../serial/nf_frame_engine.sv ../serial/nf_uart_tx.sv)
 set(encoder ../common/nf_valid_pipe.sv
             ../encoder/nf_cordic_vector.sv ../encoder/nf_encoder_correct.sv
             ../encoder/nf_encoder_stats.sv ../encoder/nf_encoder_mag.sv ../encoder/nf_encoder_track.sv ../encoder/nf_encoder_interp.sv)
