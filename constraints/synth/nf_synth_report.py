@@ -40,6 +40,7 @@ def run(cmd, log_path, allow_fail=False):
 
 # nextpnr's message when the design needs more logic cells (or other BELs) than the part has.
 HX8K_CELLS = 7680
+HX8K_RAMS = 32  # SB_RAM40_4K block RAMs (4 kbit each)
 NO_FIT = re.compile(r"Unable to place cell|no BELs remaining|Design uses more|not enough", re.IGNORECASE)
 
 
@@ -447,9 +448,10 @@ def block(args):
           f"tee -q -o {work}/ice40_stat.json stat -json", work / "ice40_block.log")
     ice = cell_counts(work / "ice40_stat.json")
 
-    # HX8K: 7680 logic cells, each one LUT4 and one DFF. A block with more of either cannot be
-    # placed: no Fmax figure (the report says so), and the shell run is skipped.
-    if sum_cells(ice, r"SB_LUT4") > HX8K_CELLS or sum_cells(ice, r"SB_DFF\w*") > HX8K_CELLS:
+    # HX8K: 7680 logic cells, each one LUT4 and one DFF, and 32 block RAMs. A block with more of
+    # any cannot be placed: no Fmax figure (the report says so), and the shell run is skipped.
+    if (sum_cells(ice, r"SB_LUT4") > HX8K_CELLS or sum_cells(ice, r"SB_DFF\w*") > HX8K_CELLS
+            or sum_cells(ice, r"SB_RAM40_4K\w*") > HX8K_RAMS):
         return write_result(args, xc7, depth, ice, False, None, None)
 
     yosys(f"read_verilog -sv {files}; hierarchy -top {args.top}; proc; write_json {work}/ports.json",
@@ -501,6 +503,7 @@ def write_result(args, xc7, depth, ice, fits, fmax, critical):
             "LUT4": sum_cells(ice, r"SB_LUT4"),
             "DFF": sum_cells(ice, r"SB_DFF\w*"),
             "CARRY": sum_cells(ice, r"SB_CARRY"),
+            "RAM": sum_cells(ice, r"SB_RAM40_4K\w*"),
             "fmax_mhz": round(fmax, 1) if fmax is not None else None,
             "fits_hx8k": fits,
             "critical_path_to": critical,
@@ -617,16 +620,16 @@ def doc(args):
     out += ["",
             "## Lattice iCE40 HX8K (ct256): Yosys `synth_ice40`, nextpnr-ice40 `--freq 100 --seed 1`",
             "",
-            "| block | SB_LUT4 | SB_DFF | SB_CARRY | Fmax estimate (MHz) | critical path ends at |",
-            "|---|---:|---:|---:|---:|---|"]
+            "| block | SB_LUT4 | SB_DFF | SB_CARRY | SB_RAM40_4K | Fmax estimate (MHz) | critical path ends at |",
+            "|---|---:|---:|---:|---:|---:|---|"]
     for b in blocks:
         i = b["ice40"]
         if not i.get("fits_hx8k", True):
-            fmax = "n/a: does not fit HX8K (7680 logic cells)"
+            fmax = f"n/a: does not fit HX8K ({HX8K_CELLS} logic cells, {HX8K_RAMS} SB_RAM40_4K)"
         else:
             fmax = f"{i['fmax_mhz']:.1f}" if i["fmax_mhz"] is not None else "n/a (no clocked path)"
         end = f"`{i['critical_path_to']}`" if i.get("critical_path_to") else ""
-        out.append(f"| {b['name']} | {i['LUT4']} | {i['DFF']} | {i['CARRY']} | {fmax} | {end} |")
+        out.append(f"| {b['name']} | {i['LUT4']} | {i['DFF']} | {i['CARRY']} | {i['RAM']} | {fmax} | {end} |")
     out += ["",
             "## How to read these figures",
             "",
@@ -647,10 +650,11 @@ def doc(args):
             "  register, every output captured into a shift register) because its ports outnumber the",
             "  package pins; the LUT4/DFF columns are for the block alone, without the shell.",
             "- \"does not fit HX8K\": the block needs more SB_LUT4 or SB_DFF than the HX8K's 7680 logic",
-            "  cells (no iCE40 part is larger), so it has no Fmax figure of its own; its timing estimate",
-            "  is that of the blocks it is made of, each in its own row (the FPGA top: rx_port /",
-            "  serial_port, encoder, pwm, uart_tx, emif_bridge, adc_dual, frame_fifo). The xc7 columns",
-            "  say whether it fits the xc7a35t (20800 LUT, 41600 FF, 50 BRAM36, 90 DSP48E1).",
+            "  cells or more than its 32 SB_RAM40_4K (no iCE40 part is larger), so it has no Fmax figure",
+            "  of its own; its timing estimate is that of the blocks it is made of, each in its own row",
+            "  (the FPGA top: rx_port, frame_engine, enc_port, pwm, uart_tx, emif_bridge, frame_fifo).",
+            "  The xc7 columns say whether it fits the xc7a35t (20800 LUT, 41600 FF, 50 BRAM36, 90",
+            "  DSP48E1).",
             "",
             "## Tools",
             "",

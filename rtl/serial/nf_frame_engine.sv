@@ -183,14 +183,18 @@ module nf_frame_engine #(
   // The profile of R's port, taken while it has work.
   logic        pf_live_q;
   logic [31:0] pf_sync_q;
-  logic [2:0]  pf_sync_len_q, pf_kind_q;
-  logic [6:0]  pf_frame_len_q;
+  logic [2:0]  pf_sync_len_q, pf_kind_q, pf_cs_size_q;  // the checksum's size: 1, 2 or 4
+  logic [6:0]  pf_frame_len_q, pf_last_k_q, pf_cs_start_q;  // frame_len - 1, frame_len - size
   logic [5:0]  pf_from_q;
+
+  // The checksum's size in bytes for a ChecksumKind.
+  function automatic logic [2:0] cs_size(logic [2:0] kind);
+    cs_size = (kind == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
+            : (kind == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
+  endfunction
 
   // ---- Q: for port slot + 2 ------------------------------------------------------------------------
 
-  logic [2:0]  q_cs_size;
-  logic [6:0]  q_last_k, q_cs_start;
   logic [7:0]  q_cs_top;
 
   logic                  qr_live_q;
@@ -198,6 +202,7 @@ module nf_frame_engine #(
   logic [TimeWidth-1:0]  qr_time_q;
   logic                  qr_err_q, qr_gap_q;
   logic [6:0]            qr_p_q;       // s + k
+  logic [6:0]            qr_p1_q;      // s + k + 1
   logic [14:0]           qr_kf_q;      // k's flags
   logic [31:0]           qr_cs_in_q;   // the checksum before this byte
   logic [7:0]            qr_cs_top_q;  // the checksum byte this byte must match (at the checksum)
@@ -348,7 +353,10 @@ module nf_frame_engine #(
       pf_sync_q      <= '0;
       pf_sync_len_q  <= '0;
       pf_frame_len_q <= '0;
+      pf_last_k_q    <= '0;
+      pf_cs_start_q  <= '0;
       pf_kind_q      <= '0;
+      pf_cs_size_q   <= 3'd1;
       pf_from_q      <= '0;
       qr_live_q      <= 1'b0;
       qr_data_q      <= '0;
@@ -356,6 +364,7 @@ module nf_frame_engine #(
       qr_err_q       <= 1'b0;
       qr_gap_q       <= 1'b0;
       qr_p_q         <= '0;
+      qr_p1_q        <= 7'd1;
       qr_kf_q        <= 15'd1 << KfZero;
       qr_cs_in_q     <= '0;
       qr_cs_top_q    <= '0;
@@ -402,8 +411,14 @@ module nf_frame_engine #(
       if (r_live) begin
         pf_sync_q      <= pick(256'(cfg_sync_i), 8'(r_oh_q), 32);
         pf_sync_len_q  <= 3'(pick(256'(cfg_sync_len_i), 8'(r_oh_q), 3));
+        // (Each pick written where it is used: synthesis shares them, and a simulator runs them only
+        // in this branch.)
         pf_frame_len_q <= 7'(pick(256'(cfg_frame_len_i), 8'(r_oh_q), 7));
+        pf_last_k_q    <= 7'(pick(256'(cfg_frame_len_i), 8'(r_oh_q), 7)) - 7'd1;
+        pf_cs_start_q  <= 7'(pick(256'(cfg_frame_len_i), 8'(r_oh_q), 7))
+                          - {4'd0, cs_size(3'(pick(256'(cfg_checksum_i), 8'(r_oh_q), 3)))};
         pf_kind_q      <= 3'(pick(256'(cfg_checksum_i), 8'(r_oh_q), 3));
+        pf_cs_size_q   <= cs_size(3'(pick(256'(cfg_checksum_i), 8'(r_oh_q), 3)));
         pf_from_q      <= 6'(pick(256'(cfg_checksum_from_i), 8'(r_oh_q), 6));
       end
       // Q, for port slot + 2.
@@ -414,7 +429,8 @@ module nf_frame_engine #(
         qr_err_q       <= rd_byte_q[8];
         qr_gap_q       <= rd_byte_q[9];
         qr_p_q         <= cq.s + {1'b0, cq.k};
-        qr_kf_q        <= k_flags(cq.k, pf_sync_len_q, pf_sync_q, q_cs_start, q_last_k, pf_from_q);
+        qr_p1_q        <= cq.s + {1'b0, cq.k} + 7'd1;
+        qr_kf_q        <= k_flags(cq.k, pf_sync_len_q, pf_sync_q, pf_cs_start_q, pf_last_k_q, pf_from_q);
         qr_cs_in_q     <= (cq.k == 6'd0) ? checksum_initial(pf_kind_q) : cq.cs;
         qr_cs_top_q    <= q_cs_top;
         qr_kind_q      <= pf_kind_q;
@@ -437,7 +453,7 @@ module nf_frame_engine #(
         pr_data_q     <= qr_data_q;
         pr_time_q     <= qr_time_q;
         pr_p_q        <= qr_p_q;
-        pr_p1_q       <= qr_p_q + 7'd1;
+        pr_p1_q       <= qr_p1_q;
         pr_s1_q       <= cp.s + 7'd1;
         pr_s_end_q    <= cp.s + qr_frame_len_q;
         pr_k1_q       <= {1'b0, cp.k} + 7'd1;
@@ -458,18 +474,15 @@ module nf_frame_engine #(
   end
 
   // Q's profile-derived values (outside the processes: part-selects, Icarus 11).
-  assign q_cs_size  = (pf_kind_q == nf_serial_pkg::ChecksumCrc16Ccitt) ? 3'd2
-                    : (pf_kind_q == nf_serial_pkg::ChecksumCrc32Mpeg2) ? 3'd4 : 3'd1;
-  assign q_last_k   = pf_frame_len_q - 7'd1;
-  assign q_cs_start = pf_frame_len_q - {4'd0, q_cs_size};
   // At the checksum k >= cs_start >= 1 (profile_is_valid: frame_len >= sync_len + size): cs itself.
-  assign q_cs_top   = (q_cs_size == 3'd4) ? cq.cs[31:24] : (q_cs_size == 3'd2) ? cq.cs[15:8] : cq.cs[7:0];
+  assign q_cs_top   = (pf_cs_size_q == 3'd4) ? cq.cs[31:24] : (pf_cs_size_q == 3'd2) ? cq.cs[15:8] : cq.cs[7:0];
   // P: the byte is in the ring and was not taken at the port's last slot.
-  assign p_avail    = (qr_p_q != cp.wr) && !(cp.took && (qr_p_q == cp.wr - 7'd1));
+  assign p_avail    = (qr_p_q != cp.wr) && !(cp.took && (qr_p1_q == cp.wr));
   // The checksum updated by this byte (E chooses it in the sum). The CRC's eight steps in the
-  // process, for a byte that will be scanned in the sum only: a simulator runs them only then.
+  // process, for a port with work and a byte in the sum only: a simulator runs them only then
+  // (the choice waits on two flops, not on p_avail's compares).
   logic p_scan_in_sum;
-  assign p_scan_in_sum = qr_live_q && qr_kf_q[KfInSum] && p_avail;
+  assign p_scan_in_sum = qr_live_q && qr_kf_q[KfInSum];
   always_comb begin
     if (p_scan_in_sum) p_cs_upd = checksum_update(qr_kind_q, qr_cs_in_q, qr_data_q);
     else               p_cs_upd = qr_cs_in_q;

@@ -6,7 +6,8 @@
 // from a byte offered every clock (the ring fills on re-scans and the input stalls) to sparse,
 // some ports idle; at the end of each segment each port's counts, held bytes and frame times
 // against refmodel/serial/frame_scan.hpp over the bytes it took. The first segments give every
-// port the same profile at full rate; --samples N bytes in all (default 6 * 10^5).
+// port the same profile at full rate; --samples N bytes in all (default 6 * 10^5). Last, every
+// port under the register map's reset profile (frame_len 0), then a valid one without a reset.
 //
 //   tb_frame_engine [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -63,8 +64,9 @@ class EngineBench {
  public:
   EngineBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_frame_engine", opt.inject_mismatch), rng_(opt.seed), model_(kPorts) {
-    for (const char* p : {"good_frame", "checksum_error", "line_error", "gap", "ring_full_stall", "all_ports_busy",
-                          "port_idle", "frame_len_64", "truth_segment", "interleaved_frames"}) {
+    for (const char* p :
+         {"good_frame", "checksum_error", "line_error", "gap", "ring_full_stall", "all_ports_busy", "port_idle",
+          "frame_len_64", "truth_segment", "interleaved_frames", "invalid_profile_recovered"}) {
       sb_.declare(p);
     }
     for (unsigned j = 0; j < kPorts; ++j) {
@@ -112,6 +114,45 @@ class EngineBench {
 
   nf::tb::Rng& rng() { return rng_; }
   std::uint64_t bytes() const { return bytes_; }
+  // The register map's reset profile (frame_len 0, not valid: no frame can end, so on a ring of
+  // sync bytes the scanner runs k through its 6-bit wrap again and again) on every port, then the
+  // short profile written without a reset: frames must come out of every port. The RTL alone, as
+  // in tb_frame_asm: the model's contract keeps the profile valid and constant while bytes come in.
+  void recovers_after_an_invalid_profile() {
+    tb_.reset();
+    auto& d = tb_.dut();
+    const FrameAsmConfig good = FrameAsmConfig::from(nf::tb::frames::kShortProfile);  // 81 81: a frame
+    FrameAsmConfig reset_value = good;
+    reset_value.frame_len = 0;
+    auto clock = [&](bool valid) {
+      for (unsigned j = 0; j < kPorts; ++j) {
+        set_field(d.s_valid_i, j, 1, valid);
+        set_field(d.s_data_i, j, 8, 0x81);
+        set_field(d.s_err_i, j, 1, 0);
+        set_field(d.s_gap_i, j, 1, 0);
+        d.s_time_i[j] = 0;
+      }
+      tb_.tick();
+    };
+    drive_profiles(std::vector<FrameAsmConfig>(kPorts, reset_value));
+    for (int i = 0; i < 6000; ++i) clock(true);
+    const std::int64_t stalled = d.s_ready_o == 0 ? 1 : 0;
+    std::array<std::int64_t, kPorts> before{};
+    for (unsigned j = 0; j < kPorts; ++j) before[j] = d.cnt_good_o[j];
+    drive_profiles(std::vector<FrameAsmConfig>(kPorts, good));
+    for (int i = 0; i < 60; ++i) clock(false);
+    for (int i = 0; i < 6000; ++i) clock(i % 12 < 6);
+    std::int64_t least = -1;
+    for (unsigned j = 0; j < kPorts; ++j) {
+      const std::int64_t found = static_cast<std::int64_t>(d.cnt_good_o[j]) - before[j];
+      least = least < 0 || found < least ? found : least;
+    }
+    sb_.check(tb_.cycle(), 0,
+              [&] { return "fewest frames on a port after the reset profile: " + std::to_string(least); },
+              {{"rings_full_under_reset_profile", stalled, 1}, {"recovered", least >= 100, 1}});
+    sb_.cover("invalid_profile_recovered", least >= 100);
+  }
+
   int finish() {
     std::cout << "tb_frame_engine: " << tb_.cycle() << " cycles, " << bytes_ << " bytes in, " << frames_total_
               << " frames out, " << static_cast<std::uint64_t>(tb_.cycles_per_second()) << " cycles/s\n";
@@ -248,5 +289,6 @@ int main(int argc, char** argv) {
     }
     b.run(ps);
   }
+  b.recovers_after_an_invalid_profile();
   return b.finish();
 }
