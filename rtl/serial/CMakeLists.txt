@@ -11,6 +11,9 @@ nf_rtl_block(fifo TOP nf_fifo SOURCES nf_fifo.sv VERILATOR_ARGS -GWidth=12 -GDep
 nf_rtl_block(frame_asm TOP nf_frame_asm PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_asm.sv)
 # The six receive ports' frame assemblers in one time-shared scanner (docs/protocols.md).
 nf_rtl_block(frame_engine TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv)
+# The same on four ports, the fewest its pipeline takes (tb_frame_engine4).
+nf_rtl_block(frame_engine4 TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv
+             VERILATOR_ARGS -GNPorts=4 NO_RESOURCES)
 nf_rtl_block(uart_tx TOP nf_uart_tx PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_baud_gen.sv nf_uart_tx.sv)
 nf_rtl_block(serial_port TOP nf_serial_port PACKAGES ${NF_SERIAL_PKG_SV}
              SOURCES ${uart_rx_sources} nf_fifo.sv nf_serial_rx.sv nf_frame_asm.sv nf_serial_port.sv)

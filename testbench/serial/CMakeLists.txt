@@ -18,6 +18,10 @@ nf_rtl_testbench(tb_serial_port BLOCK serial_port SOURCES tb_serial_port.cpp LIB
 nf_rtl_testbench(tb_frame_asm BLOCK frame_asm SOURCES tb_frame_asm.cpp LIBS nf::refmodel nf::sim TIMEOUT 300)
 # tb_frame_engine: six ports, each its own profile and rate, 6*10^5 bytes.
 nf_rtl_testbench(tb_frame_engine BLOCK frame_engine SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim TIMEOUT 300)
+# tb_frame_engine4: the same on four ports (NPorts = 4: the pipeline with no slack), 2*10^5 bytes.
+nf_rtl_testbench(tb_frame_engine4 BLOCK frame_engine4 SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim
+                 ARGS --samples 200000 TIMEOUT 300)
+target_compile_definitions(tb_frame_engine4 PRIVATE NF_FRAME_ENGINE_PORTS=4)
 # tb_fifo: 2*10^6 clocks of random traffic plus the directed overrun cases.
 nf_rtl_testbench(tb_fifo BLOCK fifo SOURCES tb_fifo.cpp LIBS nf::refmodel TIMEOUT 300)
 # tb_uart_tx: 3*10^4 bytes, read back by the receiver model.

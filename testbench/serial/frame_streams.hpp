@@ -4,6 +4,7 @@
 // corrupted and false frames, junk, line errors and gaps.
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "refmodel/serial/frame_profile.hpp"
@@ -65,6 +66,17 @@ inline std::vector<InByte> stream(const FrameProfile& p, std::size_t frames, nf:
     for (auto b : fr) push(b);
     if (rng.chance(p_err)) s[at + static_cast<std::size_t>(rng.range(0, fr.size() - 1))].err = true;
     if (rng.chance(p_gap)) s[at + static_cast<std::size_t>(rng.range(0, fr.size() - 1))].gap = true;
+  }
+  return s;
+}
+
+inline  // A stream of n repetitions of `pattern`, every byte with the given line-error and gap flags.
+    std::vector<InByte>
+    repeated(std::size_t n, std::initializer_list<std::uint8_t> pattern, bool err, bool gap) {
+  std::vector<InByte> s;
+  std::uint32_t t = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const std::uint8_t d : pattern) s.push_back(InByte{d, err, gap, t += 9});
   }
   return s;
 }

@@ -40,6 +40,7 @@ using nf::ref::serial::FrameAsmOutput;
 using nf::tb::frames::InByte;
 using nf::tb::frames::kProfiles;
 using nf::tb::frames::kShortProfile;
+using nf::tb::frames::repeated;
 using nf::tb::frames::stream;
 
 class AsmBench {
@@ -201,16 +202,6 @@ class AsmBench {
   std::uint64_t frames_total_ = 0, bytes_ = 0;
   bool rescan_pending_ = false;
 };
-
-// A stream of n repetitions of `pattern`, every byte with the given line-error and gap flags.
-std::vector<InByte> repeated(std::size_t n, std::initializer_list<std::uint8_t> pattern, bool err, bool gap) {
-  std::vector<InByte> s;
-  std::uint32_t t = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (const std::uint8_t d : pattern) s.push_back(InByte{d, err, gap, t += 9});
-  }
-  return s;
-}
 
 }  // namespace
 

@@ -6,8 +6,10 @@
 // from a byte offered every clock (the ring fills on re-scans and the input stalls) to sparse,
 // some ports idle; at the end of each segment each port's counts, held bytes and frame times
 // against refmodel/serial/frame_scan.hpp over the bytes it took. The first segments give every
-// port the same profile at full rate; --samples N bytes in all (default 6 * 10^5). Last, every
-// port under the register map's reset profile (frame_len 0), then a valid one without a reset.
+// port the same profile at full rate; --samples N bytes in all (default 6 * 10^5). Then directed
+// segments: a line error at k = 63 (64 bytes skipped), every counter through bit 16 on every port;
+// last, every port under a profile with frame_len 0 (the register map's reset value of the
+// field), then a valid one without a reset.
 //
 //   tb_frame_engine [--seed N] [--samples N] [--trace FILE.fst [--trace-from CYCLE]] [--quiet]
 
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -39,7 +42,12 @@ using nf::ref::serial::FrameEngineOutput;
 using nf::tb::frames::InByte;
 using nf::tb::frames::kProfiles;
 
-constexpr unsigned kPorts = 6;  // nf_frame_engine's default NPorts
+// The engine's NPorts: 6 as in the top (tb_frame_engine), 4 (tb_frame_engine4: the pipeline with no
+// slack, R reading the slice E has just written).
+#ifndef NF_FRAME_ENGINE_PORTS
+#define NF_FRAME_ENGINE_PORTS 6
+#endif
+constexpr unsigned kPorts = NF_FRAME_ENGINE_PORTS;
 
 // Field j of width w in a packed per-port port that Verilator gives as one integer (w * kPorts <= 64).
 template <class T>
@@ -66,7 +74,7 @@ class EngineBench {
       : tb_(opt, argc, argv), sb_("nf_frame_engine", opt.inject_mismatch), rng_(opt.seed), model_(kPorts) {
     for (const char* p :
          {"good_frame", "checksum_error", "line_error", "gap", "ring_full_stall", "all_ports_busy", "port_idle",
-          "frame_len_64", "truth_segment", "interleaved_frames", "invalid_profile_recovered"}) {
+          "frame_len_64", "truth_segment", "interleaved_frames", "invalid_profile_recovered", "skip_64"}) {
       sb_.declare(p);
     }
     for (unsigned j = 0; j < kPorts; ++j) {
@@ -135,8 +143,12 @@ class EngineBench {
       tb_.tick();
     };
     drive_profiles(std::vector<FrameAsmConfig>(kPorts, reset_value));
-    for (int i = 0; i < 6000; ++i) clock(true);
-    const std::int64_t stalled = d.s_ready_o == 0 ? 1 : 0;
+    std::uint64_t ready_seen = 0;  // s_ready_o over the last slots: every ring full
+    for (int i = 0; i < 6000; ++i) {
+      clock(true);
+      if (i >= 6000 - 2 * static_cast<int>(kPorts)) ready_seen |= static_cast<std::uint64_t>(d.s_ready_o);
+    }
+    const std::int64_t stalled = ready_seen == 0 ? 1 : 0;
     std::array<std::int64_t, kPorts> before{};
     for (unsigned j = 0; j < kPorts; ++j) before[j] = d.cnt_good_o[j];
     drive_profiles(std::vector<FrameAsmConfig>(kPorts, good));
@@ -151,6 +163,14 @@ class EngineBench {
               [&] { return "fewest frames on a port after the reset profile: " + std::to_string(least); },
               {{"rings_full_under_reset_profile", stalled, 1}, {"recovered", least >= 100, 1}});
     sb_.cover("invalid_profile_recovered", least >= 100);
+  }
+
+  const FrameEngine& model() const { return model_; }
+  // A count the model (which the RTL matched every clock) must have reached.
+  void expect_at_least(const std::string& what, std::int64_t got, std::int64_t least) {
+    sb_.check(tb_.cycle(), 0,
+              [&] { return what + " >= " + std::to_string(least) + " (got " + std::to_string(got) + ")"; },
+              {{what.c_str(), got >= least, 1}});
   }
 
   int finish() {
@@ -217,6 +237,7 @@ class EngineBench {
       sb_.cover("checksum_error", c.checksum_errors != b.checksum_errors);
       sb_.cover("line_error", c.line_errors != b.line_errors);
       sb_.cover("gap", c.overruns != b.overruns);
+      sb_.cover("skip_64", c.skipped - b.skipped == 64);  // a line error at k = 63
     }
     if (o.valid) {
       PortStream& p = ps[o.port];
@@ -288,6 +309,48 @@ int main(int argc, char** argv) {
       s.busy = rng.chance(0.4) ? 1.0 : 0.05 + 0.95 * rng.uniform();
     }
     b.run(ps);
+  }
+  // A line error at the last byte of a 64-byte candidate (the CRC-32 profile): 64 bytes skipped
+  // at once, on every port.
+  {
+    const FrameProfile& p = nf::tb::frames::kCrc32Profile;
+    std::array<PortStream, kPorts> ps;
+    for (auto& s : ps) {
+      s.profile = &p;
+      s.busy = 1.0;
+      std::uint32_t t = 0;
+      for (int f = 0; f < 10; ++f) {
+        for (std::size_t k = 0; k < p.frame_len; ++k) {
+          const std::uint8_t d = k < p.sync_len ? p.sync[k] : static_cast<std::uint8_t>(rng.next());
+          s.bytes.push_back(InByte{d, k + 1 == p.frame_len, false, t += 9});
+        }
+      }
+    }
+    b.run(ps);
+  }
+  // The counters through bit 16 on every port, at a byte a slot on the 2-byte profile, as
+  // tb_frame_asm does (bits 31:17 need 2^17 events and more of one kind): 66000 good frames (81 81),
+  // 66000 candidates with a wrong checksum (81 00), 66000 bytes with a line error and the gap bit.
+  const auto burst = [&](std::initializer_list<std::uint8_t> pattern, bool err_gap) {
+    std::array<PortStream, kPorts> ps;
+    for (auto& s : ps) {
+      s.profile = &nf::tb::frames::kShortProfile;
+      s.busy = 1.0;
+      s.bytes = nf::tb::frames::repeated(66000, pattern, err_gap, err_gap);
+    }
+    b.run(ps);
+  };
+  burst({0x81, 0x81}, false);
+  for (unsigned j = 0; j < kPorts; ++j) b.expect_at_least("burst.cnt_good_o", b.model().port(j).output().good, 1 << 16);
+  burst({0x81, 0x00}, false);
+  for (unsigned j = 0; j < kPorts; ++j)
+    b.expect_at_least("burst.cnt_checksum_o", b.model().port(j).output().checksum_errors, 1 << 16);
+  burst({0x81}, true);
+  for (unsigned j = 0; j < kPorts; ++j) {
+    const auto& o = b.model().port(j).output();
+    b.expect_at_least("burst.cnt_overrun_o", o.overruns, 1 << 16);
+    b.expect_at_least("burst.cnt_line_err_o", o.line_errors, 1 << 16);
+    b.expect_at_least("burst.cnt_skipped_o", o.skipped, 1 << 16);
   }
   b.recovers_after_an_invalid_profile();
   return b.finish();
