@@ -53,7 +53,7 @@ WAIVERS = [
      "encodings 6 and 7 are unreachable: formal.emif_bridge_pins proves state_q <= StHold"),
     ("nf_frame_asm.sv", r"^default: state_d = StScan",
      "the case covers every value the state register takes (written only with the enum's values)"),
-    ("nf_frame_scan.svh", r"^default: v = state",
+    ("nf_frame_scan.svh", r"^default:\s+v = state",
      "checksum kinds 5-7 make a profile that is not valid (profile_is_valid): no testbench drives one"),
 ]
 
@@ -96,6 +96,13 @@ TOGGLE_WAIVERS = [
     ("nf_frame_asm.sv", r"\.k_count$", "31:6", "k_count is the 6-bit offset k_q zero-extended to the counters' width"),
     ("nf_frame_asm.sv", r"\.((good|cks|skip|ovr|lerr)_[dq]|cnt_(good|checksum|skipped|overrun|line_err)_o)$", "31:17",
      COUNTER32_WHY),
+    # nf_frame_engine: every port's counters side by side in one vector (port j in bits 32j+31..32j).
+    ("nf_frame_engine.sv", r"\.cnt_(good|checksum|skipped|overrun|line_err)_o$",
+     ",".join(f"{32 * j + 31}:{32 * j + 17}" for j in range(8)),
+     COUNTER32_WHY + "; tb_frame_engine's at a byte a slot on every port"),
+    ("nf_frame_engine.sv", r"\.(good|cks|skip|ovr|lerr)_q$", "31:17", COUNTER32_WHY),
+    ("nf_frame_engine.sv", r"\.rd_byte_q$", "31:10",
+     "the ring's byte memory is 32 bits wide for Yosys's xc7 mapping; bits 31:10 are written 0"),
     ("nf_serial_port.sv", r"^nf_serial_port\.cnt_(good|checksum|skipped|overrun|line_err)_o$", "31:17",
      COUNTER32_WHY + " (the port's outputs are nf_frame_asm's counters)"),
     # The UARTs (also inside the ports).

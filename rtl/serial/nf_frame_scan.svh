@@ -5,13 +5,8 @@
 
   // Kinds, polynomials and initial values: nf_serial_pkg (refmodel/serial/serial_consts.json).
   function automatic logic [31:0] checksum_initial(logic [2:0] kind);
-    logic [31:0] v;
-    case (kind)
-      nf_serial_pkg::ChecksumCrc16Ccitt: v = 32'(nf_serial_pkg::Crc16Init);
-      nf_serial_pkg::ChecksumCrc32Mpeg2: v = nf_serial_pkg::Crc32Init;
-      default:                           v = 32'd0;
-    endcase
-    checksum_initial = v;
+    checksum_initial = (kind == nf_serial_pkg::ChecksumCrc16Ccitt) ? 32'(nf_serial_pkg::Crc16Init)
+                     : (kind == nf_serial_pkg::ChecksumCrc32Mpeg2) ? nf_serial_pkg::Crc32Init : 32'd0;
   endfunction
 
   function automatic logic [31:0] checksum_update(logic [2:0] kind, logic [31:0] state, logic [7:0] b);
