@@ -40,7 +40,12 @@ module nf_fifo #(
 
   // The storage: a memory without reset, read at the next clock's read address. Its process is
   // the one that is not the reset / q <= d pattern (as in OpenTitan's prim_ram_1p).
-  logic [Width:0] mem_q [Depth];
+  // A read at the address being written (a push into an empty FIFO, or a push and a pop with one
+  // word in it) is never used: the word is not readable in the next clock (pushed_q), whose read
+  // fetches it again (the FORMAL block proves it). So the collision is no one's concern:
+  // no_rw_check spares synthesis the emulation of a read-first block RAM (a copy of every written
+  // word, an address compare and a multiplexer per bit: half of an iCE40 nf_fifo's LUTs).
+  (* no_rw_check *) logic [Width:0] mem_q [Depth];
 
   always_ff @(posedge clk_i) begin
     if (push) mem_q[wr_addr] <= wr_word;
@@ -111,6 +116,7 @@ module nf_fifo #(
   logic [AddrWidth:0]    f_count_q, f_count_d;
   logic                  f_read, f_lost, f_accept, f_lost_q, f_clear_q, f_accept_q, f_gap_q, f_overrun_q;
   logic [CountWidth-1:0] f_ovr_count_q;
+  logic                  f_collide_q;  // the last clock's read met the write of its own address
 
   assign f_read = rd_valid_o && rd_ready_i;
 `ifdef NF_SELFCHECK_FIFO
@@ -130,6 +136,7 @@ module nf_fifo #(
       f_gap_q <= 1'b0;
       f_overrun_q <= 1'b0;
       f_ovr_count_q <= '0;
+      f_collide_q <= 1'b0;
     end else begin
       f_count_q <= f_count_d;
       f_lost_q <= f_lost;
@@ -138,6 +145,7 @@ module nf_fifo #(
       f_gap_q <= f_lost || (f_gap_q && !f_accept);
       f_ovr_count_q <= overrun_count_o;
       f_overrun_q <= overrun_o;
+      f_collide_q <= push && (wr_addr == rd_next_addr);
     end
   end
 
@@ -160,6 +168,9 @@ module nf_fifo #(
       if (overrun_o && !f_lost_q) assert (f_overrun_q && !f_clear_q);
       if (!overrun_o) assert (!f_lost_q && (f_clear_q || !f_overrun_q));
       assert (gap_q == f_gap_q);
+      // A read that met the write of its own address (no_rw_check: its word is undefined on a
+      // block RAM) is never used: nothing is readable in the next clock.
+      if (f_collide_q) assert (!rd_valid_o);
       // Induction strengthening: the pointers agree with the occupancy.
       assert (pushed_q == f_accept_q && count_q == wr_q - rd_q);
     end
