@@ -7,23 +7,38 @@
 // in that clock (Iterations + 1 clocks after the last one).
 // Model: nf::ref::encoder::cordic_vector (refmodel/encoder/encoder_interp.cpp).
 //
+// Inputs: sin_i from the pre_i clock to the load clock; cos_i and cos_neg_i in the load clock, and
+// cos_i 0 in every other clock (nf_encoder_correct: a register cleared after it), so that it can be
+// ORed into an operand without a load strobe.
 // Iteration 0 takes the vector from the inputs: scaled by 2^GuardBits and, in the left half-plane
-// (cos < 0), turned by half a period (z = 2^19): x and y negated by their one's complement
+// (cos < 0: fold), turned by half a period (z = 2^19): x and y negated by their one's complement
 // (-v - 1, an inverter; the model does the same). Iteration i rotates by -+atan(2^-i):
 //   y >= 0: x + (y >>> i), y - (x >>> i), z + Atan[i]
 //   y <  0: x - (y >>> i), y + (x >>> i), z - Atan[i]
-// The shifts are arithmetic (floor); each add/subtract is one adder, b ^ {W{sub}} + sub. The
-// shifters select by a one-hot shift register, AND-OR in three LUT4 levels on iCE40 (a
-// logarithmic shifter by the count has four), iteration 0's unshifted operand from the inputs one
-// more term; the angle steps are bit-sliced by the count (one LUT4 per bit). The load's
-// multiplexers are on the adders' direct operands, beside the shifters; its strobe is registered
-// in copies (fanout).
+// The shifts are arithmetic (floor); each add/subtract is one adder, b ^ {W{sub}} + sub.
+//
+// The datapath is arranged so that no adder operand is more than two LUT4 levels from a flop and
+// nothing but the carry chain lies between (the iteration's loop was three levels and a chain):
+//   - y is kept scaled: w_q = y_{i+1} << i after iteration i. Then (y_{i+1} << (i+1)) is w_q << 1
+//     (wiring) and y's step becomes w' = (w << 1) -+ (x & ~(2^i - 1)): the shifted x is x with its
+//     low i bits cleared (x >= 0, so that is the floor), one AND with a thermometer mask m_q. y's
+//     adder has no shifter: both operands are one LUT level from flops.
+//   - x's operand y_i >>> i = w_q >>> (2i - 1) still needs a shifter by 16 amounts. Its first level
+//     (pair terms: shifts of two iterations ANDed with the next iteration's one-hot bit and ORed) is
+//     computed from y's adder output and registered (p_q), so x's operand is the two OR levels left,
+//     the mask XOR in the second. Both loops (x -> y -> p -> x and y -> y) are then at most two LUT
+//     levels and a carry chain per clock (and p's level after y's chain).
+//   - The load: iteration 0's operands are registers too. lb_q (x's operand y0 with its direction
+//     applied, S ^ sign(S) with S = sin << GuardBits: the fold cancels) and sub_q (y's subtract flag)
+//     are set in the pre_i clock from sin_i; m_q is 0 in the load clock, so that y's operand
+//     (x & m) | C ^ sub is C ^ !sign(sin) = x0 ^ sub0 then, and C = cos << GuardBits is 0 after.
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow; x >= 0 (iteration 0 folds the vector into the right half-plane, each iteration adds
-// |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. The model
-// wraps y after iteration i to Traits::y_bits(i) bits; that wrap never changes y in the 17-bit
-// input range (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap),
-// so the one y register here keeps all 24 bits.
+// |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. w: in vectoring
+// |y_{i+1}| <= x_i * 2^-i plus at most i + 1 from the floors, so |w| < 2^23 + 2^18: 25 bits signed
+// (the largest |w| over 8e5 inputs, extremes included, is 4.87e6 < 2^23). The model wraps y after
+// iteration i to Traits::y_bits(i) bits; that wrap never changes y in the 17-bit input range
+// (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap), so w keeps every bit.
 // x_o and z_o are the working registers: they hold the final x and z from done_o until the next
 // load's edge; x_o shows every iteration's x before (nf_encoder_mag reads x after iteration 10).
 // Data registers have no reset.
@@ -37,30 +52,35 @@ module nf_cordic_vector #(
   input  logic                      clk_i,
   input  logic                      rst_ni,
   input  logic                      pre_i,     // iteration 0 in the next clock
-  input  logic signed [InWidth-1:0] sin_i,     // read in the clock after pre_i
-  input  logic signed [InWidth-1:0] cos_i,
-  input  logic                      cos_neg_i, // cos_i < 0, from a register
+  input  logic signed [InWidth-1:0] sin_i,     // in the pre_i clock and the load clock
+  input  logic signed [InWidth-1:0] cos_i,     // in the load clock, 0 in every other
+  input  logic                      cos_neg_i, // cos_i < 0, from a register, in the load clock
   output logic                      done_o,    // the clock after the last iteration
   output logic signed [XyWidth-1:0] x_o,       // K * |v| * 2^GuardBits, >= 0, once done
   output logic        [ZWidth-1:0]  z_o        // angle + 8, 2^ZWidth per period, once done
 );
 
   localparam int IterBits = $clog2(Iterations);
+  localparam int XmW = XyWidth - 1;  // x's magnitude bits (x >= 0)
+  localparam int WW  = XyWidth + 1;  // w = y << i (widths above)
+  localparam int Pairs = Iterations / 2;
 
   // atan(2^-i) / (2 pi) * 2^20, rounded: nf_encoder_pkg::Atan (refmodel/encoder/encoder_consts.json),
   // entry i in bits [20i+19 : 20i].
   localparam logic [Iterations*ZWidth-1:0] AtanTable = nf_encoder_pkg::Atan;  // ZWidth bits an entry
   localparam logic [ZWidth-1:0] ZRound = ZWidth'(1 << (nf_encoder_pkg::AngleFracBits - 1));  // half a phase LSB
 
-  // x >= 0 below 2^23 (widths above): its register leaves out the sign bit, always 0, so that x's
-  // adder is a bit shorter and the shifted x's top bits are constant zeros for synthesis.
-  logic        [XyWidth-2:0] xm_q, xm_d;  // x's magnitude bits
-  logic signed [XyWidth-1:0] x_q, y_q, y_d;
-  logic        [ZWidth-1:0]  z_q, z_d;
-  logic        [IterBits-1:0] it_q, it_d;    // iteration of this clock (0: the load clock)
-  logic        [Iterations-1:1] sh_q, sh_d;  // bit i: iteration i (none in the load clock)
-  logic                      run_q, run_d;   // iterations 1 .. Iterations-1 in progress
-  logic                      done_q, done_d;
+  logic        [XmW-1:0]      xm_q, xm_d, m_q, m_d;  // x's magnitude; y's mask of x (bits >= i)
+  logic signed [WW-1:0]       w_q, w_d;              // y_{i+1} << i after iteration i
+  logic        [ZWidth-1:0]   z_q, z_d;
+  logic        [XmW-1:0]      lb_q, lb_d;            // iteration 0's x operand, in the load clock only
+  logic        [Pairs*XmW-1:0] p_q, p_d;             // x's shifter, first level, for this clock
+  logic        [XmW-1:0]      e_q, e_d;              // bits of x's operand that are y's sign (below)
+  logic                       sub_q, sub_d;          // y's adder subtracts (y >= 0)
+  logic        [IterBits-1:0] it_q, it_d;            // iteration of this clock (0: the load clock)
+  logic        [Iterations-1:1] sh_q, sh_d;          // bit i: iteration i (none in the load clock)
+  logic                       run_q, run_d;          // iterations 1 .. Iterations-1 in progress
+  logic                       done_q, done_d;
 
   // The load strobe in copies, one per group of loads (Yosys merges equal flops unless kept).
   logic ld_a_q, ld_x_q, ld_y_q, ld_z_q;
@@ -69,21 +89,59 @@ module nf_cordic_vector #(
   (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_y_q <= 1'b0; else ld_y_q <= pre_i;
   (* keep *) always_ff @(posedge clk_i or negedge rst_ni) if (!rst_ni) ld_z_q <= 1'b0; else ld_z_q <= pre_i;
 
-  // The vector into iteration 0.
-  logic signed [XyWidth-1:0] x0, y0, cos_ext, sin_ext;
-  logic        [ZWidth-1:0]  z0;
-  logic                      fold;
-  assign cos_ext = {{(XyWidth-InWidth){cos_i[InWidth-1]}}, cos_i};
-  assign sin_ext = {{(XyWidth-InWidth){sin_i[InWidth-1]}}, sin_i};
-  assign fold = cos_neg_i;  // cos_i's sign bit, without the logic in front of it
-  assign x0 = (cos_ext <<< GuardBits) ^ {XyWidth{fold}};
-  assign y0 = (sin_ext <<< GuardBits) ^ {XyWidth{fold}};
-  assign z0 = {fold, ZRound[ZWidth-2:0]};
+  // The inputs scaled: S, C = sin, cos << GuardBits, sign-extended.
+  logic signed [WW-1:0] s_ext, c_ext;
+  logic                 fold, s_neg;
+  assign s_ext = WW'(sin_i) <<< GuardBits;
+  assign c_ext = WW'(cos_i) <<< GuardBits;
+  assign fold  = cos_neg_i;
+  assign s_neg = sin_i[InWidth-1];
 
-  logic signed [XyWidth-1:0] xs, ys, xa, ya;
-  logic        [ZWidth-1:0]  atan, za;
-  logic        [XyWidth-1:0] x_mask, x_cin, y_mask, y_cin;
-  logic        [ZWidth-1:0]  z_mask, z_cin;
+  // The direction of this clock's iteration (y < 0): y0 = S ^ fold in the load clock, w's sign
+  // after. One LUT from flops, in a copy per adder (fanout; y's adder has its own below).
+  (* keep *) logic neg_x, neg_z;
+  assign neg_x = ld_x_q ? (s_neg ^ fold) : w_q[WW-1];
+  assign neg_z = ld_z_q ? (s_neg ^ fold) : w_q[WW-1];
+
+  // ---- x: x + (y >>> i) or x - (y >>> i); iteration 0: x0 + (y0 ^ neg0) with x0 = C ^ fold ----
+  // x's adder is XmW bits (x's result is below 2^23), so are its operands: (y >>> i) ^ {neg} and
+  // the rest modulo 2^23. The operand: the pair terms of the last clock and the load's lb_q, ORed
+  // in two levels, the direction's XOR in the second (not in the load clock: lb_q has it). The
+  // bits of y >>> i at and above y's sign (b + 2i - 1 >= WW - 1 in w) are all the sign, and sign ^
+  // neg = 0: the pair terms leave them 0 and the XOR skips them (e_q), so that w's sign bit does
+  // not fan out into the shifter. Written a word at a time: the same gates as bit by bit, and a
+  // simulator evaluates a term in a few word operations.
+  localparam int W = XmW;
+  (* keep *) logic [W-1:0] xb_a, xb_b, xb_c, x_mask;
+  (* keep *) logic         w_sign_q;  // w's sign, a copy for x_mask's fanout
+  logic [W-1:0] xb, xa;
+  assign xb_a = lb_q | p_q[0*W +: W] | p_q[1*W +: W];
+  assign xb_b = p_q[2*W +: W] | p_q[3*W +: W] | p_q[4*W +: W];
+  assign xb_c = p_q[5*W +: W] | p_q[6*W +: W] | p_q[7*W +: W];
+  assign x_mask = {W{!ld_x_q && w_sign_q}} & ~e_q;
+  assign xb = (xb_a | xb_b | xb_c) ^ x_mask;
+  assign xa = ld_a_q ? W'(c_ext ^ {WW{fold}}) : xm_q;
+  logic [XmW-1:0] x_sum;
+  assign x_sum = xa + xb + W'(neg_x);
+
+  // ---- y, scaled: w' = (w << 1) -+ (x & m); iteration 0: y0 + (x0 ^ sub0) ----
+  // sub0 = !(sign(S) ^ fold); x0 ^ sub0 = C ^ !sign(S) (the fold cancels), which is the operand
+  // ((x & m) | C) ^ sub_q with m_q = 0 and sub_q = !sign(S) in the load clock; C is 0 after it.
+  logic [WW-1:0] wa, wb, xm_ext, m_ext;
+  logic signed [WW-1:0] w_sum;
+  assign xm_ext = WW'(xm_q);
+  assign m_ext  = WW'(m_q);
+  assign wa = ld_y_q ? (s_ext ^ {WW{fold}}) : {w_q[WW-2:0], 1'b0};
+  assign wb = ((xm_ext & m_ext) | c_ext) ^ {WW{sub_q}};
+  // The carry-in !neg: outside the load clock !sign(w) = sub_q, so the one LUT in front of the
+  // chain reads the load strobe, the load's sign and sub_q's copy (not w's widely read sign bit).
+  (* keep *) logic cin_w_q;
+  logic cin_w;
+  assign cin_w = ld_y_q ? !(s_neg ^ fold) : cin_w_q;
+  assign w_sum = wa + wb + WW'(cin_w);
+
+  // ---- z ----
+  logic [ZWidth-1:0] atan, za, z_sum;
   // The angle step of iteration it_q, bit-sliced: bit j of entry i is bit j of Atan[i].
   for (genvar j = 0; j < ZWidth; j++) begin : g_atan
     logic [Iterations-1:0] col;
@@ -92,94 +150,83 @@ module nf_cordic_vector #(
     end
     assign atan[j] = col[it_q];
   end
-  // The shifters: iteration 0's operand (y0 in the load clock), the pair terms of shifts 2k-1 and
-  // 2k (bit b: two AND terms, one LUT4; shift 15 alone), ORs of three, and the last OR in the LUT
-  // that also applies the add/subtract mask (the terms kept apart so that synthesis keeps the three
-  // levels). Written a word at a time: the same gates as bit by bit, and a simulator evaluates a
-  // term in a few word operations instead of one per bit (the Verilated top evaluates every assign
-  // every clock).
-  localparam int Pairs = Iterations / 2;
-  // v >>> n as an unsigned word (an arithmetic shift inside an unsigned expression would be
-  // logical: the expression's signedness reaches its operands).
-  function automatic logic [XyWidth-1:0] asr(logic signed [XyWidth-1:0] v, int n);
-    asr = v >>> n;
+  assign za = ld_z_q ? {fold, ZRound[ZWidth-2:0]} : z_q;
+  assign z_sum = za + (atan ^ {ZWidth{neg_z}}) + ZWidth'(neg_z);
+
+  // ---- The next clock's x operand, first level: y_{j} >>> j = w >>> (2j - 1) for the next
+  // iteration j, from w_sum (the w of that clock). Pair k: iterations 2k+1 and 2k+2. ----
+  logic [Iterations-1:1] sh_next;
+  assign sh_next = {sh_q[Iterations-2:1], ld_a_q};
+  // (w >>> n) below w's sign bit: bits b with b + n < WW - 1, the rest 0 (see e_q).
+  function automatic logic [W-1:0] wsr(logic [WW-2:0] below_sign, int n);
+    wsr = W'(below_sign >> n);
   endfunction
-  (* keep *) logic [XyWidth-1:0] xs_a, xs_b, xs_c, ys_a, ys_b, ys_c;
-  // Term k in bits [k*W +: W] (term 0: the load; term k: shifts 2k-1 and 2k).
-  localparam int W = XyWidth;
-  (* keep *) logic [(Pairs+1)*W-1:0] xp, yp;
-  assign xp[0 +: W] = {W{ld_x_q}} & y0;  // y's adder in the load clock: x0 on the other operand
-  assign yp[0 +: W] = {W{ld_y_q}} & y0;
-  for (genvar k = 1; k <= Pairs; k++) begin : g_pair
-    if (2 * k < Iterations) begin : g_two
-      assign xp[k*W +: W] = ({W{sh_q[2*k-1]}} & asr(x_q, 2*k-1)) | ({W{sh_q[2*k]}} & asr(x_q, 2*k));
-      assign yp[k*W +: W] = ({W{sh_q[2*k-1]}} & asr(y_q, 2*k-1)) | ({W{sh_q[2*k]}} & asr(y_q, 2*k));
+  logic [WW-2:0] w_low;
+  assign w_low = w_sum[WW-2:0];
+  for (genvar k = 0; k < Pairs; k++) begin : g_pair
+    if (2 * k + 2 < Iterations) begin : g_two
+      assign p_d[k*W +: W] = ({W{sh_next[2*k+1]}} & wsr(w_low, 4*k+1)) |
+                             ({W{sh_next[2*k+2]}} & wsr(w_low, 4*k+3));
     end else begin : g_one
-      assign xp[k*W +: W] = {W{sh_q[2*k-1]}} & asr(x_q, 2*k-1);
-      assign yp[k*W +: W] = {W{sh_q[2*k-1]}} & asr(y_q, 2*k-1);
+      assign p_d[k*W +: W] = {W{sh_next[2*k+1]}} & wsr(w_low, 4*k+1);
     end
   end
-  assign xs_a = xp[0*W +: W] | xp[1*W +: W] | xp[2*W +: W];
-  assign xs_b = xp[3*W +: W] | xp[4*W +: W] | xp[5*W +: W];
-  assign xs_c = xp[6*W +: W] | xp[7*W +: W] | xp[8*W +: W];
-  assign ys_a = yp[0*W +: W] | yp[1*W +: W] | yp[2*W +: W];
-  assign ys_b = yp[3*W +: W] | yp[4*W +: W] | yp[5*W +: W];
-  assign ys_c = yp[6*W +: W] | yp[7*W +: W] | yp[8*W +: W];
-  assign xs = xs_a | xs_b | xs_c;
-  assign ys = ys_a | ys_b | ys_c;
-  // In the load clock y's adder takes y0 through the shifter's load term and x0, with the
-  // subtraction's inversion, on its direct operand: y0 - x0 = y0 + ~x0 + 1. Both operands of both
-  // adders are then three LUT levels from flops (x0 is the saturation of a register, inverted).
-  // The direction (y < 0), one LUT from flops, in a copy per adder (fanout).
-  (* keep *) logic y_neg_x, y_neg_y, y_neg_z;
-  assign y_neg_x = ld_x_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
-  assign y_neg_y = ld_y_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
-  assign y_neg_z = ld_z_q ? (sin_i[InWidth-1] ^ fold) : y_q[XyWidth-1];
-  assign xa = ld_a_q ? x0 : x_q;
-  assign ya = ld_a_q ? (x0 ^ {XyWidth{!y_neg_y}}) : y_q;
-  assign za = ld_z_q ? z0 : z_q;
-  // x: subtract when y < 0; y: subtract when y >= 0; z: subtract when y < 0.
-  assign x_mask = {XyWidth{y_neg_x}};
-  assign x_cin  = {{(XyWidth-1){1'b0}}, y_neg_x};
-  (* keep *) logic y_sub;  // one signal: with the three OR terms, one LUT4 per operand bit
-  assign y_sub = !ld_y_q && !y_q[XyWidth-1];  // = !y_neg_y outside the load clock
-  assign y_mask = {XyWidth{y_sub}};
-  assign y_cin  = {{(XyWidth-1){1'b0}}, !y_neg_y};
-  assign z_mask = {ZWidth{y_neg_z}};
-  assign z_cin  = {{(ZWidth-1){1'b0}}, y_neg_z};
+  // iteration 0's x operand and y's subtract flag are set in the pre_i clock (sin_i is there).
+  assign lb_d = pre_i ? W'(s_ext ^ {WW{s_neg}}) : '0;
+  // e for iteration j (shift n = 2j - 1): bits b >= WW - 1 - n; iteration 1 has none below W.
+  localparam int EStep = 2;
+  logic [XmW-1:0] e_next;
+  assign e_next = {{EStep{1'b1}}, e_q[XmW-1:EStep]};
 
-  logic [Iterations-1:1] sh_next;
-  logic        [XyWidth-2:0] x_sum;
-  logic signed [XyWidth-1:0] y_sum;
-  logic        [ZWidth-1:0]  z_sum;
-  assign sh_next = {sh_q[Iterations-2:1], ld_a_q};
-  assign x_sum = (XyWidth - 1)'(xa + (ys ^ x_mask) + x_cin);
-  assign y_sum = ya + (xs ^ y_mask) + y_cin;
-  assign z_sum = za + (atan ^ z_mask) + z_cin;
+  // (Continuous assignments: Icarus takes no constant part-selects inside always_comb.)
+  localparam logic [XmW-1:0] MaskIter1 = {{(XmW-1){1'b1}}, 1'b0};  // bits >= 1
+  logic [XmW-1:0] m_shl;
+  logic           w_sum_pos;
+  assign m_shl = {m_q[XmW-2:0], 1'b0};
+  assign w_sum_pos = !w_sum[WW-1];
 
   always_comb begin
     xm_d = xm_q;
-    y_d = y_q;
+    w_d = w_q;
     z_d = z_q;
+    m_d = m_q;
+    e_d = e_q;
+    // y's subtract flag: !sign(w) of the next clock. Not held when idle (it is set again in the
+    // pre_i clock before it is used): three inputs, one LUT after w's carry chain.
+    sub_d = w_sum_pos;
     it_d = it_q;
     sh_d = sh_q;
     run_d = run_q;
     done_d = 1'b0;
     if (run_q || ld_a_q) begin
       xm_d = x_sum;
-      y_d = y_sum;
+      w_d = w_sum;
       z_d = z_sum;
+      m_d = ld_a_q ? MaskIter1 : m_shl;
+      e_d = ld_a_q ? '0 : e_next;
       it_d = it_q + 1'b1;
       sh_d = sh_next;
       run_d = (it_q != IterBits'(Iterations - 1));
       done_d = (it_q == IterBits'(Iterations - 1));
     end
+    if (pre_i) begin  // the load clock's masks and y's subtract flag
+      m_d = '0;
+      e_d = '0;
+      sub_d = !s_neg;
+    end
   end
 
   always_ff @(posedge clk_i) begin
     xm_q <= xm_d;
-    y_q <= y_d;
+    w_q <= w_d;
     z_q <= z_d;
+    m_q <= m_d;
+    e_q <= e_d;
+    sub_q <= sub_d;
+    w_sign_q <= w_sum[WW-1];  // = w_q's sign in every clock that reads it (after an iteration)
+    cin_w_q <= w_sum_pos;     // = sub_q outside the load clock
+    lb_q <= lb_d;
+    p_q <= p_d;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -196,9 +243,8 @@ module nf_cordic_vector #(
     end
   end
 
-  assign x_q    = {1'b0, xm_q};
   assign done_o = done_q;
-  assign x_o = x_q;
+  assign x_o = {1'b0, xm_q};
   assign z_o = z_q;
 
 endmodule

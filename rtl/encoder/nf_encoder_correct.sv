@@ -30,11 +30,11 @@ module nf_encoder_correct (
   // After E6 to the next load: the offset- and gain-corrected pair (the statistics take it).
   output logic signed [nf_encoder_pkg::CorrectedBits-1:0] tap_sin_o,
   output logic signed [nf_encoder_pkg::CorrectedBits-1:0] tap_cos_o,
-  // After E11: sin_o = sin_g and cos_o = the quadrature-corrected cos (the CORDIC takes them at
-  // E12; cos_o is saturated combinationally from a register).
+  // sin_o = sin_g after E6 to the next load; cos_o = the quadrature-corrected cos in the clock
+  // after E11 only, 0 in every other (the CORDIC takes them at E12; its pre clock reads sin_o).
   output logic signed [nf_encoder_pkg::CorrectedBits-1:0] sin_o,
   output logic signed [nf_encoder_pkg::CorrectedBits-1:0] cos_o,
-  output logic                                         cos_neg_o   // cos_o < 0, from a register
+  output logic                                         cos_neg_o   // cos_o < 0 (with cos_o), a register
 );
 
   // The schedule below (radix-4 Booth, two digits a clock over a 16-bit gain) and its widths are
@@ -141,12 +141,12 @@ module nf_encoder_correct (
   assign cs_sum = HiW'(ls_q) + hs_q;
   assign cc_sum = HiW'(lc_q) + hc_q;
 
-  // The combined sums are registered as they are (E5: sin, cos; E11: the quadrature-corrected
-  // cos) and saturated from the register: E6 for the gain results, in the consumer's clock (the
-  // CORDIC's first) for the last. (Continuous assignments: Icarus takes no constant part-selects
-  // inside always_comb.)
-  logic signed [19:0] sg_raw_q, sg_raw_d, cg_raw_q, cg_raw_d, cq_raw_q, cq_raw_d;
-  logic signed [16:0] sin_g, cos_g, cos_c;
+  // The gain pass's combined sums are registered as they are (E5) and saturated from the register
+  // at E6; the quadrature-corrected cos is saturated in its own clock and registered (E11), so
+  // that the CORDIC's load operands come from flops. (Continuous assignments: Icarus takes no
+  // constant part-selects inside always_comb.)
+  logic signed [19:0] sg_raw_q, sg_raw_d, cg_raw_q, cg_raw_d, cq_raw;
+  logic signed [16:0] sin_g, cos_g, cos_c_q, cos_c_d;
   logic signed [HiW-1:0] hs_load, hc_load;
   assign hs_load = cfg_sin_gain_i[15] ? HiW'(sin_d0) : '0;  // Booth digit 8 of the gain
   assign hc_load = cfg_cos_gain_i[15] ? HiW'(cos_d0) : '0;
@@ -155,10 +155,12 @@ module nf_encoder_correct (
   assign quad_done = ph_i[10];
   assign sg_raw_d = gain_done ? cs_sum[25:6] : sg_raw_q;
   assign cg_raw_d = gain_done ? cc_sum[25:6] : cg_raw_q;
-  assign cq_raw_d = quad_done ? {cs_sum[25], cs_sum[25:7]} : cq_raw_q;
+  assign cq_raw = {cs_sum[25], cs_sum[25:7]};
+  // cos_c is saturated before its register, which holds it for the CORDIC's load clock only and is
+  // 0 in every other (the CORDIC ORs it into an operand without a load strobe).
+  assign cos_c_d = quad_done ? sat17_20(cq_raw) : '0;
   assign sin_g = sat17_20(sg_raw_q);
   assign cos_g = sat17_20(cg_raw_q);
-  assign cos_c = sat17_20(cq_raw_q);
 
   always_comb begin
     ds_d = ds_q;
@@ -209,14 +211,14 @@ module nf_encoder_correct (
     hc_q   <= hc_d;
     sg_raw_q <= sg_raw_d;
     cg_raw_q <= cg_raw_d;
-    cq_raw_q <= cq_raw_d;
+    cos_c_q  <= cos_c_d;
   end
 
   assign tap_sin_o = ds_q;
   assign tap_cos_o = dc_q;
   assign sin_o = ds_q;
-  assign cos_o = cos_c;
-  assign cos_neg_o = cq_raw_q[19];  // the saturation keeps the sign
+  assign cos_o = cos_c_q;
+  assign cos_neg_o = cos_c_q[16];
 
   // The low six bits of the combined sums (seven for cos_c) are below the result's LSB.
   logic unused_bits;

@@ -77,8 +77,11 @@ module nf_encoder_interp (
 
   // The schedule: one token per sample taken, shifted one place per clock, with its index bit.
   logic [Depth-1:0] ph, idx;
-  logic             ready, take, drop_q;
-  assign ready = ~|ph[MinGap-2:0];
+  logic             ready, ready_d, take, drop_q;
+  // ready = no take at the MinGap - 1 edges before (~|ph[MinGap-2:0]), as a register of its own
+  // (ready_d is that of the next clock), so that take, which loads most of nf_encoder_correct,
+  // is one LUT from flops.
+  assign ready_d = !take && ~|ph[MinGap-3:0];
   assign take  = s_valid_i && ready;
   nf_valid_pipe #(
     .Depth(Depth)
@@ -94,8 +97,10 @@ module nf_encoder_interp (
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       drop_q <= 1'b0;
+      ready  <= 1'b1;
     end else begin
       drop_q <= s_valid_i && !ready;
+      ready  <= ready_d;
     end
   end
   assign s_ready_o = ready;

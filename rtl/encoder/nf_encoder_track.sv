@@ -3,9 +3,10 @@
 // schedule (nf_encoder_interp):
 //   edge 1 (valid_i, the clock after the CORDIC's last iteration): phase = z[19:4] (z carries the
 //           rounding constant: nf_cordic_vector), index
-//   edge 2 (step_i): step = signed16(phase - previous phase); overspeed event |step| > 16384;
-//           index rising edge (against the previous sample)
-//   edge 3 (out_i): position = first ? phase : position + step; amplitude window on mag_i
+//   edge 2 (step_i): step = signed16(phase - previous phase); index rising edge (against the
+//           previous sample)
+//   edge 3 (out_i): position = first ? phase : position + step; overspeed event |step| > 16384
+//           (from the step register: no subtractor in front of the comparators); amplitude window on mag_i
 //           (cfg_amp_* of this edge); sticky faults and index flag (clear_i of this edge; an event
 //           wins over a clear); index position latched; every output registered.
 // Model: nf::ref::encoder::Tracker (refmodel/encoder/encoder_interp.cpp). The outputs hold the last
@@ -54,12 +55,11 @@ module nf_encoder_track (
   logic [PhW-1:0] phase2_d, phase2_q, prev_phase_d, prev_phase_q;
   logic signed [PhW-1:0] step_d, step_q;
   logic has_prev_d, has_prev_q, first2_d, first2_q;
-  logic overspeed2_d, overspeed2_q, index_edge2_d, index_edge2_q;
+  logic index_edge2_d, index_edge2_q;
   logic prev_index_d, prev_index_q;
   always_comb begin
     step_d = step_q;
     phase2_d = phase2_q;
-    overspeed2_d = overspeed2_q;
     first2_d = first2_q;
     index_edge2_d = index_edge2_q;
     prev_phase_d = prev_phase_q;
@@ -68,7 +68,6 @@ module nf_encoder_track (
     if (step_i) begin
       step_d = $signed(phase1_q - prev_phase_q);
       phase2_d = phase1_q;
-      overspeed2_d = step_d > MaxStep || step_d < -MaxStep;
       first2_d = !has_prev_q;
       index_edge2_d = index1_q && !prev_index_q;
       prev_phase_d = phase1_q;
@@ -85,7 +84,7 @@ module nf_encoder_track (
   logic amp_event, os_event, index_event;
   always_comb begin
     amp_event = out_i && (mag_i < cfg_amp_min_i || mag_i > cfg_amp_max_i);
-    os_event = out_i && !first2_q && overspeed2_q;
+    os_event = out_i && !first2_q && (step_q > MaxStep || step_q < -MaxStep);
     index_event = out_i && index_edge2_q;
     position_d = position_q;
     phase_d = phase_q;
@@ -108,7 +107,6 @@ module nf_encoder_track (
     phase2_q <= phase2_d;
     step_q <= step_d;
     first2_q <= first2_d;
-    overspeed2_q <= overspeed2_d;
     index_edge2_q <= index_edge2_d;
   end
 
