@@ -51,8 +51,6 @@ WAIVERS = [
      "the encoding 2'd3 is unreachable: formal.uart_rx proves state_q != 2'd3"),
     ("nf_emif_bridge.sv", r"^default: state_d = StIdle",
      "encodings 6 and 7 are unreachable: formal.emif_bridge_pins proves state_q <= StHold"),
-    ("nf_frame_asm.sv", r"^default: state_d = StScan",
-     "the case covers every value the state register takes (written only with the enum's values)"),
     ("nf_frame_scan.svh", r"^default:\s+v = state",
      "checksum kinds 5-7 make a profile that is not valid (profile_is_valid): no testbench drives one"),
 ]
@@ -90,13 +88,8 @@ TOGGLE_WAIVERS = [
      "the magnitude product is >= 0 and below 2^39 (x < K sqrt(2) 2^21 = 4.9x10^6, times 79594)"),
     ("nf_encoder_track.sv", r"\.mag_r$", "41:17",
      "the rounded magnitude, product / 2^22, is below 2^17 (before its saturation to 16 bits)"),
-    # nf_frame_asm (also inside nf_serial_port).
-    ("nf_frame_asm.sv", r"\.cs_shifted$", "7:0", "cs_shifted = {cs_in[23:0], 8'd0}: its low byte is 0"),
-    ("nf_frame_asm.sv", r"\.cs_size$", "6:3", "the checksum's size is 1, 2 or 4 bytes"),
-    ("nf_frame_asm.sv", r"\.k_count$", "31:6", "k_count is the 6-bit offset k_q zero-extended to the counters' width"),
-    ("nf_frame_asm.sv", r"\.((good|cks|skip|ovr|lerr)_[dq]|cnt_(good|checksum|skipped|overrun|line_err)_o)$", "31:17",
-     COUNTER32_WHY),
-    # nf_frame_engine: every port's counters side by side in one vector (port j in bits 32j+31..32j).
+    # nf_frame_engine (nf_frame_asm is it on one port, also inside nf_serial_port): every port's
+    # counters side by side in one vector (port j in bits 32j+31..32j).
     ("nf_frame_engine.sv", r"\.cnt_(good|checksum|skipped|overrun|line_err)_o$",
      ",".join(f"{32 * j + 31}:{32 * j + 17}" for j in range(8)),
      COUNTER32_WHY + "; tb_frame_engine's at a byte a slot on every port"),
@@ -104,7 +97,7 @@ TOGGLE_WAIVERS = [
     ("nf_frame_engine.sv", r"\.rd_byte_q$", "31:10",
      "the ring's byte memory is 32 bits wide for Yosys's xc7 mapping; bits 31:10 are written 0"),
     ("nf_serial_port.sv", r"^nf_serial_port\.cnt_(good|checksum|skipped|overrun|line_err)_o$", "31:17",
-     COUNTER32_WHY + " (the port's outputs are nf_frame_asm's counters)"),
+     COUNTER32_WHY + " (the port's outputs are its frame engine's counters)"),
     # The UARTs (also inside the ports).
     ("nf_uart_(rx|tx).sv", r"\.last_bit$", "3:2",
      "last_bit = 9 + parity + stop2 is 9, 10 or 11: bit 3 is always 1, bit 2 always 0"),

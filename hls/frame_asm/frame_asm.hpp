@@ -1,7 +1,8 @@
 #pragma once
-// HLS kernel of the frame assembler: the same block as rtl/serial/nf_frame_asm.sv and the refmodel
-// nf::ref::serial::FrameAsm (refmodel/serial/frame_asm.hpp, the specification), for Vitis HLS
-// (xc7a35t, 10 ns): free-running (ap_ctrl_none, PIPELINE II=1), one call per clock; the ring
+// HLS kernel of the frame assembler: one port's step, the refmodel nf::ref::serial::FrameAsm
+// (refmodel/serial/frame_asm.hpp, the specification), for Vitis HLS (xc7a35t, 10 ns): free-running
+// (ap_ctrl_none, PIPELINE II=1), one call per step (the RTL's nf_frame_asm is nf_frame_engine on one
+// port, a step at one edge in four; the frame_engine kernel calls this step for each port); the ring
 // buffer is a 64-entry memory with one write (the input byte) and one read (the scanner) a clock.
 // The checksums are the refmodel's (refmodel/serial/checksum.hpp: checksum_initial,
 // checksum_update), not a copy. C simulation: frame_asm_test.cpp, against the refmodel.

@@ -1,5 +1,7 @@
 #pragma once
-// Cycle-accurate model of the frame assembler nf_frame_asm (rtl/serial/nf_frame_asm.sv): it finds
+// Cycle-accurate model of one frame assembler's step (an edge of its port: nf_frame_asm and every
+// port of nf_frame_engine are this model ticked at their port's edges, refmodel/serial/
+// frame_engine.hpp; a "clock" below is such an edge): it finds
 // a port's binary frames in the received bytes, checks their checksums and passes the good ones on
 // as a byte stream. It is configured by a frame profile held in registers (data, not code:
 // refmodel/serial/frame_profile.hpp; FrameAsmConfig::from()).

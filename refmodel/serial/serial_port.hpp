@@ -1,7 +1,8 @@
 #pragma once
 // Cycle-accurate model of one receive port nf_serial_port (rtl/serial/nf_serial_port.sv):
-// UartRx -> Fifo -> FrameAsm, wired as the RTL wires them. Every block's outputs are registers, so
-// at each edge every block takes the outputs the others showed before it.
+// UartRx -> Fifo -> FrameEngine on one port (nf_frame_asm: a FrameAsm ticked at every fourth edge,
+// the engine's four slots, three empty), wired as the RTL wires them. Every block's outputs are
+// registers, so at each edge every block takes the outputs the others showed before it.
 //   - byte mode (frame_en false): the FIFO is read through the byte port (valid/ready);
 //   - frame mode: the frame assembler reads the FIFO.
 // FIFO word: data | framing error << 8 | parity error << 9 | break << 10 | noise << 11 | time << 12.
@@ -10,6 +11,7 @@
 
 #include "refmodel/serial/fifo.hpp"
 #include "refmodel/serial/frame_asm.hpp"
+#include "refmodel/serial/frame_engine.hpp"
 #include "refmodel/serial/uart_rx.hpp"
 
 namespace nf::ref::serial {
@@ -37,7 +39,7 @@ struct SerialPortOutput {
   std::uint8_t byte_flags = 0;  // {noise, break, parity error, framing error}
   bool byte_gap = false;
   std::uint32_t byte_time = 0;
-  FrameAsmOutput frame;  // m_frame_* and the counters (frame.ready is internal)
+  FrameAsmOutput frame;  // m_frame_* and the counters (frame.ready is internal): the engine's port 0
   std::uint32_t fifo_count = 0;
   bool overrun = false;
   std::uint32_t overrun_count = 0;
@@ -45,18 +47,18 @@ struct SerialPortOutput {
 
 class SerialPort {
  public:
-  SerialPort() : fifo_(kPortFifoDepthLog2, kPortWordWidth, 16) { reset(); }
+  SerialPort() : fifo_(kPortFifoDepthLog2, kPortWordWidth, 16), engine_(1) { reset(); }
   void reset() {
     rx_.reset();
     fifo_.reset();
-    asm_.reset();
+    engine_.reset();
     update();
   }
 
   const SerialPortOutput& tick(const SerialPortInput& in, const SerialPortConfig& cfg) {
     const UartRxOutput r = rx_.output();
     const FifoOutput f = fifo_.output();
-    const bool asm_ready = asm_.output().ready;
+    const bool asm_ready = engine_.output().ready[0];
 
     FifoInput fi;
     fi.wr_valid = r.valid;
@@ -75,7 +77,7 @@ class SerialPort {
 
     rx_.tick(in.rxd, in.time_us, cfg.uart);
     fifo_.tick(fi);
-    asm_.tick(ai, cfg.frame);
+    engine_.tick({ai}, {cfg.frame});
     out_.byte_valid = fifo_.output().rd_valid && !cfg.frame_en;
     update();
     return out_;
@@ -84,7 +86,7 @@ class SerialPort {
   const SerialPortOutput& output() const { return out_; }
   const UartRx& rx() const { return rx_; }
   const Fifo& fifo() const { return fifo_; }
-  const FrameAsm& frame_asm() const { return asm_; }
+  const FrameAsm& frame_asm() const { return engine_.port(0); }
 
  private:
   void update() {
@@ -93,7 +95,7 @@ class SerialPort {
     out_.byte_flags = static_cast<std::uint8_t>((f.rd_data >> 8) & 0xFu);
     out_.byte_gap = f.rd_gap;
     out_.byte_time = static_cast<std::uint32_t>(f.rd_data >> 12);
-    out_.frame = asm_.output();
+    out_.frame = engine_.port_output(0);
     out_.fifo_count = f.count;
     out_.overrun = f.overrun;
     out_.overrun_count = f.overrun_count;
@@ -101,7 +103,7 @@ class SerialPort {
 
   UartRx rx_;
   Fifo fifo_;
-  FrameAsm asm_;
+  FrameEngine engine_;
   SerialPortOutput out_;
 };
 

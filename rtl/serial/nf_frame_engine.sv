@@ -1,17 +1,19 @@
 `default_nettype none
 // Frame engine: the frame assemblers of NPorts receive ports in one time-shared scanner. The bytes
 // of a serial port arrive hundreds of clocks apart (921600 baud: 1085 clocks at 100 MHz), so one
-// scanner serves the ports in turn, one port a clock (slot 0, 1, ..., NPorts - 1, 0, ...; NPorts
-// 4 to 8), and every port's rings share one block RAM. Each port behaves exactly as an
+// scanner serves the ports in turn, one port a clock (slot 0, 1, ..., NSlots - 1, 0, ...; NPorts
+// 1 to 8, NSlots = max(NPorts, 4): with fewer than four ports the slots after the last are empty),
+// and every port's rings share one block RAM. Each port behaves exactly as an
 // nf_frame_asm that sees a clock edge only in its slot: the same profile, scan, checksum, counter
-// and overflow rules (refmodel/serial/frame_asm.hpp), at 1/NPorts of the rate: a port takes at
-// most one byte and sends at most one frame byte every NPorts clocks.
+// and overflow rules (refmodel/serial/frame_asm.hpp), at 1/NSlots of the rate: a port takes at
+// most one byte and sends at most one frame byte every NSlots clocks.
 //   - s_ready_o[j] is high only in the clock before port j's edge (and while its ring has room):
 //     port j's FIFO pops at that edge, as it would with a stand-alone assembler.
 //   - The frame bytes of every port leave on one stream: m_valid_o for one clock per byte, with
-//     m_port_o the port (a port's frame: frame_len bytes, one every NPorts clocks). m_port_o is the
-//     port of the last edge's slot in every clock; m_data_o, m_first_o, m_last_o and m_time_o hold
-//     the last byte sent (of any port) while m_valid_o is low.
+//     m_port_o the port (a port's frame: frame_len bytes, one every NSlots clocks). m_port_o is the
+//     port of the last edge's slot in every clock (an empty slot's number in its low bits: read it
+//     with m_valid_o); m_data_o, m_first_o, m_last_o and m_time_o hold the last byte sent (of any
+//     port) while m_valid_o is low.
 //   - Port j's counters change at the edge after its slot's edge (they are added from registered
 //     increments, off the scanner's path).
 // A port's context (state, pointers, checksum, frame time: 87 bits) does not change between its
@@ -24,12 +26,13 @@
 //     next value, the ring's room, and the candidates for s and k;
 //   E (its slot): nf_frame_asm's decision on these registers and the port's input byte (taken
 //     into the ring at {port, wr}); the new context goes to the end of the rotation.
-// The contexts rotate through NPorts registers, so each stage finds its port's at a fixed place
-// (E at 0, P at 1, Q at 2, R at 3), with no multiplexer; hence NPorts >= 4. The profile is
+// The contexts rotate through NSlots registers, so each stage finds its port's at a fixed place
+// (E at 0, P at 1, Q at 2, R at 3), with no multiplexer; hence NSlots >= 4 (an empty slot's
+// context stays at its reset value: no byte, no profile). The profile is
 // taken three clocks before the slot (it is constant while bytes come in, as for nf_frame_asm).
 // A port with no work (not sending, no byte from s + k on) is skipped by R, Q and P: E sees no
 // byte, and a simulator runs none of their logic for it.
-// The ring: NPorts x 64 entries of {gap, err, time, data}, written by E at {port slot, wr} and
+// The ring: NSlots x 64 entries of {gap, err, time, data}, written by E at {port slot, wr} and
 // read by R at {port slot + 3, s + k}: two ports, never one entry.
 // Model: nf::ref::serial::FrameEngine (refmodel/serial/frame_engine.hpp).
 module nf_frame_engine #(
@@ -55,7 +58,7 @@ module nf_frame_engine #(
   input  logic [NPorts*6-1:0]                  cfg_checksum_from_i,
   // Good frames out, every port on one stream.
   output logic                                 m_valid_o,
-  output logic [$clog2(NPorts)-1:0]            m_port_o,
+  output logic [(NPorts > 1 ? $clog2(NPorts) : 1)-1:0] m_port_o,
   output logic [7:0]                           m_data_o,
   output logic                                 m_first_o,
   output logic                                 m_last_o,
@@ -68,9 +71,15 @@ module nf_frame_engine #(
   output logic [NPorts*CountWidth-1:0]         cnt_line_err_o
 );
 
-  localparam int PortW      = $clog2(NPorts);
+  localparam int NSlots     = NPorts < 4 ? 4 : NPorts;  // the pipeline needs four (below)
+  localparam int PortW      = $clog2(NSlots);
+  localparam int PortOutW   = NPorts > 1 ? $clog2(NPorts) : 1;
   localparam int RingAddrW  = PortW + 6;
-  localparam logic [PortW-1:0] LastPort = PortW'(NPorts - 1);
+  localparam logic [PortW-1:0] LastPort = PortW'(NSlots - 1);
+
+  // The per-port inputs with the empty slots' entries (0: no byte), so that every slot has one.
+  logic [NSlots-1:0] s_valid;
+  assign s_valid = NSlots'(s_valid_i);
 
   // The checksums (refmodel/serial/checksum.hpp) and k's flags.
 `include "nf_frame_scan.svh"
@@ -92,10 +101,10 @@ module nf_frame_engine #(
   // The port of E's next edge (slot_q, also one-hot) and of R's (slot + 3): registers that count
   // in turn, so that no stage decodes or adds to a port number.
   logic [PortW-1:0]  slot_q, slot_r_q;
-  logic [NPorts-1:0] e_oh_q, r_oh_q, e_oh_next;
+  logic [NSlots-1:0] e_oh_q, r_oh_q, e_oh_next;
   // The contexts as one vector (Yosys 0.23 takes an unpacked array of them for a memory): the
   // context of port slot + i in slice i.
-  logic [NPorts*CtxW-1:0] ctx_q;
+  logic [NSlots*CtxW-1:0] ctx_q;
   ctx_t                   ctx_d;  // E's result for port slot
   /* verilator lint_off UNUSEDSIGNAL */
   // Slices 0 .. 3: the contexts of E's, P's, Q's and R's port (each stage reads some fields).
@@ -106,7 +115,7 @@ module nf_frame_engine #(
     next_port = (j == LastPort) ? '0 : j + 1'b1;
   endfunction
 
-  assign e_oh_next = {e_oh_q[NPorts-2:0], e_oh_q[NPorts-1]};
+  assign e_oh_next = {e_oh_q[NSlots-2:0], e_oh_q[NSlots-1]};
   assign ce      = ctx_q[0 +: CtxW];
   assign cp      = ctx_q[CtxW +: CtxW];
   assign cq      = ctx_q[2 * CtxW +: CtxW];
@@ -235,7 +244,7 @@ module nf_frame_engine #(
 
   // Port slot's input byte (its fields picked only when it is taken).
   always_comb begin
-    in_valid = |(s_valid_i & e_oh_q);
+    in_valid = |(s_valid & e_oh_q);
     take     = in_valid && pr_ready_q;
     in_data  = '0;
     in_time  = '0;
@@ -346,8 +355,8 @@ module nf_frame_engine #(
     if (!rst_ni) begin
       slot_q         <= '0;
       slot_r_q       <= PortW'(3);
-      e_oh_q         <= NPorts'(1);
-      r_oh_q         <= NPorts'(1) << 3;
+      e_oh_q         <= NSlots'(1);
+      r_oh_q         <= NSlots'(1) << 3;
       ctx_q          <= '0;
       pf_live_q      <= 1'b0;
       pf_sync_q      <= '0;
@@ -404,8 +413,8 @@ module nf_frame_engine #(
       slot_q   <= next_port(slot_q);
       slot_r_q <= next_port(slot_r_q);
       e_oh_q   <= e_oh_next;
-      r_oh_q   <= {r_oh_q[NPorts-2:0], r_oh_q[NPorts-1]};
-      ctx_q    <= {ctx_d, ctx_q[NPorts*CtxW-1:CtxW]};  // every context a slice down, E's to the end
+      r_oh_q   <= {r_oh_q[NSlots-2:0], r_oh_q[NSlots-1]};
+      ctx_q    <= {ctx_d, ctx_q[NSlots*CtxW-1:CtxW]};  // every context a slice down, E's to the end
       // R, for port slot + 3: its profile (the ring read is above).
       pf_live_q <= r_live;
       if (r_live) begin
@@ -515,16 +524,21 @@ module nf_frame_engine #(
     assign cnt_line_err_o[j * CountWidth +: CountWidth] = lerr_q;
   end
 
-  assign s_ready_o = pr_ready_q ? e_oh_q : '0;  // port slot's FIFO pops at the edge if its ring has room
+  // Port slot's FIFO pops at the edge if its ring has room (an empty slot's bit is dropped).
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [NSlots-1:0] ready_oh;  // bits NPorts and up: empty slots (fewer than four ports)
+  /* verilator lint_on UNUSEDSIGNAL */
+  assign ready_oh  = pr_ready_q ? e_oh_q : '0;
+  assign s_ready_o = ready_oh[NPorts-1:0];
   assign m_valid_o = valid_q;
-  assign m_port_o  = port_q;
+  assign m_port_o  = PortOutW'(port_q);
   assign m_data_o  = data_q;
   assign m_first_o = first_q;
   assign m_last_o  = last_q;
   assign m_time_o  = time_q;
 
 `ifndef SYNTHESIS
-  initial assert (NPorts >= 4 && NPorts <= 8) else $error("nf_frame_engine: NPorts must be 4 to 8");
+  initial assert (NPorts >= 1 && NPorts <= 8) else $error("nf_frame_engine: NPorts must be 1 to 8");
   initial assert ($bits(ctx_t) == CtxW) else $error("nf_frame_engine: CtxW is not the context's width");
   initial assert (TimeWidth <= 32) else $error("nf_frame_engine: TimeWidth above 32 (pick)");
 `endif

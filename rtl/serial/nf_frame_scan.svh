@@ -1,6 +1,7 @@
-// The frame scanner's functions, shared by nf_frame_asm and nf_frame_engine (included inside
-// each module: the checksum step is called inside their processes, so that a simulator runs the
-// CRC's eight steps only for a byte in the sum; a module of its own would be evaluated every clock).
+// The frame scanner's functions, for nf_frame_engine (nf_frame_asm is that engine on one port;
+// included inside the module: the checksum step is called inside its processes, so that a
+// simulator runs the CRC's eight steps only for a byte in the sum; a module of its own would be
+// evaluated every clock).
 // The specification: refmodel/serial/checksum.hpp and refmodel/serial/frame_asm.hpp.
 
   // Kinds, polynomials and initial values: nf_serial_pkg (refmodel/serial/serial_consts.json).

@@ -22,6 +22,10 @@ nf_rtl_testbench(tb_frame_engine BLOCK frame_engine SOURCES tb_frame_engine.cpp 
 nf_rtl_testbench(tb_frame_engine4 BLOCK frame_engine4 SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim
                  ARGS --samples 200000 TIMEOUT 300)
 target_compile_definitions(tb_frame_engine4 PRIVATE NF_FRAME_ENGINE_PORTS=4)
+# tb_frame_engine1: one port in four slots (three empty), 10^5 bytes.
+nf_rtl_testbench(tb_frame_engine1 BLOCK frame_engine1 SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim
+                 ARGS --samples 100000 TIMEOUT 300)
+target_compile_definitions(tb_frame_engine1 PRIVATE NF_FRAME_ENGINE_PORTS=1)
 # tb_fifo: 2*10^6 clocks of random traffic plus the directed overrun cases.
 nf_rtl_testbench(tb_fifo BLOCK fifo SOURCES tb_fifo.cpp LIBS nf::refmodel TIMEOUT 300)
 # tb_uart_tx: 3*10^4 bytes, read back by the receiver model.

@@ -1,6 +1,7 @@
-// Verilator testbench of nf_frame_asm: the RTL against the cycle model nf::ref::serial::FrameAsm,
-// every output on every clock cycle, fed byte by byte at full speed (a byte offered every clock,
-// so re-scans fill the ring and stall the input) down to sparse; and at the end of each segment
+// Verilator testbench of nf_frame_asm (nf_frame_engine on one port): the RTL against the cycle model
+// nf::ref::serial::FrameEngine on one port (FrameAsm ticked at every fourth edge), every output on
+// every clock cycle, fed byte by byte at full speed (a byte offered every clock, so re-scans fill
+// the ring and stall the input) down to sparse; and at the end of each segment
 // the frames and counters against refmodel/serial/frame_scan.hpp over the bytes offered.
 // Profiles: the FOG's, the inclinometer's, and test profiles of every checksum kind, 1 to 4 sync
 // bytes, repeated header bytes, a checksum that starts late (byte 60 of 63) and the longest frame
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "refmodel/serial/frame_asm.hpp"
+#include "refmodel/serial/frame_engine.hpp"
 #include "refmodel/serial/frame_profile.hpp"
 #include "refmodel/serial/frame_scan.hpp"
 #include "sim/sensor_frames.hpp"
@@ -33,10 +35,10 @@ namespace {
 
 using nf::ref::ChecksumKind;
 using nf::ref::FrameProfile;
-using nf::ref::serial::FrameAsm;
 using nf::ref::serial::FrameAsmConfig;
 using nf::ref::serial::FrameAsmInput;
 using nf::ref::serial::FrameAsmOutput;
+using nf::ref::serial::FrameEngine;
 using nf::tb::frames::InByte;
 using nf::tb::frames::kProfiles;
 using nf::tb::frames::kShortProfile;
@@ -84,10 +86,11 @@ class AsmBench {
   void cycle(const FrameAsmInput& in) {
     auto& d = tb_.dut();
     drive(in, cfg_);
-    const FrameAsmOutput before = model_.output();
+    const FrameAsmOutput before = model_.port_output(0);
     const std::uint64_t cyc = tb_.cycle();
     tb_.tick();
-    const FrameAsmOutput& o = model_.tick(in, cfg_);
+    model_.tick({in}, {cfg_});
+    const FrameAsmOutput o = model_.port_output(0);
     sb_.check(cyc, frames_total_, [&] { return describe(in); },
               {{"s_ready_o", d.s_ready_o, o.ready},
                {"m_valid_o", d.m_valid_o, o.valid},
@@ -109,7 +112,7 @@ class AsmBench {
     sb_.cover("gap", o.overruns != before.overruns);
     if (o.valid && o.last) {
       sb_.cover("good_frame");
-      sb_.cover("rescan_finds_frame", rescan_pending_ && model_.held() < profile_->frame_len);
+      sb_.cover("rescan_finds_frame", rescan_pending_ && model_.port(0).held() < profile_->frame_len);
       rescan_pending_ = false;
       ++frames_total_;
     }
@@ -125,20 +128,20 @@ class AsmBench {
         const auto& b = bytes[next];
         in = FrameAsmInput{true, b.data, b.time, b.err, b.gap};
       }
-      const bool ready = model_.output().ready;
+      const bool ready = model_.port_output(0).ready;
       cycle(in);
       if (in.valid && ready) ++next;
     }
-    for (int i = 0; i < 3 * 64 + 10; ++i) cycle(FrameAsmInput{});
+    for (unsigned i = 0; i < nf::ref::serial::kFrameEngineMinSlots * (3 * 64 + 10); ++i) cycle(FrameAsmInput{});
     const auto scan = nf::ref::serial::scan_frames(bytes, *profile_);
-    const auto& o = model_.output();
+    const FrameAsmOutput o = model_.port_output(0);
     std::int64_t time_ok = frames_.size() == scan.frames.size();
     for (std::size_t i = 0; time_ok && i < frames_.size(); ++i) time_ok = frames_[i] == bytes[scan.frames[i]].time;
     sb_.check(tb_.cycle(), 0, [&] { return std::string("segment on ") + profile_->name + ": model vs frame_scan"; },
               {{"truth.good", o.good, static_cast<std::int64_t>(scan.frames.size())},
                {"truth.checksum_errors", o.checksum_errors, scan.checksum_errors},
                {"truth.skipped", o.skipped, scan.skipped},
-               {"truth.held", model_.held(), static_cast<std::int64_t>(scan.held)},
+               {"truth.held", model_.port(0).held(), static_cast<std::int64_t>(scan.held)},
                {"truth.frame_times", time_ok, 1}});
     sb_.cover("truth_segment");
     bytes_ += bytes.size();
@@ -159,10 +162,16 @@ class AsmBench {
     const FrameAsmConfig good = FrameAsmConfig::from(kShortProfile);  // 81 81: a frame
     FrameAsmConfig reset_value = good;
     reset_value.frame_len = 0;
-    for (int i = 0; i < 1000; ++i) clock(reset_value, true);
-    const std::int64_t stalled = d.s_ready_o ? 0 : 1, good_before = d.cnt_good_o;
-    for (int i = 0; i < 10; ++i) clock(good, false);
-    for (int i = 0; i < 1000; ++i) clock(good, i % 2 == 0);
+    // The port steps at one edge in kSlots: 1000 steps under each profile, every other one with a byte.
+    constexpr int kSlots = static_cast<int>(nf::ref::serial::kFrameEngineMinSlots);
+    bool ready_seen = false;  // s_ready_o in the last slot: the ring not full
+    for (int i = 0; i < 1000 * kSlots; ++i) {
+      clock(reset_value, true);
+      if (i >= 999 * kSlots) ready_seen = ready_seen || d.s_ready_o;
+    }
+    const std::int64_t stalled = ready_seen ? 0 : 1, good_before = d.cnt_good_o;
+    for (int i = 0; i < 10 * kSlots; ++i) clock(good, false);
+    for (int i = 0; i < 1000 * kSlots; ++i) clock(good, i % (2 * kSlots) < kSlots);
     const std::int64_t found = static_cast<std::int64_t>(d.cnt_good_o) - good_before;
     sb_.check(tb_.cycle(), 0, [&] { return "frames after the reset profile: " + std::to_string(found); },
               {{"ring_full_under_reset_profile", stalled, 1}, {"recovered", found >= 200, 1}});
@@ -171,7 +180,7 @@ class AsmBench {
 
   nf::tb::Rng& rng() { return rng_; }
   std::uint64_t bytes() const { return bytes_; }
-  const FrameAsmOutput& counts() const { return model_.output(); }
+  FrameAsmOutput counts() const { return model_.port_output(0); }
   // A count the model (which the RTL matched every clock) must have reached.
   void expect_at_least(const std::string& what, std::int64_t got, std::int64_t least) {
     sb_.check(tb_.cycle(), 0,
@@ -195,7 +204,7 @@ class AsmBench {
   nf::tb::Testbench<Vnf_frame_asm> tb_;
   nf::tb::Scoreboard sb_;
   nf::tb::Rng rng_;
-  FrameAsm model_;
+  FrameEngine model_{1};
   FrameAsmConfig cfg_;
   const FrameProfile* profile_ = &nf::ref::kFogProfile;
   std::vector<std::uint32_t> frames_;

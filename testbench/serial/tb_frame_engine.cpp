@@ -1,5 +1,6 @@
-// Verilator testbench of nf_frame_engine (six ports): the RTL against the cycle model
-// nf::ref::serial::FrameEngine (six FrameAsm, each ticked in its slot), every output on every clock
+// Verilator testbench of nf_frame_engine (six ports; NF_FRAME_ENGINE_PORTS others): the RTL against
+// the cycle model nf::ref::serial::FrameEngine (one FrameAsm a port, each ticked in its slot; with
+// fewer than four ports the other slots are empty), every output on every clock
 // cycle: s_ready_o, the shared stream (m_valid_o, m_port_o, m_data_o, m_first_o, m_last_o,
 // m_time_o) and the 30 counters. Each segment gives every port a profile and a stream of its own
 // (tb_frame_asm's profiles and streams, testbench/serial/frame_streams.hpp) at a rate of its own,
@@ -22,6 +23,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "refmodel/serial/frame_engine.hpp"
@@ -48,6 +50,30 @@ using nf::tb::frames::kProfiles;
 #define NF_FRAME_ENGINE_PORTS 6
 #endif
 constexpr unsigned kPorts = NF_FRAME_ENGINE_PORTS;
+constexpr unsigned kSlots = kPorts < 4 ? 4 : kPorts;  // the engine's slots (fewer ports: some empty)
+// m_port_o's width (one bit for one port): an empty slot shows its number's low bits.
+constexpr unsigned bits_for(unsigned n) { return n <= 1 ? 0 : 1 + bits_for((n + 1) / 2); }  // ceil(log2 n)
+constexpr unsigned kPortOutBits = kPorts > 1 ? bits_for(kPorts) : 1;
+constexpr unsigned kPortOutMask = (1u << kPortOutBits) - 1;
+
+// Word j of a per-port 32-bit field: Verilator gives one port's as an integer, more as an array.
+template <class T>
+std::uint32_t word(const T& v, unsigned j) {
+  if constexpr (std::is_integral_v<T>) {
+    return static_cast<std::uint32_t>(static_cast<std::uint64_t>(v) >> (32 * j));
+  } else {
+    return v[j];
+  }
+}
+template <class T>
+void set_word(T& v, unsigned j, std::uint32_t x) {
+  if constexpr (std::is_integral_v<T>) {
+    const std::uint64_t mask = std::uint64_t{0xFFFFFFFF} << (32 * j);
+    v = static_cast<T>((static_cast<std::uint64_t>(v) & ~mask) | ((std::uint64_t{x} << (32 * j)) & mask));
+  } else {
+    v[j] = x;
+  }
+}
 
 // Field j of width w in a packed per-port port that Verilator gives as one integer (w * kPorts <= 64).
 template <class T>
@@ -72,11 +98,11 @@ class EngineBench {
  public:
   EngineBench(const nf::tb::Options& opt, int argc, char** argv)
       : tb_(opt, argc, argv), sb_("nf_frame_engine", opt.inject_mismatch), rng_(opt.seed), model_(kPorts) {
-    for (const char* p :
-         {"good_frame", "checksum_error", "line_error", "gap", "ring_full_stall", "all_ports_busy", "port_idle",
-          "frame_len_64", "truth_segment", "interleaved_frames", "invalid_profile_recovered", "skip_64"}) {
+    for (const char* p : {"good_frame", "checksum_error", "line_error", "gap", "ring_full_stall", "all_ports_busy",
+                          "port_idle", "frame_len_64", "truth_segment", "invalid_profile_recovered", "skip_64"}) {
       sb_.declare(p);
     }
+    if (kPorts > 1) sb_.declare("interleaved_frames");  // two ports' frames at once
     for (unsigned j = 0; j < kPorts; ++j) {
       sb_.declare("frame_on_port" + std::to_string(j));
       const std::string i = "[" + std::to_string(j) + "]";
@@ -97,7 +123,7 @@ class EngineBench {
     sb_.cover("port_idle", std::any_of(ps.begin(), ps.end(), [](const PortStream& p) { return p.bytes.empty(); }));
     std::vector<FrameAsmInput> in(kPorts);
     std::uint64_t idle = 0;
-    while (idle < kPorts * (3 * 64 + 10)) {
+    while (idle < kSlots * (3 * 64 + 10)) {
       bool pending = false;
       for (unsigned j = 0; j < kPorts; ++j) {
         PortStream& p = ps[j];
@@ -138,7 +164,7 @@ class EngineBench {
         set_field(d.s_data_i, j, 8, 0x81);
         set_field(d.s_err_i, j, 1, 0);
         set_field(d.s_gap_i, j, 1, 0);
-        d.s_time_i[j] = 0;
+        set_word(d.s_time_i, j, 0);
       }
       tb_.tick();
     };
@@ -146,17 +172,17 @@ class EngineBench {
     std::uint64_t ready_seen = 0;  // s_ready_o over the last slots: every ring full
     for (int i = 0; i < 6000; ++i) {
       clock(true);
-      if (i >= 6000 - 2 * static_cast<int>(kPorts)) ready_seen |= static_cast<std::uint64_t>(d.s_ready_o);
+      if (i >= 6000 - 2 * static_cast<int>(kSlots)) ready_seen |= static_cast<std::uint64_t>(d.s_ready_o);
     }
     const std::int64_t stalled = ready_seen == 0 ? 1 : 0;
     std::array<std::int64_t, kPorts> before{};
-    for (unsigned j = 0; j < kPorts; ++j) before[j] = d.cnt_good_o[j];
+    for (unsigned j = 0; j < kPorts; ++j) before[j] = word(d.cnt_good_o, j);
     drive_profiles(std::vector<FrameAsmConfig>(kPorts, good));
     for (int i = 0; i < 60; ++i) clock(false);
     for (int i = 0; i < 6000; ++i) clock(i % 12 < 6);
     std::int64_t least = -1;
     for (unsigned j = 0; j < kPorts; ++j) {
-      const std::int64_t found = static_cast<std::int64_t>(d.cnt_good_o[j]) - before[j];
+      const std::int64_t found = static_cast<std::int64_t>(word(d.cnt_good_o, j)) - before[j];
       least = least < 0 || found < least ? found : least;
     }
     sb_.check(tb_.cycle(), 0,
@@ -183,7 +209,7 @@ class EngineBench {
   void drive_profiles(const std::vector<FrameAsmConfig>& cfg) {
     auto& d = tb_.dut();
     for (unsigned j = 0; j < kPorts; ++j) {
-      d.cfg_sync_i[j] = cfg[j].sync;
+      set_word(d.cfg_sync_i, j, cfg[j].sync);
       set_field(d.cfg_sync_len_i, j, 3, cfg[j].sync_len);
       set_field(d.cfg_frame_len_i, j, 7, cfg[j].frame_len);
       set_field(d.cfg_checksum_i, j, 3, cfg[j].checksum);
@@ -199,11 +225,11 @@ class EngineBench {
       set_field(d.s_data_i, j, 8, in[j].data);
       set_field(d.s_err_i, j, 1, in[j].err);
       set_field(d.s_gap_i, j, 1, in[j].gap);
-      d.s_time_i[j] = in[j].time;
+      set_word(d.s_time_i, j, in[j].time);
     }
     const FrameEngineOutput before = model_.output();
     const unsigned slot = model_.slot();
-    if (in[slot].valid && !before.ready[slot]) sb_.cover("ring_full_stall");
+    if (slot < kPorts && in[slot].valid && !before.ready[slot]) sb_.cover("ring_full_stall");
     const std::uint64_t cyc = tb_.cycle();
     tb_.tick();
     const FrameEngineOutput& o = model_.tick(in, cfg);
@@ -220,7 +246,7 @@ class EngineBench {
     sb_.check(cyc, frames_total_, describe,
               {{"s_ready_o", d.s_ready_o, static_cast<std::int64_t>(ready_model)},
                {"m_valid_o", d.m_valid_o, o.valid},
-               {"m_port_o", d.m_port_o, o.port},
+               {"m_port_o", d.m_port_o, o.port & kPortOutMask},
                {"m_data_o", d.m_data_o, o.data},
                {"m_first_o", d.m_first_o, o.first},
                {"m_last_o", d.m_last_o, o.last},
@@ -229,11 +255,11 @@ class EngineBench {
       const auto& c = o.counters[j];
       const auto& b = before.counters[j];
       sb_.check(cyc, frames_total_, describe,
-                {{names_[j][0].c_str(), d.cnt_good_o[j], c.good},
-                 {names_[j][1].c_str(), d.cnt_checksum_o[j], c.checksum_errors},
-                 {names_[j][2].c_str(), d.cnt_skipped_o[j], c.skipped},
-                 {names_[j][3].c_str(), d.cnt_overrun_o[j], c.overruns},
-                 {names_[j][4].c_str(), d.cnt_line_err_o[j], c.line_errors}});
+                {{names_[j][0].c_str(), word(d.cnt_good_o, j), c.good},
+                 {names_[j][1].c_str(), word(d.cnt_checksum_o, j), c.checksum_errors},
+                 {names_[j][2].c_str(), word(d.cnt_skipped_o, j), c.skipped},
+                 {names_[j][3].c_str(), word(d.cnt_overrun_o, j), c.overruns},
+                 {names_[j][4].c_str(), word(d.cnt_line_err_o, j), c.line_errors}});
       sb_.cover("checksum_error", c.checksum_errors != b.checksum_errors);
       sb_.cover("line_error", c.line_errors != b.line_errors);
       sb_.cover("gap", c.overruns != b.overruns);

@@ -1,4 +1,5 @@
-// Verilator testbench of nf_serial_port (nf_uart_rx -> nf_fifo -> nf_frame_asm): the RTL against
+// Verilator testbench of nf_serial_port (nf_uart_rx -> nf_fifo -> nf_frame_asm, the frame engine on
+// one port): the RTL against
 // the cycle model nf::ref::serial::SerialPort, every output compared on every clock cycle, from the
 // line waveform (sim/uart_line.hpp) to frames and counters. Where the line is clean, the frames
 // must also be those refmodel/serial/frame_scan.hpp finds in the bytes as sent, with the start-bit
