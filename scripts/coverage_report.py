@@ -63,38 +63,19 @@ WAIVERS = [
 # (say how many, and what proves or tests the counter instead).
 COUNTER32_WHY = ("a 32-bit event counter (+1 per event, wrapping at 2^32): bit k first rises after 2^k events "
                  "of one kind, so bits 31:17 need 1.3x10^5 to 2.1x10^9 of them; tb_frame_asm's directed bursts "
-                 "take every counter through bit 16 at a byte a clock, the same adder for every bit")
+                 "take every counter through bit 16 at a byte a step, the same adder for every bit")
 TOGGLE_WAIVERS = [
-    # nf_encoder_interp: the CORDIC (nf_cordic_vector) and the tracker. The iterative CORDIC (one
-    # shared stage) has not had its coverage run yet: these entries are the pipelined one's.
-    ("nf_cordic_vector.sv", r"u_cordic\.z0$", "18:0",
-     "z0 is 0 or 2^19 (the fold), and the table replaces it"),
-    ("nf_cordic_vector.sv", r"u_cordic\.x0$", "23:21",
-     "the folded input has 0 <= x0 < 2^21 (|cos| of 17 bits, times 2^5)"),
+    # nf_encoder_interp: the CORDIC (nf_cordic_vector) and the tracker.
     ("nf_cordic_vector.sv|nf_encoder_interp.sv|nf_encoder_track.sv",
-     r"\.u_stage\.x_(i|d|q|o)$|^nf_encoder_interp\.(cordic_x|u_cordic\.x_o|u_track\.x_i)$", "23",
+     r"^nf_encoder_interp\.(cordic_x|u_cordic\.x_o|u_track\.x_i)$", "23",
      "x >= 0 and x < K sqrt(2) 2^21 < 2^23 in every iteration (the 24-bit width bound of "
      "nf_cordic_vector.sv): the sign bit is 0"),
-    ("nf_cordic_vector.sv", r"u_cordic\.zb_(d|q)$", "23,17:16,11:9,5:2",
-     "slice k of the direction bits holds the fold and the directions of iterations 0..k (bits 0..k+1): "
-     "its bits k+2..5 are 0"),
-    ("nf_cordic_(vector|stage).sv", r"u_cordic\.z_table_(d|q)$|g_stage\[([5-9]|1[0-5])\]\.u_stage\.z_(i|d|q|o)$", "0",
-     "bit 0 of z is a constant from the table on: every table entry is even (of atan(2^-i), i = 0..4, "
-     "only 20753 and 10417 are odd), and each iteration adds an atan of fixed parity (where the constant "
-     "is 1 it changes a few times while the pipeline fills from its initial zeros)"),
-    ("nf_encoder_track.sv", r"\.mag_p_(d|q)$", "0",
-     "the magnitude product x * 79594 (1/K, Q0.17) has bit 0 = 0: 79594 is even"),
-    ("nf_encoder_track.sv", r"\.mag_p_(d|q)$", "41:39",
-     "the magnitude product is >= 0 and below 2^39 (x < K sqrt(2) 2^21 = 4.9x10^6, times 79594)"),
-    ("nf_encoder_track.sv", r"\.mag_r$", "41:17",
-     "the rounded magnitude, product / 2^22, is below 2^17 (before its saturation to 16 bits)"),
-    # nf_frame_engine (nf_frame_asm is it on one port, also inside nf_serial_port): every port's
+                # nf_frame_engine (nf_frame_asm is it on one port, also inside nf_serial_port): every port's
     # counters side by side in one vector (port j in bits 32j+31..32j).
     ("nf_frame_engine.sv", r"\.cnt_(good|checksum|skipped|overrun|line_err)_o$",
      ",".join(f"{32 * j + 31}:{32 * j + 17}" for j in range(8)),
      COUNTER32_WHY + "; tb_frame_engine's at a byte a slot on every port"),
-    ("nf_frame_engine.sv", r"\.(good|cks|skip|ovr|lerr)_q$", "31:17", COUNTER32_WHY),
-    ("nf_frame_engine.sv", r"\.rd_byte_q$", "31:10",
+        ("nf_frame_engine.sv", r"\.rd_byte_q$", "31:10",
      "the ring's byte memory is 32 bits wide for Yosys's xc7 mapping; bits 31:10 are written 0"),
     ("nf_serial_port.sv", r"^nf_serial_port\.cnt_(good|checksum|skipped|overrun|line_err)_o$", "31:17",
      COUNTER32_WHY + " (the port's outputs are its frame engine's counters)"),
@@ -132,7 +113,6 @@ TOGGLE_WAIVERS = [
     ("nf_irq.sv", r"^nf_irq\.(raw_o|status_set_o)$", "15:9", "tied to 0 above the 9 sources ({(16 - N){1'b0}, ...})"),
     ("nf_irq.sv", r"^nf_irq\.status_q_i$", "15:9",
      "nf_regs holds sys.irq_status bits 15:9 at 0 (no source; formal.regs proves bits outside the mask stay 0)"),
-    ("nf_pwm.sv", r"^nf_pwm\.mag$", "16", "the magnitude of a 16-bit signed duty is at most 2^15"),
 ]
 
 
