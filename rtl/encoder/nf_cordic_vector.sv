@@ -35,8 +35,9 @@
 // Widths: x <= K * sqrt(2) * 2^16 * 2^5 < 2^23 for every 17-bit input, so 24-bit x and y never
 // overflow; x >= 0 (iteration 0 folds the vector into the right half-plane, each iteration adds
 // |y| >>> i), so x's register and adder are 23 bits and x_o's sign bit a constant 0. w: in vectoring
-// |y_{i+1}| <= x_i * 2^-i plus at most i + 1 from the floors, so |w| < 2^23 + 2^18: 25 bits signed
-// (the largest |w| over 8e5 inputs, extremes included, is 4.87e6 < 2^23). The model wraps y after
+// |y_{i+1}| <= x_i * 2^-i plus at most i + 1 from the floors, so |w| < 4.88e6 + 16 * 2^14 < 2^23
+// (x < K sqrt(2) 2^21 = 4.88e6): 25 bits signed hold w << 1 (the largest |w| over 5e6 inputs,
+// extremes and back-to-back samples included, is 4.95e6). The model wraps y after
 // iteration i to Traits::y_bits(i) bits; that wrap never changes y in the 17-bit input range
 // (tests/refmodel/encoder_accuracy_test.cpp, NarrowYRegistersNeverWrap), so w keeps every bit.
 // x_o and z_o are the working registers: they hold the final x and z from done_o until the next
