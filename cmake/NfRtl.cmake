@@ -21,7 +21,7 @@
 #     and Yosys tests (a shared module with no testbench of its own yet), no Verilated library.
 #     INCLUDES: folders of `included files (-I for Verilator, Icarus and Yosys; e.g. the generated
 #     nf_regs_wiring.svh's NF_REGS_INCLUDE_DIR). The folder of every source is one already (e.g.
-#     rtl/serial/nf_frame_scan.svh, which nf_frame_asm and nf_frame_engine include).
+#     rtl/serial/nf_frame_scan.svh, which nf_frame_engine includes).
 #     PACKAGES: SystemVerilog packages the sources import (e.g. the generated nf_regmap_pkg.sv): read
 #     first by every tool, and put before each file of the block in its lint and Icarus tests (the
 #     tools do not find a package through -y); they get no per-file test of their own here.

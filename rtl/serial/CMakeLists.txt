@@ -12,11 +12,14 @@ nf_rtl_block(frame_asm TOP nf_frame_asm PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_
 # The six receive ports' frame assemblers in one time-shared scanner (docs/protocols.md).
 nf_rtl_block(frame_engine TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv)
 # The same on four ports, the fewest its pipeline takes with every slot a port (tb_frame_engine4),
-# and on one port, three slots empty (tb_frame_engine1; nf_serial_port's assembler).
+# and on one and three ports, three and one slots empty (tb_frame_engine1, nf_serial_port's
+# assembler; tb_frame_engine3).
 nf_rtl_block(frame_engine4 TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv
              VERILATOR_ARGS -GNPorts=4 NO_RESOURCES)
 nf_rtl_block(frame_engine1 TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv
              VERILATOR_ARGS -GNPorts=1 NO_RESOURCES)
+nf_rtl_block(frame_engine3 TOP nf_frame_engine PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_frame_engine.sv
+             VERILATOR_ARGS -GNPorts=3 NO_RESOURCES)
 nf_rtl_block(uart_tx TOP nf_uart_tx PACKAGES ${NF_SERIAL_PKG_SV} SOURCES nf_baud_gen.sv nf_uart_tx.sv)
 nf_rtl_block(serial_port TOP nf_serial_port PACKAGES ${NF_SERIAL_PKG_SV}
              SOURCES ${uart_rx_sources} nf_fifo.sv nf_serial_rx.sv nf_frame_engine.sv nf_frame_asm.sv nf_serial_port.sv)

@@ -26,6 +26,10 @@ target_compile_definitions(tb_frame_engine4 PRIVATE NF_FRAME_ENGINE_PORTS=4)
 nf_rtl_testbench(tb_frame_engine1 BLOCK frame_engine1 SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim
                  ARGS --samples 100000 TIMEOUT 300)
 target_compile_definitions(tb_frame_engine1 PRIVATE NF_FRAME_ENGINE_PORTS=1)
+# tb_frame_engine3: three ports in four slots (one empty), 10^5 bytes.
+nf_rtl_testbench(tb_frame_engine3 BLOCK frame_engine3 SOURCES tb_frame_engine.cpp LIBS nf::refmodel nf::sim
+                 ARGS --samples 100000 TIMEOUT 300)
+target_compile_definitions(tb_frame_engine3 PRIVATE NF_FRAME_ENGINE_PORTS=3)
 # tb_fifo: 2*10^6 clocks of random traffic plus the directed overrun cases.
 nf_rtl_testbench(tb_fifo BLOCK fifo SOURCES tb_fifo.cpp LIBS nf::refmodel TIMEOUT 300)
 # tb_uart_tx: 3*10^4 bytes, read back by the receiver model.
